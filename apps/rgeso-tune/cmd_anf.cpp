@@ -5,7 +5,8 @@
 // makes every run converge); 2 bad input; 3 numerical/internal failure.
 #include "app.h"
 #include "commands.h"
-#include "io/anf_io.h"
+#include "io/anf_config.h"
+#include "io/anf_report.h"
 #include "io/report.h"
 
 namespace rgeso::app {

@@ -4,10 +4,13 @@
 
 #include "app.h"
 #include "commands.h"
-#include "io/anf_io.h"
+#include "io/anf_config.h"
+#include "io/anf_report.h"
 #include "io/report.h"
-#include "io/robust_io.h"
-#include "io/tuning_io.h"
+#include "io/robust_config.h"
+#include "io/robust_report.h"
+#include "io/tuning_config.h"
+#include "io/tuning_report.h"
 
 namespace rgeso::app {
 

@@ -12,7 +12,8 @@
 #include "app.h"
 #include "commands.h"
 #include "io/report.h"
-#include "io/robust_io.h"
+#include "io/robust_config.h"
+#include "io/robust_report.h"
 
 namespace rgeso::app {
 namespace {

@@ -9,8 +9,10 @@
 #include "app.h"
 #include "commands.h"
 #include "io/report.h"
-#include "io/robust_io.h"
-#include "io/tuning_io.h"
+#include "io/robust_config.h"
+#include "io/robust_report.h"
+#include "io/tuning_config.h"
+#include "io/tuning_report.h"
 #include "tuning/realisation.h"
 #include "tuning/tune.h"
 

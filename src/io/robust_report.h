@@ -1,8 +1,6 @@
-// The config's optional "robust" section and the robust-check outputs (docs/robust.md):
-// parsing into robust::RobustOptions and friends, the report key "robust" (contract.md),
-// the Markdown summary, the CSV of value-set hull vertices and the SVG of the value sets
-// (the paper's Figure 5 with a zoom on the closest approach). Strings only; the app
-// writes the files.
+// The robust-check outputs (docs/robust.md): the report key "robust", the Markdown
+// summary, the CSV of value-set hull vertices and the SVG of the value sets (the paper's
+// Figure 5 with a zoom on the closest approach). Strings only; the app writes the files.
 // Units: rad/s, seconds; value-set coordinates are normalised by the nominal member
 // (dimensionless); non-finite numbers are written as null.
 #pragma once
@@ -16,33 +14,6 @@
 #include "robust/robust_check.h"
 
 namespace rgeso::io {
-
-// What the "robust" section sets (every key optional; docs/robust.md):
-//   variation        F in [0, 1): ranges f_i (1 -+ F) instead of the disturbances' min/max
-//   sweep            {"from": F1, "to": F2, "step": S}: also check every F1 + k S <= F2
-//   certified_variation (bool), variation_resolution, variation_max,
-//   points_per_decade, max_box_splits, max_tests, max_box_depth, random_members, seed,
-//   error_safety     -> robust::RobustOptions
-//   plant_perturbation {"fraction", "samples", "seed", "corners"} -> Monte Carlo (Sec. 6.3)
-//   delay            bool (default true): delay tolerance vs delay margin
-//   delay_pade_order int (default 8)
-struct RobustSettings {
-  std::optional<double> variation;
-  std::vector<double> sweep;
-  robust::RobustOptions options;
-  std::optional<robust::PlantPerturbationOptions> perturbation;
-  bool delay = true;
-  robust::DelayOptions delay_options;
-};
-
-// `robust` is the config's "robust" value (null = every default). Throws ConfigError
-// naming the JSON pointer (e.g. /robust/variation) for unknown keys, wrong types,
-// non-finite numbers and values that break a rule.
-RobustSettings parse_robust_settings(const json& robust);
-
-// "F1:F2:STEP" (0 <= F1 <= F2 < 1, STEP > 0) -> F1, F1 + STEP, ..., <= F2 (at most 1000
-// values). Throws InvalidArgument whose field is `option` (e.g. "--sweep").
-std::vector<double> parse_sweep(const std::string& text, const std::string& option = "--sweep");
 
 // The report key "robust": verdict, variation, certified_variation, min_margin,
 // critical_frequency and the diagnostics of docs/robust.md.

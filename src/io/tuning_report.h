@@ -1,6 +1,5 @@
-// The `tuning` config section (the tuner's Options) and the report keys of `tune` and
-// `compare`: `tuning`, `realisation` (Theorem 1 (11)-(12)) and `comparison`.
-// Strings and JSON values only; the app writes the files.
+// The report keys of `tune` and `compare`: `tuning`, `realisation` (Theorem 1
+// (11)-(12)) and `comparison`. Strings and JSON values only; the app writes the files.
 #pragma once
 
 #include <string>
@@ -12,11 +11,6 @@
 #include "tuning/tune.h"
 
 namespace rgeso::io {
-
-// Parses the optional `tuning` section (null -> defaults). Every key is an Options field
-// (docs/tuning.md lists them); unknown keys, wrong types and values breaking
-// Options::validate() are ConfigError naming the pointer, e.g. /tuning/starts.
-tuning::Options parse_tuning_options(const json& section, const std::string& pointer = "/tuning");
 
 // Report key `tuning`: status, message, solver, effort, the global phase and every
 // local attempt with its Ipopt code.

@@ -1,8 +1,7 @@
-// The config's optional "anf" section and the report of `rgeso-tune anf` (docs/anf.md):
-// parsing into rgeso::estimation::CampaignOptions, the report JSON (key "anf"), a Markdown
+// The report of `rgeso-tune anf` (docs/anf.md): the report JSON (key "anf"), a Markdown
 // summary, CSV tables and SVG plots of the traced estimates (Fig. 11-like). Strings only;
-// the app writes the files.
-// Units: rad/s, s, dB as in docs/anf.md; non-finite numbers are written as null.
+// the app writes the files. Units: rad/s, s, dB as in docs/anf.md; non-finite numbers
+// are written as null.
 #pragma once
 
 #include <map>
@@ -11,15 +10,8 @@
 
 #include "estimation/monte_carlo.h"
 #include "io/json_reader.h"
-#include "observer/spec.h"
 
 namespace rgeso::io {
-
-// `anf` is the config's "anf" value (null = every default); frequencies and supervision
-// bounds come from `disturbances` (frequency, min, max). Throws ConfigError naming the
-// JSON pointer (e.g. /anf/runs) for unknown keys, wrong types, non-finite numbers and
-// values that break a rule of the options' validate().
-estimation::CampaignOptions parse_anf_options(const json& anf, const std::vector<Disturbance>& disturbances);
 
 // The value of the report key "anf": parameters, `results` (Table 2), `tracking`
 // (Table 3) and `requirement` (see anf_requirement_met).

@@ -1,0 +1,19 @@
+// The config's optional "anf" section (docs/anf.md): parsing into
+// rgeso::estimation::CampaignOptions. Units: rad/s, s, dB as in docs/anf.md.
+#pragma once
+
+#include <vector>
+
+#include "estimation/monte_carlo.h"
+#include "io/json_reader.h"
+#include "observer/spec.h"
+
+namespace rgeso::io {
+
+// `anf` is the config's "anf" value (null = every default); frequencies and supervision
+// bounds come from `disturbances` (frequency, min, max). Throws ConfigError naming the
+// JSON pointer (e.g. /anf/runs) for unknown keys, wrong types, non-finite numbers and
+// values that break a rule of the options' validate().
+estimation::CampaignOptions parse_anf_options(const json& anf, const std::vector<Disturbance>& disturbances);
+
+}  // namespace rgeso::io
