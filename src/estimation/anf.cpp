@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "algebra/errors.h"
 #include "estimation/cascaded_anf.h"
@@ -20,20 +21,25 @@ void require(bool ok, const char* field, const std::string& rule, double value) 
 
 }  // namespace
 
+namespace {
+// Each method's name in configs and reports.
+constexpr std::pair<Method, const char*> kMethodNames[] = {
+    {Method::rlm, "rlm"}, {Method::sgn, "sgn"}, {Method::cascaded_rpe, "cascaded_rpe"}};
+}  // namespace
+
 std::string to_string(Method m) {
-  switch (m) {
-    case Method::rlm: return "rlm";
-    case Method::sgn: return "sgn";
-    case Method::cascaded_rpe: return "cascaded_rpe";
-  }
+  for (const auto& [method, name] : kMethodNames)
+    if (method == m) return name;
   return "unknown";
 }
 
 Method method_from_string(const std::string& name) {
-  if (name == "rlm") return Method::rlm;
-  if (name == "sgn") return Method::sgn;
-  if (name == "cascaded_rpe") return Method::cascaded_rpe;
-  throw InvalidArgument("method", "must be one of rlm, sgn, cascaded_rpe, got \"" + name + "\"");
+  std::string names;
+  for (const auto& [method, n] : kMethodNames) {
+    if (name == n) return method;
+    names += std::string(names.empty() ? "" : ", ") + n;
+  }
+  throw InvalidArgument("method", "must be one of " + names + ", got \"" + name + "\"");
 }
 
 std::string to_string(CascadedGradient g) { return g == CascadedGradient::exact ? "exact" : "printed"; }

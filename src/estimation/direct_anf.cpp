@@ -198,11 +198,6 @@ Eigen::VectorXd DirectFrequencyAnf::gradient() const {
   return Eigen::Map<const Eigen::VectorXd>(psi_theta_.data(), static_cast<Eigen::Index>(n_));
 }
 
-Eigen::MatrixXd DirectFrequencyAnf::covariance() const {
-  const auto n = static_cast<Eigen::Index>(n_);
-  return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(p_.data(), n, n);
-}
-
 void DirectFrequencyAnf::push(std::vector<double>& hist, double x) {
   for (std::size_t k = hist.size() - 1; k > 0; --k) hist[k] = hist[k - 1];
   hist[0] = x;

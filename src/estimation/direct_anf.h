@@ -64,7 +64,6 @@ class DirectFrequencyAnf : public FrequencyEstimator {
   double prediction_error() const { return e_; }                   // e(t) (25) with ebar history
   double posterior_error() const { return ebar_hist_[0]; }         // ebar(t) (35)
   Eigen::VectorXd gradient() const;                                // psi_theta(t) (29)
-  Eigen::MatrixXd covariance() const;                              // P(t) (39)
   double delta() const { return delta_; }                          // delta(t) (44)
   double lambda() const { return lambda_.value; }                  // lambda for the next step (45)
   double gamma() const { return gamma_.value; }                    // gamma for the next step (45)

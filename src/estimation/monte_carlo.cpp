@@ -233,21 +233,21 @@ RunOutcome simulate_run(const CampaignOptions& options, Method method, bool supe
   return simulate(options, method, supervision, snr_db, rate, noise_seed, trace, clean_signal(options, rate));
 }
 
-CampaignResult run_campaign(const CampaignOptions& options) {
-  options.validate();
-  CampaignResult result;
-  unsigned threads = options.threads ? options.threads : std::thread::hardware_concurrency();
-  result.threads = threads = std::max(1u, threads);
-  const std::size_t n = options.frequencies.size(), runs = options.runs;
+namespace {
 
-  struct Case {
-    Method method;
-    bool supervision;
-    std::size_t snr_index;
-    double rate;
-    bool tracking;
-    std::size_t rate_index;
-  };
+// One case of the campaign: a Table 2 row (rate 0) or a Table 3 cell group.
+struct Case {
+  Method method;
+  bool supervision;
+  std::size_t snr_index;
+  double rate;
+  bool tracking;
+  std::size_t rate_index;
+};
+
+// Table 2 cases (methods x supervision x snr_db), then Table 3 cases (tracking_methods x
+// ramp_rates x snr_db).
+std::vector<Case> campaign_cases(const CampaignOptions& options) {
   std::vector<Case> cases;
   for (Method m : options.methods)
     for (bool s : options.supervision)
@@ -257,77 +257,110 @@ CampaignResult run_campaign(const CampaignOptions& options) {
       for (std::size_t r = 0; r < options.ramp_rates.size(); ++r)
         for (std::size_t i = 0; i < options.snr_db.size(); ++i)
           cases.push_back({m, options.tracking_supervision, i, options.ramp_rates[r], true, r});
+  return cases;
+}
 
-  // The noise-free signal of every rate in use, computed once.
-  std::vector<double> rates{0.0, options.trace_rate};
-  for (const Case& c : cases) rates.push_back(c.rate);
-  std::sort(rates.begin(), rates.end());
-  rates.erase(std::unique(rates.begin(), rates.end()), rates.end());
-  std::vector<std::vector<double>> clean;
-  for (double r : rates) clean.push_back(clean_signal(options, r));
-  auto clean_of = [&](double r) -> const std::vector<double>& {
-    return clean[static_cast<std::size_t>(std::lower_bound(rates.begin(), rates.end(), r) - rates.begin())];
+// The noise-free signal of every rate in use, computed once and shared by the runs.
+class CleanSignals {
+ public:
+  CleanSignals(const CampaignOptions& options, const std::vector<Case>& cases) : rates_{0.0, options.trace_rate} {
+    for (const Case& c : cases) rates_.push_back(c.rate);
+    std::sort(rates_.begin(), rates_.end());
+    rates_.erase(std::unique(rates_.begin(), rates_.end()), rates_.end());
+    for (double r : rates_) clean_.push_back(clean_signal(options, r));
+  }
+  const std::vector<double>& of(double rate) const {
+    return clean_[static_cast<std::size_t>(std::lower_bound(rates_.begin(), rates_.end(), rate) - rates_.begin())];
+  }
+
+ private:
+  std::vector<double> rates_;
+  std::vector<std::vector<double>> clean_;
+};
+
+bool finite_bias(const RunOutcome& o) {
+  for (double b : o.final_bias)
+    if (!std::isfinite(b)) return false;
+  return true;
+}
+
+// Per frequency, the mean and the standard deviation (n - 1 normalisation, two passes)
+// over the runs whose estimates stayed finite, of the final bias (tracking) or the final
+// frequency (convergence); NaN where too few runs are finite. Returns the finite runs.
+std::size_t moments(const Case& c, const RunOutcome* o, std::size_t runs, std::size_t n, std::vector<double>& mean,
+                    std::vector<double>& sd) {
+  auto sample = [&](std::size_t r, std::size_t i) {
+    return c.tracking ? o[r].final_bias[i] : o[r].final_frequencies[i];
   };
+  std::size_t finite = 0;
+  std::vector<double> sum(n, 0.0);
+  for (std::size_t r = 0; r < runs; ++r) {
+    if (!finite_bias(o[r])) continue;
+    ++finite;
+    for (std::size_t i = 0; i < n; ++i) sum[i] += sample(r, i);
+  }
+  mean.assign(n, std::numeric_limits<double>::quiet_NaN());
+  sd.assign(n, std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t i = 0; i < n && finite > 0; ++i) {
+    mean[i] = sum[i] / static_cast<double>(finite);
+    if (finite < 2) continue;
+    double ss = 0.0;
+    for (std::size_t r = 0; r < runs; ++r)
+      if (finite_bias(o[r])) ss += (sample(r, i) - mean[i]) * (sample(r, i) - mean[i]);
+    sd[i] = std::sqrt(ss / static_cast<double>(finite - 1));
+  }
+  return finite;
+}
 
+// The Table 2 row or Table 3 cell group of one case from its runs' outcomes.
+void summarise(const CampaignOptions& options, const Case& c, const RunOutcome* o, CampaignResult& result) {
+  const std::size_t runs = options.runs;
+  std::size_t converged = 0;
+  std::vector<double> errors;
+  for (std::size_t r = 0; r < runs; ++r) {
+    converged += o[r].converged ? 1 : 0;
+    errors.push_back(o[r].final_relative_error);
+  }
+  std::vector<double> mean, sd;
+  const std::size_t finite = moments(c, o, runs, options.frequencies.size(), mean, sd);
+  const double snr = options.snr_db[c.snr_index];
+  if (!c.tracking)
+    result.results.push_back({c.method, c.supervision, snr, runs, converged, median(errors),
+                              *std::max_element(errors.begin(), errors.end()), mean});
+  else
+    result.tracking.push_back({c.method, c.supervision, c.rate, snr, runs, finite, converged, sd, mean});
+}
+
+}  // namespace
+
+CampaignResult run_campaign(const CampaignOptions& options) {
+  options.validate();
+  CampaignResult result;
+  unsigned threads = options.threads ? options.threads : std::thread::hardware_concurrency();
+  result.threads = threads = std::max(1u, threads);
+  const std::size_t runs = options.runs;
+  const std::vector<Case> cases = campaign_cases(options);
+  const CleanSignals clean(options, cases);
+
+  // Job j < cases x runs is run j % runs of case j / runs; the traces (one run per
+  // method) come last. Each job writes only its own slot.
   const std::size_t n_traces = options.traces ? options.methods.size() : 0;
   std::vector<RunOutcome> outcomes(cases.size() * runs);
   result.traces.resize(n_traces);
   parallel_for(outcomes.size() + n_traces, threads, [&](std::size_t job) {
-    if (job >= outcomes.size()) {  // traces last: one run per method
+    if (job >= outcomes.size()) {
       const std::size_t k = job - outcomes.size();
       simulate(options, options.methods[k], options.trace_supervision, options.trace_snr_db, options.trace_rate,
-               run_seed(options.seed, kTraceStream, 0), &result.traces[k], clean_of(options.trace_rate));
+               run_seed(options.seed, kTraceStream, 0), &result.traces[k], clean.of(options.trace_rate));
       return;
     }
     const Case& c = cases[job / runs];
-    const std::size_t r = job % runs;
     const std::uint64_t stream = c.tracking ? tracking_stream(c.rate_index, c.snr_index) : c.snr_index;
     outcomes[job] = simulate(options, c.method, c.supervision, options.snr_db[c.snr_index], c.rate,
-                             run_seed(options.seed, stream, r), nullptr, clean_of(c.rate));
+                             run_seed(options.seed, stream, job % runs), nullptr, clean.of(c.rate));
   });
   result.total_samples = (outcomes.size() + n_traces) * options.samples;
-
-  for (std::size_t ci = 0; ci < cases.size(); ++ci) {
-    const Case& c = cases[ci];
-    const RunOutcome* o = &outcomes[ci * runs];
-    std::size_t converged = 0, finite = 0;
-    std::vector<double> errors;
-    std::vector<double> sum(n, 0.0);
-    for (std::size_t r = 0; r < runs; ++r) {
-      converged += o[r].converged ? 1 : 0;
-      errors.push_back(o[r].final_relative_error);
-      bool ok = true;
-      for (double b : o[r].final_bias) ok = ok && std::isfinite(b);
-      if (!ok) continue;
-      ++finite;
-      for (std::size_t i = 0; i < n; ++i) {
-        const double x = c.tracking ? o[r].final_bias[i] : o[r].final_frequencies[i];
-        sum[i] += x;
-      }
-    }
-    std::vector<double> mean(n, std::numeric_limits<double>::quiet_NaN()), sd(n, std::numeric_limits<double>::quiet_NaN());
-    for (std::size_t i = 0; i < n && finite > 0; ++i) {
-      mean[i] = sum[i] / static_cast<double>(finite);
-      if (finite > 1) {
-        double ss = 0.0;  // two-pass for accuracy
-        for (std::size_t r = 0; r < runs; ++r) {
-          bool ok = true;
-          for (double b : o[r].final_bias) ok = ok && std::isfinite(b);
-          if (!ok) continue;
-          const double x = c.tracking ? o[r].final_bias[i] : o[r].final_frequencies[i];
-          ss += (x - mean[i]) * (x - mean[i]);
-        }
-        sd[i] = std::sqrt(ss / static_cast<double>(finite - 1));
-      }
-    }
-    if (!c.tracking) {
-      result.results.push_back({c.method, c.supervision, options.snr_db[c.snr_index], runs, converged, median(errors),
-                                *std::max_element(errors.begin(), errors.end()), mean});
-    } else {
-      result.tracking.push_back({c.method, c.supervision, c.rate, options.snr_db[c.snr_index], runs, finite, converged,
-                                 sd, mean});
-    }
-  }
+  for (std::size_t ci = 0; ci < cases.size(); ++ci) summarise(options, cases[ci], &outcomes[ci * runs], result);
   return result;
 }
 

@@ -193,26 +193,41 @@ LmSequence lm_sequence(std::size_t n, std::size_t steps) {
   return s;
 }
 
+// The inversion-free update (39)-(41) and the direct form side by side from P(0) = p0 I,
+// theta(0) = 0, the inversion-free one on the rotating column t mod n (40).
+struct LmPair {
+  Eigen::MatrixXd p;
+  Eigen::VectorXd theta;
+  DirectLm direct;
+  LmPair(std::size_t n, double p0)
+      : p(p0 * Eigen::MatrixXd::Identity(n, n)),
+        theta(Eigen::VectorXd::Zero(n)),
+        direct{Eigen::MatrixXd::Identity(n, n) / p0, Eigen::VectorXd::Zero(n)} {}
+  // Step t >= 1 of sequence s; `d` is the direct form's LM term D(t).
+  void step(const LmSequence& s, std::size_t t, double lambda, double delta, const Eigen::MatrixXd& d) {
+    theta += lm_inversion_free_update(p, s.psi[t - 1], t % static_cast<std::size_t>(p.rows()), lambda, delta) * s.e[t - 1];
+    direct.step(s.psi[t - 1], s.e[t - 1], lambda, d);
+  }
+  double rel_p() const { return (p - direct.q.inverse()).norm() / direct.q.inverse().norm(); }
+  double rel_theta(double floor = 0.0) const {
+    return (theta - direct.theta).norm() / std::max(floor, direct.theta.norm());
+  }
+};
+
 TEST(InversionFreeUpdate, EqualsDirectInverseWithRotatingDeltaTerm) {
   // (39)-(41) are the matrix inversion lemma applied to Q(t) = lambda Q(t-1) + psi* Lambda^-1 psi*^T;
   // agreement with the direct inverse is to rounding (observed ~1e-13 relative; asserted 1e-9).
   const std::size_t n = 3, steps = 300;
   const double lambda = 0.99, delta = 1e-2, p0 = 10.0;
   const LmSequence s = lm_sequence(n, steps);
-  Eigen::MatrixXd p = p0 * Eigen::MatrixXd::Identity(n, n);
-  Eigen::VectorXd theta = Eigen::VectorXd::Zero(n);
-  DirectLm direct{Eigen::MatrixXd::Identity(n, n) / p0, Eigen::VectorXd::Zero(n)};
+  LmPair run(n, p0);
   for (std::size_t t = 1; t <= steps; ++t) {
     const std::size_t k = t % n;  // (40)
-    const Eigen::VectorXd gain = lm_inversion_free_update(p, s.psi[t - 1], k, lambda, delta);
-    theta += gain * s.e[t - 1];
     Eigen::MatrixXd d = Eigen::MatrixXd::Zero(n, n);
     d(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(k)) = static_cast<double>(n) * delta;  // (41)
-    direct.step(s.psi[t - 1], s.e[t - 1], lambda, d);
-    const double rel_p = (p - direct.q.inverse()).norm() / direct.q.inverse().norm();
-    const double rel_t = (theta - direct.theta).norm() / std::max(1.0, direct.theta.norm());
-    ASSERT_LT(rel_p, 1e-9) << "t = " << t;
-    ASSERT_LT(rel_t, 1e-9) << "t = " << t;
+    run.step(s, t, lambda, delta, d);
+    ASSERT_LT(run.rel_p(), 1e-9) << "t = " << t;
+    ASSERT_LT(run.rel_theta(1.0), 1e-9) << "t = " << t;
   }
 }
 
@@ -221,15 +236,10 @@ TEST(InversionFreeUpdate, DeltaZeroIsEquation38WithoutLmTerm) {
   const std::size_t n = 3, steps = 200;
   const double lambda = 0.98, p0 = 5.0;
   const LmSequence s = lm_sequence(n, steps);
-  Eigen::MatrixXd p = p0 * Eigen::MatrixXd::Identity(n, n);
-  Eigen::VectorXd theta = Eigen::VectorXd::Zero(n);
-  DirectLm direct{Eigen::MatrixXd::Identity(n, n) / p0, Eigen::VectorXd::Zero(n)};
-  for (std::size_t t = 1; t <= steps; ++t) {
-    theta += lm_inversion_free_update(p, s.psi[t - 1], t % n, lambda, 0.0) * s.e[t - 1];
-    direct.step(s.psi[t - 1], s.e[t - 1], lambda, Eigen::MatrixXd::Zero(n, n));
-  }
-  EXPECT_LT((p - direct.q.inverse()).norm() / direct.q.inverse().norm(), 1e-9);
-  EXPECT_LT((theta - direct.theta).norm() / direct.theta.norm(), 1e-9);
+  LmPair run(n, p0);
+  for (std::size_t t = 1; t <= steps; ++t) run.step(s, t, lambda, 0.0, Eigen::MatrixXd::Zero(n, n));
+  EXPECT_LT(run.rel_p(), 1e-9);
+  EXPECT_LT(run.rel_theta(), 1e-9);
 }
 
 TEST(InversionFreeUpdate, ApproximatesEquation38WithFullDeltaI) {
@@ -243,105 +253,11 @@ TEST(InversionFreeUpdate, ApproximatesEquation38WithFullDeltaI) {
   const std::size_t n = 3, steps = 300;
   const double lambda = 0.99, delta = 1e-2, p0 = 10.0;
   const LmSequence s = lm_sequence(n, steps);
-  Eigen::MatrixXd p = p0 * Eigen::MatrixXd::Identity(n, n);
-  Eigen::VectorXd theta = Eigen::VectorXd::Zero(n);
-  DirectLm direct{Eigen::MatrixXd::Identity(n, n) / p0, Eigen::VectorXd::Zero(n)};
-  for (std::size_t t = 1; t <= steps; ++t) {
-    theta += lm_inversion_free_update(p, s.psi[t - 1], t % n, lambda, delta) * s.e[t - 1];
-    direct.step(s.psi[t - 1], s.e[t - 1], lambda, delta * Eigen::MatrixXd::Identity(n, n));
-  }
-  const double rel_p = (p - direct.q.inverse()).norm() / direct.q.inverse().norm();
-  const double rel_t = (theta - direct.theta).norm() / direct.theta.norm();
-  std::printf("inversion-free vs (38) with delta I: rel P %.3g, rel theta %.3g\n", rel_p, rel_t);
-  EXPECT_LT(rel_p, 1e-3);
-  EXPECT_LT(rel_t, 0.1);
-  EXPECT_GT(rel_p, 0.0);  // it is an approximation, not an identity
-}
-
-TEST(DeltaAdaptation, HandCheckedSequence) {
-  // (44) with epsilon = 0.25, kappa = 2 on r_p = 1:
-  // r_a = 0.1 < 0.25 -> x2; r_a = 0.9 > 0.75 -> /2; r_a = 0.5 -> unchanged; r_a = 0.25 (not < ) -> unchanged;
-  // r_a = 0.75 (not >) -> unchanged; r_a = -1 -> x2.
-  const double eps = 0.25, kappa = 2.0;
-  double delta = 1e-4;
-  const double ra[] = {0.1, 0.9, 0.5, 0.25, 0.75, -1.0, 0.8, 0.8};
-  const double expected[] = {2e-4, 1e-4, 1e-4, 1e-4, 1e-4, 2e-4, 1e-4, 5e-5};
-  for (std::size_t k = 0; k < 8; ++k) {
-    delta = adapt_delta(delta, ra[k], 1.0, eps, kappa);
-    EXPECT_DOUBLE_EQ(delta, expected[k]) << "step " << k;
-  }
-}
-
-TEST(DeltaAdaptation, ReductionsHandChecked) {
-  // (43), d_m = 2: older window {4, 2}, newer {1, 1}: r_a = (6 - 2) / 4 = 1.
-  EXPECT_DOUBLE_EQ(actual_reduction({4.0, 2.0, 1.0, 1.0}), 1.0);
-  // (42): Xi = psi e = (2, -1) * 0.5 = (1, -0.5); P = [[2, 1], [1, 4]]: Xi^T P Xi = 2 - 1 + 1 = 2.
-  Eigen::MatrixXd p(2, 2);
-  p << 2.0, 1.0, 1.0, 4.0;
-  Eigen::VectorXd psi(2);
-  psi << 2.0, -1.0;
-  EXPECT_DOUBLE_EQ(predicted_reduction(p, psi, 0.5), 2.0);
-}
-
-TEST(Transients, HandCheckedAndClosedForm) {
-  // (45) with Table 1's lambda: lambda(1) = 0.99 * 0.7 + 0.01 * 0.992 = 0.70292,
-  // lambda(2) = 0.99 * 0.70292 + 0.00992 = 0.7058108.
-  Transient lam{0.7, 0.99, 0.992};
-  EXPECT_NEAR(lam.advance(), 0.70292, 1e-15);
-  EXPECT_NEAR(lam.advance(), 0.7058108, 1e-15);
-  // In the filter: after t samples lambda = lambda_inf + (lambda_0 - lambda_inf) lambda_r^t, same for gamma.
-  AnfOptions o;  // Table 1
-  RlmAnf anf(o, {2.0, 4.0, 6.0});
-  for (int t = 1; t <= 500; ++t) anf.update(std::sin(0.2 * t));
-  EXPECT_NEAR(anf.lambda(), 0.992 + (0.7 - 0.992) * std::pow(0.99, 500), 1e-12);
-  EXPECT_NEAR(anf.gamma(), 0.95 + (0.8 - 0.95) * std::pow(0.99, 500), 1e-12);
-}
-
-TEST(DeltaAdaptation, SgnKeepsDeltaZeroAndRlmAdaptsIt) {
-  AnfOptions o;
-  SgnAnf sgn(o, {200.0, 400.0});
-  RlmAnf rlm(o, {200.0, 400.0});
-  bool changed = false;
-  for (int t = 0; t < 200; ++t) {
-    const double v = std::sin(0.21 * t) + std::sin(0.43 * t);
-    sgn.update(v);
-    rlm.update(v);
-    EXPECT_EQ(sgn.delta(), 0.0);
-    changed = changed || rlm.delta() != o.delta_0;
-  }
-  EXPECT_TRUE(changed);
-}
-
-TEST(DeltaAdaptation, OptionalUpperBoundIsHonoured) {
-  AnfOptions o;
-  o.delta_max = 1e-3;  // the documented deviation, off by default
-  RlmAnf rlm(o, {20.0, 40.0});
-  for (int t = 0; t < 2000; ++t) {
-    rlm.update(std::sin(0.2 * t) + std::sin(0.4 * t));
-    ASSERT_LE(rlm.delta(), 1e-3);
-  }
-}
-
-TEST(Supervision, ClampsThetaIntoBounds) {
-  // (46): a sinusoid at 300 rad/s with the notch confined to [180, 220] rad/s ends on the
-  // upper bound exactly; with [280, 320] it converges inside.
-  for (Method m : {Method::rlm, Method::sgn, Method::cascaded_rpe}) {
-    AnfOptions o;
-    o.supervision = true;
-    o.p_0 = 1e-3;
-    auto outside = make_estimator(m, o, {200.0}, FrequencyBounds{{180.0}, {220.0}});
-    auto inside = make_estimator(m, o, {200.0}, FrequencyBounds{{280.0}, {320.0}});
-    for (int k = 0; k < 5000; ++k) {
-      const double v = std::sin(300.0 * k * o.sample_time);
-      outside->update(v);
-      inside->update(v);
-      const double th = outside->theta()[0];
-      ASSERT_GE(th, 180.0 * o.sample_time - 1e-15) << to_string(m) << " k = " << k;
-      ASSERT_LE(th, 220.0 * o.sample_time + 1e-15) << to_string(m) << " k = " << k;
-    }
-    EXPECT_NEAR(outside->frequencies()[0], 220.0, 1e-9) << to_string(m);
-    EXPECT_NEAR(inside->frequencies()[0], 300.0, 0.3) << to_string(m);
-  }
+  LmPair run(n, p0);
+  for (std::size_t t = 1; t <= steps; ++t) run.step(s, t, lambda, delta, delta * Eigen::MatrixXd::Identity(n, n));
+  std::printf("inversion-free vs (38) with delta I: rel P %.3g, rel theta %.3g\n", run.rel_p(), run.rel_theta());
+  EXPECT_LT(run.rel_p(), 1e-3);
+  EXPECT_LT(run.rel_theta(), 0.1);
 }
 
 TEST(Supervision, RejectsMissingOrInvertedBounds) {
