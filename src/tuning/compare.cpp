@@ -65,23 +65,9 @@ Comparison describe(const std::string& name, const ClosedLoop& loop, double cf) 
     if (w <= kNoiseBandMax) band.push_back(w);
   band.push_back(kNoiseBandMax);
   const Response G = [&loop](double w) { return loop.gnu(w); };
-  const std::vector<Sample> s = sample_adaptive(G, band);
-  c.noise_peak_db = -INFINITY;
-  for (const auto& x : s)
-    if (db(x.g) > c.noise_peak_db) {
-      c.noise_peak_db = db(x.g);
-      c.noise_peak_frequency = x.w;
-    }
-  auto fn = [&](double lw) { return db(loop.gnu(std::exp(lw))); };
-  for (std::size_t i = 1; i + 1 < s.size(); ++i) {
-    if (!(std::abs(s[i].g) >= std::abs(s[i - 1].g) && std::abs(s[i].g) >= std::abs(s[i + 1].g))) continue;
-    double fmax = 0.0;
-    const double lw = brent_maximise(fn, std::log(s[i - 1].w), std::log(s[i + 1].w), &fmax, 1e-13);
-    if (fmax > c.noise_peak_db) {
-      c.noise_peak_db = fmax;
-      c.noise_peak_frequency = std::exp(lw);
-    }
-  }
+  const Peak noise = peak_gain(G, sample_adaptive(G, band));
+  c.noise_peak_db = 20.0 * std::log10(noise.gain);
+  c.noise_peak_frequency = noise.frequency;
   // Asymptote G_n^u ~ K s: evaluate |G_n^u| / w far above every feature.
   double top = 1.0;
   for (const auto& f : loop.features()) top = std::max(top, f.omega);
@@ -107,7 +93,7 @@ CompareResult compare_observers(const ClosedLoop& rgeso, const std::vector<Distu
   for (const GesoOrder& g : paper_geso_orders()) {
     LoopStructure st = rgeso.structure();
     st.observer = ObserverType::geso;
-    st.n_o = std::max(g.n_o, st.n - st.q);  // validity n - q <= n_o (design-notes 2)
+    st.n_o = std::max(g.n_o, st.n - st.q);  // validity n - q <= n_o (docs/model.md)
     st.m = g.m;
     ObserverDesign d;
     d.omega_o = geso_bandwidth(st, r.compare_frequency, r.compare_limit_db);

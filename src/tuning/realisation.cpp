@@ -8,7 +8,7 @@ namespace rgeso {
 
 namespace {
 
-// D_L = (s + w_o)^(n_o+m) and N_L = sum_{j>n_o} l_j s^(n_o+m-j) (design-notes 2).
+// D_L = (s + w_o)^(n_o+m) and N_L = sum_{j>n_o} l_j s^(n_o+m-j) (docs/model.md).
 Polynomial dl_poly(const ClosedLoop& loop) {
   const int M = loop.order_observer();
   const auto& l = loop.observer_gains();
