@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include "algebra/errors.h"
 
@@ -37,6 +38,7 @@ Merit::Value Merit::operator()(const std::vector<double>& x) const {
 
 namespace {
 
+// NLopt result code as the report names it (tuning.global.status).
 std::string result_name(nlopt::result r) {
   switch (r) {
     case nlopt::FAILURE: return "NLOPT_FAILURE";
@@ -78,6 +80,7 @@ std::vector<double> to_x(const Context& c, const double* y, unsigned n) {
   return x;
 }
 
+// One merit evaluation, kept (with its run) as a candidate for polishing; reports progress.
 double evaluate(Context* c, std::vector<double> xv) {
   const Merit::Value v = (*c->merit)(xv);
   c->visited.push_back({std::move(xv), v.merit, v.violation});
@@ -89,12 +92,14 @@ double evaluate(Context* c, std::vector<double> xv) {
   return v.merit;
 }
 
+// NLopt objective of the search: the merit at x(y).
 double objective(unsigned n, const double* y, double* grad, void* data) {
   (void)grad;  // derivative-free algorithms only
   auto* c = static_cast<Context*>(data);
   return evaluate(c, to_x(*c, y, n));
 }
 
+// tuning.global_algorithm as NLopt's algorithm.
 nlopt::algorithm algorithm_of(GlobalAlgorithm a) {
   switch (a) {
     case GlobalAlgorithm::crs2_lm: return nlopt::GN_CRS2_LM;
@@ -106,10 +111,44 @@ nlopt::algorithm algorithm_of(GlobalAlgorithm a) {
   return nlopt::GN_CRS2_LM;
 }
 
+// max_i |a_i - b_i| (ln units).
 double inf_distance(const std::vector<double>& a, const std::vector<double>& b) {
   double d = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
   return d;
+}
+
+// Adds c to `set` unless the set holds `most` points already or one within `separation`
+// (inf-norm, ln units) of c: the starts must lie in different basins.
+void add_if_distinct(std::vector<Candidate>& set, const Candidate& c, int most, double separation) {
+  if (static_cast<int>(set.size()) >= most) return;
+  for (const Candidate& k : set)
+    if (inf_distance(k.x, c.x) < separation) return;
+  set.push_back(c);
+}
+
+// Wall time since t0 (s), against tuning.max_seconds.
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// o.optimize(x) with NLopt's exceptions mapped back to its result codes (an abnormal end
+// is reported, not thrown; x keeps NLopt's last point).
+nlopt::result optimise(nlopt::opt& o, std::vector<double>& x) {
+  double f = 0.0;
+  try {
+    return o.optimize(x, f);
+  } catch (const nlopt::roundoff_limited&) {
+    return nlopt::ROUNDOFF_LIMITED;
+  } catch (const nlopt::forced_stop&) {
+    return nlopt::FORCED_STOP;
+  } catch (const std::invalid_argument&) {
+    return nlopt::INVALID_ARGS;
+  } catch (const std::bad_alloc&) {
+    return nlopt::OUT_OF_MEMORY;
+  } catch (const std::exception&) {
+    return nlopt::FAILURE;
+  }
 }
 
 struct PolishContext {
@@ -117,12 +156,15 @@ struct PolishContext {
   int evaluations = 0;
 };
 
+// SLSQP objective: x_0 = ln w_o, as in (52).
 double polish_objective(unsigned n, const double* x, double* grad, void*) {
   if (grad)
     for (unsigned i = 0; i < n; ++i) grad[i] = i == 0 ? 1.0 : 0.0;
   return x[0];
 }
 
+// SLSQP constraints g(x) <= 0 of the finite problem with their exact Jacobian; an
+// evaluation error stops the polish (forced_stop), non-finite values count as violated.
 void polish_constraints(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
   auto* c = static_cast<PolishContext*>(data);
   std::vector<double> g, jac;
@@ -135,6 +177,109 @@ void polish_constraints(unsigned m, double* result, unsigned n, const double* x,
   for (unsigned j = 0; j < m; ++j) result[j] = std::isfinite(g[j]) ? g[j] : 1e6;
   if (grad)
     for (std::size_t k = 0; k < jac.size(); ++k) grad[k] = std::isfinite(jac[k]) ? jac[k] : 0.0;
+}
+
+// The box of the search variables y = (ln w_o, ln zeta_n, ln k) (see to_x): ln k in
+// [0, ln zeta_max - ln zeta_min].
+void search_box(const Context& ctx, const std::vector<double>& lower, const std::vector<double>& upper,
+                std::vector<double>& ylo, std::vector<double>& yhi) {
+  ylo = lower;
+  yhi = upper;
+  for (std::size_t i = 0; i < ctx.N; ++i) {
+    ylo[1 + ctx.N + i] = 0.0;
+    yhi[1 + ctx.N + i] = upper[1 + i] - lower[1 + i];
+  }
+}
+
+// One derivative-free NLopt run of `budget` merit evaluations from the centre of the
+// search box; its seed is seed + 7919 run, so runs are independent and reproducible.
+nlopt::result search_run(Context& ctx, const std::vector<double>& ylo, const std::vector<double>& yhi, int run,
+                         int budget, double seconds) {
+  const Options& opt = *ctx.opt;
+  const unsigned n = static_cast<unsigned>(ylo.size());
+  nlopt::srand(opt.seed + 7919u * static_cast<unsigned>(run));
+  nlopt::opt o(algorithm_of(opt.global_algorithm), n);
+  if (opt.global_algorithm == GlobalAlgorithm::mlsl_lds) {
+    nlopt::opt local(nlopt::LN_BOBYQA, n);
+    local.set_xtol_rel(1e-4);
+    local.set_maxeval(std::max(50, budget / 20));
+    o.set_local_optimizer(local);
+  }
+  o.set_lower_bounds(ylo);
+  o.set_upper_bounds(yhi);
+  o.set_min_objective(objective, &ctx);
+  o.set_maxeval(budget);
+  o.set_maxtime(std::max(1e-3, seconds));
+  std::vector<double> y(n);
+  for (unsigned i = 0; i < n; ++i) y[i] = 0.5 * (ylo[i] + yhi[i]);
+  return optimise(o, y);
+}
+
+// The global_runs runs sharing the global_evaluations budget; r gets the first abnormal
+// end, else the last run's code ("skipped" without a global phase). Returns the number
+// of runs.
+int search(Context& ctx, const std::vector<double>& lower, const std::vector<double>& upper,
+            std::chrono::steady_clock::time_point t0, GlobalResult& r) {
+  const Options& opt = *ctx.opt;
+  std::vector<double> ylo, yhi;
+  search_box(ctx, lower, upper, ylo, yhi);
+  r.code = 0;
+  r.status = "skipped";
+  const int runs = opt.global_evaluations > 0 ? opt.global_runs : 0;
+  for (int run = 0; run < runs; ++run) {
+    ctx.run = run;
+    const int budget = opt.global_evaluations / runs + (run < opt.global_evaluations % runs ? 1 : 0);
+    if (budget <= 0) continue;
+    const nlopt::result res = search_run(ctx, ylo, yhi, run, budget, opt.max_seconds - seconds_since(t0));
+    if (r.status == "skipped" || res < 0 || r.code >= 0) {
+      r.code = static_cast<int>(res);
+      r.status = result_name(res);
+    }
+  }
+  return runs;
+}
+
+// The points to polish: the best point of every run first (independent runs settle in
+// different basins, run -1 being the extra points), then the best remaining points,
+// pairwise >= start_separation apart.
+std::vector<Candidate> polish_seeds(const Context& ctx, int runs) {
+  const Options& opt = *ctx.opt;
+  std::vector<std::size_t> order(ctx.visited.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return ctx.visited[a].merit < ctx.visited[b].merit; });
+  std::vector<Candidate> seeds;
+  const int want = std::max(opt.starts, opt.polish_starts);
+  for (int run = -1; run < runs; ++run)
+    for (std::size_t i : order)
+      if (ctx.run_of[i] == run) {
+        add_if_distinct(seeds, ctx.visited[i], want, opt.start_separation);
+        break;
+      }
+  for (std::size_t i : order) add_if_distinct(seeds, ctx.visited[i], want, opt.start_separation);
+  return seeds;
+}
+
+// SLSQP on the finite problem (min x_0, exact gradients) from x; the polished point with
+// its merit, or nothing when the iterate is not finite. r gets the polish's code.
+std::optional<Candidate> polish(const Merit& merit, const FiniteProblem& finite, PolishContext& pc,
+                                const std::vector<double>& lower, const std::vector<double>& upper,
+                                std::vector<double> x, const Options& opt, GlobalResult& r) {
+  const unsigned n = static_cast<unsigned>(lower.size());
+  nlopt::opt o(nlopt::LD_SLSQP, n);
+  o.set_lower_bounds(lower);
+  o.set_upper_bounds(upper);
+  o.set_min_objective(polish_objective, nullptr);
+  o.add_inequality_mconstraint(polish_constraints, &pc, std::vector<double>(finite.constraints(), 1e-6));
+  o.set_maxeval(opt.polish_evaluations);
+  o.set_xtol_rel(1e-7);
+  for (unsigned i = 0; i < n; ++i) x[i] = std::min(std::max(x[i], lower[i]), upper[i]);
+  r.polish_codes.push_back(static_cast<int>(optimise(o, x)));
+  ++r.polished;
+  for (double v : x)
+    if (!std::isfinite(v)) return std::nullopt;
+  const Merit::Value v = merit(x);
+  return Candidate{x, v.merit, v.violation};
 }
 
 }  // namespace
@@ -152,125 +297,24 @@ GlobalResult global_phase(const Problem& problem, const Merit& merit, const Fini
   ctx.xhi = upper;
   ctx.run = -1;
   for (const auto& x : extra) evaluate(&ctx, x);
-  const unsigned n = static_cast<unsigned>(lower.size());
-  std::vector<double> ylo = lower, yhi = upper;
-  for (std::size_t i = 0; i < ctx.N; ++i) {
-    ylo[1 + ctx.N + i] = 0.0;
-    yhi[1 + ctx.N + i] = upper[1 + i] - lower[1 + i];
-  }
-  r.code = 0;
-  r.status = "skipped";
-  const int runs = opt.global_evaluations > 0 ? opt.global_runs : 0;
-  for (int run = 0; run < runs; ++run) {
-    ctx.run = run;
-    const int budget = opt.global_evaluations / runs + (run < opt.global_evaluations % runs ? 1 : 0);
-    if (budget <= 0) continue;
-    nlopt::srand(opt.seed + 7919u * static_cast<unsigned>(run));
-    nlopt::opt o(algorithm_of(opt.global_algorithm), n);
-    if (opt.global_algorithm == GlobalAlgorithm::mlsl_lds) {
-      nlopt::opt local(nlopt::LN_BOBYQA, n);
-      local.set_xtol_rel(1e-4);
-      local.set_maxeval(std::max(50, budget / 20));
-      o.set_local_optimizer(local);
-    }
-    o.set_lower_bounds(ylo);
-    o.set_upper_bounds(yhi);
-    o.set_min_objective(objective, &ctx);
-    o.set_maxeval(budget);
-    const double left = opt.max_seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    o.set_maxtime(std::max(1e-3, left));
-    std::vector<double> y(n);
-    for (unsigned i = 0; i < n; ++i) y[i] = 0.5 * (ylo[i] + yhi[i]);
-    double f = 0.0;
-    nlopt::result res;
-    try {
-      res = o.optimize(y, f);
-    } catch (const nlopt::roundoff_limited&) {
-      res = nlopt::ROUNDOFF_LIMITED;
-    } catch (const nlopt::forced_stop&) {
-      res = nlopt::FORCED_STOP;
-    } catch (const std::invalid_argument&) {
-      res = nlopt::INVALID_ARGS;
-    } catch (const std::bad_alloc&) {
-      res = nlopt::OUT_OF_MEMORY;
-    } catch (const std::runtime_error&) {
-      res = nlopt::FAILURE;
-    }
-    // Report the first abnormal end, else the last run's code.
-    if (r.status == "skipped" || res < 0 || r.code >= 0) {
-      r.code = static_cast<int>(res);
-      r.status = result_name(res);
-    }
-  }
-  // Polish: the best point of every run first (independent runs settle in different
-  // basins), then the best remaining points, pairwise >= start_separation apart; each
-  // by SLSQP; the polished points, ranked by merit, are the starts.
-  std::vector<std::size_t> order(ctx.visited.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return ctx.visited[a].merit < ctx.visited[b].merit; });
-  std::vector<Candidate> seeds;
-  const int want = std::max(opt.starts, opt.polish_starts);
-  auto try_add = [&](std::size_t i) {
-    if (static_cast<int>(seeds.size()) >= want) return;
-    for (const Candidate& k : seeds)
-      if (inf_distance(k.x, ctx.visited[i].x) < opt.start_separation) return;
-    seeds.push_back(ctx.visited[i]);
-  };
-  for (int run = -1; run < runs; ++run)
-    for (std::size_t i : order)
-      if (ctx.run_of[i] == run) {
-        try_add(i);
-        break;
-      }
-  for (std::size_t i : order) try_add(i);
+  const int runs = search(ctx, lower, upper, t0, r);
+  // Every seed and its SLSQP polish (the first polish_starts seeds, while time is left)
+  // compete; the best by merit, pairwise >= start_separation apart, are the starts.
+  const std::vector<Candidate> seeds = polish_seeds(ctx, runs);
   std::vector<Candidate> pool;
   PolishContext pc{&finite, 0};
-  auto polish = [&](std::vector<double> x) {
-    nlopt::opt o(nlopt::LD_SLSQP, n);
-    o.set_lower_bounds(lower);
-    o.set_upper_bounds(upper);
-    o.set_min_objective(polish_objective, nullptr);
-    o.add_inequality_mconstraint(polish_constraints, &pc, std::vector<double>(finite.constraints(), 1e-6));
-    o.set_maxeval(opt.polish_evaluations);
-    o.set_xtol_rel(1e-7);
-    for (unsigned i = 0; i < n; ++i) x[i] = std::min(std::max(x[i], lower[i]), upper[i]);
-    double f = 0.0;
-    nlopt::result res;
-    try {
-      res = o.optimize(x, f);
-    } catch (const nlopt::roundoff_limited&) {
-      res = nlopt::ROUNDOFF_LIMITED;
-    } catch (const nlopt::forced_stop&) {
-      res = nlopt::FORCED_STOP;
-    } catch (const std::exception&) {
-      res = nlopt::FAILURE;
-    }
-    r.polish_codes.push_back(static_cast<int>(res));
-    ++r.polished;
-    for (double v : x)
-      if (!std::isfinite(v)) return;
-    const Merit::Value v = merit(x);
-    ctx.evaluations += 1;
-    pool.push_back({x, v.merit, v.violation});
-  };
-  auto out_of_time = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > opt.max_seconds;
-  };
-  const bool polishing = opt.polish_evaluations > 0;
   for (std::size_t k = 0; k < seeds.size(); ++k) {
     pool.push_back(seeds[k]);
-    if (polishing && static_cast<int>(k) < opt.polish_starts && !out_of_time()) polish(seeds[k].x);
+    if (opt.polish_evaluations > 0 && static_cast<int>(k) < opt.polish_starts && seconds_since(t0) <= opt.max_seconds)
+      if (auto c = polish(merit, finite, pc, lower, upper, seeds[k].x, opt, r)) {
+        ++ctx.evaluations;
+        pool.push_back(*c);
+      }
   }
   r.evaluations = ctx.evaluations + pc.evaluations;
   std::stable_sort(pool.begin(), pool.end(), [](const Candidate& a, const Candidate& b) { return a.merit < b.merit; });
-  for (const Candidate& c : pool) {
-    if (static_cast<int>(r.candidates.size()) >= opt.starts) break;
-    bool far = true;
-    for (const Candidate& k : r.candidates) far = far && inf_distance(k.x, c.x) >= opt.start_separation;
-    if (far) r.candidates.push_back(c);
-  }
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const Candidate& c : pool) add_if_distinct(r.candidates, c, opt.starts, opt.start_separation);
+  r.seconds = seconds_since(t0);
   return r;
 }
 

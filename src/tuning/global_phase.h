@@ -28,7 +28,6 @@ class Merit {
     double violation = 0.0;  // sum of violations (dB, rad/s for stability)
   };
   Value operator()(const std::vector<double>& x) const;
-  const std::vector<double>& hinf_frequencies() const { return hinf_; }
 
  private:
   const Problem& problem_;
