@@ -91,9 +91,9 @@ json margins_json(const Margins& m) {
 json constraints_json(const std::vector<ConstraintValue>& cs) {
   json a = json::array();
   for (const auto& c : cs) {
-    json j{{"name", c.name}, {"satisfied", c.satisfied}, {"active", c.active}, {"violation", c.violation}};
+    json j{{"name", to_string(c.kind)}, {"satisfied", c.satisfied}, {"active", c.active}, {"violation", c.violation}};
     if (c.index >= 0) j["index"] = c.index;
-    if (c.name != "omega_min" && c.name != "stability") j["frequency"] = c.frequency;
+    if (at_frequency(c.kind)) j["frequency"] = c.frequency;
     if (c.in_db) {
       j["value_db"] = number_or_null(c.value);
       j["limit_db"] = c.limit;
@@ -126,7 +126,7 @@ json analysis_report(const std::string& command, const std::string& config_path,
 }
 
 static std::string constraint_label(const ConstraintValue& c) {
-  std::string s = c.name;
+  std::string s = to_string(c.kind);
   if (c.index >= 0) s += " " + std::to_string(c.index + 1);
   return s;
 }
@@ -180,7 +180,7 @@ std::string analysis_markdown(const std::string& title, const ClosedLoop& loop, 
   if (!cs.empty()) {
     o << "## Constraints of (52)\n\n| constraint | frequency (rad/s) | value | limit | met | active |\n|---|---|---|---|---|---|\n";
     for (const auto& c : cs) {
-      const bool freq = c.name != "omega_min" && c.name != "stability";
+      const bool freq = at_frequency(c.kind);
       o << "| " << constraint_label(c) << " | " << (freq ? format_number(c.frequency, "%.2f") : "-") << " | "
         << format_number(c.value, c.in_db ? "%.2f dB" : "%.6g") << " | " << format_number(c.limit, c.in_db ? "%.2f dB" : "%.6g") << " | "
         << (c.satisfied ? "yes" : "**NO**") << " | " << (c.active ? "yes" : "") << " |\n";

@@ -40,50 +40,73 @@ std::vector<double> design_frequencies(const std::vector<Disturbance>& d, Design
 }
 
 namespace {
+struct KindInfo {
+  ConstraintKind kind;
+  const char* name;
+  bool at_frequency;
+};
+constexpr KindInfo kKinds[] = {
+#define RGESO_CONSTRAINT_KIND_INFO(kind, at_frequency) {ConstraintKind::kind, #kind, at_frequency},
+    RGESO_CONSTRAINT_KINDS(RGESO_CONSTRAINT_KIND_INFO)
+#undef RGESO_CONSTRAINT_KIND_INFO
+};
+
+const KindInfo& info(ConstraintKind k) { return kKinds[static_cast<std::size_t>(k)]; }
+
 double db(cplx g) { return 20.0 * std::log10(std::abs(g)); }
 
-ConstraintValue upper(std::string name, int index, double freq, double value, double limit, bool in_db) {
+// A constraint value <= limit (at_least false) or value >= limit (at_least true): satisfied
+// and active within kConstraintToleranceDb (dB) or kConstraintToleranceRel relative.
+ConstraintValue bound(ConstraintKind kind, int index, double freq, double value, double limit, bool in_db,
+                      bool at_least = false) {
   ConstraintValue c;
-  c.name = std::move(name);
+  c.kind = kind;
   c.index = index;
   c.frequency = freq;
   c.value = value;
   c.limit = limit;
   c.in_db = in_db;
   const double tol = in_db ? kConstraintToleranceDb : kConstraintToleranceRel * std::max(1.0, std::abs(limit));
-  c.violation = std::max(0.0, value - limit);
-  c.satisfied = value <= limit + tol;
+  c.violation = std::max(0.0, at_least ? limit - value : value - limit);
+  c.satisfied = at_least ? value >= limit - tol : value <= limit + tol;
   c.active = std::abs(value - limit) <= tol;
   return c;
 }
 }  // namespace
 
+std::string to_string(ConstraintKind k) { return info(k).name; }
+
+bool at_frequency(ConstraintKind k) { return info(k).at_frequency; }
+
+ConstraintKind constraint_kind_from_string(const std::string& name) {
+  std::string names;
+  for (const KindInfo& k : kKinds) {
+    if (name == k.name) return k.kind;
+    names += std::string(names.empty() ? "" : ", ") + k.name;
+  }
+  throw InvalidArgument("constraint", "must be one of " + names + ", got \"" + name + "\"");
+}
+
 std::vector<ConstraintValue> evaluate_constraints(const ClosedLoop& loop, const LoopAnalysis& a, const Spec& spec,
                                                   const std::vector<double>& w) {
+  using K = ConstraintKind;
   std::vector<ConstraintValue> out;
   for (std::size_t i = 0; i < spec.attenuation_db.size(); ++i)
-    out.push_back(upper("attenuation", static_cast<int>(i), w[i], db(loop.gdy(w[i])), spec.attenuation_db[i], true));
+    out.push_back(bound(K::attenuation, static_cast<int>(i), w[i], db(loop.gdy(w[i])), spec.attenuation_db[i], true));
   for (std::size_t i = 0; i < spec.band_db.size(); ++i) {
     const double lo = w[i] * (1.0 - spec.band_fraction[i]), hi = w[i] * (1.0 + spec.band_fraction[i]);
-    out.push_back(upper("band_low", static_cast<int>(i), lo, db(loop.gdy(lo)), spec.band_db[i], true));
-    out.push_back(upper("band_high", static_cast<int>(i), hi, db(loop.gdy(hi)), spec.band_db[i], true));
+    out.push_back(bound(K::band_low, static_cast<int>(i), lo, db(loop.gdy(lo)), spec.band_db[i], true));
+    out.push_back(bound(K::band_high, static_cast<int>(i), hi, db(loop.gdy(hi)), spec.band_db[i], true));
   }
   if (spec.hinf_db)
-    out.push_back(upper("hinf", -1, a.gdy_peak.frequency, 20.0 * std::log10(a.gdy_peak.gain), *spec.hinf_db, true));
-  {
-    // w_o >= w_l, written as -w_o <= -w_l for the common "upper" logic.
-    ConstraintValue c = upper("omega_min", -1, 0.0, loop.design().omega_o, spec.omega_min, false);
-    const double tol = kConstraintToleranceRel * std::max(1.0, spec.omega_min);
-    c.violation = std::max(0.0, spec.omega_min - c.value);
-    c.satisfied = c.value >= spec.omega_min - tol;
-    c.active = std::abs(c.value - spec.omega_min) <= tol;
-    out.push_back(c);
-  }
-  {
-    ConstraintValue c = upper("stability", -1, 0.0, a.poles.spectral_abscissa, spec.stability_margin > 0 ? -spec.stability_margin : 0.0, false);
-    c.satisfied = a.poles.stable && a.poles.spectral_abscissa <= -spec.stability_margin;
-    out.push_back(c);
-  }
+    out.push_back(bound(K::hinf, -1, a.gdy_peak.frequency, 20.0 * std::log10(a.gdy_peak.gain), *spec.hinf_db, true));
+  out.push_back(bound(K::omega_min, -1, 0.0, loop.design().omega_o, spec.omega_min, false, /*at_least=*/true));
+  // Stable means every pole strictly inside (closed_loop_poles' tolerance), not only an
+  // abscissa at the limit: no tolerance on the satisfied side.
+  ConstraintValue st = bound(K::stability, -1, 0.0, a.poles.spectral_abscissa,
+                             spec.stability_margin > 0 ? -spec.stability_margin : 0.0, false);
+  st.satisfied = a.poles.stable && a.poles.spectral_abscissa <= -spec.stability_margin;
+  out.push_back(st);
   return out;
 }
 

@@ -42,10 +42,33 @@ std::vector<double> design_frequencies(const std::vector<Disturbance>& d, Design
 constexpr double kConstraintToleranceDb = 0.01;
 constexpr double kConstraintToleranceRel = 1e-6;
 
+// Every kind of constraint the spec imposes, with its name in reports and whether it is
+// evaluated at a frequency (ConstraintValue::frequency means something). Adding a kind
+// is one line here: the enum, to_string and from_string follow from this list.
+#define RGESO_CONSTRAINT_KINDS(X)                                                        \
+  X(attenuation, true)  /* S_i: |G_d^y(j w_i)| <= S_i (52) */                           \
+  X(band_low, true)     /* P_i at w_i (1 - gamma_i) (52) */                             \
+  X(band_high, true)    /* P_i at w_i (1 + gamma_i) (52) */                             \
+  X(hinf, true)         /* M: ||G_d^y||_inf <= M (52), at the peak frequency */        \
+  X(omega_min, false)   /* w_o >= w_l (52) */                                           \
+  X(stability, false)   /* max Re p <= -stability_margin */
+
+enum class ConstraintKind {
+#define RGESO_CONSTRAINT_KIND_ENUM(kind, at_frequency) kind,
+  RGESO_CONSTRAINT_KINDS(RGESO_CONSTRAINT_KIND_ENUM)
+#undef RGESO_CONSTRAINT_KIND_ENUM
+};
+// The kind's name in report.json and report.md (the enumerator's name).
+std::string to_string(ConstraintKind k);
+// Throws InvalidArgument("constraint", ...) for a name that is no kind.
+ConstraintKind constraint_kind_from_string(const std::string& name);
+// True when the constraint is evaluated at a frequency (false: omega_min, stability).
+bool at_frequency(ConstraintKind k);
+
 struct ConstraintValue {
-  std::string name;     // attenuation, band_low, band_high, hinf, omega_min, stability
+  ConstraintKind kind = ConstraintKind::attenuation;
   int index = -1;       // disturbance index, -1 when not per disturbance
-  double frequency = 0; // where it is evaluated (rad/s); hinf: the peak frequency
+  double frequency = 0; // where it is evaluated (rad/s); hinf: the peak; unused (0) unless at_frequency(kind)
   double value = 0;     // dB for gain constraints, rad/s for omega_min, max Re p for stability
   double limit = 0;
   bool in_db = true;

@@ -19,11 +19,11 @@ Problem::Problem(LoopStructure structure, std::vector<double> omegas, Spec spec)
     if (!(std::isfinite(omegas_[i]) && omegas_[i] > 0.0))
       throw InvalidArgument("disturbances/" + std::to_string(i) + "/frequency", "must be finite and positive");
   for (std::size_t i = 0; i < spec_.attenuation_db.size(); ++i)
-    points_.push_back({"attenuation", static_cast<int>(i), omegas_[i], spec_.attenuation_db[i]});
+    points_.push_back({ConstraintKind::attenuation, static_cast<int>(i), omegas_[i], spec_.attenuation_db[i]});
   for (std::size_t i = 0; i < spec_.band_db.size(); ++i) {
     const double g = spec_.band_fraction[i];
-    points_.push_back({"band_low", static_cast<int>(i), omegas_[i] * (1.0 - g), spec_.band_db[i]});
-    points_.push_back({"band_high", static_cast<int>(i), omegas_[i] * (1.0 + g), spec_.band_db[i]});
+    points_.push_back({ConstraintKind::band_low, static_cast<int>(i), omegas_[i] * (1.0 - g), spec_.band_db[i]});
+    points_.push_back({ConstraintKind::band_high, static_cast<int>(i), omegas_[i] * (1.0 + g), spec_.band_db[i]});
   }
 }
 
@@ -48,8 +48,7 @@ std::vector<double> Problem::variables(const ObserverDesign& d) const {
   return x;
 }
 
-std::vector<double> Problem::lower(double omega_o_max) const {
-  (void)omega_o_max;
+std::vector<double> Problem::lower() const {
   std::vector<double> l(dimension(), std::log(spec_.zeta_min));
   l[0] = std::log(spec_.omega_min);
   return l;

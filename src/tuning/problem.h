@@ -7,7 +7,6 @@
 // Every gain constraint is written g = gain_db - limit_db <= 0.
 #pragma once
 
-#include <string>
 #include <vector>
 
 #include "observer/loop.h"
@@ -17,8 +16,8 @@ namespace rgeso::tuning {
 
 // One point constraint 20 log10|G_d^y(j w)| <= limit_db of (52).
 struct GainPoint {
-  std::string name;   // attenuation (S_i), band_low / band_high (P_i), hinf (M at one w)
-  int index = -1;     // disturbance index, -1 for hinf
+  ConstraintKind kind = ConstraintKind::hinf;  // attenuation (S_i), band_low / band_high (P_i), hinf (M at one w)
+  int index = -1;          // disturbance index, -1 for hinf
   double frequency = 0.0;  // rad/s
   double limit_db = 0.0;
   // > 0: a tracked peak of the H-inf constraint: the gain is max over w in
@@ -50,7 +49,7 @@ class Problem {
   ClosedLoop loop(const std::vector<double>& x) const { return ClosedLoop(structure_, design(x)); }
 
   // Box of (52): ln omega_min <= x_0 <= ln omega_o_max, ln zeta_min <= x_k <= ln zeta_max.
-  std::vector<double> lower(double omega_o_max) const;
+  std::vector<double> lower() const;
   std::vector<double> upper(double omega_o_max) const;
 
   // S_i at w_i and P_i at w_i (1 -+ gamma_i), as the spec imposes them.

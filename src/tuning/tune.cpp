@@ -38,18 +38,25 @@ std::string fmt(double x) {
 // Ipopt codes that are a verdict on the problem (converged, or local infeasibility).
 bool verdict_code(int code) { return code == 0 || code == 1 || code == 2; }
 
+// What every step of one tuning run shares: problem, options, merit, box, fixed H-inf set.
 struct Context {
   const Problem* problem;
   const Options* opt;
-  std::vector<double> lower, upper, exchange_grid, omegas;
+  const Merit* merit = nullptr;
+  std::vector<double> lower, upper, exchange_grid;
   double stability_target;
   Clock::time_point t0;
 };
 
+// The wall-time budget of the whole run (tuning.max_seconds) is spent.
+bool out_of_time(const Context& cx) { return seconds_since(cx.t0) >= cx.opt->max_seconds; }
+
+// Summed re-checked violation (dB; rad/s for stability); each violated constraint adds at
+// least 1e-9, so a design missing a constraint never ties one that meets them all.
 double violation_sum(const std::vector<ConstraintValue>& cs) {
   double v = 0.0;
   for (const auto& c : cs)
-    if (!c.satisfied) v += std::max(c.violation, c.name == "stability" ? std::max(0.0, c.value - c.limit) : 0.0) + 1e-9;
+    if (!c.satisfied) v += c.violation + 1e-9;
   return v;
 }
 
@@ -63,93 +70,123 @@ void recheck(const Problem& pb, Attempt& at) {
   at.violation = violation_sum(cs);
 }
 
-// The parts of the finite problem every local solve shares.
+// M of (52) at one frequency; track > 0 makes it a tracked peak (problem.h).
+GainPoint hinf_point(const Problem& pb, double w, double track) {
+  return {ConstraintKind::hinf, -1, w, pb.hinf_db(), track};
+}
+
+// The parts of the finite problem every local solve shares: S_i, P_i and M on the fixed
+// frequency set, the pole peaks, stability, the box.
 FiniteProblem finite_problem(const Context& cx) {
+  const Problem& pb = *cx.problem;
   FiniteProblem fp;
-  fp.problem = cx.problem;
+  fp.problem = &pb;
+  fp.gains = pb.point_constraints();
+  if (pb.has_hinf())
+    for (double w : cx.exchange_grid) fp.gains.push_back(hinf_point(pb, w, 0.0));
   fp.backoff_db = cx.opt->backoff_db;
   fp.stability = true;
-  fp.pole_peaks = cx.problem->has_hinf();
+  fp.pole_peaks = pb.has_hinf();
   fp.stability_target = cx.stability_target;
   fp.lower = cx.lower;
   fp.upper = cx.upper;
   return fp;
 }
 
-// One start: Ipopt on the finite problem, then exchange rounds until the verified
-// peak of |G_d^y| is within the internal limit, then the independent re-check.
-Attempt solve_from(const Context& cx, const std::vector<double>& x0, double incumbent = INFINITY, bool persist = false) {
+// Adds the effort and the verdict of one local solve to an attempt.
+void add_solve(Attempt& at, const LocalResult& lr) {
+  at.iterations += lr.iterations;
+  at.evaluations += lr.evaluations;
+  at.ipopt_code = lr.code;
+  at.ipopt_status = lr.status;
+  at.converged = lr.converged;
+}
+
+// Exchange method: a verified peak within 0.2 bracket half-widths of a tracked point
+// re-centres it (widening its bracket if needed); any other becomes a new tracked point.
+void track(const Problem& pb, std::vector<GainPoint>& tracked, const GainPeak& pk) {
+  for (GainPoint& t : tracked)
+    if (std::abs(std::log(pk.frequency / t.frequency)) < 0.2 * t.track) {
+      t.frequency = pk.frequency;
+      t.track = std::max(t.track, pk.halfwidth);
+      return;
+    }
+  tracked.push_back(hinf_point(pb, pk.frequency, pk.halfwidth));
+}
+
+// One Ipopt solve of fp from x within `seconds`. With `persist` (the second pass, when no start gave a
+// verdict) it keeps going from the last iterate while Ipopt stops at max_iterations:
+// its restoration phase needs more iterations to prove local infeasibility than a
+// warm-started solve needs to converge.
+LocalResult solve_persisting(const Context& cx, const FiniteProblem& fp, const std::vector<double>& x, double seconds,
+                             bool persist) {
+  const Options& opt = *cx.opt;
+  LocalResult lr = solve_local(fp, x, opt, seconds);
+  for (int more = 0; persist && more < opt.persist_solves && lr.code == -1 && !lr.x.empty(); ++more) {
+    const int it = lr.iterations, ev = lr.evaluations;
+    lr = solve_local(fp, lr.x, opt, opt.max_seconds - seconds_since(cx.t0));
+    lr.iterations += it;
+    lr.evaluations += ev;
+  }
+  return lr;
+}
+
+// Exchange rounds from x (semi-infinite M): solve on the fixed set plus the tracked
+// peaks, search the verified |G_d^y| for peaks above the internal limit, track them,
+// solve again, until none is found. Returns the last iterate; `at` gets the effort.
+std::vector<double> exchange(const Context& cx, FiniteProblem fp, std::vector<double> x, bool persist, Attempt& at) {
   const Problem& pb = *cx.problem;
   const Options& opt = *cx.opt;
+  const std::vector<GainPoint> fixed = fp.gains;
+  const double internal = pb.hinf_db() - opt.backoff_db;
+  std::vector<GainPoint> tracked;
+  if (pb.has_hinf()) {
+    for (const auto& pk : gdy_peaks_above(pb.loop(x), internal - 6.0)) track(pb, tracked, pk);
+    ++at.evaluations;
+  }
+  for (int round = 1; round <= opt.exchange_rounds; ++round) {
+    fp.gains = fixed;
+    fp.gains.insert(fp.gains.end(), tracked.begin(), tracked.end());
+    const double left = opt.max_seconds - seconds_since(cx.t0);
+    if (left <= 0.0) {
+      at.error = "time budget (max_seconds) exhausted";
+      break;
+    }
+    const LocalResult lr = solve_persisting(cx, fp, x, left, persist);
+    at.exchange_rounds = round;
+    add_solve(at, lr);
+    if (lr.x.empty()) break;
+    x = lr.x;
+    at.has_design = true;
+    if (!pb.has_hinf() || !verdict_code(lr.code)) break;
+    const ClosedLoop loop = pb.loop(x);
+    // Re-centre the tracked peaks on where they are now, then look for new ones.
+    for (GainPoint& t : tracked) Problem::point_gain_db(loop, t, nullptr, &t.frequency);
+    const auto peaks = gdy_peaks_above(loop, internal + opt.exchange_tolerance_db);
+    ++at.evaluations;
+    if (peaks.empty()) break;
+    if (round == opt.exchange_rounds) {
+      at.converged = false;
+      at.error = "exchange did not settle within exchange_rounds";
+      break;
+    }
+    for (const auto& pk : peaks) track(pb, tracked, pk);
+  }
+  at.hinf_points = pb.has_hinf() ? static_cast<int>(cx.exchange_grid.size() + tracked.size()) : 0;
+  return x;
+}
+
+// One start: Ipopt with exchange rounds until the verified peak of |G_d^y| is within the
+// internal limit, then the independent re-check. A start still 10 % above `incumbent`
+// (the best verified w_o) after 15 iterations is abandoned.
+Attempt solve_from(const Context& cx, const std::vector<double>& x0, double incumbent = INFINITY, bool persist = false) {
+  const Problem& pb = *cx.problem;
   Attempt at;
   at.start_omega_o = std::exp(x0[0]);
   try {
     FiniteProblem fp = finite_problem(cx);
-    // A start still 10 % above the best verified w_o after 15 iterations is abandoned.
     if (std::isfinite(incumbent)) fp.abandon_above = std::log(incumbent) + 0.1;
-    // H-inf constraint: a fixed log grid plus tracked peaks (exchange method).
-    std::vector<GainPoint> tracked;
-    const double internal = pb.hinf_db() - opt.backoff_db;
-    auto track = [&](const GainPeak& pk) {
-      for (GainPoint& t : tracked)
-        if (std::abs(std::log(pk.frequency / t.frequency)) < 0.2 * t.track) {
-          t.frequency = pk.frequency;
-          t.track = std::max(t.track, pk.halfwidth);
-          return;
-        }
-      tracked.push_back({"hinf", -1, pk.frequency, pb.hinf_db(), pk.halfwidth});
-    };
-    if (pb.has_hinf()) {
-      for (const auto& pk : gdy_peaks_above(pb.loop(x0), internal - 6.0)) track(pk);
-      ++at.evaluations;
-    }
-    std::vector<double> x = x0;
-    for (int round = 1; round <= opt.exchange_rounds; ++round) {
-      fp.gains = pb.point_constraints();
-      if (pb.has_hinf()) {
-        for (double w : cx.exchange_grid) fp.gains.push_back({"hinf", -1, w, pb.hinf_db(), 0.0});
-        fp.gains.insert(fp.gains.end(), tracked.begin(), tracked.end());
-      }
-      const double left = opt.max_seconds - seconds_since(cx.t0);
-      if (left <= 0.0) {
-        at.error = "time budget (max_seconds) exhausted";
-        break;
-      }
-      LocalResult lr = solve_local(fp, x, opt, left);
-      // When no start gave a verdict (an infeasible spec), keep going from the last
-      // iterate: Ipopt's restoration phase needs more iterations to prove local
-      // infeasibility than a warm-started solve needs to converge.
-      for (int more = 0; persist && more < opt.persist_solves && lr.code == -1 && !lr.x.empty();
-           ++more) {
-        const int it = lr.iterations, ev = lr.evaluations;
-        lr = solve_local(fp, lr.x, opt, opt.max_seconds - seconds_since(cx.t0));
-        lr.iterations += it;
-        lr.evaluations += ev;
-      }
-      at.exchange_rounds = round;
-      at.iterations += lr.iterations;
-      at.evaluations += lr.evaluations;
-      at.ipopt_code = lr.code;
-      at.ipopt_status = lr.status;
-      at.converged = lr.converged;
-      if (lr.x.empty()) break;
-      x = lr.x;
-      at.has_design = true;
-      if (!pb.has_hinf() || !verdict_code(lr.code)) break;
-      const ClosedLoop loop = pb.loop(x);
-      // Re-centre the tracked peaks on where they are now, then look for new ones.
-      for (GainPoint& t : tracked) Problem::point_gain_db(loop, t, nullptr, &t.frequency);
-      const auto peaks = gdy_peaks_above(loop, internal + opt.exchange_tolerance_db);
-      ++at.evaluations;
-      if (peaks.empty()) break;
-      if (round == opt.exchange_rounds) {
-        at.converged = false;
-        at.error = "exchange did not settle within exchange_rounds";
-        break;
-      }
-      for (const auto& pk : peaks) track(pk);
-    }
-    at.hinf_points = pb.has_hinf() ? static_cast<int>(cx.exchange_grid.size() + tracked.size()) : 0;
+    const std::vector<double> x = exchange(cx, fp, x0, persist, at);
     if (at.has_design) {
       at.design = pb.design(x);
       recheck(pb, at);
@@ -175,12 +212,9 @@ Attempt feasibility_attempt(const Context& cx, const std::vector<double>& x0) {
   at.start_omega_o = std::exp(x0[0]);
   try {
     FiniteProblem fp = finite_problem(cx);
-    fp.gains = pb.point_constraints();
-    if (pb.has_hinf()) {
-      for (double w : cx.exchange_grid) fp.gains.push_back({"hinf", -1, w, pb.hinf_db(), 0.0});
+    if (pb.has_hinf())
       for (const auto& pk : gdy_peaks_above(pb.loop(x0), pb.hinf_db() - opt.backoff_db - 6.0))
-        fp.gains.push_back({"hinf", -1, pk.frequency, pb.hinf_db(), pk.halfwidth});
-    }
+        fp.gains.push_back(hinf_point(pb, pk.frequency, pk.halfwidth));
     const LocalResult lr = minimise_violation(fp, x0, opt, opt.max_seconds - seconds_since(cx.t0));
     if (!lr.x.empty() && lr.converged && lr.max_constraint <= 1e-6) {
       Attempt a = solve_from(cx, lr.x, INFINITY, true);
@@ -189,12 +223,9 @@ Attempt feasibility_attempt(const Context& cx, const std::vector<double>& x0) {
       a.evaluations += lr.evaluations;
       return a;
     }
-    at.iterations = lr.iterations;
-    at.evaluations = lr.evaluations;
+    add_solve(at, lr);
     at.exchange_rounds = 1;
     at.hinf_points = static_cast<int>(fp.gains.size() - pb.point_constraints().size());
-    at.ipopt_code = lr.code;
-    at.ipopt_status = lr.status;
     at.converged = false;  // a minimiser of the violation, not a solution of (52)
     if (lr.x.empty()) return at;
     at.has_design = true;
@@ -206,6 +237,204 @@ Attempt feasibility_attempt(const Context& cx, const std::vector<double>& x0) {
     at.has_design = false;
   }
   return at;
+}
+
+// Appends an attempt to the result with where its start came from and its effort.
+void record(const Context& cx, Result& res, Attempt at, int candidate, std::string origin,
+            const std::vector<double>& x0) {
+  at.candidate = candidate;
+  at.origin = std::move(origin);
+  at.start_merit = (*cx.merit)(x0).merit;
+  res.iterations += at.iterations;
+  res.evaluations += at.evaluations;
+  res.attempts.push_back(std::move(at));
+}
+
+// The upper end of the w_o box. A GESO has only w_o to reject the narrow-band
+// disturbances with, and needs far more bandwidth than an RGESO (Table 4: up to 1e6
+// rad/s for 600 rad/s), so its default box is wider.
+double omega_o_box(const LoopStructure& structure, const Spec& spec, const std::vector<double>& omegas,
+                   const Options& options) {
+  double wmax = spec.omega_min;
+  for (double w : omegas) wmax = std::max(wmax, w);
+  const double box_factor = structure.observer == ObserverType::geso ? 1e4 : 100.0;
+  const double top = options.omega_o_max > 0.0 ? options.omega_o_max : box_factor * wmax;
+  if (!(top > spec.omega_min))
+    throw InvalidArgument("tuning/omega_o_max",
+                          "must exceed spec.omega_min (" + fmt(spec.omega_min) + "), got " + fmt(top));
+  return top;
+}
+
+// Fixed H-inf frequency set of the merit, SLSQP and Ipopt: a log grid over
+// [w_min/10, 10 w_o,max] plus the flanks of every resonance, where the spillover peaks
+// of R sit. One set for all three, so a polished start is feasible for Ipopt too.
+std::vector<double> fixed_hinf_frequencies(const Spec& spec, const std::vector<double>& omegas, double omega_o_max,
+                                           int per_decade) {
+  double wlo = spec.omega_min;
+  for (double w : omegas) wlo = std::min(wlo, w);
+  std::vector<double> set = log_grid(0.1 * wlo, 10.0 * omega_o_max, per_decade);
+  for (double w : omegas)
+    for (double f : {0.005, 0.01, 0.02, 0.04, 0.08, 0.15, 0.3}) {
+      set.push_back(w * (1.0 - f));
+      set.push_back(w * (1.0 + f));
+    }
+  std::sort(set.begin(), set.end());
+  return set;
+}
+
+// Global phase: the starting points of the local phase, each with its candidate index
+// (-1: the config's design, tried first when given). Fills res's global-phase effort.
+using Starts = std::vector<std::pair<std::vector<double>, int>>;
+Starts global_starts(const Context& cx, const std::optional<ObserverDesign>& start, Result& res) {
+  const Problem& pb = *cx.problem;
+  std::vector<double> x_start;
+  std::vector<std::vector<double>> extra;
+  if (start) {
+    x_start = pb.variables(*start);
+    for (std::size_t i = 0; i < x_start.size(); ++i) x_start[i] = std::min(std::max(x_start[i], cx.lower[i]), cx.upper[i]);
+    extra.push_back(x_start);
+  }
+  // SLSQP polishes on the same finite problem as Ipopt's first round.
+  const GlobalResult gr = global_phase(pb, *cx.merit, finite_problem(cx), cx.lower, cx.upper, extra, *cx.opt);
+  res.global_evaluations = gr.evaluations;
+  res.global_code = gr.code;
+  res.global_status = gr.status;
+  res.global_seconds = gr.seconds;
+  res.evaluations = gr.evaluations;
+  Starts starts;
+  if (start) starts.push_back({x_start, -1});
+  for (std::size_t k = 0; k < gr.candidates.size(); ++k)
+    if (!start || gr.candidates[k].x != x_start) starts.push_back({gr.candidates[k].x, static_cast<int>(k)});
+  return starts;
+}
+
+// Lowest w_o among the converged and verified attempts not in `skip`; -1 if none.
+int lowest_verified(const std::vector<Attempt>& attempts, const std::vector<std::size_t>& skip = {}) {
+  int best = -1;
+  for (std::size_t i = 0; i < attempts.size(); ++i) {
+    const Attempt& a = attempts[i];
+    if (!(a.converged && a.verified) || std::find(skip.begin(), skip.end(), i) != skip.end()) continue;
+    if (best < 0 || a.design.omega_o < attempts[static_cast<std::size_t>(best)].design.omega_o)
+      best = static_cast<int>(i);
+  }
+  return best;
+}
+
+// Least re-checked violation among the attempts with a design (and, with `verdict_only`,
+// that Ipopt ended with a verdict); -1 if none.
+int least_violating(const std::vector<Attempt>& attempts, bool verdict_only) {
+  int best = -1;
+  for (std::size_t i = 0; i < attempts.size(); ++i) {
+    const Attempt& a = attempts[i];
+    if (!a.has_design || (verdict_only && !verdict_code(a.ipopt_code))) continue;
+    if (best < 0 || a.violation < attempts[static_cast<std::size_t>(best)].violation) best = static_cast<int>(i);
+  }
+  return best;
+}
+
+// The role permutations of N resonances: all N! - 1 for N <= 4, the transpositions beyond.
+std::vector<std::vector<std::size_t>> role_permutations(std::size_t N) {
+  std::vector<std::vector<std::size_t>> perms;
+  std::vector<std::size_t> p(N);
+  for (std::size_t i = 0; i < N; ++i) p[i] = i;
+  if (N <= 4) {
+    while (std::next_permutation(p.begin(), p.end())) perms.push_back(p);
+    return perms;
+  }
+  for (std::size_t i = 0; i < N; ++i)
+    for (std::size_t j = i + 1; j < N; ++j) {
+      std::vector<std::size_t> t = p;
+      std::swap(t[i], t[j]);
+      perms.push_back(t);
+    }
+  return perms;
+}
+
+// Role moves: the resonances are interchangeable design elements (one broad with
+// zeta_n at its bound, deep narrow ones, a wide low-gain one), and which disturbance
+// gets which role separates the basins of (52). Each round re-solves from the best
+// verified optimum not permuted yet with its (zeta_n, zeta_d) pairs permuted among the
+// resonances; rounds stop when one finds nothing better.
+void role_moves(const Context& cx, Result& res) {
+  const std::size_t N = cx.problem->resonances();
+  if (N < 2 || cx.opt->role_moves <= 0) return;
+  const auto perms = role_permutations(N);
+  std::vector<std::size_t> used;
+  for (int round = 0; round < cx.opt->role_moves; ++round) {
+    const int base = lowest_verified(res.attempts, used);
+    if (base < 0) break;
+    used.push_back(static_cast<std::size_t>(base));
+    const double before = res.attempts[static_cast<std::size_t>(base)].design.omega_o;
+    const std::vector<double> xb = cx.problem->variables(res.attempts[static_cast<std::size_t>(base)].design);
+    double best_now = before;
+    for (const auto& perm : perms) {
+      if (out_of_time(cx)) break;
+      std::vector<double> x = xb;
+      for (std::size_t i = 0; i < N; ++i) {
+        x[1 + i] = xb[1 + perm[i]];
+        x[1 + N + i] = xb[1 + N + perm[i]];
+      }
+      Attempt at = solve_from(cx, x, best_now);
+      if (at.converged && at.verified) best_now = std::min(best_now, at.design.omega_o);
+      record(cx, res, std::move(at), base, "role", x);
+    }
+    if (!(best_now < before * (1.0 - 1e-6))) break;
+  }
+}
+
+// Best verified optimum; otherwise the least-violating design among the attempts Ipopt
+// ended with a verdict (converged or locally infeasible); otherwise the least-violating
+// re-checked design at all: the spec was not met by any, which is an answer
+// (infeasible, with a note that no solve converged), not a numerical failure; otherwise
+// failure. Returns true in that no-verdict case.
+bool choose_design(Result& res, const LoopStructure& structure, const Spec& spec, const std::vector<double>& omegas) {
+  int best = lowest_verified(res.attempts);
+  bool unconverged = false;
+  if (best >= 0) {
+    res.status = Status::optimal;
+  } else {
+    best = least_violating(res.attempts, true);
+    if (best < 0) {
+      best = least_violating(res.attempts, false);
+      unconverged = best >= 0;
+    }
+    res.status = best >= 0 ? Status::infeasible : Status::failed;
+  }
+  res.best_attempt = best;
+  if (best >= 0) {
+    const Attempt& a = res.attempts[static_cast<std::size_t>(best)];
+    res.has_design = true;
+    res.design = a.design;
+    const ClosedLoop loop(structure, a.design);
+    res.analysis = analyse(loop);
+    res.constraints = evaluate_constraints(loop, *res.analysis, spec, omegas);
+  }
+  return unconverged;
+}
+
+// The one-line outcome: the optimum, every violation of the least-violating design, or
+// the codes of the failed solves.
+std::string outcome_message(const Result& res, bool unconverged) {
+  std::ostringstream m;
+  if (res.status == Status::optimal) {
+    m << "optimal: omega_o = " << fmt(res.design.omega_o) << " rad/s, every constraint of (52) re-checked";
+  } else if (res.status == Status::infeasible) {
+    m << "infeasible: no start reached a design meeting (52) with omega_o <= " << fmt(res.omega_o_max)
+      << " rad/s (tuning.omega_o_max); least-violating design violates";
+    for (const auto& c : res.constraints)
+      if (!c.satisfied) {
+        m << " " << to_string(c.kind);
+        if (c.index >= 0) m << "[" << c.index << "]";
+        m << " by " << fmt(c.kind == ConstraintKind::stability ? c.value - c.limit : c.violation)
+          << (c.in_db ? " dB" : "");
+      }
+    if (unconverged) m << " (no solve converged: this is the least violation found, not a proven minimum)";
+  } else {
+    m << "failed: no local solve ended with a verdict (codes:";
+    for (const auto& a : res.attempts) m << " " << (a.ipopt_status.empty() ? std::string("exception") : a.ipopt_status);
+    m << "; global phase " << res.global_status << ")";
+  }
+  return m.str();
 }
 
 }  // namespace
@@ -238,216 +467,42 @@ Result tune(const LoopStructure& structure, const std::vector<Disturbance>& dist
   const std::vector<double> omegas = design_frequencies(disturbances, spec.design_frequencies);
   const Problem pb(structure, omegas, spec);
   Result res;
-
-  double wmax = spec.omega_min;
-  for (double w : omegas) wmax = std::max(wmax, w);
-  // A GESO has only w_o to reject the narrow-band disturbances with, and needs far more
-  // bandwidth than an RGESO (Table 4: up to 1e6 rad/s for 600 rad/s), so its default box
-  // is wider.
-  const double box_factor = structure.observer == ObserverType::geso ? 1e4 : 100.0;
-  res.omega_o_max = options.omega_o_max > 0.0 ? options.omega_o_max : box_factor * wmax;
-  if (!(res.omega_o_max > spec.omega_min))
-    throw InvalidArgument("tuning/omega_o_max", "must exceed spec.omega_min (" + fmt(spec.omega_min) + "), got " +
-                                                    fmt(res.omega_o_max));
+  res.omega_o_max = omega_o_box(structure, spec, omegas, options);
 
   Context cx;
   cx.problem = &pb;
   cx.opt = &options;
-  cx.lower = pb.lower(res.omega_o_max);
+  cx.lower = pb.lower();
   cx.upper = pb.upper(res.omega_o_max);
-  cx.omegas = omegas;
   cx.stability_target = -(spec.stability_margin + options.stability_backoff);
   cx.t0 = t0;
-  double wlo = spec.omega_min;
-  for (double w : omegas) wlo = std::min(wlo, w);
-  const double lo = 0.1 * wlo, hi = 10.0 * res.omega_o_max;
-
-  // Merit frequency set: a log grid plus the flanks of every resonance, where the
-  // spillover peaks of R sit.
-  std::vector<double> merit_set = log_grid(lo, hi, options.global_points_per_decade);
-  for (double w : omegas)
-    for (double f : {0.005, 0.01, 0.02, 0.04, 0.08, 0.15, 0.3}) {
-      merit_set.push_back(w * (1.0 - f));
-      merit_set.push_back(w * (1.0 + f));
-    }
-  std::sort(merit_set.begin(), merit_set.end());
-  const Merit merit(pb, merit_set, cx.stability_target, options.penalty_per_db);
-  // Ipopt's fixed H-inf set is the same, so a polished start is feasible for it too.
-  cx.exchange_grid = merit_set;
-
-  std::vector<double> x_start;
-  std::vector<std::vector<double>> extra;
-  if (start) {
-    x_start = pb.variables(*start);
-    for (std::size_t i = 0; i < x_start.size(); ++i) x_start[i] = std::min(std::max(x_start[i], cx.lower[i]), cx.upper[i]);
-    extra.push_back(x_start);
-  }
-  // SLSQP polishes on the merit's frequency set with the pole-peak and stability constraints.
-  FiniteProblem polish_fp;
-  polish_fp.problem = &pb;
-  polish_fp.gains = pb.point_constraints();
-  if (pb.has_hinf())
-    for (double w : merit_set) polish_fp.gains.push_back({"hinf", -1, w, pb.hinf_db(), 0.0});
-  polish_fp.backoff_db = options.backoff_db;
-  polish_fp.pole_peaks = pb.has_hinf();
-  polish_fp.stability = true;
-  polish_fp.stability_target = cx.stability_target;
-  polish_fp.lower = cx.lower;
-  polish_fp.upper = cx.upper;
-  const GlobalResult gr = global_phase(pb, merit, polish_fp, cx.lower, cx.upper, extra, options);
-  res.global_evaluations = gr.evaluations;
-  res.global_code = gr.code;
-  res.global_status = gr.status;
-  res.global_seconds = gr.seconds;
-  res.evaluations = gr.evaluations;
+  cx.exchange_grid = fixed_hinf_frequencies(spec, omegas, res.omega_o_max, options.global_points_per_decade);
+  const Merit merit(pb, cx.exchange_grid, cx.stability_target, options.penalty_per_db);
+  cx.merit = &merit;
 
   // The config's design first (when given), then the global candidates.
-  std::vector<std::pair<std::vector<double>, int>> starts;
-  if (start) starts.push_back({x_start, -1});
-  for (std::size_t k = 0; k < gr.candidates.size(); ++k)
-    if (!start || gr.candidates[k].x != x_start) starts.push_back({gr.candidates[k].x, static_cast<int>(k)});
+  const auto starts = global_starts(cx, start, res);
   double incumbent = INFINITY;
   for (const auto& [x, k] : starts) {
-    if (seconds_since(t0) >= options.max_seconds) break;
+    if (out_of_time(cx)) break;
     Attempt at = solve_from(cx, x, incumbent);
     if (at.converged && at.verified) incumbent = std::min(incumbent, at.design.omega_o);
-    at.candidate = k;
-    at.origin = k >= 0 ? "global" : "config";
-    at.start_merit = merit(x).merit;
-    res.iterations += at.iterations;
-    res.evaluations += at.evaluations;
-    res.attempts.push_back(std::move(at));
+    record(cx, res, std::move(at), k, k >= 0 ? "global" : "config", x);
   }
   // Second pass when no start ended with a verdict: from the same starts, minimise the
   // largest violation (then solve from a feasible minimiser, persisting).
-  if (std::none_of(res.attempts.begin(), res.attempts.end(), [](const Attempt& a) { return verdict_code(a.ipopt_code) && a.has_design; })) {
+  if (std::none_of(res.attempts.begin(), res.attempts.end(),
+                   [](const Attempt& a) { return verdict_code(a.ipopt_code) && a.has_design; })) {
     for (const auto& [x, k] : starts) {
-      if (seconds_since(t0) >= options.max_seconds) break;
-      Attempt at = feasibility_attempt(cx, x);
-      at.candidate = k;
-      at.origin = std::string(k >= 0 ? "global" : "config") + "+feasibility";
-      at.start_merit = merit(x).merit;
-      res.iterations += at.iterations;
-      res.evaluations += at.evaluations;
-      res.attempts.push_back(std::move(at));
+      if (out_of_time(cx)) break;
+      record(cx, res, feasibility_attempt(cx, x), k, std::string(k >= 0 ? "global" : "config") + "+feasibility", x);
     }
   }
-
-  // Role moves: the resonances are interchangeable design elements (one broad with
-  // zeta_n at its bound, deep narrow ones, a wide low-gain one), and which disturbance
-  // gets which role separates the basins of (52). Re-solve from the best verified
-  // optima with their (zeta_n, zeta_d) pairs permuted among the resonances.
-  const std::size_t N = pb.resonances();
-  if (N >= 2 && options.role_moves > 0) {
-    std::vector<std::vector<std::size_t>> perms;
-    std::vector<std::size_t> p(N);
-    for (std::size_t i = 0; i < N; ++i) p[i] = i;
-    if (N <= 4) {
-      while (std::next_permutation(p.begin(), p.end())) perms.push_back(p);
-    } else {
-      for (std::size_t i = 0; i < N; ++i)
-        for (std::size_t j = i + 1; j < N; ++j) {
-          std::vector<std::size_t> t(N);
-          for (std::size_t k = 0; k < N; ++k) t[k] = k;
-          std::swap(t[i], t[j]);
-          perms.push_back(t);
-        }
-    }
-    // Each round permutes the best verified optimum not permuted yet; rounds stop when
-    // one finds nothing better.
-    std::vector<std::size_t> used;
-    for (int round = 0; round < options.role_moves; ++round) {
-      int base = -1;
-      for (std::size_t i = 0; i < res.attempts.size(); ++i) {
-        const Attempt& a = res.attempts[i];
-        if (!(a.converged && a.verified) || std::find(used.begin(), used.end(), i) != used.end()) continue;
-        if (base < 0 || a.design.omega_o < res.attempts[static_cast<std::size_t>(base)].design.omega_o)
-          base = static_cast<int>(i);
-      }
-      if (base < 0) break;
-      used.push_back(static_cast<std::size_t>(base));
-      const double before = res.attempts[static_cast<std::size_t>(base)].design.omega_o;
-      const std::vector<double> xb = pb.variables(res.attempts[static_cast<std::size_t>(base)].design);
-      double best_now = before;
-      for (const auto& perm : perms) {
-        if (seconds_since(t0) >= options.max_seconds) break;
-        std::vector<double> x = xb;
-        for (std::size_t i = 0; i < N; ++i) {
-          x[1 + i] = xb[1 + perm[i]];
-          x[1 + N + i] = xb[1 + N + perm[i]];
-        }
-        Attempt at = solve_from(cx, x, best_now);
-        at.candidate = base;
-        at.origin = "role";
-        at.start_merit = merit(x).merit;
-        res.iterations += at.iterations;
-        res.evaluations += at.evaluations;
-        if (at.converged && at.verified) best_now = std::min(best_now, at.design.omega_o);
-        res.attempts.push_back(std::move(at));
-      }
-      if (!(best_now < before * (1.0 - 1e-6))) break;
-    }
-  }
+  role_moves(cx, res);
   res.starts_tried = static_cast<int>(res.attempts.size());
 
-  // Best verified optimum; otherwise the least-violating design among the attempts
-  // Ipopt ended with a verdict (converged or locally infeasible); otherwise failure.
-  int best = -1;
-  bool unconverged = false;  // infeasible from designs whose solves did not converge
-  for (std::size_t i = 0; i < res.attempts.size(); ++i) {
-    const Attempt& a = res.attempts[i];
-    if (a.converged && a.verified && (best < 0 || a.design.omega_o < res.attempts[static_cast<std::size_t>(best)].design.omega_o))
-      best = static_cast<int>(i);
-  }
-  if (best >= 0) {
-    res.status = Status::optimal;
-  } else {
-    for (std::size_t i = 0; i < res.attempts.size(); ++i) {
-      const Attempt& a = res.attempts[i];
-      if (!a.has_design || !verdict_code(a.ipopt_code)) continue;
-      if (best < 0 || a.violation < res.attempts[static_cast<std::size_t>(best)].violation) best = static_cast<int>(i);
-    }
-    // No solve ended with a verdict, but designs were found and re-checked: the spec was
-    // not met by any of them. That is an answer (infeasible, with the least violation
-    // found and a note that no solve converged), not a numerical failure.
-    if (best < 0) {
-      for (std::size_t i = 0; i < res.attempts.size(); ++i) {
-        const Attempt& a = res.attempts[i];
-        if (!a.has_design) continue;
-        if (best < 0 || a.violation < res.attempts[static_cast<std::size_t>(best)].violation) best = static_cast<int>(i);
-      }
-      unconverged = best >= 0;
-    }
-    res.status = best >= 0 ? Status::infeasible : Status::failed;
-  }
-  res.best_attempt = best;
-  if (best >= 0) {
-    const Attempt& a = res.attempts[static_cast<std::size_t>(best)];
-    res.has_design = true;
-    res.design = a.design;
-    const ClosedLoop loop(structure, a.design);
-    res.analysis = analyse(loop);
-    res.constraints = evaluate_constraints(loop, *res.analysis, spec, omegas);
-  }
-  std::ostringstream m;
-  if (res.status == Status::optimal) {
-    m << "optimal: omega_o = " << fmt(res.design.omega_o) << " rad/s, every constraint of (52) re-checked";
-  } else if (res.status == Status::infeasible) {
-    m << "infeasible: no start reached a design meeting (52) with omega_o <= " << fmt(res.omega_o_max)
-      << " rad/s (tuning.omega_o_max); least-violating design violates";
-    for (const auto& c : res.constraints)
-      if (!c.satisfied) {
-        m << " " << c.name;
-        if (c.index >= 0) m << "[" << c.index << "]";
-        m << " by " << fmt(c.name == "stability" ? c.value - c.limit : c.violation) << (c.in_db ? " dB" : "");
-      }
-    if (unconverged) m << " (no solve converged: this is the least violation found, not a proven minimum)";
-  } else {
-    m << "failed: no local solve ended with a verdict (codes:";
-    for (const auto& a : res.attempts) m << " " << (a.ipopt_status.empty() ? std::string("exception") : a.ipopt_status);
-    m << "; global phase " << res.global_status << ")";
-  }
-  res.message = m.str();
+  const bool unconverged = choose_design(res, structure, spec, omegas);
+  res.message = outcome_message(res, unconverged);
   res.seconds = seconds_since(t0);
   return res;
 }

@@ -58,8 +58,8 @@ TEST(Compare, ReproducesTables4And6) {
 }
 
 TEST(Compare, ExactGesoBandwidthsOf66) {
-  // design-notes 3: exactly 5.00e5, 1.00e6, 3.145e4, 9.52e3 at 660 rad/s; at 600 rad/s
-  // they would be 4.997e5, 9.995e5, 2.998e4, 8.94e3.
+  // The roots of (66), evaluated independently in 50-digit arithmetic (docs/tuning.md):
+  // 5.00e5, 1.00e6, 3.145e4, 9.52e3 at 660 rad/s; 4.997e5, 9.995e5, 2.998e4, 8.94e3 at 600.
   const double at660[] = {5.00e5, 1.00e6, 3.145e4, 9.52e3}, at600[] = {4.997e5, 9.995e5, 2.998e4, 8.94e3};
   const double unit660[] = {1e3, 1e4, 10, 10}, unit600[] = {100, 1e3, 10, 10};
   const auto orders = paper_geso_orders();

@@ -1,7 +1,8 @@
 // Tuning a GESO: (52) has the single variable w_o, and with only S_i and M the optimum is
 // where the binding attenuation constraint is active, i.e. the root of (66) at the
-// binding frequency. design-notes section 3: at 600 rad/s the GESO_1..4 bandwidths are
-// 4.997e5, 9.995e5, 2.998e4, 8.94e3 (Table 4's are at 660 rad/s).
+// binding frequency. At 600 rad/s the GESO_1..4 bandwidths are 4.997e5, 9.995e5, 2.998e4,
+// 8.94e3 (evaluated independently in 50-digit arithmetic; Table 4's are at 660 rad/s;
+// docs/tuning.md).
 #include <gtest/gtest.h>
 
 #include "tuning/compare.h"
@@ -22,7 +23,7 @@ TEST(TuneGeso, OptimumIsTheRootOfEq66AtTheBindingFrequency) {
     // Independent oracle: the 1-D root of |F_i(j 600)| = S_3.
     const double root = tuning::geso_bandwidth(st, 600.0, -100.0);
     EXPECT_NEAR(r.design.omega_o / root, 1.0, 1e-3) << "GESO_" << i + 1;
-    EXPECT_NEAR(root / printed[i], 1.0, 1e-3) << "GESO_" << i + 1;  // design-notes section 3
+    EXPECT_NEAR(root / printed[i], 1.0, 1e-3) << "GESO_" << i + 1;  // the independent 50-digit roots
   }
 }
 

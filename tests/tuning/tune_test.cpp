@@ -18,12 +18,12 @@ FiniteProblem finite(const Problem& pb, const std::vector<double>& hinf_freqs) {
   FiniteProblem fp;
   fp.problem = &pb;
   fp.gains = pb.point_constraints();
-  for (double w : hinf_freqs) fp.gains.push_back({"hinf", -1, w, pb.hinf_db(), 0.0});
-  fp.gains.push_back({"hinf", -1, 918.0, pb.hinf_db(), 0.02});  // a tracked peak
+  for (double w : hinf_freqs) fp.gains.push_back({ConstraintKind::hinf, -1, w, pb.hinf_db(), 0.0});
+  fp.gains.push_back({ConstraintKind::hinf, -1, 918.0, pb.hinf_db(), 0.02});  // a tracked peak
   fp.pole_peaks = true;
   fp.stability = true;
   fp.stability_target = -1e-3;
-  fp.lower = pb.lower(6.6e4);
+  fp.lower = pb.lower();
   fp.upper = pb.upper(6.6e4);
   return fp;
 }
@@ -34,9 +34,9 @@ void expect_meets_spec(const Result& r) {
   ASSERT_TRUE(r.analysis.has_value());
   EXPECT_TRUE(r.analysis->poles.stable);
   for (const auto& c : r.constraints) {
-    EXPECT_TRUE(c.satisfied) << c.name << "[" << c.index << "] = " << c.value << " > " << c.limit;
+    EXPECT_TRUE(c.satisfied) << to_string(c.kind) << "[" << c.index << "] = " << c.value << " > " << c.limit;
     if (c.in_db) {
-      EXPECT_LE(c.value, c.limit + kConstraintToleranceDb) << c.name << "[" << c.index << "]";
+      EXPECT_LE(c.value, c.limit + kConstraintToleranceDb) << to_string(c.kind) << "[" << c.index << "]";
     }
   }
 }
@@ -70,7 +70,7 @@ TEST(TuningDerivatives, MatchCentralDifferencesAndIpoptChecker) {
   }
 }
 
-// contract.md example spec without a design: a verified design meeting all of (52).
+// The Sec. 6 spec without a design: a verified design meeting all of (52).
 TEST(TuneVcm, FullSpecMeetsEveryConstraint) {
   const Result r = tune(test::vcm_structure(), test::vcm_disturbances(), test::vcm_spec(), std::nullopt);
   expect_meets_spec(r);
@@ -79,10 +79,11 @@ TEST(TuneVcm, FullSpecMeetsEveryConstraint) {
   EXPECT_GE(r.design.omega_o, 300.0 * (1 - 1e-9));
   EXPECT_GT(r.global_evaluations, 0);
   EXPECT_GE(r.starts_tried, 1);
-  // P_2, P_3, which the published Table 4 design misses (design-notes 3), now hold.
+  // P_2, P_3, which the published Table 4 design misses (-63 to -65 dB instead of -80 dB,
+  // docs/tuning.md), now hold.
   int band = 0;
   for (const auto& c : r.constraints)
-    if (c.name == "band_low" || c.name == "band_high") {
+    if (c.kind == ConstraintKind::band_low || c.kind == ConstraintKind::band_high) {
       ++band;
       EXPECT_LE(c.value, -80.0 + kConstraintToleranceDb);
     }
@@ -122,10 +123,10 @@ TEST(TuneRecheck, CatchesHinfPeakBetweenGridPoints) {
   FiniteProblem fp;
   fp.problem = &pb;
   fp.gains = pb.point_constraints();
-  for (double w : {100.0, 1e4}) fp.gains.push_back({"hinf", -1, w, pb.hinf_db(), 0.0});
+  for (double w : {100.0, 1e4}) fp.gains.push_back({ConstraintKind::hinf, -1, w, pb.hinf_db(), 0.0});
   fp.stability = true;
   fp.stability_target = -1e-3;
-  fp.lower = pb.lower(6.6e4);
+  fp.lower = pb.lower();
   fp.upper = pb.upper(6.6e4);
   Options o;
   o.max_iterations = 1000;
@@ -136,7 +137,7 @@ TEST(TuneRecheck, CatchesHinfPeakBetweenGridPoints) {
   const auto cs = evaluate_constraints(loop, analyse(loop), pb.spec(), pb.omegas());
   bool hinf_violated = false;
   for (const auto& c : cs)
-    if (c.name == "hinf") {
+    if (c.kind == ConstraintKind::hinf) {
       hinf_violated = !c.satisfied;
       EXPECT_GT(c.frequency, 100.0);
       EXPECT_LT(c.frequency, 1e4);
@@ -159,7 +160,7 @@ TEST(TuneInfeasible, ReportsLeastViolatingDesignAndViolations) {
   ASSERT_TRUE(r.has_design);
   bool stability_named = false;
   for (const auto& c : r.constraints)
-    if (c.name == "stability") {
+    if (c.kind == ConstraintKind::stability) {
       EXPECT_FALSE(c.satisfied);
       EXPECT_GT(c.value, -500.0);
       stability_named = true;

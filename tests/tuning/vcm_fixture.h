@@ -1,4 +1,4 @@
-// The VCM example of Piao et al. 2024 (Sec. 6, design-notes 3) for the tuning tests.
+// The VCM example of Piao et al. 2024 (Sec. 6; docs/tuning.md) for the tuning tests.
 #pragma once
 
 #include "observer/loop.h"
@@ -9,7 +9,8 @@ namespace rgeso::test {
 
 inline std::vector<Disturbance> vcm_disturbances() { return {{200, 180, 220}, {400, 360, 440}, {600, 540, 660}}; }
 
-// contract.md example spec; `band` false drops P_i.
+// The spec (52) of Sec. 6: w_l = 300 rad/s, S_i = -100 dB, P_i = -80 dB at w_i (1 -+ 0.02),
+// M = -40 dB; `band` false drops P_i.
 inline Spec vcm_spec(bool band = true) {
   Spec sp;
   sp.omega_min = 300;
