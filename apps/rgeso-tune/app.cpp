@@ -8,6 +8,9 @@
 #include <unistd.h>
 
 #include "algebra/errors.h"
+#include "io/plots.h"
+#include "io/report.h"
+#include "robust/robust_check.h"
 
 namespace rgeso::app {
 
@@ -23,6 +26,28 @@ io::Config load_config(const std::string& path) {
 
 std::string default_output_dir(const std::string& config_path) {
   return (fs::path("out") / fs::path(config_path).stem()).string();
+}
+
+io::json report_header(const CommonOptions& o, const std::string& command) {
+  return io::report_header(command, o.config_path);
+}
+
+std::string report_title(const io::Config& cfg, const CommonOptions& o, const std::string& what) {
+  return (cfg.name.empty() ? o.config_path : cfg.name) + ": " + what;
+}
+
+Outputs analysis_outputs(const CommonOptions& o, const std::string& command, const io::Config& cfg,
+                         const ClosedLoop& loop, const LoopAnalysis& a, const std::vector<ConstraintValue>& cs,
+                         const std::string& what) {
+  Outputs out;
+  out.report = io::analysis_report(command, o.config_path, loop, a, cs);
+  out.markdown = io::analysis_markdown(report_title(cfg, o, what), loop, a, cs);
+  out.files = io::analysis_plots(loop, cfg, a.grid);
+  return out;
+}
+
+std::vector<Disturbance> robust_ranges(const io::Config& cfg, const std::optional<double>& variation) {
+  return variation ? robust::with_variation(cfg.disturbances, *variation) : cfg.disturbances;
 }
 
 void say(const CommonOptions& o, const std::string& text) {

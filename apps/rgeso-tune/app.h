@@ -1,12 +1,18 @@
-// The CLI's shared pieces: common options, loading the config, writing outputs
-// atomically, and mapping outcomes to the contract's exit codes.
+// The CLI's shared pieces: common options, loading the config, the report header and
+// title, writing outputs atomically, and mapping outcomes to the exit codes of
+// docs/report.md.
 #pragma once
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "io/config.h"
+#include "observer/analysis.h"
+#include "observer/spec.h"
+#include "tuning/tune.h"
 
 namespace rgeso::app {
 
@@ -31,11 +37,17 @@ struct Outputs {
   std::map<std::string, std::string> files;   // other files (name -> contents), e.g. bode_gdy.svg
 };
 
-// Reads and parses the config (throws io::ConfigError, or std::runtime_error for an
-// unreadable file, which maps to exit 2).
+// Reads and parses the config; throws io::ConfigError for an unreadable file as for a
+// bad one (exit 2).
 io::Config load_config(const std::string& path);
 
 std::string default_output_dir(const std::string& config_path);
+
+// The report.json keys every command writes first: tool, command, config.
+io::json report_header(const CommonOptions& o, const std::string& command);
+
+// The title of report.md: "<config name, or the config path without one>: <what>".
+std::string report_title(const io::Config& cfg, const CommonOptions& o, const std::string& what);
 
 // Human-readable text: stdout without --json, stderr with it; nothing with --quiet.
 void say(const CommonOptions& o, const std::string& text);
@@ -44,17 +56,26 @@ void say(const CommonOptions& o, const std::string& text);
 // temporary file renamed into place, then prints the JSON when --json.
 void emit(const CommonOptions& o, const Outputs& out);
 
-// Runs a command body: loads nothing itself; maps exceptions to exit codes with a
-// one-line message on stderr (ConfigError / InvalidArgument -> 2, NumericalError -> 3,
-// anything else -> 3).
+// Runs a command body and maps exceptions to exit codes with a one-line message on
+// stderr: ConfigError and InvalidArgument -> 2; NumericalError -> 3; any other
+// exception (e.g. std::runtime_error when an output file cannot be written) -> 3.
 int guarded(const std::function<int()>& body);
 
-// The bodies of `margins` and `validate` (cmd_margins.cpp); registration of every
-// subcommand is declared in commands.h.
-int run_margins(const CommonOptions& o);
-int run_validate(const CommonOptions& o);
+// The analysis outputs of `margins`, `tune` and `compare`: the analysis report keys, a
+// report.md titled report_title(cfg, o, what) and the Bode plots of the loop.
+Outputs analysis_outputs(const CommonOptions& o, const std::string& command, const io::Config& cfg,
+                         const ClosedLoop& loop, const LoopAnalysis& a, const std::vector<ConstraintValue>& cs,
+                         const std::string& what);
 
-// Analysis plots: SVG Bode plots of G_d^y (with the spec limits), G_r^y, G_n^u and L.
-void add_bode_plots(Outputs& out, const ClosedLoop& loop, const io::Config& cfg, const std::vector<double>& grid);
+// The disturbance ranges a robust check covers: the config's min/max, or f_i (1 -+ F)
+// with F = variation when given.
+std::vector<Disturbance> robust_ranges(const io::Config& cfg, const std::optional<double>& variation);
+
+// Shared by `tune` and `compare` (cmd_tune.cpp): the tuner run on the config's spec,
+// with a progress line on a terminal; and the report of a run that produced no design
+// (a solver failure is reported with its codes, never as a design; exit 3).
+tuning::Result tune_config(const CommonOptions& o, const io::Config& cfg, tuning::Options& opt);
+int report_tuning_failure(const CommonOptions& o, const std::string& command, const io::Config& cfg,
+                          const tuning::Result& r, const tuning::Options& opt);
 
 }  // namespace rgeso::app

@@ -3,17 +3,19 @@
 // Exit 0 only when the family is robustly_stable (and, when requested, every perturbed
 // plant gives a stable loop); 1 when inconclusive or not_robust; 2 for bad input; 3 for
 // a numerical failure.
-#include <CLI/CLI.hpp>
-#include <cstdio>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include "algebra/errors.h"
 #include "app.h"
 #include "commands.h"
+#include "io/format.h"
+#include "io/plots.h"
 #include "io/report.h"
 #include "io/robust_config.h"
 #include "io/robust_report.h"
+#include "robust/value_set_plot.h"
 
 namespace rgeso::app {
 namespace {
@@ -25,12 +27,6 @@ struct RobustCli {
   std::optional<int> samples;
   std::optional<long long> seed;
 };
-
-std::string variation_text(double F) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g %%", 100.0 * F);
-  return b;
-}
 
 int run_robust_check(const CommonOptions& o, const RobustCli& cli) {
   // Command-line values first: a bad flag is reported before anything runs.
@@ -62,13 +58,13 @@ int run_robust_check(const CommonOptions& o, const RobustCli& cli) {
 
   const ClosedLoop loop = cfg.closed_loop_of_design();
   const LoopAnalysis a = analyse(loop);
-  const std::vector<Disturbance> ranges = s.variation ? robust::with_variation(cfg.disturbances, *s.variation) : cfg.disturbances;
+  const std::vector<Disturbance> ranges = robust_ranges(cfg, s.variation);
   const robust::RobustResult r = robust::check_family(loop, ranges, s.options);
   std::vector<robust::RobustResult> sweep_results;
   robust::RobustOptions sweep_opt = s.options;
   sweep_opt.certify_variation = false;  // the same number for every entry: copied from the main check
   for (double F : s.sweep) {
-    robust::RobustResult e = robust::check_family(loop, robust::with_variation(cfg.disturbances, F), sweep_opt);
+    robust::RobustResult e = robust::check_family(loop, robust_ranges(cfg, F), sweep_opt);
     e.certified_variation = r.certified_variation;
     sweep_results.push_back(std::move(e));
   }
@@ -78,9 +74,7 @@ int run_robust_check(const CommonOptions& o, const RobustCli& cli) {
   if (s.delay) delay = robust::delay_tolerance(loop, s.delay_options);
 
   Outputs out;
-  out.report["tool"] = io::tool_json();
-  out.report["command"] = "robust-check";
-  out.report["config"] = o.config_path;
+  out.report = report_header(o, "robust-check");
   out.report["design"] = io::design_json(loop);
   out.report["closed_loop"] = io::closed_loop_json(a.poles);
   out.report["margins"] = io::margins_json(a.margins);
@@ -92,12 +86,12 @@ int run_robust_check(const CommonOptions& o, const RobustCli& cli) {
   if (mc) rj["plant_monte_carlo"] = io::plant_perturbation_json(*mc);
   if (delay) rj["delay"] = io::delay_json(*delay);
   out.report["robust"] = rj;
-  const std::string title = cfg.name.empty() ? o.config_path : cfg.name;
-  out.markdown = "# " + title + ": robust check\n\n" + io::robust_markdown(r, sweep_results, mc, delay);
-  const auto samples = robust::value_set_samples(loop, ranges, io::value_set_plot_frequencies(r), s.options.error_safety);
+  out.markdown = "# " + report_title(cfg, o, "robust check") + "\n\n" + io::robust_markdown(r, sweep_results, mc, delay);
+  const auto samples = robust::value_set_samples(loop, ranges, robust::value_set_plot_frequencies(r), s.options.error_safety);
   out.files["value_sets.csv"] = io::value_set_csv(samples);
-  out.files["value_sets.svg"] =
-      io::value_set_svg(samples, r.critical_frequency, title + ": value sets, variation +-" + variation_text(r.variation));
+  out.files["value_sets.svg"] = io::value_set_svg(
+      samples, r.critical_frequency,
+      report_title(cfg, o, "value sets, variation +-" + io::format_number(100.0 * r.variation, "%.3g") + " %"));
   say(o, io::robust_summary(r, sweep_results, mc, delay));
   emit(o, out);
   const bool ok = r.verdict == robust::Verdict::robustly_stable && (!mc || mc->all_stable());
@@ -106,19 +100,17 @@ int run_robust_check(const CommonOptions& o, const RobustCli& cli) {
 
 }  // namespace
 
-void register_robust_check(CLI::App& app, CommonOptions& common, int& rc) {
-  static RobustCli cli;
-  auto* sub = app.add_subcommand("robust-check", "value-set robust stability over the disturbance-frequency box");
-  add_common_options(sub, common);
-  sub->add_option("--variation", cli.variation, "check the ranges f_i (1 -+ F) instead of the config's min/max");
-  sub->add_option("--sweep", cli.sweep, "also check every F in F1:F2:STEP (report key robust.sweep)");
-  sub->add_option("--perturb", cli.perturb, "plant Monte Carlo: coefficients within +-F (Section 6.3)");
-  sub->add_option("--samples", cli.samples, "plant Monte Carlo: number of random plants (default 1000)");
-  sub->add_option("--seed", cli.seed, "plant Monte Carlo: seed (default 1)");
-  sub->callback([&common, &rc] {
-    rc = guarded([&] {
+Command robust_check_command() {
+  auto setup = [](CLI::App& sub, const CommonOptions& common) -> Body {
+    auto cli = std::make_shared<RobustCli>();  // owned by the body
+    sub.add_option("--variation", cli->variation, "check the ranges f_i (1 -+ F) instead of the config's min/max");
+    sub.add_option("--sweep", cli->sweep, "also check every F in F1:F2:STEP (report key robust.sweep)");
+    sub.add_option("--perturb", cli->perturb, "plant Monte Carlo: coefficients within +-F (Section 6.3)");
+    sub.add_option("--samples", cli->samples, "plant Monte Carlo: number of random plants (default 1000)");
+    sub.add_option("--seed", cli->seed, "plant Monte Carlo: seed (default 1)");
+    return [cli, &common]() -> int {
       try {
-        return run_robust_check(common, cli);
+        return run_robust_check(common, *cli);
       } catch (const rgeso::InvalidArgument& e) {
         // Options of this command are named as given on the command line.
         if (e.field().rfind("--", 0) == 0) {
@@ -127,8 +119,9 @@ void register_robust_check(CLI::App& app, CommonOptions& common, int& rc) {
         }
         throw;
       }
-    });
-  });
+    };
+  };
+  return {"robust-check", "value-set robust stability over the disturbance-frequency box", setup};
 }
 
 }  // namespace rgeso::app

@@ -1,4 +1,5 @@
-// rgeso-tune: command line -> options -> library -> exit code (contract.md).
+// rgeso-tune: command line -> options -> library -> exit code (docs/architecture.md;
+// the commands and exit codes in docs/report.md).
 #include <CLI/CLI.hpp>
 #include <set>
 #include <string>
@@ -16,24 +17,43 @@ void add_common_options(CLI::App* sub, CommonOptions& o) {
   sub->add_flag("--quiet", o.quiet, "no human-readable output");
 }
 
+Command simple_command(std::string name, std::string help, int (*run)(const CommonOptions&)) {
+  return {std::move(name), std::move(help),
+          [run](CLI::App&, const CommonOptions& common) -> Body { return [run, &common] { return run(common); }; }};
+}
+
+namespace {
+
+std::vector<Command> all_commands() {
+#define RGESO_LIST_COMMAND(name) name##_command(),
+  return {RGESO_COMMANDS(RGESO_LIST_COMMAND)};
+#undef RGESO_LIST_COMMAND
+}
+
+}  // namespace
+
 }  // namespace rgeso::app
 
 int main(int argc, char** argv) {
   using namespace rgeso::app;
-  // `rgeso-tune CONFIG.json` is `rgeso-tune tune CONFIG.json`.
-  static const std::set<std::string> commands = {"tune", "margins", "robust-check", "compare", "anf", "validate"};
-  std::vector<std::string> args(argv + 1, argv + argc);
-  if (!args.empty() && args[0].rfind("-", 0) != 0 && !commands.count(args[0])) args.insert(args.begin(), "tune");
-
   CLI::App app{"rgeso-tune: design and tuning of RGESO-based rejection of narrow-band disturbances", "rgeso-tune"};
   app.set_version_flag("--version", std::string("rgeso-tune ") + RGESO_VERSION);
   app.require_subcommand(1);
   CommonOptions common;
   int rc = kOk;
-  register_tune_compare(app, common, rc);
-  register_margins_validate(app, common, rc);
-  register_robust_check(app, common, rc);
-  register_anf(app, common, rc);
+  for (const Command& c : all_commands()) {
+    CLI::App* sub = app.add_subcommand(c.name, c.help);
+    add_common_options(sub, common);
+    Body body = c.setup(*sub, common);
+    sub->callback([&rc, body] { rc = guarded(body); });
+  }
+
+  // `rgeso-tune CONFIG.json` is `rgeso-tune tune CONFIG.json`: a first argument that is
+  // neither an option nor a registered subcommand is the config.
+  std::set<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) names.insert(sub->get_name());
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (!args.empty() && args[0].rfind("-", 0) != 0 && !names.count(args[0])) args.insert(args.begin(), "tune");
 
   std::vector<std::string> rev(args.rbegin(), args.rend());
   try {

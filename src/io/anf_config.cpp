@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "algebra/errors.h"
+#include "estimation/prefilter_defaults.h"
 
 namespace rgeso::io {
 namespace {
@@ -143,15 +144,10 @@ CampaignOptions parse_anf_options(const json& anf, const std::vector<Disturbance
     }
     r.finish();
   }
-  // Prefilter edges not given: half the lowest range bound and twice the highest, kept
-  // below 0.9 pi/dT (docs/anf.md).
+  // Prefilter edges not given: estimation/prefilter_defaults.h.
   if (o.anf.prefilter.enabled) {
-    const double nyquist = 3.14159265358979323846 / o.anf.sample_time;
-    if (!prefilter_low_given)
-      o.anf.prefilter.low = 0.5 * *std::min_element(o.bounds.omega_min.begin(), o.bounds.omega_min.end());
-    if (!prefilter_high_given)
-      o.anf.prefilter.high = std::min(2.0 * *std::max_element(o.bounds.omega_max.begin(), o.bounds.omega_max.end()),
-                                      0.9 * nyquist);
+    if (!prefilter_low_given) o.anf.prefilter.low = estimation::default_prefilter_low(o.bounds);
+    if (!prefilter_high_given) o.anf.prefilter.high = estimation::default_prefilter_high(o.bounds, o.anf.sample_time);
   }
   try {
     o.validate();

@@ -1,13 +1,11 @@
 #include "io/anf_report.h"
 
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "algebra/errors.h"
-#include "io/report.h"
-#include "io/svg.h"
+#include "estimation/requirement.h"
+#include "io/format.h"
+#include "io/plots.h"
 
 namespace rgeso::io {
 namespace {
@@ -16,31 +14,13 @@ using estimation::CampaignOptions;
 using estimation::CampaignResult;
 using estimation::Method;
 
-json num_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
-
 json list_or_null(const std::vector<double>& v) {
   json a = json::array();
-  for (double x : v) a.push_back(num_or_null(x));
+  for (double x : v) a.push_back(number_or_null(x));
   return a;
 }
 
-// CSV numbers: full precision, non-finite as nan / inf / -inf.
-std::string csv(double x) {
-  if (std::isnan(x)) return "nan";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", x);
-  return buf;
-}
-
-
 }  // namespace
-
-bool anf_requirement_met(const CampaignResult& result) {
-  for (const auto& c : result.results)
-    if (c.supervision && c.converged != c.runs) return false;
-  return true;
-}
 
 json anf_json(const CampaignOptions& o, const CampaignResult& result) {
   json a;
@@ -65,7 +45,7 @@ json anf_json(const CampaignOptions& o, const CampaignResult& result) {
   p["delta_0"] = o.anf.delta_0;
   p["epsilon"] = o.anf.epsilon;
   p["kappa"] = o.anf.kappa;
-  p["delta_max"] = num_or_null(o.anf.delta_max);
+  p["delta_max"] = number_or_null(o.anf.delta_max);
   p["cascaded_gradient"] = estimation::to_string(o.anf.cascaded_gradient);
   p["prefilter"] = o.anf.prefilter.enabled
                        ? json{{"enabled", true}, {"low", o.anf.prefilter.low}, {"high", o.anf.prefilter.high}}
@@ -78,8 +58,8 @@ json anf_json(const CampaignOptions& o, const CampaignResult& result) {
                        {"snr_db", c.snr_db},
                        {"runs", c.runs},
                        {"converged", c.converged},
-                       {"final_relative_error_median", num_or_null(c.final_relative_error_median)},
-                       {"final_relative_error_max", num_or_null(c.final_relative_error_max)},
+                       {"final_relative_error_median", number_or_null(c.final_relative_error_median)},
+                       {"final_relative_error_max", number_or_null(c.final_relative_error_max)},
                        {"final_frequency_mean", list_or_null(c.final_frequency_mean)}});
   }
   a["results"] = results;
@@ -97,12 +77,11 @@ json anf_json(const CampaignOptions& o, const CampaignResult& result) {
   }
   a["tracking"] = tracking;
   json failed = json::array();
-  for (const auto& c : result.results)
-    if (c.supervision && c.converged != c.runs)
-      failed.push_back({{"method", estimation::to_string(c.method)}, {"snr_db", c.snr_db},
-                        {"converged", c.converged}, {"runs", c.runs}});
+  for (const auto* c : estimation::unconverged_supervised_cases(result))
+    failed.push_back({{"method", estimation::to_string(c->method)}, {"snr_db", c->snr_db},
+                      {"converged", c->converged}, {"runs", c->runs}});
   a["requirement"] = {{"name", "supervised_runs_all_converge"},
-                      {"satisfied", anf_requirement_met(result)},
+                      {"satisfied", estimation::anf_requirement_met(result)},
                       {"failed_cases", failed}};
   return a;
 }
@@ -132,7 +111,7 @@ std::string anf_markdown(const std::string& title, const CampaignOptions& o, con
     }
   }
   m << "\nRequirement (exit 1 when it fails): every supervised run converges: "
-    << (anf_requirement_met(r) ? "met" : "NOT met") << ".\n";
+    << (estimation::anf_requirement_met(r) ? "met" : "NOT met") << ".\n";
   return m.str();
 }
 
@@ -154,11 +133,11 @@ std::string anf_summary(const CampaignResult& r) {
                   estimation::to_string(t.method).c_str(), t.rate, t.snr_db, sd.c_str());
     s << line;
   }
-  s << "  requirement (every supervised run converges): " << (anf_requirement_met(r) ? "met" : "NOT met") << "\n";
+  s << "  requirement (every supervised run converges): " << (estimation::anf_requirement_met(r) ? "met" : "NOT met") << "\n";
   return s.str();
 }
 
-std::string anf_traces_csv(const CampaignResult& r) {
+std::string anf_traces_csv_number(const CampaignResult& r) {
   std::ostringstream c;
   c.precision(10);
   std::size_t n = 0;
@@ -172,43 +151,21 @@ std::string anf_traces_csv(const CampaignResult& r) {
     for (std::size_t k = 0; k < t.time.size(); ++k) {
       c << estimation::to_string(t.method) << "," << (t.supervision ? "true" : "false") << "," << t.snr_db << ","
         << t.rate << "," << t.time[k];
-      for (double x : t.estimates[k]) c << "," << csv(x);
-      for (double x : t.truth[k]) c << "," << csv(x);
+      for (double x : t.estimates[k]) c << "," << csv_number(x);
+      for (double x : t.truth[k]) c << "," << csv_number(x);
       c << "\n";
     }
   return c.str();
 }
 
-std::string anf_trace_svg(const estimation::Trace& t) {
-  std::vector<LineSeries> series;
-  const std::size_t n = t.estimates.empty() ? 0 : t.estimates.front().size();
-  for (std::size_t i = 0; i < n; ++i) {
-    LineSeries est{"estimate " + std::to_string(i + 1), t.time, {}, false};
-    LineSeries truth{"true " + std::to_string(i + 1), t.time, {}, false};
-    for (std::size_t k = 0; k < t.time.size(); ++k) {
-      est.y.push_back(t.estimates[k][i]);
-      truth.y.push_back(t.truth[k][i]);
-    }
-    series.push_back(std::move(est));
-    series.push_back(std::move(truth));
-  }
-  PlotAxes ax;
-  ax.title = "Frequency estimates, " + estimation::to_string(t.method) + (t.supervision ? " with" : " without") +
-             " supervision, SNR " + format_number(t.snr_db) + " dB";
-  ax.xlabel = "time (s)";
-  ax.ylabel = "frequency (rad/s)";
-  return svg_lines(ax, series);
-}
-
-std::map<std::string, std::string> anf_files(const CampaignOptions& o, const CampaignResult& r) {
-  (void)o;
+std::map<std::string, std::string> anf_files(const CampaignResult& r) {
   std::map<std::string, std::string> files;
   std::ostringstream t2, t3;
   t2 << "method,supervision,snr_db,runs,converged,final_relative_error_median,final_relative_error_max\n";
   for (const auto& c : r.results)
     t2 << estimation::to_string(c.method) << "," << (c.supervision ? "true" : "false") << "," << c.snr_db << ","
-       << c.runs << "," << c.converged << "," << csv(c.final_relative_error_median) << ","
-       << csv(c.final_relative_error_max) << "\n";
+       << c.runs << "," << c.converged << "," << csv_number(c.final_relative_error_median) << ","
+       << csv_number(c.final_relative_error_max) << "\n";
   files["anf_results.csv"] = t2.str();
   if (!r.tracking.empty()) {
     const std::size_t n = r.tracking.front().bias_sd.size();
@@ -219,15 +176,15 @@ std::map<std::string, std::string> anf_files(const CampaignOptions& o, const Cam
     for (const auto& t : r.tracking) {
       t3 << estimation::to_string(t.method) << "," << (t.supervision ? "true" : "false") << "," << t.rate << ","
          << t.snr_db << "," << t.runs << "," << t.finite_runs << "," << t.converged;
-      for (double x : t.bias_sd) t3 << "," << csv(x);
-      for (double x : t.bias_mean) t3 << "," << csv(x);
+      for (double x : t.bias_sd) t3 << "," << csv_number(x);
+      for (double x : t.bias_mean) t3 << "," << csv_number(x);
       t3 << "\n";
     }
     files["anf_tracking.csv"] = t3.str();
   }
   if (!r.traces.empty()) {
-    files["anf_traces.csv"] = anf_traces_csv(r);
-    for (const auto& t : r.traces) files["anf_trace_" + estimation::to_string(t.method) + ".svg"] = anf_trace_svg(t);
+    files["anf_traces.csv"] = anf_traces_csv_number(r);
+    files.merge(anf_trace_plots(r));
   }
   return files;
 }

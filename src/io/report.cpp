@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "observer/warnings.h"
+
 namespace rgeso::io {
 
 namespace {
@@ -13,30 +15,11 @@ json opt(const std::optional<T>& v) {
 }
 }  // namespace
 
-std::string format_number(double x, const char* f) {
-  if (!std::isfinite(x)) return x > 0 ? "inf" : (x < 0 ? "-inf" : "nan");
-  char b[64];
-  std::snprintf(b, sizeof b, f, x);
-  return b;
-}
-
-json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
-
-std::vector<std::string> robustness_warnings(const LoopAnalysis& a) {
-  // Rules of thumb of loop shaping: PM >= 30 deg, modulus margin >= 0.5 (||S|| <= 6 dB).
-  std::vector<std::string> w;
-  const Margins& m = a.margins;
-  if (m.phase_margin_deg && std::abs(*m.phase_margin_deg) < 30.0)
-    w.push_back("phase margin " + format_number(*m.phase_margin_deg, "%.2f") + " deg is below 30 deg");
-  const double mm = 1.0 / a.sensitivity_peak.gain;
-  if (mm < 0.5)
-    w.push_back("modulus margin min|1 + L| = " + format_number(mm, "%.3f") + " (||S||_inf = " +
-                format_number(20 * std::log10(a.sensitivity_peak.gain), "%.1f") + " dB at " + format_number(a.sensitivity_peak.frequency, "%.0f") +
-                " rad/s) is below 0.5: the loop is close to instability");
-  return w;
-}
-
 json tool_json() { return json{{"name", "rgeso-tune"}, {"version", RGESO_VERSION_STRING}}; }
+
+json report_header(const std::string& command, const std::string& config_path) {
+  return json{{"tool", tool_json()}, {"command", command}, {"config", config_path}};
+}
 
 json design_json(const ClosedLoop& loop) {
   json d;
@@ -108,10 +91,7 @@ json constraints_json(const std::vector<ConstraintValue>& cs) {
 
 json analysis_report(const std::string& command, const std::string& config_path, const ClosedLoop& loop,
                      const LoopAnalysis& a, const std::vector<ConstraintValue>& constraints) {
-  json r;
-  r["tool"] = tool_json();
-  r["command"] = command;
-  r["config"] = config_path;
+  json r = report_header(command, config_path);
   r["design"] = design_json(loop);
   r["closed_loop"] = closed_loop_json(a.poles);
   r["margins"] = margins_json(a.margins);

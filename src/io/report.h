@@ -1,17 +1,24 @@
-// Report serialisation: the contract's report keys (JSON), the Markdown summary for
-// people and a plain-text table for stdout. Strings only; the app writes the files.
+// The analysis report of `margins`, `tune` and `compare`: the report keys of the design,
+// closed loop, margins and constraints (JSON, docs/report.md), the Markdown for people
+// and a plain-text table for stdout. Strings only; the app writes the files.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "io/config.h"
+#include "io/format.h"
 #include "observer/analysis.h"
 #include "observer/spec.h"
 
 namespace rgeso::io {
 
 json tool_json();
+
+// The keys every report starts with: tool (name, version), command, config (the path
+// as given).
+json report_header(const std::string& command, const std::string& config_path);
+
 json design_json(const ClosedLoop& loop);
 json closed_loop_json(const ClosedLoopPoles& p);
 json margins_json(const Margins& m);
@@ -27,15 +34,5 @@ std::string analysis_markdown(const std::string& title, const ClosedLoop& loop, 
 
 // Fixed-width summary for stdout.
 std::string analysis_summary(const ClosedLoop& loop, const LoopAnalysis& a, const std::vector<ConstraintValue>& constraints);
-
-// Loop-shaping rules of thumb the design breaks (phase margin < 30 deg, modulus margin
-// < 0.5); informative, not requirements of the spec.
-std::vector<std::string> robustness_warnings(const LoopAnalysis& a);
-
-// A number for people (Markdown, stdout): printf format, "inf"/"-inf"/"nan" otherwise.
-std::string format_number(double x, const char* printf_format = "%.6g");
-
-// Numbers in reports: finite doubles as numbers, non-finite as null.
-json number_or_null(double x);
 
 }  // namespace rgeso::io

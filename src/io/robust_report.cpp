@@ -1,24 +1,14 @@
 #include "io/robust_report.h"
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <sstream>
 
-#include "algebra/errors.h"
-#include "io/report.h"
+#include "io/format.h"
 
 namespace rgeso::io {
 
 using robust::RobustResult;
 
 namespace {
-
-std::string fmt(const char* f, double x) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, x);
-  return b;
-}
 
 json cplx_list(const std::vector<cplx>& z) {
   json a = json::array();
@@ -95,21 +85,6 @@ json delay_json(const robust::DelayResult& r) {
   return j;
 }
 
-std::vector<double> value_set_plot_frequencies(const RobustResult& r, int count) {
-  double lo = std::max(1.0, r.coverage.low_end), hi = std::min(1e5, r.coverage.high_start);
-  if (!(hi > lo)) {
-    lo = 1.0;
-    hi = 1e4;
-  }
-  std::vector<double> v;
-  for (int i = 0; i < count; ++i) v.push_back(lo * std::pow(hi / lo, static_cast<double>(i) / std::max(1, count - 1)));
-  if (r.critical_frequency > 0 && std::isfinite(r.critical_frequency))
-    for (int i = -10; i <= 10; ++i) v.push_back(r.critical_frequency * (1.0 + 0.003 * i));
-  std::sort(v.begin(), v.end());
-  v.erase(std::unique(v.begin(), v.end()), v.end());
-  return v;
-}
-
 std::string value_set_csv(const std::vector<robust::ValueSetSample>& samples) {
   std::ostringstream o;
   o.precision(10);
@@ -125,124 +100,24 @@ std::string value_set_csv(const std::vector<robust::ValueSetSample>& samples) {
   return o.str();
 }
 
-namespace {
-
-// One square panel of the complex plane: [cx - R, cx + R] x [cy - R, cy + R].
-struct Plane {
-  double px, py, size;  // pixel box
-  double cx, cy, R;
-  double X(double x) const { return px + (x - (cx - R)) / (2 * R) * size; }
-  double Y(double y) const { return py + size - (y - (cy - R)) / (2 * R) * size; }
-};
-
-std::string colour(double t) {  // t in [0, 1]: blue -> red through the hue circle
-  const double h = 240.0 * (1.0 - std::clamp(t, 0.0, 1.0));
-  return "hsl(" + fmt("%.0f", h) + ",80%,45%)";
-}
-
-void panel(std::ostringstream& o, const Plane& p, const std::vector<robust::ValueSetSample>& samples,
-           const std::vector<std::size_t>& which, double vmin, double vmax, const std::string& title, int id) {
-  o << "<g>\n<rect x='" << p.px << "' y='" << p.py << "' width='" << p.size << "' height='" << p.size
-    << "' fill='white' stroke='#444'/>\n";
-  o << "<clipPath id='c" << id << "'><rect x='" << p.px << "' y='" << p.py << "' width='" << p.size << "' height='" << p.size
-    << "'/></clipPath>\n";
-  o << "<text x='" << p.px + p.size / 2 << "' y='" << p.py - 8 << "' text-anchor='middle' font-size='13'>" << title << "</text>\n";
-  // Axes through the origin and tick labels at the panel edges.
-  o << "<g clip-path='url(#c" << id << ")'>\n";
-  o << "<line x1='" << p.px << "' y1='" << p.Y(0) << "' x2='" << p.px + p.size << "' y2='" << p.Y(0) << "' stroke='#bbb'/>\n";
-  o << "<line x1='" << p.X(0) << "' y1='" << p.py << "' x2='" << p.X(0) << "' y2='" << p.py + p.size << "' stroke='#bbb'/>\n";
-  for (std::size_t k : which) {
-    const auto& s = samples[k];
-    if (s.hull.vertices.empty()) continue;
-    const double t = vmax > vmin ? std::log(s.v / vmin) / std::log(vmax / vmin) : 0.5;
-    o << "<polygon fill='none' stroke-width='1' stroke='" << colour(t) << "' points='";
-    for (const cplx& z : s.hull.vertices) o << fmt("%.2f", p.X(z.real())) << "," << fmt("%.2f", p.Y(z.imag())) << " ";
-    o << "'><title>" << fmt("%.6g", s.v) << " rad/s, margin " << fmt("%.4g", s.margin) << "</title></polygon>\n";
-  }
-  o << "</g>\n";
-  // The origin: a red cross.
-  const double x0 = p.X(0), y0 = p.Y(0);
-  o << "<path d='M" << x0 - 6 << "," << y0 - 6 << " L" << x0 + 6 << "," << y0 + 6 << " M" << x0 - 6 << "," << y0 + 6 << " L"
-    << x0 + 6 << "," << y0 - 6 << "' stroke='red' stroke-width='2'/>\n";
-  o << "<text x='" << p.px << "' y='" << p.py + p.size + 16 << "' font-size='11'>Re from " << fmt("%.3g", p.cx - p.R) << " to "
-    << fmt("%.3g", p.cx + p.R) << ", Im from " << fmt("%.3g", p.cy - p.R) << " to " << fmt("%.3g", p.cy + p.R) << "</text>\n";
-  o << "</g>\n";
-}
-
-}  // namespace
-
-std::string value_set_svg(const std::vector<robust::ValueSetSample>& samples, double critical_frequency,
-                          const std::string& title) {
-  std::ostringstream o;
-  const double W = 1000, H = 560;
-  o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H << "' viewBox='0 0 " << W << " " << H
-    << "' font-family='sans-serif'>\n<rect width='100%' height='100%' fill='white'/>\n";
-  o << "<text x='" << W / 2 << "' y='22' text-anchor='middle' font-size='15'>";
-  for (char c : title) o << (c == '<' ? std::string("&lt;") : c == '&' ? std::string("&amp;") : std::string(1, c));
-  o << "</text>\n";
-  if (samples.empty()) {
-    o << "</svg>\n";
-    return o.str();
-  }
-  double vmin = INFINITY, vmax = 0.0;
-  std::vector<double> extent;
-  std::vector<std::size_t> all;
-  for (std::size_t k = 0; k < samples.size(); ++k) {
-    vmin = std::min(vmin, samples[k].v);
-    vmax = std::max(vmax, samples[k].v);
-    double e = 0.0;
-    for (const cplx& z : samples[k].hull.vertices) e = std::max(e, std::abs(z));
-    extent.push_back(e);
-    all.push_back(k);
-  }
-  // Overview window: the 90th percentile of the hulls' extents (a few hulls near the
-  // nominal member's lightly damped poles are huge and would flatten the others).
-  std::vector<double> sorted = extent;
-  std::sort(sorted.begin(), sorted.end());
-  const double R = 1.1 * std::max(1.5, sorted[static_cast<std::size_t>(0.9 * (sorted.size() - 1))]);
-  panel(o, Plane{40, 60, 440, 1.0, 0.0, R}, samples, all, vmin, vmax, "value sets Gc(jv, Q) / Gc(jv, w0)", 1);
-  // Zoom: the hulls within 3 % of the critical frequency, window about the origin.
-  std::vector<std::size_t> near;
-  double closest = INFINITY;
-  for (std::size_t k = 0; k < samples.size(); ++k)
-    if (std::abs(samples[k].v / critical_frequency - 1.0) <= 0.03) {
-      near.push_back(k);
-      closest = std::min(closest, std::abs(samples[k].margin));
-    }
-  if (near.empty()) near = all;
-  const double Rz = std::max(0.05, 4.0 * (std::isfinite(closest) ? closest : 0.25));
-  panel(o, Plane{520, 60, 440, 0.0, 0.0, Rz}, samples, near, vmin, vmax,
-        "zoom: origin near " + fmt("%.4g", critical_frequency) + " rad/s", 2);
-  // Colour scale legend.
-  for (int i = 0; i <= 10; ++i) {
-    const double t = i / 10.0;
-    o << "<rect x='" << 40 + 40 * i << "' y='" << H - 40 << "' width='40' height='10' fill='" << colour(t) << "'/>\n";
-  }
-  o << "<text x='40' y='" << H - 14 << "' font-size='11'>" << fmt("%.3g", vmin) << " rad/s</text>\n";
-  o << "<text x='480' y='" << H - 14 << "' font-size='11' text-anchor='end'>" << fmt("%.3g", vmax) << " rad/s</text>\n";
-  o << "<text x='520' y='" << H - 30 << "' font-size='11'>red cross: the origin; zero exclusion (56) holds where it is outside every hull</text>\n";
-  o << "</svg>\n";
-  return o.str();
-}
-
 std::string robust_summary(const RobustResult& r, const std::vector<RobustResult>& sweep,
                            const std::optional<robust::PlantPerturbationResult>& mc,
                            const std::optional<robust::DelayResult>& delay) {
   std::ostringstream o;
-  o << "robust: " << robust::to_string(r.verdict) << " at variation " << fmt("%.4g", r.variation) << " -- " << r.reason << "\n";
-  o << "  plain hull: min margin " << fmt("%.4g", r.min_margin) << " at " << fmt("%.5g", r.critical_frequency)
-    << " rad/s, min angular gap " << fmt("%.4f", r.min_angular_gap) << " rad at " << fmt("%.5g", r.angular_gap_frequency)
+  o << "robust: " << robust::to_string(r.verdict) << " at variation " << format_number(r.variation, "%.4g") << " -- " << r.reason << "\n";
+  o << "  plain hull: min margin " << format_number(r.min_margin, "%.4g") << " at " << format_number(r.critical_frequency, "%.5g")
+    << " rad/s, min angular gap " << format_number(r.min_angular_gap, "%.4f") << " rad at " << format_number(r.angular_gap_frequency, "%.5g")
     << " rad/s\n";
-  if (r.certified_variation) o << "  certified variation: " << fmt("%.4g", *r.certified_variation) << "\n";
+  if (r.certified_variation) o << "  certified variation: " << format_number(*r.certified_variation, "%.4g") << "\n";
   for (const auto& s : sweep)
-    o << "  sweep " << fmt("%.4g", s.variation) << ": " << robust::to_string(s.verdict) << " (box splits "
+    o << "  sweep " << format_number(s.variation, "%.4g") << ": " << robust::to_string(s.verdict) << " (box splits "
       << s.coverage.box_splits << ")\n";
   if (mc)
-    o << "  plant Monte Carlo +-" << fmt("%.3g", 100 * mc->fraction) << " %: " << mc->stable << " of "
+    o << "  plant Monte Carlo +-" << format_number(100 * mc->fraction, "%.3g") << " %: " << mc->stable << " of "
       << mc->samples + mc->corners << " stable\n";
   if (delay && delay->delay_tolerance_s)
-    o << "  delay tolerance " << fmt("%.4g", *delay->delay_tolerance_s * 1e3) << " ms (delay margin t_m "
-      << (delay->delay_margin_s ? fmt("%.4g", *delay->delay_margin_s * 1e3) : std::string("n/a")) << " ms)\n";
+    o << "  delay tolerance " << format_number(*delay->delay_tolerance_s * 1e3, "%.4g") << " ms (delay margin t_m "
+      << (delay->delay_margin_s ? format_number(*delay->delay_margin_s * 1e3, "%.4g") : std::string("n/a")) << " ms)\n";
   return o.str();
 }
 
@@ -253,31 +128,31 @@ std::string robust_markdown(const RobustResult& r, const std::vector<RobustResul
   o << "## Robust stability (value sets, Section 5.2)\n\n";
   o << "Verdict: **" << robust::to_string(r.verdict) << "**. " << r.reason << ".\n\n";
   o << "| quantity | value |\n|---|---|\n";
-  o << "| variation | " << fmt("%.4g", r.variation) << " |\n";
-  o << "| certified variation | " << (r.certified_variation ? fmt("%.4g", *r.certified_variation) : std::string("not computed")) << " |\n";
-  o << "| plain-hull min margin | " << fmt("%.4g", r.min_margin) << " at " << fmt("%.5g", r.critical_frequency) << " rad/s |\n";
-  o << "| min largest angular gap | " << fmt("%.4f", r.min_angular_gap) << " rad at " << fmt("%.5g", r.angular_gap_frequency) << " rad/s |\n";
-  o << "| coverage | [0, " << fmt("%.4g", r.coverage.low_end) << "] constant term, [" << fmt("%.4g", r.coverage.high_start)
+  o << "| variation | " << format_number(r.variation, "%.4g") << " |\n";
+  o << "| certified variation | " << (r.certified_variation ? format_number(*r.certified_variation, "%.4g") : std::string("not computed")) << " |\n";
+  o << "| plain-hull min margin | " << format_number(r.min_margin, "%.4g") << " at " << format_number(r.critical_frequency, "%.5g") << " rad/s |\n";
+  o << "| min largest angular gap | " << format_number(r.min_angular_gap, "%.4f") << " rad at " << format_number(r.angular_gap_frequency, "%.5g") << " rad/s |\n";
+  o << "| coverage | [0, " << format_number(r.coverage.low_end, "%.4g") << "] constant term, [" << format_number(r.coverage.high_start, "%.4g")
     << ", inf) leading terms, " << r.coverage.intervals << " certified intervals, " << r.coverage.box_splits << " box splits |\n";
   o << "| members checked | " << r.members_checked << " |\n";
   if (r.counter_example) {
     o << "| counter-example | w = (";
-    for (std::size_t i = 0; i < r.counter_example->omega.size(); ++i) o << (i ? ", " : "") << fmt("%.6g", r.counter_example->omega[i]);
-    o << ") rad/s, max Re p = " << fmt("%.4g", r.counter_example->spectral_abscissa) << " |\n";
+    for (std::size_t i = 0; i < r.counter_example->omega.size(); ++i) o << (i ? ", " : "") << format_number(r.counter_example->omega[i], "%.6g");
+    o << ") rad/s, max Re p = " << format_number(r.counter_example->spectral_abscissa, "%.4g") << " |\n";
   }
   if (!sweep.empty()) {
     o << "\n| F | verdict | min margin | critical frequency | box splits |\n|---|---|---|---|---|\n";
     for (const auto& s : sweep)
-      o << "| " << fmt("%.4g", s.variation) << " | " << robust::to_string(s.verdict) << " | " << fmt("%.4g", s.min_margin) << " | "
-        << fmt("%.5g", s.critical_frequency) << " | " << s.coverage.box_splits << " |\n";
+      o << "| " << format_number(s.variation, "%.4g") << " | " << robust::to_string(s.verdict) << " | " << format_number(s.min_margin, "%.4g") << " | "
+        << format_number(s.critical_frequency, "%.5g") << " | " << s.coverage.box_splits << " |\n";
   }
   if (mc)
-    o << "\nPlant Monte Carlo (coefficients within +-" << fmt("%.3g", 100 * mc->fraction) << " %, seed " << mc->seed << "): "
+    o << "\nPlant Monte Carlo (coefficients within +-" << format_number(100 * mc->fraction, "%.3g") << " %, seed " << mc->seed << "): "
       << mc->stable << " of " << mc->samples + mc->corners << " closed loops stable (" << mc->corners
-      << " extreme corners included), worst max Re p = " << fmt("%.4g", mc->worst_spectral_abscissa) << ".\n";
+      << " extreme corners included), worst max Re p = " << format_number(mc->worst_spectral_abscissa, "%.4g") << ".\n";
   if (delay && delay->delay_tolerance_s)
-    o << "\nInput delay: stable up to " << fmt("%.5g", *delay->delay_tolerance_s * 1e3) << " ms (Pade " << delay->pade_order
-      << "); delay margin t_m = " << (delay->delay_margin_s ? fmt("%.5g", *delay->delay_margin_s * 1e3) : std::string("n/a"))
+    o << "\nInput delay: stable up to " << format_number(*delay->delay_tolerance_s * 1e3, "%.5g") << " ms (Pade " << delay->pade_order
+      << "); delay margin t_m = " << (delay->delay_margin_s ? format_number(*delay->delay_margin_s * 1e3, "%.5g") : std::string("n/a"))
       << " ms; stable at 0.98 t_m: " << (delay->stable_below ? "yes" : "no") << ", unstable at 1.02 t_m: "
       << (delay->unstable_above ? "yes" : "no") << ".\n";
   return o.str();

@@ -1,6 +1,7 @@
 // The robust-check outputs (docs/robust.md): the report key "robust", the Markdown
-// summary, the CSV of value-set hull vertices and the SVG of the value sets (the paper's
-// Figure 5 with a zoom on the closest approach). Strings only; the app writes the files.
+// summary and the CSV of value-set hull vertices (the SVG of the value sets is in
+// io/plots.h, the frequencies they are sampled at in robust/value_set_plot.h). Strings
+// only; the app writes the files.
 // Units: rad/s, seconds; value-set coordinates are normalised by the nominal member
 // (dimensionless); non-finite numbers are written as null.
 #pragma once
@@ -21,18 +22,9 @@ json robust_json(const robust::RobustResult& r);
 json plant_perturbation_json(const robust::PlantPerturbationResult& r);
 json delay_json(const robust::DelayResult& r);
 
-// Frequencies at which the value sets are drawn and tabulated: log-spaced over the
-// certified grid's span plus a dense cluster around the critical frequency.
-std::vector<double> value_set_plot_frequencies(const robust::RobustResult& r, int count = 120);
-
 // CSV: frequency,kind,index,re,im,margin,tolerance with kind = hull (hull vertices in
 // counter-clockwise order) or vertex (the 2^N vertex values), one block per frequency.
 std::string value_set_csv(const std::vector<robust::ValueSetSample>& samples);
-
-// SVG like Figure 5: left, the hulls at every sampled frequency (coloured by frequency)
-// with the origin marked; right, a zoom on the origin at the closest approach.
-std::string value_set_svg(const std::vector<robust::ValueSetSample>& samples, double critical_frequency,
-                          const std::string& title);
 
 // report.md section and the stdout summary.
 std::string robust_markdown(const robust::RobustResult& r, const std::vector<robust::RobustResult>& sweep,

@@ -3,30 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 
 namespace rgeso::io {
+
+namespace svg {
 
 namespace {
 
 const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#17becf", "#7f7f7f"};
-
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else o += c;
-  }
-  return o;
-}
-
-std::string num(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f", x);
-  return b;
-}
 
 std::string tick_label(double v) {
   char b[32];
@@ -35,16 +19,36 @@ std::string tick_label(double v) {
   return b;
 }
 
-struct Panel {
-  double x0, y0, w, h;       // pixel box
-  double xmin, xmax, ymin, ymax;
-  bool logx;
-  double px(double x) const {
-    const double t = logx ? (std::log10(x) - std::log10(xmin)) / (std::log10(xmax) - std::log10(xmin)) : (x - xmin) / (xmax - xmin);
-    return x0 + t * w;
+// A tick step giving 4 to 10 ticks over span.
+double tick_step(double span) {
+  double step = std::pow(10.0, std::floor(std::log10(span / 4)));
+  if (span / step > 10) step *= 2;
+  if (span / step > 10) step *= 2.5;
+  return step;
+}
+
+}  // namespace
+
+std::string escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '&') o += "&amp;";
+    else if (c == '\'') o += "&#39;";
+    else if (c == '"') o += "&quot;";
+    else o += c;
   }
-  double py(double y) const { return y0 + h - (y - ymin) / (ymax - ymin) * h; }
-};
+  return o;
+}
+
+std::string px(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", x);
+  return b;
+}
+
+const char* series_colour(std::size_t k) { return kColours[k % 8]; }
 
 void nice_range(double& lo, double& hi) {
   if (!(hi > lo)) {
@@ -57,54 +61,110 @@ void nice_range(double& lo, double& hi) {
   hi = std::ceil(hi / step) * step;
 }
 
-void axes(std::ostringstream& o, const Panel& p, const std::string& ylabel, const std::string& xlabel) {
-  o << "<rect x='" << num(p.x0) << "' y='" << num(p.y0) << "' width='" << num(p.w) << "' height='" << num(p.h)
-    << "' fill='none' stroke='#444'/>\n";
-  // y ticks
-  const double span = p.ymax - p.ymin;
-  double step = std::pow(10.0, std::floor(std::log10(span / 4)));
-  if (span / step > 10) step *= 2;
-  if (span / step > 10) step *= 2.5;
-  for (double y = std::ceil(p.ymin / step) * step; y <= p.ymax + 1e-9; y += step) {
-    o << "<line x1='" << num(p.x0) << "' x2='" << num(p.x0 + p.w) << "' y1='" << num(p.py(y)) << "' y2='" << num(p.py(y))
-      << "' stroke='#ddd'/><text x='" << num(p.x0 - 6) << "' y='" << num(p.py(y) + 4)
-      << "' font-size='11' text-anchor='end'>" << tick_label(y) << "</text>\n";
-  }
-  if (p.logx) {
-    for (int e = static_cast<int>(std::ceil(std::log10(p.xmin))); e <= static_cast<int>(std::floor(std::log10(p.xmax))); ++e) {
-      const double x = std::pow(10.0, e);
-      o << "<line y1='" << num(p.y0) << "' y2='" << num(p.y0 + p.h) << "' x1='" << num(p.px(x)) << "' x2='" << num(p.px(x))
-        << "' stroke='#ddd'/><text x='" << num(p.px(x)) << "' y='" << num(p.y0 + p.h + 14)
-        << "' font-size='11' text-anchor='middle'>1e" << e << "</text>\n";
-    }
-  } else {
-    double xs = std::pow(10.0, std::floor(std::log10((p.xmax - p.xmin) / 4)));
-    if ((p.xmax - p.xmin) / xs > 10) xs *= 2;
-    if ((p.xmax - p.xmin) / xs > 10) xs *= 2.5;
-    for (double x = std::ceil(p.xmin / xs) * xs; x <= p.xmax + 1e-9; x += xs)
-      o << "<line y1='" << num(p.y0) << "' y2='" << num(p.y0 + p.h) << "' x1='" << num(p.px(x)) << "' x2='" << num(p.px(x))
-        << "' stroke='#ddd'/><text x='" << num(p.px(x)) << "' y='" << num(p.y0 + p.h + 14)
-        << "' font-size='11' text-anchor='middle'>" << tick_label(x) << "</text>\n";
-  }
-  o << "<text x='" << num(p.x0 - 45) << "' y='" << num(p.y0 + p.h / 2) << "' font-size='12' transform='rotate(-90 "
-    << num(p.x0 - 45) << " " << num(p.y0 + p.h / 2) << ")' text-anchor='middle'>" << esc(ylabel) << "</text>\n";
-  if (!xlabel.empty())
-    o << "<text x='" << num(p.x0 + p.w / 2) << "' y='" << num(p.y0 + p.h + 32) << "' font-size='12' text-anchor='middle'>"
-      << esc(xlabel) << "</text>\n";
+double Panel::x(double data_x) const {
+  const double t = logx ? (std::log10(data_x) - std::log10(xmin)) / (std::log10(xmax) - std::log10(xmin))
+                        : (data_x - xmin) / (xmax - xmin);
+  return x0 + t * w;
 }
 
-void polyline(std::ostringstream& o, const Panel& p, const std::vector<double>& x, const std::vector<double>& y,
-              const char* colour, double width = 1.5) {
-  o << "<polyline fill='none' stroke='" << colour << "' stroke-width='" << width << "' points='";
+double Panel::y(double data_y) const { return y0 + h - (data_y - ymin) / (ymax - ymin) * h; }
+
+Document::Document(double width, double height, const std::string& title, int title_size, double title_y) {
+  o_ << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height << "' viewBox='0 0 "
+     << width << " " << height << "' font-family='sans-serif'>\n<rect width='100%' height='100%' fill='white'/>\n";
+  text(width / 2, title_y, title, title_size, "middle");
+}
+
+std::string Document::finish() {
+  o_ << "</svg>\n";
+  return o_.str();
+}
+
+void Document::text(double x, double y, const std::string& s, int size, const char* anchor) {
+  o_ << "<text x='" << px(x) << "' y='" << px(y) << "' font-size='" << size << "' text-anchor='" << anchor << "'>"
+     << escape(s) << "</text>\n";
+}
+
+void Document::line(double x1, double y1, double x2, double y2, const std::string& stroke, double width,
+                    const char* dash) {
+  o_ << "<line x1='" << px(x1) << "' y1='" << px(y1) << "' x2='" << px(x2) << "' y2='" << px(y2) << "' stroke='"
+     << stroke << "' stroke-width='" << width << "'";
+  if (dash) o_ << " stroke-dasharray='" << dash << "'";
+  o_ << "/>\n";
+}
+
+void Document::frame(const Panel& p, const char* fill) {
+  o_ << "<rect x='" << px(p.x0) << "' y='" << px(p.y0) << "' width='" << px(p.w) << "' height='" << px(p.h)
+     << "' fill='" << fill << "' stroke='#444'/>\n";
+}
+
+void Document::axes(const Panel& p, const std::string& ylabel, const std::string& xlabel) {
+  frame(p);
+  const double ys = tick_step(p.ymax - p.ymin);
+  for (double v = std::ceil(p.ymin / ys) * ys; v <= p.ymax + 1e-9; v += ys) {
+    line(p.x0, p.y(v), p.x0 + p.w, p.y(v), "#ddd");
+    text(p.x0 - 6, p.y(v) + 4, tick_label(v), 11, "end");
+  }
+  auto xtick = [&](double v, const std::string& label) {
+    line(p.x(v), p.y0, p.x(v), p.y0 + p.h, "#ddd");
+    text(p.x(v), p.y0 + p.h + 14, label, 11, "middle");
+  };
+  if (p.logx) {
+    for (int e = static_cast<int>(std::ceil(std::log10(p.xmin))); e <= static_cast<int>(std::floor(std::log10(p.xmax))); ++e)
+      xtick(std::pow(10.0, e), "1e" + std::to_string(e));
+  } else {
+    const double xs = tick_step(p.xmax - p.xmin);
+    for (double v = std::ceil(p.xmin / xs) * xs; v <= p.xmax + 1e-9; v += xs) xtick(v, tick_label(v));
+  }
+  const double lx = p.x0 - 45, ly = p.y0 + p.h / 2;
+  o_ << "<text x='" << px(lx) << "' y='" << px(ly) << "' font-size='12' transform='rotate(-90 " << px(lx) << " "
+     << px(ly) << ")' text-anchor='middle'>" << escape(ylabel) << "</text>\n";
+  if (!xlabel.empty()) text(p.x0 + p.w / 2, p.y0 + p.h + 32, xlabel, 12, "middle");
+}
+
+void Document::polyline(const Panel& p, const std::vector<double>& x, const std::vector<double>& y,
+                        const std::string& colour, double width) {
+  o_ << "<polyline fill='none' stroke='" << colour << "' stroke-width='" << width << "' points='";
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (!std::isfinite(y[i])) continue;
-    const double yy = std::clamp(y[i], p.ymin, p.ymax);
-    o << num(p.px(x[i])) << "," << num(p.py(yy)) << " ";
+    o_ << px(p.x(x[i])) << "," << px(p.y(std::clamp(y[i], p.ymin, p.ymax))) << " ";
   }
-  o << "'/>\n";
+  o_ << "'/>\n";
 }
 
-}  // namespace
+void Document::polygon(const Panel& p, const std::vector<cplx>& z, const std::string& colour, const std::string& tooltip) {
+  o_ << "<polygon fill='none' stroke-width='1' stroke='" << colour << "' points='";
+  for (const cplx& v : z) o_ << px(p.x(v.real())) << "," << px(p.y(v.imag())) << " ";
+  o_ << "'>";
+  if (!tooltip.empty()) o_ << "<title>" << escape(tooltip) << "</title>";
+  o_ << "</polygon>\n";
+}
+
+void Document::dot(const Panel& p, double x, double y, const std::string& colour, double r) {
+  o_ << "<circle cx='" << px(p.x(x)) << "' cy='" << px(p.y(y)) << "' r='" << r << "' fill='" << colour << "'/>\n";
+}
+
+void Document::cross(double x, double y, double half, const std::string& colour, double width) {
+  o_ << "<path d='M" << px(x - half) << "," << px(y - half) << " L" << px(x + half) << "," << px(y + half) << " M"
+     << px(x - half) << "," << px(y + half) << " L" << px(x + half) << "," << px(y - half) << "' stroke='" << colour
+     << "' stroke-width='" << width << "'/>\n";
+}
+
+void Document::clip_begin(const Panel& p) {
+  ++clips_;
+  o_ << "<clipPath id='c" << clips_ << "'><rect x='" << px(p.x0) << "' y='" << px(p.y0) << "' width='" << px(p.w)
+     << "' height='" << px(p.h) << "'/></clipPath>\n<g clip-path='url(#c" << clips_ << ")'>\n";
+}
+
+void Document::clip_end() { o_ << "</g>\n"; }
+
+void Document::legend(double x, double y0, std::size_t k, const std::string& colour, const std::string& label) {
+  const double y = y0 + 18.0 * static_cast<double>(k);
+  line(x, y, x + 20, y, colour, 2);
+  text(x + 25, y + 4, label, 11);
+}
+
+}  // namespace svg
 
 std::string svg_bode(const std::string& title, const std::vector<BodeSeries>& series, const std::vector<BodeLimit>& limits) {
   double xmin = INFINITY, xmax = 0, mmin = INFINITY, mmax = -INFINITY, pmin = INFINITY, pmax = -INFINITY;
@@ -137,38 +197,26 @@ std::string svg_bode(const std::string& title, const std::vector<BodeSeries>& se
     mmin = std::min(mmin, l.db);
     mmax = std::max(mmax, l.db);
   }
-  nice_range(mmin, mmax);
-  nice_range(pmin, pmax);
-  const double W = 760, H = 560;
-  std::ostringstream o;
-  o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H << "' viewBox='0 0 " << W << " " << H
-    << "' font-family='sans-serif'>\n<rect width='100%' height='100%' fill='white'/>\n";
-  o << "<text x='" << W / 2 << "' y='20' font-size='14' text-anchor='middle'>" << esc(title) << "</text>\n";
-  Panel pm{70, 40, 560, 220, xmin, xmax, mmin, mmax, true};
-  Panel pp{70, 300, 560, 200, xmin, xmax, pmin, pmax, true};
-  axes(o, pm, "magnitude (dB)", "");
-  axes(o, pp, "phase (deg)", "frequency (rad/s)");
+  svg::nice_range(mmin, mmax);
+  svg::nice_range(pmin, pmax);
+  svg::Document d(760, 560, title);
+  const svg::Panel pm{70, 40, 560, 220, xmin, xmax, mmin, mmax, true};
+  const svg::Panel pp{70, 300, 560, 200, xmin, xmax, pmin, pmax, true};
+  d.axes(pm, "magnitude (dB)", "");
+  d.axes(pp, "phase (deg)", "frequency (rad/s)");
   for (std::size_t k = 0; k < series.size(); ++k) {
-    const char* c = kColours[k % 8];
-    polyline(o, pm, series[k].w, mags[k], c);
-    polyline(o, pp, series[k].w, phases[k], c);
-    o << "<line x1='645' x2='665' y1='" << 50 + 18 * k << "' y2='" << 50 + 18 * k << "' stroke='" << c
-      << "' stroke-width='2'/><text x='670' y='" << 54 + 18 * k << "' font-size='11'>" << esc(series[k].label) << "</text>\n";
+    const char* c = svg::series_colour(k);
+    d.polyline(pm, series[k].w, mags[k], c);
+    d.polyline(pp, series[k].w, phases[k], c);
+    d.legend(645, 50, k, c, series[k].label);
   }
-  for (std::size_t k = 0; k < limits.size(); ++k) {
-    const auto& l = limits[k];
-    const double x1 = pm.px(std::max(l.w_lo, xmin)), x2 = pm.px(std::min(l.w_hi, xmax)), y = pm.py(l.db);
-    if (l.w_lo == l.w_hi) {
-      o << "<path d='M" << num(x1 - 4) << "," << num(y - 4) << " l8,8 m0,-8 l-8,8' stroke='#000' stroke-width='1.5'/>\n";
-    } else {
-      o << "<line x1='" << num(x1) << "' x2='" << num(x2) << "' y1='" << num(y) << "' y2='" << num(y)
-        << "' stroke='#000' stroke-width='1.5' stroke-dasharray='5,3'/>\n";
-    }
+  for (const auto& l : limits) {
+    const double x1 = pm.x(std::max(l.w_lo, xmin)), x2 = pm.x(std::min(l.w_hi, xmax)), y = pm.y(l.db);
+    if (l.w_lo == l.w_hi) d.cross(x1, y, 4, "#000", 1.5);
+    else d.line(x1, y, x2, y, "#000", 1.5, "5,3");
   }
-  if (!limits.empty())
-    o << "<text x='645' y='" << 60 + 18 * series.size() << "' font-size='11'>- - / x : spec limits</text>\n";
-  o << "</svg>\n";
-  return o.str();
+  if (!limits.empty()) d.text(645, 60 + 18.0 * static_cast<double>(series.size()), "- - / x : spec limits");
+  return d.finish();
 }
 
 std::string svg_lines(const PlotAxes& ax, const std::vector<LineSeries>& series) {
@@ -181,36 +229,37 @@ std::string svg_lines(const PlotAxes& ax, const std::vector<LineSeries>& series)
       ymin = std::min(ymin, s.y[i]);
       ymax = std::max(ymax, s.y[i]);
     }
-  if (!std::isfinite(xmin)) { xmin = 0; xmax = 1; ymin = 0; ymax = 1; }
-  if (!ax.logx) nice_range(xmin, xmax);
-  nice_range(ymin, ymax);
-  double W = 760, H = 480, pw = 560, ph = 380;
+  if (!std::isfinite(xmin)) {
+    xmin = 0;
+    xmax = 1;
+    ymin = 0;
+    ymax = 1;
+  }
+  if (!ax.logx) svg::nice_range(xmin, xmax);
+  svg::nice_range(ymin, ymax);
+  double pw = 560, ph = 380;
   if (ax.equal_aspect) {
     const double span = std::max(xmax - xmin, ymax - ymin);
     const double cx = 0.5 * (xmin + xmax), cy = 0.5 * (ymin + ymax);
-    xmin = cx - span / 2; xmax = cx + span / 2; ymin = cy - span / 2; ymax = cy + span / 2;
+    xmin = cx - span / 2;
+    xmax = cx + span / 2;
+    ymin = cy - span / 2;
+    ymax = cy + span / 2;
     pw = ph = 400;
   }
-  std::ostringstream o;
-  o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H << "' viewBox='0 0 " << W << " " << H
-    << "' font-family='sans-serif'>\n<rect width='100%' height='100%' fill='white'/>\n";
-  o << "<text x='" << W / 2 << "' y='20' font-size='14' text-anchor='middle'>" << esc(ax.title) << "</text>\n";
-  Panel p{70, 40, pw, ph, xmin, xmax, ymin, ymax, ax.logx};
-  axes(o, p, ax.ylabel, ax.xlabel);
+  svg::Document d(760, 480, ax.title);
+  const svg::Panel p{70, 40, pw, ph, xmin, xmax, ymin, ymax, ax.logx};
+  d.axes(p, ax.ylabel, ax.xlabel);
   for (std::size_t k = 0; k < series.size(); ++k) {
-    const char* c = kColours[k % 8];
+    const char* c = svg::series_colour(k);
     if (series[k].points) {
-      for (std::size_t i = 0; i < series[k].x.size(); ++i)
-        o << "<circle cx='" << num(p.px(series[k].x[i])) << "' cy='" << num(p.py(series[k].y[i])) << "' r='2' fill='" << c << "'/>\n";
+      for (std::size_t i = 0; i < series[k].x.size(); ++i) d.dot(p, series[k].x[i], series[k].y[i], c);
     } else {
-      polyline(o, p, series[k].x, series[k].y, c, 1.2);
+      d.polyline(p, series[k].x, series[k].y, c, 1.2);
     }
-    o << "<line x1='" << num(p.x0 + p.w + 15) << "' x2='" << num(p.x0 + p.w + 35) << "' y1='" << 50 + 18 * k << "' y2='"
-      << 50 + 18 * k << "' stroke='" << c << "' stroke-width='2'/><text x='" << num(p.x0 + p.w + 40) << "' y='"
-      << 54 + 18 * k << "' font-size='11'>" << esc(series[k].label) << "</text>\n";
+    d.legend(p.x0 + p.w + 15, 50, k, c, series[k].label);
   }
-  o << "</svg>\n";
-  return o.str();
+  return d.finish();
 }
 
 }  // namespace rgeso::io

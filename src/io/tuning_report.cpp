@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <sstream>
 
-#include "algebra/errors.h"
 #include "io/report.h"
 
 namespace rgeso::io {
@@ -109,9 +108,18 @@ json comparison_json(const tuning::CompareResult& c) {
   return list;
 }
 
+std::string tuning_outcome(const tuning::Result& r) {
+  const std::string prefix = tuning::to_string(r.status) + ": ";
+  return r.message.rfind(prefix, 0) == 0 ? r.message.substr(prefix.size()) : r.message;
+}
+
+std::string tuning_summary(const tuning::Result& r) {
+  return "tuning " + tuning::to_string(r.status) + ": " + tuning_outcome(r) + "\n";
+}
+
 std::string tuning_markdown(const tuning::Result& r) {
   std::ostringstream o;
-  o << "## Tuning\n\nStatus: **" << tuning::to_string(r.status) << "**. " << r.message << ".\n\n";
+  o << "## Tuning\n\nStatus: **" << tuning::to_string(r.status) << "**. " << tuning_outcome(r) << ".\n\n";
   o << "Global phase: " << r.global_evaluations << " evaluations (" << r.global_status << ", " << format_number(r.global_seconds, "%.3f")
     << " s); " << r.starts_tried << " Ipopt starts, " << r.iterations << " iterations, " << r.evaluations
     << " closed-loop evaluations in all, " << format_number(r.seconds, "%.3f") << " s.\n\n";
@@ -149,6 +157,21 @@ std::string comparison_markdown(const tuning::CompareResult& c) {
   }
   o << "\n";
   return o.str();
+}
+
+std::string comparison_summary(const tuning::CompareResult& c) {
+  std::string summary = "observer   omega_o     GM(dB)   PM(deg)  t_m(ms)   W_c(rad/s)  f_s(Hz)    noise@1e4(dB)\n";
+  for (const auto& e : c.entries) {
+    const Margins& m = e.analysis.margins;
+    char b[256], gm[32] = "Inf";
+    if (m.gain_margin_db) std::snprintf(gm, sizeof gm, "%.2f", *m.gain_margin_db);
+    std::snprintf(b, sizeof b, "%-10s %-11.4g %-8s %-8.2f %-9.4f %-11.4g %-10.4g %.1f\n", e.observer.c_str(), e.design.omega_o, gm,
+                  m.phase_margin_deg.value_or(NAN), m.delay_margin_s.value_or(NAN) * 1e3,
+                  m.crossover_frequency.value_or(NAN), m.sampling_frequency_hz.value_or(NAN),
+                  e.noise_gain_db.size() > 1 ? e.noise_gain_db[1].second : NAN);
+    summary += b;
+  }
+  return summary;
 }
 
 }  // namespace rgeso::io

@@ -23,8 +23,20 @@ json realisation_json(const RgesoRealisation& r);
 // Report key `comparison`: one object per observer (GESO_1..4, RGESO).
 json comparison_json(const tuning::CompareResult& c);
 
-// Markdown sections for report.md.
+// What the tuner's message says beyond its status: tuning::Result::message without a
+// leading "<status>: " (the message names the status itself, and people should read
+// it once).
+std::string tuning_outcome(const tuning::Result& r);
+
+// The stdout line "tuning <status>: <outcome>\n".
+std::string tuning_summary(const tuning::Result& r);
+
+// Markdown sections for report.md ("Status: **<status>**. <outcome>.").
 std::string tuning_markdown(const tuning::Result& r);
 std::string comparison_markdown(const tuning::CompareResult& c);
+
+// The stdout table of `compare`: one line per observer (omega_o, GM, PM, t_m, W_c,
+// f_s, |G_n^u| at 1e4 rad/s).
+std::string comparison_summary(const tuning::CompareResult& c);
 
 }  // namespace rgeso::io

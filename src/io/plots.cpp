@@ -1,0 +1,184 @@
+#include "io/plots.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "io/format.h"
+
+namespace rgeso::io {
+
+namespace {
+
+// One response of `loop` sampled on w.
+BodeSeries sample(const std::string& label, const std::vector<double>& w, const std::function<cplx(double)>& g) {
+  BodeSeries s{label, w, {}};
+  s.g.reserve(w.size());
+  for (double x : w) s.g.push_back(g(x));
+  return s;
+}
+
+}  // namespace
+
+std::vector<BodeLimit> spec_limits(const Config& cfg, double lo, double hi) {
+  std::vector<BodeLimit> limits;
+  if (!cfg.spec) return limits;
+  const Spec& sp = *cfg.spec;
+  const std::vector<double> wd = cfg.resonance_frequencies();
+  for (std::size_t i = 0; i < sp.attenuation_db.size(); ++i) limits.push_back({"S", wd[i], wd[i], sp.attenuation_db[i]});
+  for (std::size_t i = 0; i < sp.band_db.size(); ++i)
+    for (double side : {-1.0, 1.0}) {
+      const double w = wd[i] * (1 + side * sp.band_fraction[i]);
+      limits.push_back({"P", w, w, sp.band_db[i]});
+    }
+  if (sp.hinf_db) limits.push_back({"M", lo, hi, *sp.hinf_db});
+  return limits;
+}
+
+Files analysis_plots(const ClosedLoop& loop, const Config& cfg, const std::vector<double>& grid) {
+  double fmin = INFINITY, fmax = 0.0;
+  for (const auto& f : loop.features())
+    if (f.omega > 0 && std::isfinite(f.omega)) {
+      fmin = std::min(fmin, f.omega);
+      fmax = std::max(fmax, f.omega);
+    }
+  const double lo = fmin / 10.0, hi = fmax * 10.0;
+  std::vector<double> w;
+  for (double x : grid)
+    if (x >= lo && x <= hi) w.push_back(x);
+  Files f;
+  f["bode_gdy.svg"] = svg_bode("G_d^y: input disturbance to output",
+                               {sample("G_d^y", w, [&](double x) { return loop.gdy(x); })}, spec_limits(cfg, lo, hi));
+  f["bode_gry.svg"] = svg_bode("G_r^y: reference to output", {sample("G_r^y", w, [&](double x) { return loop.gry(x); })});
+  f["bode_gnu.svg"] =
+      svg_bode("G_n^u: measurement noise to control input", {sample("G_n^u", w, [&](double x) { return loop.gnu(x); })});
+  f["bode_loop.svg"] =
+      svg_bode("L = C_F G_p (loop broken at the plant input)", {sample("L", w, [&](double x) { return loop.loop(x); })});
+  return f;
+}
+
+Files comparison_plots(const tuning::CompareResult& c, const Config& cfg) {
+  constexpr double lo = 1.0, hi = 1e7;
+  std::vector<double> all;
+  for (const auto& e : c.entries) all.insert(all.end(), e.analysis.grid.begin(), e.analysis.grid.end());
+  std::sort(all.begin(), all.end());
+  std::vector<double> w;
+  for (double x : all)
+    if (x >= lo && x <= hi && (w.empty() || x / w.back() > 1.001)) w.push_back(x);
+  std::vector<BodeSeries> gdy, gnu, gry;
+  for (const auto& e : c.entries) {
+    const ClosedLoop l(e.structure, e.design);
+    gdy.push_back(sample(e.observer, w, [&](double x) { return l.gdy(x); }));
+    gnu.push_back(sample(e.observer, w, [&](double x) { return l.gnu(x); }));
+    gry.push_back(sample(e.observer, w, [&](double x) { return l.gry(x); }));
+  }
+  Files f;
+  f["compare_gdy.svg"] = svg_bode("G_d^y of GESO_1..4 and the RGESO (Fig. 6)", gdy, spec_limits(cfg, lo, hi));
+  f["compare_gry.svg"] = svg_bode("G_r^y of GESO_1..4 and the RGESO (Fig. 7)", gry);
+  f["compare_gnu.svg"] = svg_bode("G_n^u of GESO_1..4 and the RGESO (Fig. 8)", gnu);
+  return f;
+}
+
+namespace {
+
+std::string hue(double t) {  // t in [0, 1]: blue -> red through the hue circle
+  return "hsl(" + format_number(240.0 * (1.0 - std::clamp(t, 0.0, 1.0)), "%.0f") + ",80%,45%)";
+}
+
+// One square panel of the complex plane, [cx - R, cx + R] x [-R, R], with the hulls of
+// `which` coloured by frequency over [vmin, vmax] and the origin marked.
+void value_set_panel(svg::Document& d, double x0, double y0, double size, double cx, double R,
+                     const std::vector<robust::ValueSetSample>& samples, const std::vector<std::size_t>& which,
+                     double vmin, double vmax, const std::string& title) {
+  const svg::Panel p{x0, y0, size, size, cx - R, cx + R, -R, R, false};
+  d.frame(p, "white");
+  d.text(x0 + size / 2, y0 - 8, title, 13, "middle");
+  d.clip_begin(p);
+  d.line(p.x0, p.y(0), p.x0 + p.w, p.y(0), "#bbb");
+  d.line(p.x(0), p.y0, p.x(0), p.y0 + p.h, "#bbb");
+  for (std::size_t k : which) {
+    const auto& s = samples[k];
+    if (s.hull.vertices.empty()) continue;
+    const double t = vmax > vmin ? std::log(s.v / vmin) / std::log(vmax / vmin) : 0.5;
+    d.polygon(p, s.hull.vertices, hue(t),
+              format_number(s.v, "%.6g") + " rad/s, margin " + format_number(s.margin, "%.4g"));
+  }
+  d.clip_end();
+  d.cross(p.x(0), p.y(0), 6, "red", 2);
+  d.text(x0, y0 + size + 16,
+         "Re from " + format_number(p.xmin, "%.3g") + " to " + format_number(p.xmax, "%.3g") + ", Im from " +
+             format_number(p.ymin, "%.3g") + " to " + format_number(p.ymax, "%.3g"));
+}
+
+}  // namespace
+
+std::string value_set_svg(const std::vector<robust::ValueSetSample>& samples, double critical_frequency,
+                          const std::string& title) {
+  const double H = 560;
+  svg::Document d(1000, H, title, 15, 22);
+  if (samples.empty()) return d.finish();
+  double vmin = INFINITY, vmax = 0.0;
+  std::vector<double> extent;
+  std::vector<std::size_t> all;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    vmin = std::min(vmin, samples[k].v);
+    vmax = std::max(vmax, samples[k].v);
+    double e = 0.0;
+    for (const cplx& z : samples[k].hull.vertices) e = std::max(e, std::abs(z));
+    extent.push_back(e);
+    all.push_back(k);
+  }
+  // Overview window: the 90th percentile of the hulls' extents (a few hulls near the
+  // nominal member's lightly damped poles are huge and would flatten the others).
+  std::vector<double> sorted = extent;
+  std::sort(sorted.begin(), sorted.end());
+  const double R = 1.1 * std::max(1.5, sorted[static_cast<std::size_t>(0.9 * static_cast<double>(sorted.size() - 1))]);
+  value_set_panel(d, 40, 60, 440, 1.0, R, samples, all, vmin, vmax, "value sets Gc(jv, Q) / Gc(jv, w0)");
+  // Zoom: the hulls within 3 % of the critical frequency, window about the origin.
+  std::vector<std::size_t> near;
+  double closest = INFINITY;
+  for (std::size_t k = 0; k < samples.size(); ++k)
+    if (std::abs(samples[k].v / critical_frequency - 1.0) <= 0.03) {
+      near.push_back(k);
+      closest = std::min(closest, std::abs(samples[k].margin));
+    }
+  if (near.empty()) near = all;
+  const double Rz = std::max(0.05, 4.0 * (std::isfinite(closest) ? closest : 0.25));
+  value_set_panel(d, 520, 60, 440, 0.0, Rz, samples, near, vmin, vmax,
+                  "zoom: origin near " + format_number(critical_frequency, "%.4g") + " rad/s");
+  // Colour scale legend.
+  for (int i = 0; i <= 10; ++i) d.line(40 + 40 * i, H - 35, 80 + 40 * i, H - 35, hue(i / 10.0), 10);
+  d.text(40, H - 14, format_number(vmin, "%.3g") + " rad/s");
+  d.text(480, H - 14, format_number(vmax, "%.3g") + " rad/s", 11, "end");
+  d.text(520, H - 30, "red cross: the origin; zero exclusion (56) holds where it is outside every hull");
+  return d.finish();
+}
+
+std::string anf_trace_svg(const estimation::Trace& t) {
+  std::vector<LineSeries> series;
+  const std::size_t n = t.estimates.empty() ? 0 : t.estimates.front().size();
+  for (std::size_t i = 0; i < n; ++i) {
+    LineSeries est{"estimate " + std::to_string(i + 1), t.time, {}, false};
+    LineSeries truth{"true " + std::to_string(i + 1), t.time, {}, false};
+    for (std::size_t k = 0; k < t.time.size(); ++k) {
+      est.y.push_back(t.estimates[k][i]);
+      truth.y.push_back(t.truth[k][i]);
+    }
+    series.push_back(std::move(est));
+    series.push_back(std::move(truth));
+  }
+  PlotAxes ax;
+  ax.title = "Frequency estimates, " + estimation::to_string(t.method) + (t.supervision ? " with" : " without") +
+             " supervision, SNR " + format_number(t.snr_db) + " dB";
+  ax.xlabel = "time (s)";
+  ax.ylabel = "frequency (rad/s)";
+  return svg_lines(ax, series);
+}
+
+Files anf_trace_plots(const estimation::CampaignResult& result) {
+  Files f;
+  for (const auto& t : result.traces) f["anf_trace_" + estimation::to_string(t.method) + ".svg"] = anf_trace_svg(t);
+  return f;
+}
+
+}  // namespace rgeso::io

@@ -1,0 +1,48 @@
+// The plots of every area, built on the SVG writer (io/svg.h): the analysis Bode plots
+// of a design, the overlays of `compare` (Figs 6-8), the value sets of `robust-check`
+// (Fig. 5) and the frequency traces of `anf` (Fig. 11-like). Each returns file name ->
+// SVG text; the app only writes them. Frequencies in rad/s, gains in dB, phases in deg.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "estimation/monte_carlo.h"
+#include "io/config.h"
+#include "io/svg.h"
+#include "robust/robust_check.h"
+#include "tuning/compare.h"
+
+namespace rgeso::io {
+
+using Files = std::map<std::string, std::string>;
+
+// The spec (52) drawn on a G_d^y magnitude panel: S_i markers at w_i, P_i markers at
+// w_i (1 -+ gamma_i), M as a dashed line over [lo, hi]. Empty without a spec.
+std::vector<BodeLimit> spec_limits(const Config& cfg, double lo, double hi);
+
+// bode_gdy.svg (with spec_limits), bode_gry.svg, bode_gnu.svg, bode_loop.svg, on the
+// points of `grid` within one decade beyond the loop's features on each side (the
+// analysis grid holds every resonance and its band, so the notches show at their true
+// depth).
+Files analysis_plots(const ClosedLoop& loop, const Config& cfg, const std::vector<double>& grid);
+
+// compare_gdy.svg (Fig. 6, with spec_limits), compare_gry.svg (Fig. 7), compare_gnu.svg
+// (Fig. 8): every observer of the comparison on the union of their analysis grids
+// within [1, 1e7] rad/s, points closer than 0.1 % merged.
+Files comparison_plots(const tuning::CompareResult& c, const Config& cfg);
+
+// value_sets.svg like Figure 5: left, the hulls at every sampled frequency (coloured by
+// frequency, blue to red) with the origin marked; right, a zoom on the origin at the
+// hulls within 3 % of the critical frequency.
+std::string value_set_svg(const std::vector<robust::ValueSetSample>& samples, double critical_frequency,
+                          const std::string& title);
+
+// The estimates and true frequencies of one traced run against time.
+std::string anf_trace_svg(const estimation::Trace& trace);
+
+// anf_trace_<method>.svg for every trace.
+Files anf_trace_plots(const estimation::CampaignResult& result);
+
+}  // namespace rgeso::io
