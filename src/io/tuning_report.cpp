@@ -119,7 +119,7 @@ std::string tuning_summary(const tuning::Result& r) {
 
 std::string tuning_markdown(const tuning::Result& r) {
   std::ostringstream o;
-  o << "## Tuning\n\nStatus: **" << tuning::to_string(r.status) << "**. " << tuning_outcome(r) << ".\n\n";
+  o << "## Tuning\n\nStatus: **" << tuning::to_string(r.status) << "**: " << tuning_outcome(r) << ".\n\n";
   o << "Global phase: " << r.global_evaluations << " evaluations (" << r.global_status << ", " << format_number(r.global_seconds, "%.3f")
     << " s); " << r.starts_tried << " Ipopt starts, " << r.iterations << " iterations, " << r.evaluations
     << " closed-loop evaluations in all, " << format_number(r.seconds, "%.3f") << " s.\n\n";

@@ -31,7 +31,7 @@ std::string tuning_outcome(const tuning::Result& r);
 // The stdout line "tuning <status>: <outcome>\n".
 std::string tuning_summary(const tuning::Result& r);
 
-// Markdown sections for report.md ("Status: **<status>**. <outcome>.").
+// Markdown sections for report.md ("Status: **<status>**: <outcome>.").
 std::string tuning_markdown(const tuning::Result& r);
 std::string comparison_markdown(const tuning::CompareResult& c);
 

@@ -1,0 +1,69 @@
+// Report text: the number formats for people, reports and CSV; the header every report
+// starts with; and the tuning status, which people read once (it was printed twice,
+// "tuning optimal: optimal: ..."), whatever the tuner's message starts with.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "io/format.h"
+#include "io/report.h"
+#include "io/tuning_report.h"
+
+namespace rgeso::io {
+namespace {
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+  return n;
+}
+
+TEST(Format, NumbersForPeopleReportsAndCsv) {
+  EXPECT_EQ(format_number(712.19), "712.19");
+  EXPECT_EQ(format_number(-10.849, "%.2f"), "-10.85");
+  EXPECT_EQ(format_number(INFINITY), "inf");
+  EXPECT_EQ(format_number(-INFINITY, "%.2f"), "-inf");
+  EXPECT_EQ(format_number(NAN, "%.2f dB"), "nan");
+  EXPECT_EQ(number_or_null(2.5), json(2.5));
+  EXPECT_TRUE(number_or_null(NAN).is_null());
+  EXPECT_TRUE(number_or_null(-INFINITY).is_null());
+  EXPECT_EQ(csv_number(1.0 / 3.0), "0.3333333333");
+  EXPECT_EQ(csv_number(-INFINITY), "-inf");
+  EXPECT_EQ(csv_number(NAN), "nan");
+}
+
+TEST(Report, HeaderKeys) {
+  const json h = report_header("margins", "configs/vcm_paper.json");
+  EXPECT_EQ(h["tool"]["name"], "rgeso-tune");
+  EXPECT_EQ(h["tool"]["version"], RGESO_VERSION_STRING);
+  EXPECT_EQ(h["command"], "margins");
+  EXPECT_EQ(h["config"], "configs/vcm_paper.json");
+  EXPECT_EQ(h.size(), 3u);
+}
+
+TEST(TuningReport, StatusAppearsOnce) {
+  for (const auto& [status, text] : {std::pair{tuning::Status::optimal, std::string("optimal")},
+                                     std::pair{tuning::Status::infeasible, std::string("infeasible")},
+                                     std::pair{tuning::Status::failed, std::string("failed")}}) {
+    tuning::Result r;
+    r.status = status;
+    // The tuner's message names its status first; another message is kept whole.
+    for (const std::string& what : {text + ": omega_o = 712.19 rad/s", std::string("omega_o = 712.19 rad/s")}) {
+      r.message = what;
+      EXPECT_EQ(tuning_outcome(r), "omega_o = 712.19 rad/s") << what;
+      const std::string line = tuning_summary(r);
+      EXPECT_EQ(line, "tuning " + text + ": omega_o = 712.19 rad/s\n");
+      const std::string md = tuning_markdown(r);
+      EXPECT_NE(md.find("Status: **" + text + "**: omega_o = 712.19 rad/s.\n"), std::string::npos) << md;
+      EXPECT_EQ(count(md, text), 1u) << md;
+    }
+  }
+  // Only a leading status word is dropped.
+  tuning::Result r;
+  r.status = tuning::Status::optimal;
+  r.message = "near-optimal: x";
+  EXPECT_EQ(tuning_outcome(r), "near-optimal: x");
+}
+
+}  // namespace
+}  // namespace rgeso::io
