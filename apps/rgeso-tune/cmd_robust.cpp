@@ -1,5 +1,5 @@
 // `rgeso-tune robust-check CONFIG [--variation F] [--sweep F1:F2:STEP]
-//                                 [--perturb F --samples K --seed S]` (docs/robust.md).
+//                                 [--perturb F --samples K --seed S] [--jobs J]` (docs/robust.md).
 // Exit 0 only when the family is robustly_stable (and, when requested, every perturbed
 // plant gives a stable loop); 1 when inconclusive or not_robust; 2 for bad input; 3 for
 // a numerical failure.
@@ -23,6 +23,7 @@ struct RobustCli {
   std::optional<double> perturb;
   std::optional<int> samples;
   std::optional<long long> seed;
+  std::optional<int> jobs;
 };
 
 std::string variation_text(double F) {
@@ -41,10 +42,12 @@ int run_robust_check(const CommonOptions& o, const RobustCli& cli) {
     throw InvalidArgument("--samples", "--samples and --seed need --perturb F");
   if (cli.samples && *cli.samples < 0) throw InvalidArgument("--samples", "must be non-negative");
   if (cli.seed && *cli.seed < 0) throw InvalidArgument("--seed", "must be non-negative");
+  if (cli.jobs && (*cli.jobs < 1 || *cli.jobs > 1024)) throw InvalidArgument("--jobs", "must be in [1, 1024], got " + std::to_string(*cli.jobs));
 
   const io::Config cfg = load_config(o.config_path);
   io::RobustSettings s = io::parse_robust_settings(cfg.robust);
   if (cli.variation) s.variation = cli.variation;
+  if (cli.jobs) s.options.jobs = *cli.jobs;
   if (!sweep.empty()) s.sweep = sweep;
   if (cli.perturb) {
     robust::PlantPerturbationOptions mc = s.perturbation.value_or(robust::PlantPerturbationOptions{});
@@ -114,6 +117,7 @@ void register_robust_check(CLI::App& app, CommonOptions& common, int& rc) {
   sub->add_option("--perturb", cli.perturb, "plant Monte Carlo: coefficients within +-F (Section 6.3)");
   sub->add_option("--samples", cli.samples, "plant Monte Carlo: number of random plants (default 1000)");
   sub->add_option("--seed", cli.seed, "plant Monte Carlo: seed (default 1)");
+  sub->add_option("--jobs", cli.jobs, "threads of the robust check (default: the cores present; results do not depend on it)");
   sub->callback([&common, &rc] {
     rc = guarded([&] {
       try {

@@ -162,7 +162,20 @@ json robust_json(const RobustResult& r) {
                        {"box_splits", r.coverage.box_splits},
                        {"max_depth", r.coverage.max_depth},
                        {"gap_count", r.coverage.gaps.size()},
-                       {"gaps", gaps}};
+                       {"gaps", gaps},
+                       {"factor_intervals", r.coverage.factor_intervals}};
+  json uncovered = json::array();
+  for (const auto& b : r.coverage.uncovered) {
+    json causes = json::array();
+    for (const auto c : b.causes) causes.push_back(robust::to_string(c));
+    uncovered.push_back(json{{"from", number_or_null(b.from)}, {"to", number_or_null(b.to)}, {"causes", causes}});
+  }
+  j["uncovered"] = uncovered;
+  if (r.worst_case)
+    j["worst_case"] = json{{"omega", r.worst_case->omega}, {"frequency", number_or_null(r.worst_case->frequency)},
+                           {"spectral_abscissa", number_or_null(r.worst_case->spectral_abscissa)}, {"source", r.worst_case->source}};
+  else
+    j["worst_case"] = nullptr;
   j["members_checked"] = r.members_checked;
   if (r.counter_example) {
     const auto& c = *r.counter_example;
@@ -364,6 +377,17 @@ std::string robust_markdown(const RobustResult& r, const std::vector<RobustResul
   o << "| coverage | [0, " << fmt("%.4g", r.coverage.low_end) << "] constant term, [" << fmt("%.4g", r.coverage.high_start)
     << ", inf) leading terms, " << r.coverage.intervals << " certified intervals, " << r.coverage.box_splits << " box splits |\n";
   o << "| members checked | " << r.members_checked << " |\n";
+  if (r.worst_case) {
+    o << "| worst-case member (" << r.worst_case->source << ") | w = (";
+    for (std::size_t i = 0; i < r.worst_case->omega.size(); ++i) o << (i ? ", " : "") << fmt("%.6g", r.worst_case->omega[i]);
+    o << ") rad/s at " << fmt("%.6g", r.worst_case->frequency) << " rad/s, max Re p = " << fmt("%.4g", r.worst_case->spectral_abscissa)
+      << " |\n";
+  }
+  for (const auto& b : r.coverage.uncovered) {
+    o << "| uncovered band | [" << fmt("%.6g", b.from) << ", " << fmt("%.6g", b.to) << "] rad/s:";
+    for (std::size_t i = 0; i < b.causes.size(); ++i) o << (i ? "," : "") << " " << robust::to_string(b.causes[i]);
+    o << " |\n";
+  }
   if (r.counter_example) {
     o << "| counter-example | w = (";
     for (std::size_t i = 0; i < r.counter_example->omega.size(); ++i) o << (i ? ", " : "") << fmt("%.6g", r.counter_example->omega[i]);

@@ -9,6 +9,9 @@
 
 #include "algebra/errors.h"
 #include "algebra/scalar_solvers.h"
+#include "robust/coverage.h"
+#include "robust/factor_bound.h"
+#include "robust/parallel.h"
 
 namespace rgeso::robust {
 
@@ -21,8 +24,19 @@ std::string to_string(Verdict v) {
   return "inconclusive";
 }
 
-namespace {
+std::string to_string(GapCause c) {
+  switch (c) {
+    case GapCause::constant_term: return "constant_term";
+    case GapCause::leading_terms: return "leading_terms";
+    case GapCause::test_budget: return "test_budget";
+    case GapCause::split_budget: return "split_budget";
+    case GapCause::box_depth: return "box_depth";
+    case GapCause::resolution: break;
+  }
+  return "resolution";
+}
 
+namespace {
 
 struct Member {
   std::vector<cplx> poles;
@@ -30,180 +44,61 @@ struct Member {
   bool stable = false;
 };
 
-struct Task {
-  double a, b;
-  FrequencyBox box;
-  int depth;
-};
-
-struct PlainSample {
-  double v, margin, tolerance, gap;
-};
-
-class Checker {
+// Pole computations of members: computed in parallel, recorded in order up to the first
+// unstable one (the counter-example), so what is recorded does not depend on the
+// thread count.
+class Members {
  public:
-  Checker(const ClosedLoop& loop, std::vector<double> nominal, const RobustOptions& opt)
-      : loop_(loop), ev_(loop, std::move(nominal)), opt_(opt) {}
+  Members(const ClosedLoop& loop, const RobustOptions& opt) : loop_(loop), opt_(opt) {}
 
-  const ValueSetEvaluator& evaluator() const { return ev_; }
-  std::size_t members_checked() const { return members_.size(); }
-  const std::optional<CounterExample>& counter_example() const { return cex_; }
-
-  // Poles of one member (cached by its frequencies); records the first unstable one.
-  const Member& member(const std::vector<double>& w, const char* source) {
-    auto it = members_.find(w);
-    if (it != members_.end()) return it->second;
+  Member compute(const std::vector<double>& w) const {
     ObserverDesign d = loop_.design();
     for (std::size_t i = 0; i < w.size(); ++i) d.resonances[i].omega = w[i];
     const ClosedLoopPoles p = closed_loop_poles(ClosedLoop(loop_.structure(), d), opt_.poles);
-    Member m{p.poles, p.spectral_abscissa, p.stable};
-    if (!m.stable && !cex_) cex_ = CounterExample{w, p.poles, p.spectral_abscissa, source};
-    return members_.emplace(w, std::move(m)).first->second;
+    return {p.poles, p.spectral_abscissa, p.stable};
   }
 
-  // Certifies [0, inf) for `box`; fills coverage and the plain-hull samples.
-  void cover(const FrequencyBox& box, Coverage& cov, std::vector<PlainSample>& plain) {
-    const std::size_t K = box.vertex_count();
-    std::vector<Polynomial> polys;
-    polys.reserve(K + 1);
-    for (std::size_t k = 0; k < K; ++k) polys.push_back(ev_.polynomial(box.vertex(k)));
-    const Polynomial g0 = ev_.polynomial(ev_.nominal());
-    polys.push_back(g0);
-    cov.low_end = constant_term_bound(polys);
-    double start = 1.0;
-    for (const cplx& p : nominal().poles) start = std::max(start, std::abs(p));
-    for (double h : box.hi) start = std::max(start, h);
-    cov.high_start = leading_term_bound(g0, polys, start);
-    if (!(cov.low_end > 0.0)) cov.gaps.push_back({0.0, 0.0});
-    if (!std::isfinite(cov.high_start)) cov.gaps.push_back({start, INFINITY});
-    const double lo = cov.low_end > 0.0 ? cov.low_end : 1e-6 * start;
-    const double hi = std::isfinite(cov.high_start) ? cov.high_start : start;
-    std::vector<double> grid;
-    const double decades = std::log10(hi / lo);
-    const int n = std::max(2, static_cast<int>(std::ceil(decades * opt_.points_per_decade)) + 1);
-    for (int i = 0; i < n; ++i) grid.push_back(lo * std::pow(hi / lo, static_cast<double>(i) / (n - 1)));
-    grid.front() = lo;
-    grid.back() = hi;
-    auto add = [&](double v) {
-      if (v > lo && v < hi) grid.push_back(v);
-    };
-    for (std::size_t i = 0; i < box.size(); ++i) {
-      add(box.lo[i]);
-      add(box.hi[i]);
-      add(ev_.nominal()[i]);
-    }
-    for (const cplx& p : nominal().poles) add(std::abs(p.imag()));
-    std::sort(grid.begin(), grid.end());
-    grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
-
-    std::vector<Task> stack;
-    for (std::size_t i = grid.size() - 1; i > 0; --i) stack.push_back({grid[i - 1], grid[i], box, 0});
-    while (!stack.empty()) {
-      if (cex_) return;  // a counter-example ends the certification attempt
-      Task t = std::move(stack.back());
-      stack.pop_back();
-      if (cov.tests >= static_cast<std::size_t>(opt_.max_tests)) {
-        cov.gaps.push_back({t.a, t.b});
-        continue;
-      }
-      ++cov.tests;
-      const double c = 0.5 * (t.a + t.b), h = 0.5 * (t.b - t.a);
-      const VertexValues vals = ev_.vertex_values(c, t.box);
-      const Hull hull = convex_hull(vals.value);
-      const OriginMargin om = origin_margin(hull);
-      double tol = 0.0;
-      for (double e : vals.error) tol = std::max(tol, e);
-      tol *= opt_.error_safety;
-      if (t.depth == 0) plain.push_back({c, om.margin, tol, largest_angular_gap(vals.value)});
-      if (!(om.margin > tol)) {
-        // The hull at c contains (or touches) the origin: only a smaller box can help.
-        if (cov.box_splits < opt_.max_box_splits && t.depth < opt_.max_box_depth) {
-          const std::size_t dim = split_dimension(vals.value, t.box.size());
-          auto halves = t.box.split(dim);
-          ++cov.box_splits;
-          cov.max_depth = std::max(cov.max_depth, t.depth + 1);
-          stack.push_back({t.a, t.b, std::move(halves.second), t.depth + 1});
-          stack.push_back({t.a, t.b, std::move(halves.first), t.depth + 1});
-        } else {
-          if (t.depth > 0) (void)member(t.box.centre(), "refinement");
-          cov.gaps.push_back({t.a, t.b});
-        }
-        continue;
-      }
-      // Continuity bound on [a, b], for the direction u that separates the hull at c by
-      // om.margin: for each v, min over the box of Re(conj(u) F(v, .)) is attained at a
-      // vertex (multilinear), so it suffices that every vertex keeps Re(conj(u) F_k) > 0.
-      // Two bounds per vertex, the better one counts (l = log F_k, |l'| <= L1, |l''| <= L2
-      // from the poles of the vertex and the nominal member):
-      //  first order:  |F_k(v) - F_k(c)| <= |F_k(c)| (exp(L1 h) - 1);
-      //  second order: the chord through a and b, with |F_k''| <= |F_k(c)| e^(L1 h) (L1^2 + L2)
-      //                and the interpolation error h^2/2 max|g''|.
-      bool pass = true;
-      if (h > 0.0) {
-        const cplx u = om.nearest / std::abs(om.nearest);
-        const double rt = opt_.poles.cross_check_tolerance;  // the poles are trusted to this (relative)
-        const double s1 = log_derivative_bound(nominal().poles, t.a, t.b, rt);
-        const double s2 = second_log_derivative_bound(nominal().poles, t.a, t.b, rt);
-        VertexValues va, vb;
-        bool ends = false;
-        for (std::size_t k = 0; k < vals.value.size() && pass; ++k) {
-          const Member& m = member(t.box.vertex(k), t.depth == 0 ? "vertex" : "refinement");
-          if (cex_) return;
-          const double l1 = s1 + log_derivative_bound(m.poles, t.a, t.b, rt);
-          const double fc = std::abs(vals.value[k]);
-          const double e = opt_.error_safety * vals.error[k];
-          const double first = (std::conj(u) * vals.value[k]).real() - fc * std::expm1(l1 * h) - e;
-          if (first > 0.0) continue;
-          if (!ends) {
-            va = ev_.vertex_values(t.a, t.box);
-            vb = ev_.vertex_values(t.b, t.box);
-            ends = true;
-          }
-          const double l2 = s2 + second_log_derivative_bound(m.poles, t.a, t.b, rt);
-          const double ga = (std::conj(u) * va.value[k]).real() - opt_.error_safety * va.error[k];
-          const double gb = (std::conj(u) * vb.value[k]).real() - opt_.error_safety * vb.error[k];
-          const double second = std::min(ga, gb) - 0.5 * h * h * fc * std::exp(l1 * h) * (l1 * l1 + l2);
-          if (!(second > 0.0)) pass = false;
-        }
-      }
-      if (pass) {
-        ++cov.intervals;
-        continue;
-      }
-      if (t.b - t.a > opt_.min_interval_rel * c) {
-        stack.push_back({c, t.b, t.box, t.depth});
-        stack.push_back({t.a, c, std::move(t.box), t.depth});
-      } else {
-        cov.gaps.push_back({t.a, t.b});
-      }
-    }
-    cov.certified = cov.gaps.empty();
+  // Checks `ws` (those not yet known), stopping at the first unstable one.
+  void check(const std::vector<std::vector<double>>& ws, const char* source) {
+    if (cex_) return;
+    std::vector<std::size_t> todo;
+    for (std::size_t i = 0; i < ws.size(); ++i)
+      if (!known_.count(ws[i])) todo.push_back(i);
+    std::vector<Member> m(todo.size());
+    parallel_for(todo.size(), opt_.jobs, [&](std::size_t i) { m[i] = compute(ws[todo[i]]); });
+    for (std::size_t i = 0; i < todo.size() && !cex_; ++i) record(ws[todo[i]], std::move(m[i]), source);
   }
 
-  const Member& nominal() { return member(ev_.nominal(), "nominal"); }
+  // One member (sequential searches); returns its spectral abscissa.
+  double check_one(const std::vector<double>& w, const char* source) {
+    auto it = known_.find(w);
+    if (it != known_.end()) return it->second.abscissa;
+    Member m = compute(w);
+    const double a = m.abscissa;
+    record(w, std::move(m), source);
+    return a;
+  }
+
+  const Member& at(const std::vector<double>& w) const { return known_.at(w); }
+  std::vector<double> least_stable() const {
+    auto it = std::max_element(known_.begin(), known_.end(),
+                               [](const auto& x, const auto& y) { return x.second.abscissa < y.second.abscissa; });
+    return it->first;
+  }
+  std::size_t size() const { return known_.size(); }
+  const std::optional<CounterExample>& counter_example() const { return cex_; }
 
  private:
-  // The dimension along which the vertex values spread most (largest |F_k - F_k'| over
-  // vertex pairs that differ in that bit).
-  static std::size_t split_dimension(const std::vector<cplx>& f, std::size_t N) {
-    std::size_t best = 0;
-    double spread = -1.0;
-    for (std::size_t i = 0; i < N; ++i) {
-      double s = 0.0;
-      for (std::size_t k = 0; k < f.size(); ++k)
-        if (!((k >> i) & 1u)) s = std::max(s, std::abs(f[k] - f[k | (std::size_t{1} << i)]));
-      if (s > spread) {
-        spread = s;
-        best = i;
-      }
-    }
-    return best;
+  void record(const std::vector<double>& w, Member m, const char* source) {
+    // A witness needs a pole in the closed right half-plane; a member that is stable
+    // only within the stability tolerance is not certified, but not a witness either.
+    if (!m.stable && m.abscissa >= 0.0 && !cex_) cex_ = CounterExample{w, m.poles, m.abscissa, source};
+    known_.emplace(w, std::move(m));
   }
 
   const ClosedLoop& loop_;
-  ValueSetEvaluator ev_;
-  RobustOptions opt_;
-  std::map<std::vector<double>, Member> members_;
+  const RobustOptions& opt_;
+  std::map<std::vector<double>, Member> known_;
   std::optional<CounterExample> cex_;
 };
 
@@ -252,6 +147,230 @@ std::pair<double, double> refine_min(const std::vector<double>& v, const std::ve
   return {best_v, best};
 }
 
+std::vector<std::vector<double>> vertices_of(const FrequencyBox& box) {
+  std::vector<std::vector<double>> out;
+  for (std::size_t k = 0; k < box.vertex_count(); ++k) out.push_back(box.vertex(k));
+  return out;
+}
+
+// The seeded uniformly random members of the counter-example search.
+std::vector<std::vector<double>> random_members(const FrequencyBox& box, const RobustOptions& opt) {
+  std::mt19937_64 rng(opt.seed);
+  std::vector<std::vector<double>> out;
+  for (int s = 0; s < opt.random_members; ++s) {
+    std::vector<double> w(box.size());
+    for (std::size_t i = 0; i < box.size(); ++i) w[i] = std::uniform_real_distribution<double>(box.lo[i], box.hi[i])(rng);
+    out.push_back(std::move(w));
+  }
+  return out;
+}
+
+// Invariant degree (56): Rd, Rn are monic, so every member's leading coefficient is that
+// of Cd (+ Cn when of equal degree); checked on the vertices.
+bool invariant_degree(const ValueSetEvaluator& ev, const FrequencyBox& box) {
+  const Polynomial g0 = ev.polynomial(ev.nominal());
+  bool same = g0.degree() >= 0;
+  for (std::size_t k = 0; k < box.vertex_count(); ++k) {
+    const Polynomial p = ev.polynomial(box.vertex(k));
+    if (p.degree() != g0.degree() || std::abs(p.leading() - g0.leading()) > 1e-12 * std::abs(g0.leading())) same = false;
+  }
+  return same;
+}
+
+// The plain single-hull diagnostics over the sampled frequencies, refined by Brent.
+void plain_diagnostics(RobustResult& r, const std::vector<PlainSample>& plain, const ValueSetEvaluator& ev,
+                       const FrequencyBox& box, const RobustOptions& opt) {
+  std::vector<double> v, m, g;
+  for (const auto& p : plain) {
+    v.push_back(p.v);
+    m.push_back(p.margin);
+    g.push_back(p.gap);
+  }
+  auto margin_at = [&](double x) { return origin_margin(convex_hull(ev.vertex_values(x, box).value)).margin; };
+  auto gap_at = [&](double x) { return largest_angular_gap(ev.vertex_values(x, box).value); };
+  std::tie(r.critical_frequency, r.min_margin) = refine_min(v, m, margin_at);
+  std::tie(r.angular_gap_frequency, r.min_angular_gap) = refine_min(v, g, gap_at);
+  const VertexValues at = ev.vertex_values(r.critical_frequency, box);
+  r.tolerance = opt.error_safety * *std::max_element(at.error.begin(), at.error.end());
+  r.plain_hull_sufficient = std::all_of(plain.begin(), plain.end(), [](const PlainSample& p) { return p.margin > p.tolerance; });
+}
+
+// H = -1 solved for t_k with the other resonances at w (Möbius in t_k): the member whose
+// Gc(jv) is closest to zero along w_k; q_k = v (t + v) clipped to [lo, hi].
+double closest_along(const ClosedLoop& loop, const std::vector<double>& w, std::size_t k, double v, double lo, double hi) {
+  const auto& res = loop.design().resonances;
+  cplx rest = loop.cd_polynomial().at_jw(v) / loop.cn_polynomial().at_jw(v);
+  for (std::size_t j = 0; j < w.size(); ++j) {
+    if (j == k) continue;
+    const double t = (w[j] * w[j] - v * v) / v;
+    rest *= cplx(t, res[j].zeta_d) / cplx(t, res[j].zeta_n);
+  }
+  const cplx t = cplx(0.0, -1.0) * (res[k].zeta_d * rest + res[k].zeta_n) / (rest + 1.0);
+  const double q = v * (t.real() + v);
+  if (!std::isfinite(q)) return 0.5 * (lo + hi);
+  return std::clamp(std::sqrt(std::max(q, 0.0)), lo, hi);
+}
+
+// Local search for an unstable member in the box of an uncovered piece: the start with
+// the largest spectral abscissa among the box centre and, per resonance, the member
+// closest to zero at the piece's frequency; then coordinate sweeps (a 9-point scan and
+// golden-section refinement per resonance) maximising the spectral abscissa.
+void search_witness(const ClosedLoop& loop, Members& mem, const Gap& g, const std::vector<double>* start = nullptr) {
+  const FrequencyBox& box = g.box;
+  const double v = std::isfinite(g.b) ? 0.5 * (g.a + g.b) : g.a;
+  std::vector<double> best = start ? *start : box.centre();
+  double fbest = mem.check_one(best, "search");
+  for (std::size_t k = 0; k < box.size() && !mem.counter_example() && v > 0.0; ++k) {
+    std::vector<double> w = box.centre();
+    w[k] = closest_along(loop, w, k, v, box.lo[k], box.hi[k]);
+    const double f = mem.check_one(w, "search");
+    if (f > fbest) {
+      fbest = f;
+      best = w;
+    }
+  }
+  for (int sweep = 0; sweep < 3 && !mem.counter_example(); ++sweep)
+    for (std::size_t k = 0; k < box.size() && !mem.counter_example(); ++k) {
+      if (!(box.hi[k] > box.lo[k])) continue;
+      auto f = [&](double x) {
+        std::vector<double> w = best;
+        w[k] = x;
+        return mem.check_one(w, "search");
+      };
+      const int n = 9;
+      double xb = best[k], fb = fbest, step = (box.hi[k] - box.lo[k]) / (n - 1);
+      for (int i = 0; i < n && !mem.counter_example(); ++i) {
+        const double x = box.lo[k] + i * step, y = f(x);
+        if (y > fb) {
+          fb = y;
+          xb = x;
+        }
+      }
+      double lo = std::max(box.lo[k], xb - step), hi = std::min(box.hi[k], xb + step);
+      const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
+      for (int it = 0; it < 30 && !mem.counter_example() && hi - lo > 1e-9 * hi; ++it) {
+        const double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
+        const double y1 = f(x1), y2 = f(x2);
+        if (y1 > fb) {
+          fb = y1;
+          xb = x1;
+        }
+        if (y2 > fb) {
+          fb = y2;
+          xb = x2;
+        }
+        (y1 > y2 ? hi : lo) = y1 > y2 ? x2 : x1;
+      }
+      best[k] = xb;
+      fbest = fb;
+    }
+}
+
+// Up to four uncovered pieces to search, the most localised first: pieces where the
+// refinement itself stopped (depth or resolution) before those a budget cut off, then
+// the narrowest boxes; at most one per 1 % of frequency.
+std::vector<Gap> search_targets(std::vector<Gap> gaps) {
+  auto volume = [](const Gap& g) {
+    double vol = 1.0;
+    for (std::size_t i = 0; i < g.box.size(); ++i) vol *= (g.box.hi[i] - g.box.lo[i]) / g.box.hi[i];
+    return vol;
+  };
+  auto budget = [](const Gap& g) { return g.cause == GapCause::test_budget || g.cause == GapCause::split_budget; };
+  std::stable_sort(gaps.begin(), gaps.end(), [&](const Gap& x, const Gap& y) {
+    if (budget(x) != budget(y)) return !budget(x);
+    return volume(x) < volume(y);
+  });
+  std::vector<Gap> out;
+  for (const Gap& g : gaps) {
+    if (out.size() >= 4) break;
+    if (g.box.size() == 0 || !std::isfinite(g.b)) continue;
+    bool near = false;
+    for (const Gap& o : out) near = near || std::abs(0.5 * (g.a + g.b) - 0.5 * (o.a + o.b)) <= 0.01 * g.b;
+    if (!near) out.push_back(g);
+  }
+  return out;
+}
+
+std::string omega_text(const std::vector<double>& w) {
+  std::string s = "(";
+  for (std::size_t i = 0; i < w.size(); ++i) s += (i ? ", " : "") + format_value(w[i]);
+  return s + ")";
+}
+
+std::string cause_text(GapCause c, const RobustOptions& opt) {
+  switch (c) {
+    case GapCause::constant_term: return "the constant terms of the vertices do not share a sign";
+    case GapCause::leading_terms: return "the leading-term bound does not close";
+    case GapCause::test_budget: return "the test budget (max_tests " + std::to_string(opt.max_tests) + ") ran out";
+    case GapCause::split_budget:
+      return opt.max_box_splits == 0 ? "the plain hull holds the origin and box splitting is off (max_box_splits 0)"
+                                     : "the box-split budget (max_box_splits " + std::to_string(opt.max_box_splits) + ") ran out";
+    case GapCause::box_depth: return "boxes reached max_box_depth " + std::to_string(opt.max_box_depth);
+    case GapCause::resolution: break;
+  }
+  return "intervals reached the resolution min_interval_rel " + format_value(opt.min_interval_rel);
+}
+
+void decide(RobustResult& r, const RobustOptions& opt) {
+  if (r.counter_example) {
+    r.verdict = Verdict::not_robust;
+    r.reason = "the " + r.counter_example->source + " member with w = " + omega_text(r.counter_example->omega) +
+               " rad/s has a closed-loop pole with Re = " + format_value(r.counter_example->spectral_abscissa);
+  } else if (!r.nominal_stable) {
+    r.verdict = Verdict::inconclusive;
+    r.reason = "the nominal member is stable only within the stability tolerance (max Re p = " +
+               format_value(r.nominal_spectral_abscissa) + "), so (56) has no stable member to start from";
+  } else if (!r.invariant_degree) {
+    r.verdict = Verdict::inconclusive;
+    r.reason = "the degree of Gc(s, w) is not invariant over the box, so zero exclusion (56) does not apply";
+  } else if (!r.coverage.certified) {
+    r.verdict = Verdict::inconclusive;
+    std::ostringstream o;
+    o << "zero exclusion could not be certified on " << r.coverage.uncovered.size() << " frequency band(s)";
+    if (!r.coverage.uncovered.empty()) {
+      const UncoveredBand& b = r.coverage.uncovered.front();
+      o << ", first [" << format_value(b.from) << ", " << format_value(b.to) << "] rad/s, where ";
+      for (std::size_t i = 0; i < b.causes.size(); ++i) o << (i ? "; " : "") << cause_text(b.causes[i], opt);
+    }
+    o << " (box splits " << r.coverage.box_splits << " of " << opt.max_box_splits << ", tests " << r.coverage.tests << " of "
+      << opt.max_tests << "); no unstable member was found";
+    r.reason = o.str();
+  } else {
+    r.verdict = Verdict::robustly_stable;
+    r.reason = r.plain_hull_sufficient
+                   ? "the origin is outside every value-set hull (57) on a certified cover of [0, inf)"
+                   : "zero exclusion is certified on a cover of [0, inf) by the factor bound and the refined value-set hulls (" +
+                         std::to_string(r.coverage.box_splits) + " box splits; the single hull fails near " +
+                         format_value(r.critical_frequency) + " rad/s)";
+  }
+}
+
+// The counter-example, or the vertex whose value is nearest the origin (in the
+// separating direction of the plain hull) at the critical frequency.
+std::optional<WorstCaseMember> worst_case(const RobustResult& r, const Members& mem, const ValueSetEvaluator& ev,
+                                          const FrequencyBox& box) {
+  if (r.counter_example) {
+    const CounterExample& c = *r.counter_example;
+    WorstCaseMember w{c.omega, 0.0, c.spectral_abscissa, "counter_example"};
+    double re = -INFINITY;
+    for (const cplx& p : c.poles)
+      if (p.real() > re) {
+        re = p.real();
+        w.frequency = std::abs(p.imag());
+      }
+    return w;
+  }
+  if (box.size() == 0 || !(r.critical_frequency > 0.0)) return std::nullopt;
+  const VertexValues vals = ev.vertex_values(r.critical_frequency, box);
+  const OriginMargin om = origin_margin(convex_hull(vals.value));
+  const cplx u = std::abs(om.nearest) > 0.0 ? om.nearest / std::abs(om.nearest) : cplx(1.0);
+  std::size_t k = 0;
+  for (std::size_t i = 1; i < vals.value.size(); ++i)
+    if ((std::conj(u) * vals.value[i]).real() < (std::conj(u) * vals.value[k]).real()) k = i;
+  const std::vector<double> w = box.vertex(k);
+  return WorstCaseMember{w, r.critical_frequency, mem.at(w).abscissa, "critical_vertex"};
+}
+
 }  // namespace
 
 void RobustOptions::validate() const {
@@ -270,6 +389,7 @@ void RobustOptions::validate() const {
   if (!(variation_max > 0.0 && variation_max < 1.0))
     throw InvalidArgument("variation_max", "must be in (0, 1), got " + format_value(variation_max));
   if (!(poles.stability_tolerance >= 0.0)) throw InvalidArgument("poles/stability_tolerance", "must be non-negative");
+  if (jobs < 0 || jobs > 1024) throw InvalidArgument("jobs", "must be in [0, 1024] (0: the cores present), got " + std::to_string(jobs));
 }
 
 std::vector<Disturbance> with_variation(const std::vector<Disturbance>& d, double F) {
@@ -282,6 +402,29 @@ std::vector<Disturbance> with_variation(const std::vector<Disturbance>& d, doubl
   return out;
 }
 
+namespace {
+
+// certified_variation with the bracket this check already gives: a certified symmetric
+// box is a known lower end, a counter-example's relative distance from nominal a known
+// upper end.
+VariationResult bracketed_variation(const ClosedLoop& loop, const std::vector<Disturbance>& disturbances, const RobustResult& r,
+                                    const RobustOptions& opt) {
+  if (!r.nominal_stable) return {};
+  double good = 0.0, bad = -1.0;
+  bool symmetric = true;
+  for (const auto& d : disturbances)
+    symmetric = symmetric && std::abs((d.frequency - d.min) - (d.max - d.frequency)) <= 1e-12 * d.frequency;
+  if (r.verdict == Verdict::robustly_stable) good = symmetric ? r.variation : 0.0;
+  if (r.counter_example) {
+    bad = 0.0;
+    for (std::size_t i = 0; i < disturbances.size(); ++i)
+      bad = std::max(bad, std::abs(r.counter_example->omega[i] / disturbances[i].frequency - 1.0));
+  }
+  return certified_variation(loop, nominal_of(disturbances), opt, std::min(good, opt.variation_max), bad);
+}
+
+}  // namespace
+
 RobustResult check_family(const ClosedLoop& loop, const std::vector<Disturbance>& disturbances, const RobustOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   opt.validate();
@@ -292,112 +435,56 @@ RobustResult check_family(const ClosedLoop& loop, const std::vector<Disturbance>
     r.variation = std::max({r.variation, (d.frequency - d.min) / d.frequency, (d.max - d.frequency) / d.frequency});
   r.variation = std::round(r.variation * 1e12) / 1e12;  // f (1 -+ F) round trip: report F, not its rounding
   const FrequencyBox box = box_of(disturbances);
-  Checker ck(loop, nominal_of(disturbances), opt);
+  const ValueSetEvaluator ev(loop, nominal_of(disturbances));
+  Members mem(loop, opt);
 
-  // A stable member (56): the nominal one.
-  const Member& nom = ck.nominal();
-  r.nominal_stable = nom.stable;
-  r.nominal_spectral_abscissa = nom.abscissa;
-  // Invariant degree (56): Rd, Rn are monic, so every member's leading coefficient is
-  // that of Cd (+ Cn when of equal degree); checked on the vertices.
-  const Polynomial g0 = ck.evaluator().polynomial(ck.evaluator().nominal());
-  r.invariant_degree = g0.degree() >= 0;
-  for (std::size_t k = 0; k < box.vertex_count(); ++k) {
-    const Polynomial p = ck.evaluator().polynomial(box.vertex(k));
-    if (p.degree() != g0.degree() || std::abs(p.leading() - g0.leading()) > 1e-12 * std::abs(g0.leading()))
-      r.invariant_degree = false;
-  }
+  // The hypotheses of (56): a stable member (the nominal one) and invariant degree.
+  mem.check({ev.nominal()}, "nominal");
+  r.nominal_stable = mem.at(ev.nominal()).stable;
+  r.nominal_spectral_abscissa = mem.at(ev.nominal()).abscissa;
+  r.invariant_degree = invariant_degree(ev, box);
   // Counter-example search: every vertex, then seeded random members.
-  if (!ck.counter_example())
-    for (std::size_t k = 0; k < box.vertex_count() && !ck.counter_example(); ++k) (void)ck.member(box.vertex(k), "vertex");
-  std::mt19937_64 rng(opt.seed);
-  for (int s = 0; s < opt.random_members && !ck.counter_example(); ++s) {
-    std::vector<double> w(box.size());
-    for (std::size_t i = 0; i < box.size(); ++i) w[i] = std::uniform_real_distribution<double>(box.lo[i], box.hi[i])(rng);
-    (void)ck.member(w, "random");
-  }
+  const std::vector<std::vector<double>> vertices = vertices_of(box);
+  mem.check(vertices, "vertex");
+  mem.check(random_members(box, opt), "random");
 
-  std::vector<PlainSample> plain;
-  if (!ck.counter_example()) {
+  if (!mem.counter_example()) {
     if (box.size() == 0) {
       // GESO or no resonance: the family is the nominal member alone.
       r.coverage.low_end = INFINITY;
       r.coverage.high_start = 0.0;
       r.coverage.certified = true;
+      r.min_margin = INFINITY;
+      r.min_angular_gap = 2.0 * M_PI;
+      r.plain_hull_sufficient = true;
     } else {
-      ck.cover(box, r.coverage, plain);
+      const FactorBound factor(loop);
+      std::vector<std::vector<cplx>> vertex_poles;
+      for (const auto& w : vertices) vertex_poles.push_back(mem.at(w).poles);
+      const CoverResult c = cover({ev, factor, box, mem.at(ev.nominal()).poles, vertex_poles, opt});
+      r.coverage = c.coverage;
+      if (!c.plain.empty()) plain_diagnostics(r, c.plain, ev, box, opt);
+      if (opt.witness_search && !r.coverage.certified) {
+        for (const Gap& g : search_targets(c.gaps)) {
+          if (mem.counter_example()) break;
+          search_witness(loop, mem, g);
+        }
+        // Then over the whole box from the least stable member met so far.
+        if (!mem.counter_example()) {
+          const std::vector<double> start = mem.least_stable();
+          search_witness(loop, mem, {r.coverage.low_end, r.coverage.low_end, GapCause::resolution, box}, &start);
+        }
+      }
     }
   }
-  if (!plain.empty()) {
-    std::sort(plain.begin(), plain.end(), [](const PlainSample& a, const PlainSample& b) { return a.v < b.v; });
-    std::vector<double> v, m, g;
-    for (const auto& p : plain) {
-      v.push_back(p.v);
-      m.push_back(p.margin);
-      g.push_back(p.gap);
-    }
-    const ValueSetEvaluator& ev = ck.evaluator();
-    auto margin_at = [&](double x) { return origin_margin(convex_hull(ev.vertex_values(x, box).value)).margin; };
-    auto gap_at = [&](double x) { return largest_angular_gap(ev.vertex_values(x, box).value); };
-    std::tie(r.critical_frequency, r.min_margin) = refine_min(v, m, margin_at);
-    std::tie(r.angular_gap_frequency, r.min_angular_gap) = refine_min(v, g, gap_at);
-    const VertexValues at = ev.vertex_values(r.critical_frequency, box);
-    r.tolerance = opt.error_safety * *std::max_element(at.error.begin(), at.error.end());
-    r.plain_hull_sufficient = std::all_of(plain.begin(), plain.end(), [](const PlainSample& p) { return p.margin > p.tolerance; });
-  } else if (box.size() == 0) {
-    r.min_margin = INFINITY;
-    r.min_angular_gap = 2.0 * M_PI;
-    r.plain_hull_sufficient = true;
-  }
-  r.members_checked = ck.members_checked();
-  r.counter_example = ck.counter_example();
-
-  if (r.counter_example) {
-    r.verdict = Verdict::not_robust;
-    r.reason = "the " + r.counter_example->source + " member with w = (";
-    for (std::size_t i = 0; i < r.counter_example->omega.size(); ++i)
-      r.reason += (i ? ", " : "") + format_value(r.counter_example->omega[i]);
-    r.reason += ") rad/s has a closed-loop pole with Re = " + format_value(r.counter_example->spectral_abscissa);
-  } else if (!r.invariant_degree) {
-    r.verdict = Verdict::inconclusive;
-    r.reason = "the degree of Gc(s, w) is not invariant over the box, so zero exclusion (56) does not apply";
-  } else if (!r.coverage.certified) {
-    r.verdict = Verdict::inconclusive;
-    std::ostringstream o;
-    o << "zero exclusion could not be certified on " << r.coverage.gaps.size() << " frequency interval(s)";
-    if (!r.coverage.gaps.empty())
-      o << ", first [" << format_value(r.coverage.gaps.front().first) << ", " << format_value(r.coverage.gaps.front().second) << "] rad/s";
-    o << " (box splits " << r.coverage.box_splits << " of " << opt.max_box_splits << ", tests " << r.coverage.tests << ")";
-    r.reason = o.str();
-  } else {
-    r.verdict = Verdict::robustly_stable;
-    r.reason = r.plain_hull_sufficient
-                   ? "the origin is outside every value-set hull (57) on a certified cover of [0, inf)"
-                   : "the origin is outside the union of the refined value-set hulls on a certified cover of [0, inf) (" +
-                         std::to_string(r.coverage.box_splits) + " box splits; the single hull fails near " +
-                         format_value(r.critical_frequency) + " rad/s)";
-  }
-
+  r.members_checked = mem.size();
+  r.counter_example = mem.counter_example();
+  decide(r, opt);
+  r.worst_case = worst_case(r, mem, ev, box);
   if (opt.certify_variation && box.size() > 0) {
-    // A certified symmetric box is a known lower end; a counter-example's relative
-    // distance from nominal is a known upper end.
-    double good = 0.0, bad = -1.0;
-    bool symmetric = true;
-    for (const auto& d : disturbances)
-      symmetric = symmetric && std::abs((d.frequency - d.min) - (d.max - d.frequency)) <= 1e-12 * d.frequency;
-    if (r.verdict == Verdict::robustly_stable) good = symmetric ? r.variation : 0.0;
-    if (r.counter_example) {
-      bad = 0.0;
-      for (std::size_t i = 0; i < disturbances.size(); ++i)
-        bad = std::max(bad, std::abs(r.counter_example->omega[i] / disturbances[i].frequency - 1.0));
-    }
-    if (!r.nominal_stable) {
-      r.certified_variation = 0.0;
-    } else {
-      const VariationResult cv = certified_variation(loop, nominal_of(disturbances), opt, std::min(good, opt.variation_max), bad);
-      r.certified_variation = cv.value;
-      r.certified_variation_probes = cv.probes;
-    }
+    const VariationResult cv = bracketed_variation(loop, disturbances, r, opt);
+    r.certified_variation = cv.value;
+    r.certified_variation_probes = cv.probes;
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
@@ -409,6 +496,11 @@ VariationResult certified_variation(const ClosedLoop& loop, const std::vector<do
   RobustOptions probe = opt;
   probe.certify_variation = false;
   probe.random_members = 0;  // certification is a proof; sampling adds nothing to it
+  probe.witness_search = false;
+  // Each probe gets a hundredth of the check's budgets: a family that needs more counts
+  // as not certified at that F, which keeps the result a certified lower bound.
+  probe.max_tests = std::max(1000, opt.max_tests / 100);
+  probe.max_box_splits = opt.max_box_splits == 0 ? 0 : std::max(100, opt.max_box_splits / 100);
   std::vector<Disturbance> base;
   for (double w : nominal) base.push_back({w, w, w});
   VariationResult out;

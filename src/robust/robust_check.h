@@ -28,9 +28,9 @@ std::string to_string(Verdict v);
 
 struct RobustOptions {
   int points_per_decade = 30;        // initial log-spaced frequency grid on [v_lo, v_hi] (refined where needed)
-  int max_box_splits = 20000;        // budget of box bisections for one check; 0 = the plain single-hull test (57)
+  int max_box_splits = 20000;        // budget of box bisections for one check; 0 = the plain single-hull test (57) alone
   int max_tests = 200000;            // budget of (frequency interval, box) tests for one check
-  int max_box_depth = 30;            // bisections of one box at most
+  int max_box_depth = 30;            // bisections of one box along one resonance at most
   double min_interval_rel = 1e-9;    // frequency intervals narrower than this times v are not split further
   double error_safety = 8.0;         // multiplier on the rounding-error estimate that sets the hull tolerance
   int random_members = 256;          // seeded uniformly random members of the box checked for stability
@@ -39,6 +39,8 @@ struct RobustOptions {
   double variation_resolution = 0.005;  // bisection stops when the bracket is this narrow
   double variation_max = 0.95;       // largest F tried
   PoleOptions poles;                 // stability tolerance and cross-check of every pole computation
+  int jobs = 0;                      // threads (0 = the cores present); results do not depend on it
+  bool witness_search = true;        // search the uncovered bands for an unstable member (local search)
 
   // Throws InvalidArgument naming the field, its value and the rule.
   void validate() const;
@@ -49,7 +51,24 @@ struct CounterExample {
   std::vector<double> omega;   // its resonance frequencies, rad/s
   std::vector<cplx> poles;     // closed_loop_poles of that member
   double spectral_abscissa = 0.0;
-  std::string source;          // nominal | vertex | random | refinement
+  std::string source;          // nominal | vertex | random | search
+};
+
+// Why a frequency band stayed uncovered (docs/robust.md, "Budget rule").
+enum class GapCause {
+  constant_term,   // [0, v_lo]: the constant terms of the vertices do not share a sign
+  leading_terms,   // [v_hi, inf): the leading-term bound never drops below 1/2
+  test_budget,     // max_tests interval-box tests used up
+  split_budget,    // max_box_splits box bisections used up (0: the plain hull test)
+  box_depth,       // max_box_depth bisections of one box along every resonance that could help
+  resolution,      // the interval is narrower than min_interval_rel times its frequency
+};
+std::string to_string(GapCause c);
+
+// Adjacent uncovered intervals merged into one band, with every cause met in it.
+struct UncoveredBand {
+  double from = 0.0, to = 0.0;      // rad/s
+  std::vector<GapCause> causes;     // distinct, in the order met
 };
 
 struct Coverage {
@@ -60,7 +79,21 @@ struct Coverage {
   int box_splits = 0;          // box bisections used
   int max_depth = 0;           // deepest box bisection
   bool certified = false;      // the whole of [0, inf) is covered
+  std::size_t factor_intervals = 0;  // of `intervals`: certified by the factor bound (the rest by a hull)
   std::vector<std::pair<double, double>> gaps;  // frequency intervals that could not be certified
+  std::vector<GapCause> gap_causes;  // why, one per gap
+  std::vector<UncoveredBand> uncovered;  // the gaps merged into bands
+};
+
+// The member of the family closest to instability that the check met, as MATLAB's
+// robstab reports wcu: the counter-example when there is one, else the critical vertex
+// (the vertex value nearest the origin, in the separating direction, at the critical
+// frequency of the plain hull).
+struct WorstCaseMember {
+  std::vector<double> omega;        // its resonance frequencies, rad/s
+  double frequency = 0.0;           // rad/s: |Im| of its rightmost pole (counter-example) or the critical frequency
+  double spectral_abscissa = 0.0;   // max Re of its closed-loop poles
+  std::string source;               // counter_example | critical_vertex
 };
 
 struct RobustResult {
@@ -82,6 +115,7 @@ struct RobustResult {
   Coverage coverage;
   std::size_t members_checked = 0;    // pole computations of members (nominal, vertices, random, refinement)
   std::optional<CounterExample> counter_example;
+  std::optional<WorstCaseMember> worst_case;  // none for a family without resonances
   std::optional<double> certified_variation;  // largest certified F (when requested)
   int certified_variation_probes = 0;
   double seconds = 0.0;

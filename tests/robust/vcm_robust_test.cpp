@@ -51,10 +51,10 @@ TEST(VcmRobust, TwentyPercentNeedsRefinement) {
   EXPECT_NEAR(p.angular_gap_frequency, 447.0, 2.0);
   EXPECT_LT(p.min_margin, 0.0);
   EXPECT_FALSE(p.counter_example.has_value());
-  // With box splitting the union of smaller hulls certifies the same family.
+  // With refinement (the factor bound where the hull fails) the same family is certified.
   const RobustResult r = check_family(vcm_loop(), with_variation(vcm_nominal(), 0.2), no_bisection());
   EXPECT_EQ(r.verdict, Verdict::robustly_stable) << r.reason;
-  EXPECT_GT(r.coverage.box_splits, 0);
+  EXPECT_GT(r.coverage.factor_intervals, 0u);
   EXPECT_FALSE(r.plain_hull_sufficient);
 }
 
