@@ -47,7 +47,7 @@ bool excludes_origin(const Hull& hull, double tolerance);
 // Largest angular gap (radians, in [0, 2 pi]) between the arguments of the points as
 // seen from the origin; > pi exactly when the origin is outside their hull (for points
 // that are not the origin). Returns 2 pi for a single direction. Used as the paper-
-// independent oracle of design-notes section 4 ("largest angular gap about 3.78 rad").
+// scale-free check of the hull test (docs/robust.md: about 3.78 rad for the VCM at +-10 %).
 double largest_angular_gap(const std::vector<cplx>& points);
 
 }  // namespace rgeso::robust

@@ -6,7 +6,7 @@
 // resonance frequencies of the family (rad/s), q_i = w_i^2. Gc is multilinear in q, so
 // by the mapping theorem (57) conv Gc(jv, Q) = conv Gc(jv, Q_vertices); a box in w is
 // a box in q with the same vertices. Values are normalised by the nominal member's
-// value Gc(jv, w0) (docs/numerics.md): a complex scaling per v that maps hulls to hulls
+// value Gc(jv, w0) (docs/robust.md): a complex scaling per v that maps hulls to hulls
 // and keeps the origin. Vertex k of a box takes w_i = hi_i when bit i of k is set.
 #pragma once
 

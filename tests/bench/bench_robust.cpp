@@ -1,6 +1,9 @@
 // Benchmarks of the robust check (docs/performance.md, "Robust stability"):
-//  - the VCM published design at +-10 % (issue 4 goal: under 50 ms), with and without
+//  - the VCM published design at +-10 % (goal: under 10 ms), with and without
 //    the 256 random members of the counter-example search, and with certified_variation;
+//  - designs of the shape `tune` returns (zeta_d at its 1e-3 bound): the VCM without the
+//    band constraints (N = 3, goal: a verdict in under 0.5 s) and N = 4, 6 on the VCM
+//    (goal: a verdict that is not inconclusive within 10 s), on 1 and 2 threads;
 //  - scaling with the number of resonances N = 3, 6, 8 (8 to 256 vertices);
 //  - brute-force gridding of the box with a pole computation per member, which gives
 //    no certificate at all: 11 points per axis (11^N members) for the comparison.
@@ -35,6 +38,23 @@ ClosedLoop vcm_n(int N) {
   ObserverDesign d;
   d.omega_o = 2000;
   for (int i = 1; i <= N; ++i) d.resonances.push_back({200.0 * i, 40.0, 2.0});
+  return ClosedLoop(vcm_structure(), d);
+}
+
+// The designs of tests/robust/scaling_test.cpp (lightly damped resonances).
+ClosedLoop lightly_damped(int N) {
+  ObserverDesign d;
+  if (N == 3) {
+    d.omega_o = 484.45;
+    d.resonances = {{200, 0.7277, 1e-3}, {400, 0.2466, 1e-3}, {600, 1e6, 2.003}};
+  } else if (N == 4) {
+    d.omega_o = 9239.3;
+    d.resonances = {{200, 1e6, 22.16}, {400, 1e6, 6738.7}, {600, 0.002, 0.00111}, {800, 0.00254, 1e-3}};
+  } else {
+    d.omega_o = 3547.4;
+    d.resonances = {{200, 1e6, 47.97}, {400, 2089.0, 27024.0}, {600, 1e6, 139.39},
+                    {800, 0.00199, 0.001125}, {1000, 0.003778, 1e-3}, {1200, 0.006073, 1e-3}};
+  }
   return ClosedLoop(vcm_structure(), d);
 }
 
@@ -74,6 +94,29 @@ void BM_VcmCertifiedVariation(benchmark::State& state) {
   state.counters["probes"] = r.certified_variation_probes;
 }
 BENCHMARK(BM_VcmCertifiedVariation)->Unit(benchmark::kMillisecond);
+
+// Args: N, threads, certified_variation (0/1).
+void BM_LightlyDamped(benchmark::State& state) {
+  const ClosedLoop loop = lightly_damped(static_cast<int>(state.range(0)));
+  robust::RobustOptions o;
+  o.jobs = static_cast<int>(state.range(1));
+  o.certify_variation = state.range(2) != 0;
+  const auto d = ranges(loop, 0.1);
+  robust::RobustResult r;
+  for (auto _ : state) {
+    r = robust::check_family(loop, d, o);
+    benchmark::DoNotOptimize(r);
+  }
+  if (r.verdict == robust::Verdict::inconclusive) state.SkipWithError("inconclusive");
+  state.counters["stable"] = r.verdict == robust::Verdict::robustly_stable ? 1 : 0;
+  state.counters["tests"] = static_cast<double>(r.coverage.tests);
+  state.counters["factor"] = static_cast<double>(r.coverage.factor_intervals);
+  state.counters["cv"] = r.certified_variation.value_or(NAN);
+}
+BENCHMARK(BM_LightlyDamped)
+    ->Args({3, 1, 0})->Args({3, 2, 0})->Args({3, 2, 1})
+    ->Args({4, 1, 0})->Args({4, 2, 0})->Args({6, 1, 0})->Args({6, 2, 0})
+    ->Unit(benchmark::kMillisecond);
 
 void BM_ScalingN(benchmark::State& state) {
   const int N = static_cast<int>(state.range(0));

@@ -1,7 +1,7 @@
-// The VCM published design (Piao et al. 2024, Table 4) against the paper and the
-// design notes: Figure 5 (robustly stable at +-10 %), design-notes section 4 (largest
-// angular gap about 3.78 rad near 406 rad/s; the single hull fails at +-20 % near
-// 447 rad/s), the certified variation >= 0.30, a constructed not_robust family,
+// The VCM published design (Piao et al. 2024, Table 4) against the paper and an
+// independent reference computation: Figure 5 (robustly stable at +-10 %), the reference
+// (largest angular gap about 3.78 rad near 406 rad/s; the single hull fails at +-20 %
+// near 447 rad/s), the certified variation >= 0.30, a constructed not_robust family,
 // the Monte Carlo and delay statements of Section 6.3 and Table 5's t_m.
 #include <gtest/gtest.h>
 
@@ -32,7 +32,7 @@ TEST(VcmRobust, PublishedDesignTenPercentIsRobustlyStable) {
   EXPECT_TRUE(r.invariant_degree);
   EXPECT_TRUE(r.nominal_stable);
   EXPECT_GT(r.min_margin, r.tolerance);
-  // Design notes section 4: smallest largest-angular-gap about 3.78 rad (> pi) near 406 rad/s.
+  // Independent reference computation: smallest largest-angular-gap about 3.78 rad (> pi) near 406 rad/s.
   EXPECT_NEAR(r.min_angular_gap, 3.78, 0.01);
   EXPECT_NEAR(r.angular_gap_frequency, 406.0, 1.0);
   // 8 vertices + nominal + 256 random members, none unstable.
@@ -40,7 +40,7 @@ TEST(VcmRobust, PublishedDesignTenPercentIsRobustlyStable) {
 }
 
 TEST(VcmRobust, TwentyPercentNeedsRefinement) {
-  // Design notes section 4: at +-20 % the plain hull test already fails near 447 rad/s
+  // Independent reference computation: at +-20 % the plain hull test already fails near 447 rad/s
   // (largest angular gap below pi there) although no sampled member is unstable.
   RobustOptions plain = no_bisection();
   plain.max_box_splits = 0;
@@ -119,7 +119,7 @@ TEST(VcmRobust, PlantMonteCarloFiftyPercentAllStable) {
   // Reproducible with the seed.
   const PlantPerturbationResult again = plant_monte_carlo(vcm_loop(), o);
   EXPECT_EQ(again.worst_spectral_abscissa, r.worst_spectral_abscissa);
-  // Zero perturbation: every sample is the nominal loop (slowest pole -17.85, design notes).
+  // Zero perturbation: every sample is the nominal loop (slowest closed-loop pole -17.85).
   o.fraction = 0.0;
   o.samples = 3;
   const PlantPerturbationResult z = plant_monte_carlo(vcm_loop(), o);
