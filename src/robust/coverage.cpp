@@ -86,33 +86,13 @@ class Tree {
   void gap(Piece& p, const Task& k, GapCause cause) const { p.gaps.push_back({k.a, k.b, cause, members_box(in_.box, k)}); }
 
   void test(Piece& p, Task k, const Caps& caps, std::vector<Task>& stack) const {
-    const double c = 0.5 * (k.a + k.b);
-    const bool plain_only = opt_.max_box_splits == 0;
     bool hull_excludes = false;
-    if (k.unsplit) {
-      const VertexValues vals = in_.evaluator.vertex_values(c, in_.box);
-      const OriginMargin om = origin_margin(convex_hull(vals.value));
-      double tol = 0.0;
-      for (double e : vals.error) tol = std::max(tol, e);
-      tol *= opt_.error_safety;
-      p.plain.push_back({c, om.margin, tol, largest_angular_gap(vals.value)});
-      hull_excludes = om.margin > tol;
-      if (!plain_only && in_.factor.usable() && in_.factor.slack(k.a, k.b, k.t) > FactorBound::kSlackTolerance) {
-        ++p.intervals;
-        ++p.factor_intervals;
-        return;
-      }
-      if (hull_excludes && continuity_holds(k.a, k.b, vals, om)) {
-        ++p.intervals;
-        return;
-      }
-    } else if (in_.factor.slack(k.a, k.b, k.t) > FactorBound::kSlackTolerance) {
+    if (certifies(p, k, hull_excludes)) {
       ++p.intervals;
-      ++p.factor_intervals;
       return;
     }
-    const bool v_split = k.b - k.a > opt_.min_interval_rel * c;
-    if (plain_only || !in_.factor.usable()) {
+    const bool v_split = k.b - k.a > opt_.min_interval_rel * 0.5 * (k.a + k.b);
+    if (opt_.max_box_splits == 0 || !in_.factor.usable()) {
       // The paper's single hull per frequency: a hull that holds the origin is a gap, a
       // continuity bound that fails halves the interval.
       if (!hull_excludes) {
@@ -124,12 +104,56 @@ class Tree {
       }
       return;
     }
-    // Choose the bisection (of the interval, or of one t-interval) whose wider half has
-    // the narrowest factor-bound enclosure.
-    int best = -2;
+    GapCause cause = GapCause::resolution;
+    const int best = choose_split(p, k, caps, v_split, cause);
+    if (best == kNoSplit) {
+      gap(p, k, cause);
+    } else if (best == kIntervalSplit) {
+      push_v_split(k, stack);
+    } else {
+      const std::size_t i = static_cast<std::size_t>(best);
+      ++p.splits;
+      Task lo = k, hi = std::move(k);
+      lo.t[i].hi = hi.t[i].lo = lo.t[i].mid();
+      lo.unsplit = hi.unsplit = false;
+      ++lo.depth[i];
+      ++hi.depth[i];
+      p.max_depth = std::max(p.max_depth, lo.depth[i]);
+      stack.push_back(std::move(hi));
+      stack.push_back(std::move(lo));
+    }
+  }
+
+  // The factor bound, then (for a task on the family's whole t-box) the hull of the
+  // vertex values with the continuity bound; records the plain-hull sample.
+  bool certifies(Piece& p, const Task& k, bool& hull_excludes) const {
+    const bool factor = opt_.max_box_splits != 0 && in_.factor.usable();
+    auto by_factor = [&] {
+      if (!factor || !(in_.factor.slack(k.a, k.b, k.t) > FactorBound::kSlackTolerance)) return false;
+      ++p.factor_intervals;
+      return true;
+    };
+    if (!k.unsplit) return by_factor();
+    const double c = 0.5 * (k.a + k.b);
+    const VertexValues vals = in_.evaluator.vertex_values(c, in_.box);
+    const OriginMargin om = origin_margin(convex_hull(vals.value));
+    double tol = 0.0;
+    for (double e : vals.error) tol = std::max(tol, e);
+    tol *= opt_.error_safety;
+    p.plain.push_back({c, om.margin, tol, largest_angular_gap(vals.value)});
+    hull_excludes = om.margin > tol;
+    return by_factor() || (hull_excludes && continuity_holds(k.a, k.b, vals, om));
+  }
+
+  static constexpr int kNoSplit = -2, kIntervalSplit = -1;
+
+  // The bisection (of the interval, or of one t-interval: its index) whose wider half
+  // has the narrowest factor-bound enclosure; kNoSplit with the cause when none is allowed.
+  int choose_split(const Piece& p, const Task& k, const Caps& caps, bool v_split, GapCause& cause) const {
+    int best = kNoSplit;
     double best_score = -INFINITY;
     if (v_split) {
-      best = -1;
+      best = kIntervalSplit;
       best_score = split_score(k, -1);
     }
     bool depth_limited = false, budget_limited = false;
@@ -144,29 +168,13 @@ class Tree {
         continue;
       }
       const double s = split_score(k, static_cast<int>(i));
-      if (best == -2 || s > best_score) {
+      if (best == kNoSplit || s > best_score) {
         best = static_cast<int>(i);
         best_score = s;
       }
     }
-    if (best == -2) {
-      gap(p, k, budget_limited ? GapCause::split_budget : depth_limited ? GapCause::box_depth : GapCause::resolution);
-      return;
-    }
-    if (best == -1) {
-      push_v_split(k, stack);
-      return;
-    }
-    const std::size_t i = static_cast<std::size_t>(best);
-    ++p.splits;
-    Task lo = k, hi = std::move(k);
-    lo.t[i].hi = hi.t[i].lo = lo.t[i].mid();
-    lo.unsplit = hi.unsplit = false;
-    ++lo.depth[i];
-    ++hi.depth[i];
-    p.max_depth = std::max(p.max_depth, lo.depth[i]);
-    stack.push_back(std::move(hi));
-    stack.push_back(std::move(lo));
+    cause = budget_limited ? GapCause::split_budget : depth_limited ? GapCause::box_depth : GapCause::resolution;
+    return best;
   }
 
   std::pair<Task, Task> v_halves(const Task& k) const {
