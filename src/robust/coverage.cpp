@@ -5,7 +5,9 @@
 #include <cmath>
 
 #include "robust/hull.h"
+#include "observer/analysis.h"
 #include "robust/parallel.h"
+#include "robust/witness.h"
 
 namespace rgeso::robust {
 
@@ -31,6 +33,9 @@ struct Piece {
   int splits = 0, max_depth = 0;
   std::vector<PlainSample> plain;
   std::vector<Gap> gaps;
+  std::optional<std::vector<double>> witness;
+  int searches = 0;
+  std::size_t members_evaluated = 0;
 };
 
 // The exact t-box of the family over [a, b] (intersected with `within` when given).
@@ -77,13 +82,46 @@ class Tree {
         continue;
       }
       ++p.tests;
-      test(p, std::move(k), caps, stack);
+      // A tree that runs long is deep in trouble (depth first): look for an unstable
+      // member around the piece at hand.
+      if (p.tests == 1000 || p.tests == 10000) {
+        search(p, members_box(in_.box, k), 0.5 * (k.a + k.b));
+        if (p.witness) stack.push_back(std::move(k));
+      }
+      if (!p.witness) test(p, std::move(k), caps, stack);
+      if (p.witness) {
+        // The family is not robust: the rest of this tree is not examined.
+        for (const Task& rest : stack) gap(p, rest, GapCause::unstable_member);
+        break;
+      }
     }
     return p;
   }
 
  private:
-  void gap(Piece& p, const Task& k, GapCause cause) const { p.gaps.push_back({k.a, k.b, cause, members_box(in_.box, k)}); }
+  void gap(Piece& p, const Task& k, GapCause cause) const {
+    p.gaps.push_back({k.a, k.b, cause, members_box(in_.box, k)});
+    // Where refinement itself stopped the piece is small and near trouble: look there
+    // for an unstable member (twice per tree at most).
+    if (!opt_.witness_search || p.witness || p.searches >= 2 || (cause != GapCause::box_depth && cause != GapCause::resolution))
+      return;
+    ++p.searches;
+    search(p, p.gaps.back().box, 0.5 * (k.a + k.b));
+  }
+
+  // The witness search in `box` around frequency v (pole computations of its own, so
+  // the threads share nothing).
+  void search(Piece& p, const FrequencyBox& box, double v) const {
+    if (!opt_.witness_search || p.witness) return;
+    const Abscissa abscissa = [&](const std::vector<double>& w) {
+      ++p.members_evaluated;
+      ObserverDesign d = in_.loop.design();
+      for (std::size_t i = 0; i < w.size(); ++i) d.resonances[i].omega = w[i];
+      return closed_loop_poles(ClosedLoop(in_.loop.structure(), d), opt_.poles).spectral_abscissa;
+    };
+    std::vector<double> w = search_unstable(in_.loop, box, v, box.centre(), abscissa);
+    if (abscissa(w) >= 0.0) p.witness = std::move(w);
+  }
 
   void test(Piece& p, Task k, const Caps& caps, std::vector<Task>& stack) const {
     bool hull_excludes = false;
@@ -350,6 +388,11 @@ CoverResult cover(const CoverInputs& in) {
     cov.max_depth = std::max(cov.max_depth, p.max_depth);
     out.plain.insert(out.plain.end(), p.plain.begin(), p.plain.end());
     out.gaps.insert(out.gaps.end(), p.gaps.begin(), p.gaps.end());
+    out.members_evaluated += p.members_evaluated;
+    if (p.witness) {
+      out.witness = p.witness;
+      break;
+    }
   }
   std::sort(out.plain.begin(), out.plain.end(), [](const PlainSample& x, const PlainSample& y) { return x.v < y.v; });
   std::stable_sort(out.gaps.begin(), out.gaps.end(), [](const Gap& x, const Gap& y) { return x.a < y.a; });

@@ -6,6 +6,7 @@
 // the budgets applied in that order, so the result does not depend on the thread count.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "robust/factor_bound.h"
@@ -29,6 +30,7 @@ struct Gap {
 
 // What the cover reads; every pole set is computed before (read-only while threads run).
 struct CoverInputs {
+  const ClosedLoop& loop;
   const ValueSetEvaluator& evaluator;
   const FactorBound& factor;
   const FrequencyBox& box;
@@ -41,6 +43,11 @@ struct CoverResult {
   Coverage coverage;
   std::vector<PlainSample> plain;  // sorted by frequency
   std::vector<Gap> gaps;           // in frequency order
+  // With options.witness_search: an unstable member found by the search started at the
+  // first gaps a tree meets where refinement itself stops (depth, resolution); the cover
+  // ends at the first tree (in frequency order) that finds one.
+  std::optional<std::vector<double>> witness;
+  std::size_t members_evaluated = 0;  // pole computations of those searches
 };
 
 CoverResult cover(const CoverInputs& in);

@@ -12,6 +12,7 @@
 #include "robust/coverage.h"
 #include "robust/factor_bound.h"
 #include "robust/parallel.h"
+#include "robust/witness.h"
 
 namespace rgeso::robust {
 
@@ -31,6 +32,7 @@ std::string to_string(GapCause c) {
     case GapCause::test_budget: return "test_budget";
     case GapCause::split_budget: return "split_budget";
     case GapCause::box_depth: return "box_depth";
+    case GapCause::unstable_member: return "unstable_member";
     case GapCause::resolution: break;
   }
   return "resolution";
@@ -195,77 +197,6 @@ void plain_diagnostics(RobustResult& r, const std::vector<PlainSample>& plain, c
   r.plain_hull_sufficient = std::all_of(plain.begin(), plain.end(), [](const PlainSample& p) { return p.margin > p.tolerance; });
 }
 
-// H = -1 solved for t_k with the other resonances at w (Möbius in t_k): the member whose
-// Gc(jv) is closest to zero along w_k; q_k = v (t + v) clipped to [lo, hi].
-double closest_along(const ClosedLoop& loop, const std::vector<double>& w, std::size_t k, double v, double lo, double hi) {
-  const auto& res = loop.design().resonances;
-  cplx rest = loop.cd_polynomial().at_jw(v) / loop.cn_polynomial().at_jw(v);
-  for (std::size_t j = 0; j < w.size(); ++j) {
-    if (j == k) continue;
-    const double t = (w[j] * w[j] - v * v) / v;
-    rest *= cplx(t, res[j].zeta_d) / cplx(t, res[j].zeta_n);
-  }
-  const cplx t = cplx(0.0, -1.0) * (res[k].zeta_d * rest + res[k].zeta_n) / (rest + 1.0);
-  const double q = v * (t.real() + v);
-  if (!std::isfinite(q)) return 0.5 * (lo + hi);
-  return std::clamp(std::sqrt(std::max(q, 0.0)), lo, hi);
-}
-
-// Local search for an unstable member in the box of an uncovered piece: the start with
-// the largest spectral abscissa among the box centre and, per resonance, the member
-// closest to zero at the piece's frequency; then coordinate sweeps (a 9-point scan and
-// golden-section refinement per resonance) maximising the spectral abscissa.
-void search_witness(const ClosedLoop& loop, Members& mem, const Gap& g, const std::vector<double>* start = nullptr) {
-  const FrequencyBox& box = g.box;
-  const double v = std::isfinite(g.b) ? 0.5 * (g.a + g.b) : g.a;
-  std::vector<double> best = start ? *start : box.centre();
-  double fbest = mem.check_one(best, "search");
-  for (std::size_t k = 0; k < box.size() && !mem.counter_example() && v > 0.0; ++k) {
-    std::vector<double> w = box.centre();
-    w[k] = closest_along(loop, w, k, v, box.lo[k], box.hi[k]);
-    const double f = mem.check_one(w, "search");
-    if (f > fbest) {
-      fbest = f;
-      best = w;
-    }
-  }
-  for (int sweep = 0; sweep < 3 && !mem.counter_example(); ++sweep)
-    for (std::size_t k = 0; k < box.size() && !mem.counter_example(); ++k) {
-      if (!(box.hi[k] > box.lo[k])) continue;
-      auto f = [&](double x) {
-        std::vector<double> w = best;
-        w[k] = x;
-        return mem.check_one(w, "search");
-      };
-      const int n = 9;
-      double xb = best[k], fb = fbest, step = (box.hi[k] - box.lo[k]) / (n - 1);
-      for (int i = 0; i < n && !mem.counter_example(); ++i) {
-        const double x = box.lo[k] + i * step, y = f(x);
-        if (y > fb) {
-          fb = y;
-          xb = x;
-        }
-      }
-      double lo = std::max(box.lo[k], xb - step), hi = std::min(box.hi[k], xb + step);
-      const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
-      for (int it = 0; it < 30 && !mem.counter_example() && hi - lo > 1e-9 * hi; ++it) {
-        const double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
-        const double y1 = f(x1), y2 = f(x2);
-        if (y1 > fb) {
-          fb = y1;
-          xb = x1;
-        }
-        if (y2 > fb) {
-          fb = y2;
-          xb = x2;
-        }
-        (y1 > y2 ? hi : lo) = y1 > y2 ? x2 : x1;
-      }
-      best[k] = xb;
-      fbest = fb;
-    }
-}
-
 // Up to four uncovered pieces to search, the most localised first: pieces where the
 // refinement itself stopped (depth or resolution) before those a budget cut off, then
 // the narrowest boxes; at most one per 1 % of frequency.
@@ -306,6 +237,7 @@ std::string cause_text(GapCause c, const RobustOptions& opt) {
       return opt.max_box_splits == 0 ? "the plain hull holds the origin and box splitting is off (max_box_splits 0)"
                                      : "the box-split budget (max_box_splits " + std::to_string(opt.max_box_splits) + ") ran out";
     case GapCause::box_depth: return "boxes reached max_box_depth " + std::to_string(opt.max_box_depth);
+    case GapCause::unstable_member: return "an unstable member was found there first";
     case GapCause::resolution: break;
   }
   return "intervals reached the resolution min_interval_rel " + format_value(opt.min_interval_rel);
@@ -448,6 +380,7 @@ RobustResult check_family(const ClosedLoop& loop, const std::vector<Disturbance>
   mem.check(vertices, "vertex");
   mem.check(random_members(box, opt), "random");
 
+  std::size_t in_cover = 0;  // members of the searches inside the cover
   if (!mem.counter_example()) {
     if (box.size() == 0) {
       // GESO or no resonance: the family is the nominal member alone.
@@ -461,23 +394,26 @@ RobustResult check_family(const ClosedLoop& loop, const std::vector<Disturbance>
       const FactorBound factor(loop);
       std::vector<std::vector<cplx>> vertex_poles;
       for (const auto& w : vertices) vertex_poles.push_back(mem.at(w).poles);
-      const CoverResult c = cover({ev, factor, box, mem.at(ev.nominal()).poles, vertex_poles, opt});
+      const CoverResult c = cover({loop, ev, factor, box, mem.at(ev.nominal()).poles, vertex_poles, opt});
       r.coverage = c.coverage;
       if (!c.plain.empty()) plain_diagnostics(r, c.plain, ev, box, opt);
-      if (opt.witness_search && !r.coverage.certified) {
+      in_cover = c.members_evaluated;
+      if (c.witness) (void)mem.check_one(*c.witness, "search");
+      const Abscissa by_members = [&](const std::vector<double>& w) { return mem.check_one(w, "search"); };
+      if (opt.witness_search && !r.coverage.certified && !mem.counter_example()) {
         for (const Gap& g : search_targets(c.gaps)) {
           if (mem.counter_example()) break;
-          search_witness(loop, mem, g);
+          (void)search_unstable(loop, g.box, 0.5 * (g.a + g.b), g.box.centre(), by_members);
         }
         // Then over the whole box from the least stable member met so far.
         if (!mem.counter_example()) {
           const std::vector<double> start = mem.least_stable();
-          search_witness(loop, mem, {r.coverage.low_end, r.coverage.low_end, GapCause::resolution, box}, &start);
+          (void)search_unstable(loop, box, r.coverage.low_end, start, by_members);
         }
       }
     }
   }
-  r.members_checked = mem.size();
+  r.members_checked = mem.size() + in_cover;
   r.counter_example = mem.counter_example();
   decide(r, opt);
   r.worst_case = worst_case(r, mem, ev, box);

@@ -62,6 +62,7 @@ enum class GapCause {
   split_budget,    // max_box_splits box bisections used up (0: the plain hull test)
   box_depth,       // max_box_depth bisections of one box along every resonance that could help
   resolution,      // the interval is narrower than min_interval_rel times its frequency
+  unstable_member, // not examined: the search found an unstable member nearby first
 };
 std::string to_string(GapCause c);
 

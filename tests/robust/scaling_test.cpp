@@ -122,7 +122,6 @@ TEST(UnstableMember, FoundInsideTheBoxWithItsWitness) {
   const std::vector<Disturbance> box = {{250, 240, 260}, {220, 200, 300}};
   RobustOptions o = quick();
   o.random_members = 0;
-  o.max_tests = 20000;  // the band near w1 = w2 cannot be certified; keep the test short
   const RobustResult r = check_family(loop, box, o);
   ASSERT_EQ(r.verdict, Verdict::not_robust) << r.reason;
   ASSERT_TRUE(r.counter_example.has_value());
