@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <Eigen/Dense>
 
 #include "algebra/errors.h"
@@ -138,43 +139,130 @@ Polynomial product(const std::vector<Polynomial>& factors) {
   return p;
 }
 
-std::vector<cplx> Polynomial::roots() const {
-  std::vector<cplx> out;
+namespace {
+
+// Rounding-error bound of evaluating p at t (Horner): (2 n + 1) eps sum |c_k| |t|^k.
+double evaluation_error(const Polynomial& p, cplx t) {
+  double acc = 0.0, at = std::abs(t);
+  for (auto it = p.coefficients().rbegin(); it != p.coefficients().rend(); ++it) acc = acc * at + std::abs(*it);
+  return (2.0 * p.degree() + 1.0) * std::numeric_limits<double>::epsilon() * acc;
+}
+
+// Newton steps on p from r, each accepted only when it reduces |p|.
+cplx newton_polish(const Polynomial& p, cplx r, int iterations) {
+  cplx v, dv;
+  p.eval_with_derivative(r, v, dv);
+  for (int it = 0; it < iterations; ++it) {
+    if (dv == cplx(0.0) || v == cplx(0.0)) break;
+    const cplx rn = r - v / dv;
+    cplx vn, dvn;
+    p.eval_with_derivative(rn, vn, dvn);
+    if (!(std::abs(vn) < std::abs(v))) break;
+    r = rn;
+    v = vn;
+    dv = dvn;
+  }
+  return r;
+}
+
+// Accepts `members` (computed roots of t) as one root of multiplicity k = size when their
+// spread is within kSpread times the radius that rounding explains; returns the root.
+bool verify_cluster(const Polynomial& t, const std::vector<cplx>& members, cplx* root) {
+  // Allowance for the backward error of the eigen solver: true k-fold roots of random
+  // products (degrees 2-9) scatter by at most 0.45 of the radius rounding explains.
+  constexpr double kSpread = 2.0;
+  const int k = static_cast<int>(members.size());
+  cplx c(0.0);
+  for (const cplx& r : members) c += r;
+  c /= static_cast<double>(k);
+  Polynomial dk1 = t;  // t^(k-1)
+  for (int i = 0; i + 1 < k; ++i) dk1 = dk1.derivative();
+  c = newton_polish(dk1, c, 8);
+  const Polynomial dk = dk1.derivative();
+  const double tk = std::abs(dk(c));
+  if (!(tk > 0.0) || !std::isfinite(tk)) return false;
+  double fact = 1.0;
+  for (int i = 2; i <= k; ++i) fact *= i;
+  const double rho = std::pow(fact * evaluation_error(t, c) / tk, 1.0 / k);
+  double spread = 0.0;
+  for (const cplx& r : members) spread = std::max(spread, std::abs(r - c));
+  if (!(spread <= kSpread * rho)) return false;
+  if (std::abs(c.imag()) <= kSpread * rho) c = cplx(c.real(), 0.0);
+  *root = c;
+  return true;
+}
+
+}  // namespace
+
+std::vector<Polynomial::RootCluster> Polynomial::root_clusters() const {
+  std::vector<RootCluster> out;
   const int n = degree();
   if (n < 1) return out;
   // Zero roots first: they are exact.
   int z = 0;
   while (c_[static_cast<std::size_t>(z)] == 0.0) ++z;
-  for (int k = 0; k < z; ++k) out.emplace_back(0.0, 0.0);
+  if (z > 0) out.push_back({cplx(0.0), z});
   Polynomial p(std::vector<double>(c_.begin() + z, c_.end()));
   const int m = p.degree();
   if (m < 1) return out;
   // Scale s = alpha t so that the constant and leading coefficients match
   // (alpha = geometric mean of the root magnitudes).
-  const double alpha = std::pow(std::abs(p[0] / p.leading()), 1.0 / m);
-  const Polynomial t = p.scaled(alpha > 0 && std::isfinite(alpha) ? alpha : 1.0);
-  const double a = (alpha > 0 && std::isfinite(alpha)) ? alpha : 1.0;
+  double a = std::pow(std::abs(p[0] / p.leading()), 1.0 / m);
+  if (!(a > 0) || !std::isfinite(a)) a = 1.0;
+  const Polynomial t = p.scaled(a);
   Eigen::MatrixXd comp = Eigen::MatrixXd::Zero(m, m);
   for (int i = 1; i < m; ++i) comp(i, i - 1) = 1.0;
   for (int i = 0; i < m; ++i) comp(i, m - 1) = -t[i] / t.leading();
   std::vector<cplx> tr = eigenvalues_balanced(comp);
-  for (cplx r : tr) {
-    // Newton polishing in the scaled variable, accepted only while |p| decreases.
-    cplx v, dv;
-    t.eval_with_derivative(r, v, dv);
-    for (int it = 0; it < 8; ++it) {
-      if (dv == cplx(0.0) || v == cplx(0.0)) break;
-      const cplx rn = r - v / dv;
-      cplx vn, dvn;
-      t.eval_with_derivative(rn, vn, dvn);
-      if (!(std::abs(vn) < std::abs(v))) break;
-      r = rn;
-      v = vn;
-      dv = dvn;
+  for (cplx& r : tr) r = newton_polish(t, r, 8);
+  // Repeated roots: groups linked by relative distance, loosest first; a group that
+  // rounding does not explain is retried with a tighter link, the rest stay single.
+  std::vector<bool> done(tr.size(), false);
+  for (double link : {1e-2, 1e-3, 1e-4, 1e-5}) {
+    std::vector<int> comp_id(tr.size(), -1);
+    int ncomp = 0;
+    for (std::size_t i = 0; i < tr.size(); ++i) {
+      if (done[i] || comp_id[i] >= 0) continue;
+      comp_id[i] = ncomp;
+      std::vector<std::size_t> stack{i};  // flood fill (single linkage)
+      while (!stack.empty()) {
+        const std::size_t l = stack.back();
+        stack.pop_back();
+        for (std::size_t j = 0; j < tr.size(); ++j) {
+          if (done[j] || comp_id[j] >= 0) continue;
+          if (std::abs(tr[j] - tr[l]) <= link * std::max(std::abs(tr[j]), std::abs(tr[l]))) {
+            comp_id[j] = ncomp;
+            stack.push_back(j);
+          }
+        }
+      }
+      ++ncomp;
     }
-    if (std::abs(r.imag()) <= 1e-14 * std::abs(r)) r = cplx(r.real(), 0.0);
-    out.push_back(r * a);
+    for (int c = 0; c < ncomp; ++c) {
+      std::vector<cplx> members;
+      for (std::size_t i = 0; i < tr.size(); ++i)
+        if (comp_id[i] == c) members.push_back(tr[i]);
+      if (members.size() < 2) continue;
+      cplx root;
+      if (!verify_cluster(t, members, &root)) continue;
+      for (std::size_t i = 0; i < tr.size(); ++i)
+        if (comp_id[i] == c) done[i] = true;
+      out.push_back({root * a, static_cast<int>(members.size())});
+    }
   }
+  for (std::size_t i = 0; i < tr.size(); ++i) {
+    if (done[i]) continue;
+    cplx r = tr[i];
+    if (std::abs(r.imag()) <= 1e-14 * std::abs(r)) r = cplx(r.real(), 0.0);
+    out.push_back({r * a, 1});
+  }
+  return out;
+}
+
+std::vector<cplx> Polynomial::roots() const {
+  std::vector<cplx> out;
+  for (const RootCluster& c : root_clusters())
+    for (int k = 0; k < c.multiplicity; ++k) out.push_back(c.value);
   return out;
 }
 

@@ -48,11 +48,25 @@ class Polynomial {
   Polynomial operator*(double a) const;
   Polynomial& operator+=(const Polynomial& o);
 
-  // All complex roots: eigenvalues of the balanced companion matrix of the polynomial
-  // in the scaled variable t = s/alpha (alpha from the coefficient magnitudes), each
-  // polished by Newton steps that are accepted only when they reduce |p|.
-  // Throws NumericalError when the eigen solver fails.
+  // All complex roots, each repeated root as many times as its multiplicity: eigenvalues
+  // of the balanced companion matrix of the polynomial in the scaled variable t = s/alpha
+  // (alpha from the coefficient magnitudes), each polished by Newton steps that are
+  // accepted only when they reduce |p|; then repeated roots are recognised
+  // (root_clusters) and returned as one polished value each, real when the cluster is
+  // closed under conjugation. Throws NumericalError when the eigen solver fails.
   std::vector<cplx> roots() const;
+
+  // The distinct roots with their multiplicities. A group of nearby computed roots is
+  // taken for one root of multiplicity k when its spread is explained by rounding: the
+  // roots of p + dp with |dp| at the evaluation error of p lie within
+  // (k! |dp| / |p^(k)(c)|)^(1/k) of a k-fold root c. The centroid c (accurate where the
+  // single roots are not: the errors of a k-fold root cancel in the mean) is polished by
+  // Newton steps on p^(k-1), which has c as a simple root.
+  struct RootCluster {
+    cplx value;
+    int multiplicity = 1;
+  };
+  std::vector<RootCluster> root_clusters() const;
 
  private:
   void trim();

@@ -40,28 +40,35 @@ std::vector<double> make_grid(const std::vector<FrequencyFeature>& features, con
   const double ratio = std::pow(10.0, (b - a) / (n - 1));
   double x = std::pow(10.0, a);
   for (int i = 0; i < n; ++i, x *= ratio) base.push_back(x);
+  // Local points only where a feature can hide between base points (a lightly damped
+  // pair), and none outside the base grid: a point near 0 rad/s would sit where L
+  // follows its low-frequency asymptote and sin(arg L) is rounding noise.
   static const double offsets[] = {0.0, 0.1, 0.3, 0.6, 1.0, 2.0, 4.0, 10.0, 30.0};
+  const double wmin = base.front(), wmax = base.back();
   std::vector<double> local;
   local.reserve(18 * features.size());
+  auto add = [&](double w) {
+    if (w >= wmin && w <= wmax) local.push_back(w);
+  };
   for (const auto& f : features) {
     if (!(f.omega > 0.0) || !std::isfinite(f.omega)) continue;
-    if (f.halfwidth > 0.0) {
+    if (lightly_damped(f)) {
       for (double o : offsets) {
         const double d = o * f.halfwidth;
-        local.push_back(f.omega + d);
-        if (f.omega - d > 0) local.push_back(f.omega - d);
+        add(f.omega + d);
+        if (d > 0.0) add(f.omega - d);
       }
     } else {
-      for (double o : {0.0, 0.05}) {
-        local.push_back(f.omega * (1.0 + o));
-        local.push_back(f.omega * (1.0 - o));
-      }
+      for (double o : {0.0, 0.05, -0.05}) add(f.omega * (1.0 + o));
     }
   }
   std::sort(local.begin(), local.end());
-  std::vector<double> g(base.size() + local.size());
-  std::merge(base.begin(), base.end(), local.begin(), local.end(), g.begin());
-  g.erase(std::unique(g.begin(), g.end()), g.end());
+  std::vector<double> merged(base.size() + local.size());
+  std::merge(base.begin(), base.end(), local.begin(), local.end(), merged.begin());
+  std::vector<double> g;
+  g.reserve(merged.size());
+  for (double w : merged)
+    if (g.empty() || w > g.back() * (1.0 + kGridMergeTolerance)) g.push_back(w);
   return g;
 }
 
@@ -107,23 +114,31 @@ std::vector<Sample> sample_adaptive(const Response& g, const std::vector<double>
   return out;
 }
 
-Peak peak_gain(const Response& g, const std::vector<Sample>& s) {
+Peak peak_gain(const Response& g, const std::vector<Sample>& all, std::optional<double> at_infinity) {
   Peak p;
-  if (s.empty()) return p;
-  for (const auto& x : s) {
-    const double a = std::abs(x.g);
-    if (a > p.grid_max) {
-      p.grid_max = a;
-      p.frequency = x.w;
+  if (all.empty()) return p;
+  // Samples closer than the merge tolerance are one sample (the first of them).
+  std::vector<double> w, a;
+  w.reserve(all.size());
+  a.reserve(all.size());
+  for (const auto& x : all) {
+    if (!w.empty() && x.w <= w.back() * (1.0 + kGridMergeTolerance)) continue;
+    w.push_back(x.w);
+    a.push_back(std::abs(x.g));
+  }
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i] > p.grid_max) {
+      p.grid_max = a[i];
+      p.frequency = w[i];
     }
   }
   p.gain = p.grid_max;
   auto f = [&](double lw) { return std::log(std::abs(g(std::exp(lw)))); };
-  for (std::size_t i = 1; i + 1 < s.size(); ++i) {
-    const double a = std::abs(s[i].g);
-    if (a >= std::abs(s[i - 1].g) && a >= std::abs(s[i + 1].g)) {
+  constexpr double kTie = 1e-12;  // values this close (relative) count as equal: refine flat tops too
+  for (std::size_t i = 1; i + 1 < a.size(); ++i) {
+    if (a[i] >= (1.0 - kTie) * a[i - 1] && a[i] >= (1.0 - kTie) * a[i + 1]) {
       double fmax = 0.0;
-      const double lw = brent_maximise(f, std::log(s[i - 1].w), std::log(s[i + 1].w), &fmax, 1e-14);
+      const double lw = brent_maximise(f, std::log(w[i - 1]), std::log(w[i + 1]), &fmax, 1e-14);
       const double val = std::exp(fmax);
       if (val > p.gain) {
         p.gain = val;
@@ -137,12 +152,70 @@ Peak peak_gain(const Response& g, const std::vector<Sample>& s) {
     p.gain = std::abs(g0);
     p.frequency = 0.0;
   }
+  if (at_infinity && *at_infinity > p.gain) {
+    p.gain = *at_infinity;
+    p.frequency = std::numeric_limits<double>::infinity();
+  }
   return p;
 }
 
-Margins compute_margins(const Response& loop, const std::vector<Sample>& s) {
+namespace {
+
+// L(jw) / (gain (jw)^-r): 1 where L follows its low-frequency asymptote.
+cplx asymptote_ratio(const LowFrequencyAsymptote& low, double w, cplx l) {
+  cplx jw_r(1.0);
+  const cplx jw(0.0, w);
+  for (int k = 0; k < std::abs(low.integrators); ++k) jw_r *= jw;
+  return (low.integrators >= 0 ? l * jw_r : l / jw_r) / low.gain;
+}
+
+// No crossing of |L| = 1 or of the negative real axis can lie below a sample at which L
+// is within 10 degrees and 1 dB of its asymptote (below the lowest feature every factor
+// of L moves monotonically towards its value at 0, so L stays that close further down,
+// and the asymptote's phase is a multiple of 90 degrees) and |L| is on the side of 1 that
+// the asymptote reaches as w -> 0.
+bool below_is_clear(const LowFrequencyAsymptote& low, const Sample& x) {
+  const cplx r = asymptote_ratio(low, x.w, x.g);
+  const double max_dphi = 10.0 / 180.0 * 3.14159265358979323846, max_dlog = std::log(10.0) / 20.0;
+  if (!(std::abs(std::arg(r)) <= max_dphi && std::abs(std::log(std::abs(r))) <= max_dlog)) return false;
+  const double n = std::abs(x.g);
+  if (low.integrators > 0) return n > 1.0;
+  if (low.integrators < 0) return n < 1.0;
+  return (std::abs(low.gain) - 1.0) * (n - 1.0) >= 0.0;
+}
+
+}  // namespace
+
+Margins compute_margins(const Response& loop, const std::vector<Sample>& samples, const LowFrequencyAsymptote* low) {
   Margins m;
-  if (s.size() < 2) return m;
+  if (samples.size() < 2) return m;
+  std::vector<Sample> extended;
+  if (low) {
+    if (!(low->gain != 0.0) || !std::isfinite(low->gain))
+      throw InvalidArgument("low-frequency asymptote", "gain must be finite and non-zero");
+    extended = samples;
+    for (int step = 0; !below_is_clear(*low, extended.front()); ++step) {
+      if (step == 12)
+        throw NumericalError("the loop response does not reach its low-frequency asymptote (" +
+                             std::to_string(low->integrators) + " integrators) above w = " +
+                             std::to_string(extended.front().w) + " rad/s");
+      const double w1 = extended.front().w;
+      double w0 = w1 / 10.0;
+      // In the asymptotic regime but on the wrong side of |L| = 1: the crossing is near
+      // |gain|^(1/r); start two decades below it.
+      const cplx r = asymptote_ratio(*low, w1, extended.front().g);
+      if (low->integrators != 0 && std::abs(std::log(std::abs(r))) < 1.0)
+        w0 = std::min(w0, 0.01 * std::pow(std::abs(low->gain), 1.0 / low->integrators));
+      const int n = std::max(2, static_cast<int>(std::ceil(50.0 * std::log10(w1 / w0))) + 1);
+      std::vector<double> grid(static_cast<std::size_t>(n));
+      for (int i = 0; i < n; ++i) grid[static_cast<std::size_t>(i)] = w0 * std::pow(w1 / w0, static_cast<double>(i) / (n - 1));
+      grid.back() = w1;
+      std::vector<Sample> lower = sample_adaptive(loop, grid);
+      lower.pop_back();  // w1 itself is already there
+      extended.insert(extended.begin(), lower.begin(), lower.end());
+    }
+  }
+  const std::vector<Sample>& s = low ? extended : samples;
   // Gain crossings: log|L| changes sign.
   auto lg = [&](double lw) { return std::log(std::abs(loop(std::exp(lw)))); };
   // Phase crossings: L on the negative real axis <=> sin(arg L) = 0 with cos < 0.
@@ -174,13 +247,15 @@ Margins compute_margins(const Response& loop, const std::vector<Sample>& s) {
       }
     }
     // Runs of samples on the event: a crossing if the signs around differ, else a touch.
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      if (sg[i] != 0 || (i > 0 && sg[i - 1] == 0)) continue;
+    // A run that touches either end of the samples has only one side: no crossing there
+    // (the ends lie where L follows its asymptotes).
+    for (std::size_t i = 1; i + 1 < s.size(); ++i) {
+      if (sg[i] != 0 || sg[i - 1] == 0) continue;
       std::size_t j = i;
       while (j + 1 < s.size() && sg[j + 1] == 0) ++j;
-      const int left = i > 0 ? sg[i - 1] : 0, right = j + 1 < s.size() ? sg[j + 1] : 0;
+      if (j + 1 == s.size()) break;
       const double w = s[(i + j) / 2].w;
-      if (accept(w)) add(w, left != 0 && right != 0 ? left == right : false);
+      if (accept(w)) add(w, sg[i - 1] == sg[j + 1]);
     }
   };
   // Sample signs from |g|^2 - 1 and Im g / |g| (cheap); refinement uses the smooth forms.

@@ -13,12 +13,23 @@ namespace rgeso {
 
 using Response = std::function<cplx(double)>;
 
-// Where a response has structure: a natural frequency and, for a lightly damped pair,
-// the half-width of its resonance (|Re p| of the pole or zero; 0 for a corner).
+// Where a response has structure: a natural frequency and, for a complex pair, the
+// half-width of its resonance (|Re p| of the pole or zero; 0 for a corner).
 struct FrequencyFeature {
   double omega = 0.0;
   double halfwidth = 0.0;
 };
+
+// Relative damping halfwidth/omega up to which a pair counts as lightly damped: its
+// resonance is narrow enough (at most ~0.6 omega wide) to need points of its own.
+constexpr double kLightDamping = 0.3;
+inline bool lightly_damped(const FrequencyFeature& f) {
+  return f.halfwidth > 0.0 && f.halfwidth <= kLightDamping * f.omega;
+}
+
+// Grid points closer than this (relative) are one point: two copies of one natural
+// frequency an ulp apart would otherwise defeat the three-point peak test.
+constexpr double kGridMergeTolerance = 1e-10;
 
 struct GridOptions {
   int points_per_decade = 50;     // base log-spaced density
@@ -28,8 +39,10 @@ struct GridOptions {
   int max_points = 200000;        // refinement budget (exceeding it throws NumericalError)
 };
 
-// Log-spaced grid over the features' span plus dense local grids around every
-// feature (the resonance and anti-resonance frequencies and their bands).
+// Log-spaced base grid over the features' span widened by decades_beyond, plus each
+// feature's natural frequency w (and w (1 +- 0.05)), plus a dense local grid around
+// every lightly damped feature; no point outside the base grid's span; points closer
+// than kGridMergeTolerance merged.
 std::vector<double> make_grid(const std::vector<FrequencyFeature>& features, const GridOptions& opt = {});
 
 struct Sample {
@@ -47,9 +60,12 @@ struct Peak {
   double grid_max = 0.0;    // largest sampled |G|; never exceeds `gain`
 };
 
-// Supremum of |G(jw)| over w in [0, inf): every local maximum of the adaptive samples
-// refined by Brent's method in log w; the ends use G(0) and the last sample.
-Peak peak_gain(const Response& g, const std::vector<Sample>& samples);
+// Supremum of |G(jw)| over w in [0, inf): samples closer than kGridMergeTolerance are
+// taken as one; every bracket (w_{i-1}, w_{i+1}) whose interior sample is not lower than
+// its ends (to a relative 1e-12) is refined by Brent's maximiser in log w; the ends use
+// G(0), the last sample and, when given, the limit |G(j inf)| (frequency +inf when that
+// limit is the supremum).
+Peak peak_gain(const Response& g, const std::vector<Sample>& samples, std::optional<double> at_infinity = {});
 
 struct GainCrossing {
   double frequency = 0.0;        // rad/s, |L| = 1
@@ -75,8 +91,20 @@ struct Margins {
   std::optional<double> sampling_frequency_hz;  // W_c / pi ("Shannon" f_s of the paper)
 };
 
+// L(s) ~ gain s^(-integrators) as s -> 0 (integrators < 0: zeros at the origin).
+struct LowFrequencyAsymptote {
+  int integrators = 0;
+  double gain = 1.0;  // real, non-zero
+};
+
 // All crossings of the loop response, each refined to full precision (Brent on
-// log|L| and on sin(arg L) in log w), from adaptive samples.
-Margins compute_margins(const Response& loop, const std::vector<Sample>& samples);
+// log|L| and on sin(arg L) in log w), from adaptive samples. A run of samples on an
+// event (|L| = 1, or sin arg L = 0) that touches either end of the samples is not a
+// crossing. With `low`, the samples are first extended downwards (by decades) until the
+// lowest one is in the asymptotic regime of L and on the asymptote's side of |L| = 1, so
+// that no crossing can lie below it (docs/margins.md); throws NumericalError when 12
+// decades do not suffice.
+Margins compute_margins(const Response& loop, const std::vector<Sample>& samples,
+                        const LowFrequencyAsymptote* low = nullptr);
 
 }  // namespace rgeso

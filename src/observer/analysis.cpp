@@ -59,30 +59,41 @@ ClosedLoopPoles closed_loop_poles(const ClosedLoop& loop, const PoleOptions& opt
   ClosedLoopPoles r;
   const ScaledStateSpace cl = closed_loop_state_space(loop);
   for (const cplx& e : eigenvalues_balanced(cl.ss.A)) r.poles.push_back(e * cl.alpha);
-  std::vector<cplx> roots = loop.characteristic_polynomial().roots();
-  if (roots.size() != r.poles.size())
+  std::vector<Polynomial::RootCluster> clusters = loop.characteristic_polynomial().root_clusters();
+  std::size_t nroots = 0;
+  for (const auto& c : clusters) nroots += static_cast<std::size_t>(c.multiplicity);
+  if (nroots != r.poles.size())
     throw NumericalError("closed-loop poles: state space has " + std::to_string(r.poles.size()) +
-                         " poles but the characteristic polynomial has degree " + std::to_string(roots.size()));
+                         " poles but the characteristic polynomial has degree " + std::to_string(nroots));
   std::sort(r.poles.begin(), r.poles.end(), [](const cplx& a, const cplx& b) {
     return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag();
   });
-  // Greedy matching of each state-space pole to its nearest unused polynomial root.
-  std::vector<bool> used(roots.size(), false);
+  // Each root of multiplicity k takes its k nearest unused eigenvalues (highest
+  // multiplicity first); the eigenvalues of a k-fold pole scatter by ~eps^(1/k) around
+  // it, but their mean does not, so the mean is what is compared.
+  std::stable_sort(clusters.begin(), clusters.end(),
+                   [](const auto& x, const auto& y) { return x.multiplicity > y.multiplicity; });
+  std::vector<bool> used(r.poles.size(), false);
   r.polynomial_roots.resize(r.poles.size());
-  for (std::size_t i = 0; i < r.poles.size(); ++i) {
-    std::size_t best = 0;
-    double bd = INFINITY;
-    for (std::size_t j = 0; j < roots.size(); ++j) {
-      if (used[j]) continue;
-      const double d = std::abs(roots[j] - r.poles[i]);
-      if (d < bd) {
-        bd = d;
-        best = j;
+  for (const auto& c : clusters) {
+    cplx mean(0.0);
+    for (int k = 0; k < c.multiplicity; ++k) {
+      std::size_t best = 0;
+      double bd = INFINITY;
+      for (std::size_t j = 0; j < r.poles.size(); ++j) {
+        if (used[j]) continue;
+        const double d = std::abs(r.poles[j] - c.value);
+        if (d < bd) {
+          bd = d;
+          best = j;
+        }
       }
+      used[best] = true;
+      r.polynomial_roots[best] = c.value;
+      mean += r.poles[best];
     }
-    used[best] = true;
-    r.polynomial_roots[i] = roots[best];
-    r.cross_check_discrepancy = std::max(r.cross_check_discrepancy, bd / std::max(1.0, std::abs(roots[best])));
+    mean /= static_cast<double>(c.multiplicity);
+    r.cross_check_discrepancy = std::max(r.cross_check_discrepancy, std::abs(mean - c.value) / std::max(1.0, std::abs(c.value)));
   }
   if (!(r.cross_check_discrepancy <= opt.cross_check_tolerance))
     throw NumericalError("closed-loop poles: state-space eigenvalues and characteristic-polynomial roots disagree (relative " +
@@ -100,29 +111,70 @@ std::vector<FrequencyFeature> analysis_features(const ClosedLoop& loop, const st
   std::vector<FrequencyFeature> f = loop.features();
   for (const cplx& p : poles) {
     const double a = std::abs(p);
-    if (a > 0 && std::isfinite(a)) f.push_back({a, std::abs(p.imag()) > 0 ? std::abs(p.real()) : 0.0});
-    if (std::abs(p.imag()) > 0) f.push_back({std::abs(p.imag()), std::abs(p.real())});
+    if (!(a > 0) || !std::isfinite(a)) continue;
+    const FrequencyFeature natural{a, std::abs(p.imag()) > 0 ? std::abs(p.real()) : 0.0};
+    f.push_back(natural);
+    // The damped frequency |Im p| only where the pole is lightly damped (there the
+    // resonance peak sits); for a well damped pair it is no feature, and for a repeated
+    // real pole computed as a pair with a tiny imaginary part it would be a spurious one
+    // far below every other.
+    if (lightly_damped(natural)) f.push_back({std::abs(p.imag()), std::abs(p.real())});
   }
   return f;
+}
+
+namespace {
+
+// |num(j w) / den(j w)| as w -> inf (+inf when num has the higher degree).
+double limit_at_infinity(const Polynomial& num, const Polynomial& den) {
+  if (num.degree() < den.degree()) return 0.0;
+  if (num.degree() > den.degree()) return INFINITY;
+  return std::abs(num.leading() / den.leading());
+}
+
+}  // namespace
+
+LowFrequencyAsymptote low_frequency_asymptote(const ClosedLoop& loop) {
+  // L = (Rd Bd + Rn Bn) Np / (b0 s^m Rd Pa Dp): the lowest non-zero coefficients.
+  auto lowest = [](const Polynomial& p, int* power) {
+    int k = 0;
+    while (k < p.degree() && p[k] == 0.0) ++k;
+    *power = k;
+    return p[k];
+  };
+  int a = 0, b = 0, c = 0, d = 0;
+  const double num = lowest(loop.controller_numerator(), &a) * lowest(loop.structure().plant_num, &b);
+  const double den = lowest(loop.controller_denominator(), &c) * lowest(loop.structure().plant_den, &d);
+  if (!(num != 0.0) || !(den != 0.0) || !std::isfinite(num / den))
+    throw NumericalError("loop transfer function: no low-frequency asymptote (zero numerator or denominator)");
+  return LowFrequencyAsymptote{(c + d) - (a + b), num / den};
 }
 
 LoopAnalysis analyse(const ClosedLoop& loop, const GridOptions& gopt, const PoleOptions& popt) {
   LoopAnalysis a;
   a.poles = closed_loop_poles(loop, popt);
-  a.grid = make_grid(analysis_features(loop, a.poles.poles), gopt);
+  // The polished roots: a repeated pole is one real value there, not a scattered pair.
+  a.grid = make_grid(analysis_features(loop, a.poles.polynomial_roots), gopt);
   const Response L = [&loop](double w) { return loop.loop(w); };
-  a.margins = compute_margins(L, sample_adaptive(L, a.grid, gopt));
+  const LowFrequencyAsymptote low = low_frequency_asymptote(loop);
+  a.margins = compute_margins(L, sample_adaptive(L, a.grid, gopt), &low);
+  // The limits w -> inf from the leading coefficients: the supremum of |S| is the limit
+  // 1 / |1 + L(j inf)| (= 1 for a strictly proper L) when |1 + L| > 1 at every w.
   const Response G = [&loop](double w) { return loop.gdy(w); };
-  a.gdy_peak = peak_gain(G, sample_adaptive(G, a.grid, gopt));
+  const Polynomial gdy_num = loop.structure().plant_num * loop.controller_denominator();
+  a.gdy_peak = peak_gain(G, sample_adaptive(G, a.grid, gopt), limit_at_infinity(gdy_num, loop.characteristic_polynomial()));
   const Response S = [&loop](double w) { return loop.sensitivity(w); };
-  a.sensitivity_peak = peak_gain(S, sample_adaptive(S, a.grid, gopt));
+  const Polynomial l_num = loop.controller_numerator() * loop.structure().plant_num;
+  const Polynomial l_den = loop.controller_denominator() * loop.structure().plant_den;
+  a.sensitivity_peak = peak_gain(S, sample_adaptive(S, a.grid, gopt), limit_at_infinity(l_den, l_den + l_num));
   return a;
 }
 
 Margins loop_margins(const ClosedLoop& loop, const GridOptions& gopt) {
   const std::vector<double> grid = make_grid(loop.features(), gopt);
   const Response L = [&loop](double w) { return loop.loop(w); };
-  return compute_margins(L, sample_adaptive(L, grid, gopt));
+  const LowFrequencyAsymptote low = low_frequency_asymptote(loop);
+  return compute_margins(L, sample_adaptive(L, grid, gopt), &low);
 }
 
 }  // namespace rgeso

@@ -38,9 +38,14 @@ struct ClosedLoopPoles {
 // more than the cross-check tolerance.
 ClosedLoopPoles closed_loop_poles(const ClosedLoop& loop, const PoleOptions& opt = {});
 
-// Every feature of the loop's pieces plus the closed-loop poles (resonance peaks of the
-// closed-loop responses).
+// Every feature of the loop's pieces plus the closed-loop poles (natural frequencies, and
+// the damped frequency of lightly damped pairs: resonance peaks of the closed-loop
+// responses).
 std::vector<FrequencyFeature> analysis_features(const ClosedLoop& loop, const std::vector<cplx>& poles);
+
+// L(s) ~ gain s^(-integrators) as s -> 0, from the lowest non-zero coefficients of the
+// loop's numerator and denominator pieces (exact zeros only).
+LowFrequencyAsymptote low_frequency_asymptote(const ClosedLoop& loop);
 
 struct LoopAnalysis {
   ClosedLoopPoles poles;
