@@ -193,8 +193,8 @@ Margins compute_margins(const Response& loop, const std::vector<Sample>& samples
   if (low) {
     if (!(low->gain != 0.0) || !std::isfinite(low->gain))
       throw InvalidArgument("low-frequency asymptote", "gain must be finite and non-zero");
-    extended = samples;
-    for (int step = 0; !below_is_clear(*low, extended.front()); ++step) {
+    if (!below_is_clear(*low, samples.front())) extended = samples;  // else no copy
+    for (int step = 0; !extended.empty() && !below_is_clear(*low, extended.front()); ++step) {
       if (step == 12)
         throw NumericalError("the loop response does not reach its low-frequency asymptote (" +
                              std::to_string(low->integrators) + " integrators) above w = " +
@@ -215,7 +215,7 @@ Margins compute_margins(const Response& loop, const std::vector<Sample>& samples
       extended.insert(extended.begin(), lower.begin(), lower.end());
     }
   }
-  const std::vector<Sample>& s = low ? extended : samples;
+  const std::vector<Sample>& s = extended.empty() ? samples : extended;
   // Gain crossings: log|L| changes sign.
   auto lg = [&](double lw) { return std::log(std::abs(loop(std::exp(lw)))); };
   // Phase crossings: L on the negative real axis <=> sin(arg L) = 0 with cos < 0.
