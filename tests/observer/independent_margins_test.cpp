@@ -556,6 +556,16 @@ TEST(IndependentMargins, Q1Loops) {
     c.omega_o = 40.0;
     cs.push_back(c);
   }
+  {
+    Case c;  // the plant is the model b0/s^2: Gc = (s + w_o)^3 (s + w_c)^2, repeated poles
+    c.name = "q1 n2 geso m=1, plant equal to the model (repeated closed-loop poles)";
+    c.plant = {50.0, {}, {Cx(0.0), Cx(0.0)}};
+    c.b0 = 50.0;
+    c.k = {100.0, 20.0};
+    c.n_o = 2;
+    c.omega_o = 60.0;
+    cs.push_back(c);
+  }
   for (const Case& c : cs) check(c);
 }
 
