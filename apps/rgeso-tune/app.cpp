@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "algebra/errors.h"
+#include "io/fields_json.h"
 
 namespace rgeso::app {
 
@@ -54,14 +55,16 @@ void emit(const CommonOptions& o, const Outputs& out) {
   else say(o, "report: " + (dir / "report.json").string() + "\n");
 }
 
-int guarded(const std::function<int()>& body) {
+int guarded(const std::function<int()>& body, const io::Origins& flags) {
   try {
     return body();
   } catch (const io::ConfigError& e) {
     std::cerr << "rgeso-tune: config error at " << e.what() << "\n";
     return kBadInput;
   } catch (const InvalidArgument& e) {
-    std::cerr << "rgeso-tune: invalid input at /" << e.what() << "\n";
+    const std::string where = io::field_location(e.field(), flags);
+    if (where.rfind("--", 0) == 0) std::cerr << "rgeso-tune: invalid option " << where << ": " << e.rule() << "\n";
+    else std::cerr << "rgeso-tune: invalid input at " << where << ": " << e.rule() << "\n";
     return kBadInput;
   } catch (const NumericalError& e) {
     std::cerr << "rgeso-tune: numerical failure: " << e.what() << "\n";

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "io/config.h"
+#include "io/fields_json.h"
 
 namespace rgeso::app {
 
@@ -46,8 +47,9 @@ void emit(const CommonOptions& o, const Outputs& out);
 
 // Runs a command body: loads nothing itself; maps exceptions to exit codes with a
 // one-line message on stderr (ConfigError / InvalidArgument -> 2, NumericalError -> 3,
-// anything else -> 3).
-int guarded(const std::function<int()>& body);
+// anything else -> 3). An InvalidArgument's field is named by io::field_location: the
+// flag in `flags` that set it, else its JSON pointer.
+int guarded(const std::function<int()>& body, const io::Origins& flags = {});
 
 // The bodies of `margins` and `validate` (cmd_margins.cpp); registration of every
 // subcommand is declared in commands.h.

@@ -34,14 +34,17 @@ std::string variation_text(double F) {
 
 int run_robust_check(const CommonOptions& o, const RobustCli& cli) {
   // Command-line values first: a bad flag is reported before anything runs.
+  // Errors name the options' fields; guarded() maps those set by flags to the flag.
   std::vector<double> sweep;
-  if (!cli.sweep.empty()) sweep = io::parse_sweep(cli.sweep, "--sweep");
-  if (cli.variation && !(*cli.variation >= 0.0 && *cli.variation < 1.0))
-    throw InvalidArgument("--variation", "must be in [0, 1), got " + std::to_string(*cli.variation));
+  if (!cli.sweep.empty()) sweep = io::parse_sweep(cli.sweep);
+  io::RobustSettings flags;
+  flags.variation = cli.variation;
+  check_fields(flags, "robust");
   if ((cli.samples || cli.seed) && !cli.perturb)
-    throw InvalidArgument("--samples", "--samples and --seed need --perturb F");
-  if (cli.samples && *cli.samples < 0) throw InvalidArgument("--samples", "must be non-negative");
-  if (cli.seed && *cli.seed < 0) throw InvalidArgument("--seed", "must be non-negative");
+    throw InvalidArgument(cli.samples ? "robust.plant_perturbation.samples" : "robust.plant_perturbation.seed",
+                          "--samples and --seed need --perturb F");
+  if (cli.seed && *cli.seed < 0)
+    throw InvalidArgument("robust.plant_perturbation.seed", "must be >= 0, got " + std::to_string(*cli.seed));
 
   const io::Config cfg = load_config(o.config_path);
   io::RobustSettings s = io::parse_robust_settings(cfg.robust);
@@ -52,11 +55,7 @@ int run_robust_check(const CommonOptions& o, const RobustCli& cli) {
     mc.fraction = *cli.perturb;
     if (cli.samples) mc.samples = *cli.samples;
     if (cli.seed) mc.seed = static_cast<std::uint64_t>(*cli.seed);
-    try {
-      mc.validate();
-    } catch (const InvalidArgument& e) {
-      throw InvalidArgument("--" + e.field(), e.what());
-    }
+    mc.validate();
     s.perturbation = mc;
   }
 
@@ -116,18 +115,13 @@ void register_robust_check(CLI::App& app, CommonOptions& common, int& rc) {
   sub->add_option("--samples", cli.samples, "plant Monte Carlo: number of random plants (default 1000)");
   sub->add_option("--seed", cli.seed, "plant Monte Carlo: seed (default 1)");
   sub->callback([&common, &rc] {
-    rc = guarded([&] {
-      try {
-        return run_robust_check(common, cli);
-      } catch (const rgeso::InvalidArgument& e) {
-        // Options of this command are named as given on the command line.
-        if (e.field().rfind("--", 0) == 0) {
-          std::cerr << "rgeso-tune: invalid option " << e.what() << "\n";
-          return static_cast<int>(kBadInput);
-        }
-        throw;
-      }
-    });
+    io::Origins flags;  // the fields the given flags set
+    if (cli.variation) flags["robust.variation"] = "--variation";
+    if (!cli.sweep.empty()) flags["robust.sweep"] = "--sweep";
+    if (cli.perturb) flags["robust.plant_perturbation.fraction"] = "--perturb";
+    if (cli.samples) flags["robust.plant_perturbation.samples"] = "--samples";
+    if (cli.seed) flags["robust.plant_perturbation.seed"] = "--seed";
+    rc = guarded([&] { return run_robust_check(common, cli); }, flags);
   });
 }
 

@@ -15,5 +15,6 @@ void register_margins_validate(CLI::App& app, CommonOptions& common, int& rc);  
 void register_tune_compare(CLI::App& app, CommonOptions& common, int& rc);      // cmd_tune.cpp
 void register_robust_check(CLI::App& app, CommonOptions& common, int& rc);      // cmd_robust.cpp
 void register_anf(CLI::App& app, CommonOptions& common, int& rc);               // cmd_anf.cpp
+void register_schema(CLI::App& app, int& rc);                                    // cmd_schema.cpp
 
 }  // namespace rgeso::app

@@ -1,4 +1,4 @@
-// rgeso-tune: command line -> options -> library -> exit code (contract.md).
+// rgeso-tune: command line -> options -> library -> exit code (README.md, "Use").
 #include <CLI/CLI.hpp>
 #include <set>
 #include <string>
@@ -21,7 +21,7 @@ void add_common_options(CLI::App* sub, CommonOptions& o) {
 int main(int argc, char** argv) {
   using namespace rgeso::app;
   // `rgeso-tune CONFIG.json` is `rgeso-tune tune CONFIG.json`.
-  static const std::set<std::string> commands = {"tune", "margins", "robust-check", "compare", "anf", "validate"};
+  static const std::set<std::string> commands = {"tune", "margins", "robust-check", "compare", "anf", "validate", "schema"};
   std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && args[0].rfind("-", 0) != 0 && !commands.count(args[0])) args.insert(args.begin(), "tune");
 
@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   register_margins_validate(app, common, rc);
   register_robust_check(app, common, rc);
   register_anf(app, common, rc);
+  register_schema(app, rc);
 
   std::vector<std::string> rev(args.rbegin(), args.rend());
   try {

@@ -13,7 +13,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-
 void require(bool ok, const char* field, const std::string& rule, double value) {
   if (!ok) throw InvalidArgument(field, rule + ", got " + format_value(value));
 }
@@ -33,7 +32,7 @@ Method method_from_string(const std::string& name) {
   if (name == "rlm") return Method::rlm;
   if (name == "sgn") return Method::sgn;
   if (name == "cascaded_rpe") return Method::cascaded_rpe;
-  throw InvalidArgument("method", "must be one of rlm, sgn, cascaded_rpe, got \"" + name + "\"");
+  throw InvalidArgument("anf.methods", "must be one of rlm, sgn, cascaded_rpe, got \"" + name + "\"");
 }
 
 std::string to_string(CascadedGradient g) { return g == CascadedGradient::exact ? "exact" : "printed"; }
@@ -41,22 +40,11 @@ std::string to_string(CascadedGradient g) { return g == CascadedGradient::exact 
 CascadedGradient cascaded_gradient_from_string(const std::string& name) {
   if (name == "exact") return CascadedGradient::exact;
   if (name == "printed") return CascadedGradient::printed;
-  throw InvalidArgument("cascaded_gradient", "must be exact or printed, got \"" + name + "\"");
+  throw InvalidArgument("anf.cascaded_gradient", "must be exact or printed, got \"" + name + "\"");
 }
 
 void AnfOptions::validate() const {
-  require(std::isfinite(sample_time) && sample_time > 0.0, "sample_time", "must be finite and > 0 s", sample_time);
-  require(lambda_0 > 0.0 && lambda_0 <= 1.0, "lambda_0", "must be in (0, 1]", lambda_0);
-  require(lambda_r >= 0.0 && lambda_r <= 1.0, "lambda_r", "must be in [0, 1]", lambda_r);
-  require(lambda_inf > 0.0 && lambda_inf <= 1.0, "lambda_inf", "must be in (0, 1]", lambda_inf);
-  require(gamma_0 >= 0.0 && gamma_0 < 1.0, "gamma_0", "must be in [0, 1)", gamma_0);
-  require(gamma_r >= 0.0 && gamma_r <= 1.0, "gamma_r", "must be in [0, 1]", gamma_r);
-  require(gamma_inf >= 0.0 && gamma_inf < 1.0, "gamma_inf", "must be in [0, 1)", gamma_inf);
-  require(std::isfinite(p_0) && p_0 > 0.0, "p_0", "must be finite and > 0", p_0);
-  require(std::isfinite(delta_0) && delta_0 >= 0.0, "delta_0", "must be finite and >= 0", delta_0);
-  require(epsilon > 0.0 && epsilon < 0.5, "epsilon", "must be in (0, 0.5)", epsilon);
-  require(std::isfinite(kappa) && kappa > 1.0, "kappa", "must be finite and > 1", kappa);
-  require(!std::isnan(delta_max) && delta_max > 0.0, "delta_max", "must be > 0 (+infinity = no bound)", delta_max);
+  check_fields(*this, "anf");
   prefilter.validate(sample_time);
 }
 
@@ -77,15 +65,15 @@ FrequencyEstimator::FrequencyEstimator(const AnfOptions& options, const std::vec
   if (options.supervision) {
     const std::size_t n = omega_initial.size();
     if (bounds.omega_min.size() != n || bounds.omega_max.size() != n)
-      throw InvalidArgument("bounds", "supervision needs one omega_min and one omega_max per notch (" +
+      throw InvalidArgument("anf.bounds", "supervision needs one omega_min and one omega_max per notch (" +
                                           std::to_string(n) + ")");
     const double nyquist = kPi / options.sample_time;
     for (std::size_t i = 0; i < n; ++i) {
-      require(std::isfinite(bounds.omega_min[i]) && bounds.omega_min[i] >= 0.0, "bounds.omega_min",
+      require(std::isfinite(bounds.omega_min[i]) && bounds.omega_min[i] >= 0.0, "anf.bounds.omega_min",
               "must be finite and >= 0 rad/s", bounds.omega_min[i]);
-      require(std::isfinite(bounds.omega_max[i]) && bounds.omega_max[i] >= bounds.omega_min[i], "bounds.omega_max",
+      require(std::isfinite(bounds.omega_max[i]) && bounds.omega_max[i] >= bounds.omega_min[i], "anf.bounds.omega_max",
               "must be finite and >= omega_min", bounds.omega_max[i]);
-      require(bounds.omega_max[i] <= nyquist, "bounds.omega_max",
+      require(bounds.omega_max[i] <= nyquist, "anf.bounds.omega_max",
               "must be <= pi/dT = " + format_value(nyquist) + " rad/s", bounds.omega_max[i]);
     }
   }

@@ -27,7 +27,7 @@ enum class Method {
   cascaded_rpe,  // cascade of second-order ANFs with RPE adaptation, A(33)-(38)
 };
 std::string to_string(Method m);
-// Throws rgeso::InvalidArgument("method", ...) for an unknown name.
+// Throws rgeso::InvalidArgument("anf.methods", ...) for an unknown name.
 Method method_from_string(const std::string& name);
 
 // Gradient of the cascaded RPE cell, A(36).
@@ -65,7 +65,30 @@ struct AnfOptions {
   bool supervision = false;    // clamp theta_i into [omega_i^- dT, omega_i^+ dT] after each update (46)
   PrefilterOptions prefilter;  // optional band-pass before the ANF (Section 4)
 
-  // Throws rgeso::InvalidArgument(field, rule) naming the first field that breaks a rule.
+  // The config keys (section `anf`; `supervision` is set per case, not a key).
+  template <class Archive>
+  void visit(Archive& a) {
+    a("sample_time", sample_time, "dT; every frequency and bound must be below pi/dT", "s", above(0));
+    a("lambda_0", lambda_0, "forgetting factor lambda(0), (28) and (45), Table 1", "1", in_left_open(0, 1));
+    a("lambda_r", lambda_r, "time constant of the lambda transient (45), Table 1", "1", in(0, 1));
+    a("lambda_inf", lambda_inf, "steady forgetting factor lambda(inf) (45), Table 1", "1", in_left_open(0, 1));
+    a("gamma_0", gamma_0, "notch pole radius gamma(0), (23) and (45), Table 1 (rho of the cascade)", "1",
+      in_right_open(0, 1));
+    a("gamma_r", gamma_r, "time constant of the gamma transient (45), Table 1", "1", in(0, 1));
+    a("gamma_inf", gamma_inf, "steady pole radius gamma(inf) (45), Table 1", "1", in_right_open(0, 1));
+    a("p_0", p_0, "P(0) = p_0 I (39); F_j(0) of the cascade A(38)", "1", above(0));
+    a("delta_0", delta_0, "LM damping delta(0) (41), RLM only", "1", at_least(0));
+    a("epsilon", epsilon, "threshold of the delta rule (44)", "1", in_open(0, 0.5));
+    a("kappa", kappa, "factor of the delta rule (44)", "1", above(1));
+    a("delta_max", delta_max, "DEVIATION, off by default: upper bound on delta, not in (44); null = no bound", "1",
+      above(0).infinity_allowed());
+    a("cascaded_gradient", cascaded_gradient,
+      "A(36): exact = -d eps/d a; printed = the literal closed form (deviation)");
+    a.section("prefilter", prefilter, "optional band-pass before the ANF (Section 4)");
+  }
+
+  // The declared rules (visit) and the prefilter's; throws
+  // rgeso::InvalidArgument("anf.<key>", rule) naming the first field that breaks a rule.
   void validate() const;
 };
 

@@ -103,47 +103,29 @@ double true_frequency(double omega, double rate, std::size_t k, std::size_t samp
 
 void CampaignOptions::validate() const {
   anf.validate();
+  check_fields(*this, "anf");
   const std::size_t n = frequencies.size();
-  if (n == 0) throw InvalidArgument("frequencies", "needs at least one frequency");
+  if (n == 0) throw InvalidArgument("anf.frequencies", "needs at least one frequency");
   const double nyquist = kPi / anf.sample_time;
   for (double w : frequencies)
     if (!std::isfinite(w) || w <= 0.0 || w >= nyquist)
-      throw InvalidArgument("frequencies", "must be finite, > 0 and < pi/dT = " + format_value(nyquist) + " rad/s, got " + format_value(w));
+      throw InvalidArgument("anf.frequencies", "must be finite, > 0 and < pi/dT = " + format_value(nyquist) + " rad/s, got " + format_value(w));
   if (!amplitudes.empty() && amplitudes.size() != n)
-    throw InvalidArgument("amplitudes", "needs one amplitude per frequency (" + std::to_string(n) + ") or none");
-  for (double m : amplitudes)
-    if (!std::isfinite(m) || m <= 0.0) throw InvalidArgument("amplitudes", "must be finite and > 0, got " + format_value(m));
+    throw InvalidArgument("anf.amplitudes", "needs one amplitude per frequency (" + std::to_string(n) + ") or none");
   const bool any_supervision = tracking_supervision || trace_supervision ||
                                std::find(supervision.begin(), supervision.end(), true) != supervision.end();
   if (any_supervision) {
     if (bounds.omega_min.size() != n || bounds.omega_max.size() != n)
-      throw InvalidArgument("bounds", "supervision needs one omega_min and omega_max per frequency (" +
-                                          std::to_string(n) + ")");
+      throw InvalidArgument("anf.bounds", "supervision needs one omega_min and omega_max per frequency (" +
+                                              std::to_string(n) + ")");
     for (std::size_t i = 0; i < n; ++i) {
       if (!(bounds.omega_min[i] >= 0.0 && bounds.omega_min[i] <= bounds.omega_max[i] && bounds.omega_max[i] <= nyquist))
-        throw InvalidArgument("bounds", "needs 0 <= omega_min <= omega_max <= pi/dT for frequency " + std::to_string(i) +
-                                            ", got [" + format_value(bounds.omega_min[i]) + ", " + format_value(bounds.omega_max[i]) + "]");
+        throw InvalidArgument("anf.bounds", "needs 0 <= omega_min <= omega_max <= pi/dT for frequency " + std::to_string(i) +
+                                                ", got [" + format_value(bounds.omega_min[i]) + ", " + format_value(bounds.omega_max[i]) + "]");
     }
   }
-  if (methods.empty()) throw InvalidArgument("methods", "needs at least one method");
-  if (supervision.empty()) throw InvalidArgument("supervision", "needs at least one of false, true");
-  if (snr_db.empty()) throw InvalidArgument("snr_db", "needs at least one SNR");
-  for (double s : snr_db)
-    if (!std::isfinite(s)) throw InvalidArgument("snr_db", "must be finite, got " + format_value(s));
-  if (samples < 2) throw InvalidArgument("samples", "must be >= 2, got " + std::to_string(samples));
-  if (runs < 1) throw InvalidArgument("runs", "must be >= 1, got " + std::to_string(runs));
-  if (!std::isfinite(initial_fraction) || initial_fraction <= 0.0)
-    throw InvalidArgument("initial_fraction", "must be finite and > 0, got " + format_value(initial_fraction));
-  if (!std::isfinite(tolerance) || tolerance <= 0.0)
-    throw InvalidArgument("tolerance", "must be finite and > 0, got " + format_value(tolerance));
-  for (double r : ramp_rates)
-    if (!std::isfinite(r)) throw InvalidArgument("ramp_rates", "must be finite, got " + format_value(r));
   if (tracking && (ramp_rates.empty() || tracking_methods.empty()))
-    throw InvalidArgument("ramp_rates", "tracking needs at least one rate and one method");
-  if (!std::isfinite(trace_snr_db)) throw InvalidArgument("trace_snr_db", "must be finite, got " + format_value(trace_snr_db));
-  if (!std::isfinite(trace_rate)) throw InvalidArgument("trace_rate", "must be finite, got " + format_value(trace_rate));
-  if (traces && trace_points < 2)
-    throw InvalidArgument("trace_points", "must be >= 2, got " + std::to_string(trace_points));
+    throw InvalidArgument("anf.tracking.rates", "tracking needs at least one rate and one method");
   // The ramp must keep every true frequency inside (0, pi/dT).
   const double half = 0.5 * static_cast<double>(samples) * anf.sample_time;
   std::vector<double> rates = ramp_rates;
@@ -151,7 +133,7 @@ void CampaignOptions::validate() const {
   for (double r : rates)
     for (double w : frequencies)
       if (w - std::abs(r) * half <= 0.0 || w + std::abs(r) * half >= nyquist)
-        throw InvalidArgument("ramp_rates", "the ramp of " + format_value(r) + " rad/s^2 takes " + format_value(w) +
+        throw InvalidArgument("anf.tracking.rates", "the ramp of " + format_value(r) + " rad/s^2 takes " + format_value(w) +
                                                 " rad/s outside (0, pi/dT) within the run");
 }
 

@@ -50,7 +50,40 @@ struct CampaignOptions {
   std::size_t trace_points = 1000;   // 1; at most this many samples per trace (decimated)
   unsigned threads = 0;              // worker threads, 0 = std::thread::hardware_concurrency()
 
-  // Throws rgeso::InvalidArgument(field, rule).
+  // The config keys of section `anf` (frequencies, amplitudes' count and bounds come
+  // from the disturbances).
+  template <class Archive>
+  void visit(Archive& a) {
+    a("methods", methods, "Table 2 rows", "", any_value().non_empty().distinct());
+    a("supervision", supervision, "run each method without and/or with (46); a boolean = one value", "",
+      any_value().non_empty().distinct());
+    a.flatten(anf);
+    a("samples", samples, "samples per run (Section 6.1)", "", at_least(2));
+    a("runs", runs, "runs per case (Section 6.1)", "", at_least(1));
+    a("snr_db", snr_db, "SNRs (Tables 2, 3)", "dB", any_value().non_empty());
+    a("seed", seed, "master seed", "", at_least(0));
+    a("threads", threads, "worker threads, 0 = all cores (results do not depend on it)", "", at_least(0));
+    a("initial_fraction", initial_fraction, "theta(0) = initial_fraction theta*", "1", above(0));
+    a("tolerance", tolerance, "convergence: every final relative error below it", "1", above(0));
+    a("amplitudes", amplitudes, "m_i, one per disturbance (empty: all 1)", "1", above(0));
+    a.group("tracking", "the Table 3 campaign", [&](auto& g) {
+      g("enabled", tracking, "run the Table 3 campaign");
+      g("rates", ramp_rates, "ramp rates", "rad/s^2");
+      g("methods", tracking_methods, "Table 3 rows", "", any_value().non_empty().distinct());
+      g("supervision", tracking_supervision, "Table 3 with (46) (Section 6.1)");
+    });
+    a.group("trace", "one recorded run per method (CSV + SVG, Fig. 11-like)", [&](auto& g) {
+      g("enabled", traces, "record one run per method");
+      g("snr_db", trace_snr_db, "SNR of the traced runs", "dB");
+      g("rate", trace_rate, "ramp of the traced runs", "rad/s^2");
+      g("supervision", trace_supervision, "traced runs with (46)");
+      g("points", trace_points, "at most this many points per trace", "", at_least(2));
+    });
+  }
+
+  // The declared rules (visit) and the rules between fields; throws
+  // rgeso::InvalidArgument("anf.<path>", rule), e.g. anf.tracking.rates; frequencies and
+  // bounds are anf.frequencies and anf.bounds.
   void validate() const;
 };
 

@@ -19,11 +19,11 @@ void PrefilterOptions::validate(double sample_time) const {
   if (!enabled) return;
   const double nyquist = kPi / sample_time;
   if (!std::isfinite(low) || low <= 0.0)
-    throw InvalidArgument("prefilter.low", "must be finite and > 0 rad/s, got " + format_value(low));
+    throw InvalidArgument("anf.prefilter.low", "must be finite and > 0 rad/s, got " + format_value(low));
   if (!std::isfinite(high) || high <= low)
-    throw InvalidArgument("prefilter.high", "must be finite and > prefilter.low, got " + format_value(high));
+    throw InvalidArgument("anf.prefilter.high", "must be finite and > anf.prefilter.low, got " + format_value(high));
   if (high >= nyquist)
-    throw InvalidArgument("prefilter.high",
+    throw InvalidArgument("anf.prefilter.high",
                           "must be below the Nyquist frequency pi/dT = " + format_value(nyquist) + " rad/s, got " + format_value(high));
 }
 

@@ -9,14 +9,24 @@
 
 #include <array>
 
+#include "algebra/fields.h"
+
 namespace rgeso::estimation {
 
 struct PrefilterOptions {
   bool enabled = false;  // apply the band-pass before the ANF
-  double low = 0.0;      // rad/s; high-pass cut-off, 0 < low < high
-  double high = 0.0;     // rad/s; low-pass cut-off, high < pi/dT
+  double low = 0.0;      // rad/s; high-pass cut-off, 0 < low < high (0 in a config: from the ranges)
+  double high = 0.0;     // rad/s; low-pass cut-off, high < pi/dT (0 in a config: from the ranges)
 
-  // Throws rgeso::InvalidArgument naming the field; checks only when enabled.
+  template <class Archive>
+  void visit(Archive& a) {
+    a("enabled", enabled, "band-pass before the ANF");
+    a("low", low, "high-pass cut-off; 0: half the lowest range bound", "rad/s", at_least(0).note("0 = from the ranges"));
+    a("high", high, "low-pass cut-off; 0: min(twice the highest range bound, 0.9 pi/dT)", "rad/s",
+      at_least(0).note("0 = from the ranges"));
+  }
+
+  // Only when enabled: 0 < low < high < pi/dT; throws InvalidArgument("anf.prefilter.<key>", ...).
   void validate(double sample_time) const;
 };
 

@@ -1,5 +1,5 @@
-// The config's optional "anf" section (docs/anf.md): parsing into
-// rgeso::estimation::CampaignOptions. Units: rad/s, s, dB as in docs/anf.md.
+// The config's optional "anf" section (docs/anf.md): rgeso::estimation::CampaignOptions
+// read and written through its visit() list. Units: rad/s, s, dB as in docs/anf.md.
 #pragma once
 
 #include <vector>
@@ -14,6 +14,10 @@ namespace rgeso::io {
 // bounds come from `disturbances` (frequency, min, max). Throws ConfigError naming the
 // JSON pointer (e.g. /anf/runs) for unknown keys, wrong types, non-finite numbers and
 // values that break a rule of the options' validate().
+// Prefilter edges left at 0 are set from the ranges (docs/anf.md).
 estimation::CampaignOptions parse_anf_options(const json& anf, const std::vector<Disturbance>& disturbances);
+
+// The section's fields of `o` (parse_anf_options reads them back).
+json anf_options_json(const estimation::CampaignOptions& o);
 
 }  // namespace rgeso::io

@@ -1,31 +1,115 @@
-// The config of rgeso-tune (docs/config.md; ../shared contract): parsed from JSON text,
-// validated, and turned into the library's structs. Errors are ConfigError naming the
-// JSON pointer of the offending key and the rule.
+// The config of rgeso-tune (docs/config.md): JSON text read through the visit() lists of
+// ConfigForm (what the user wrote) and turned into the library's structs. Errors are
+// ConfigError naming the JSON pointer of the offending key and the rule.
 #pragma once
 
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
+#include "estimation/monte_carlo.h"
 #include "io/json_reader.h"
+#include "io/robust_config.h"
 #include "observer/loop.h"
 #include "observer/spec.h"
+#include "tuning/options.h"
 
 namespace rgeso::io {
 
 struct DesignInput {
   double omega_o = 0.0;
   std::vector<double> zeta_n, zeta_d;  // empty for geso
+
+  template <class Archive>
+  void visit(Archive& a) {
+    a("omega_o", omega_o, "w_o", "rad/s", above(0).required());
+    a("zeta_n", zeta_n, "zeta_n of (7), one per disturbance (rgeso only)", "rad/s", above(0).non_empty());
+    a("zeta_d", zeta_d, "zeta_d of (7), one per disturbance (rgeso only)", "rad/s", above(0).non_empty());
+  }
 };
 
-struct Config {
-  std::string name;
-  LoopStructure loop;                  // plant, b0, n, q, gains, observer structure
+struct PlantForm {
+  std::vector<double> num, den;  // descending powers of s
+  template <class Archive>
+  void visit(Archive& a) {
+    a("num", num, "numerator of the true plant Gp = num/den, descending powers of s; leading coefficient non-zero",
+      "", any_value().required().non_empty());
+    a("den", den, "denominator, descending powers of s; deg num <= deg den", "", any_value().required().non_empty());
+  }
+};
+
+struct ControllerForm {
+  std::optional<std::vector<double>> gains;  // k_1..k_n of (19), or:
+  std::optional<double> bandwidth, damping;  // (47)
+  ReferencePath reference = ReferencePath::derivatives;
+  StateFeedback state_feedback = StateFeedback::measured;
+  template <class Archive>
+  void visit(Archive& a) {
+    a("gains", gains, "k_1..k_n of (19) (or bandwidth)");
+    a("bandwidth", bandwidth, "w_c of (47): n = 2: k1 = w_c^2, k2 = 2 damping w_c; other n: every pole at -w_c", "rad/s",
+      above(0));
+    a("damping", damping, "zeta of (47), required with bandwidth when n = 2 (only then)", "1", above(0));
+    a("reference", reference, "reference path: r, ..., r^(n-1) with k_1..k_n, or k_1 r only (docs/model.md)");
+    a("state_feedback", state_feedback,
+      "where (19) takes x_hat from: measured y^(i-1) for i <= q, or the observer (docs/model.md)");
+  }
+};
+
+struct ObserverForm {
+  ObserverType type = ObserverType::rgeso;
+  int plant_states = 0;        // n_o
+  int disturbance_states = 1;  // m
+  template <class Archive>
+  void visit(Archive& a) {
+    a("type", type, "observer (9) with or without the resonant term", "", any_value().required());
+    a("plant_states", plant_states, "n_o, with n - q <= n_o <= n", "", any_value().required());
+    a("disturbance_states", disturbance_states, "m", "", in(1, 8).note("an integer from 1 to 8").required());
+  }
+};
+
+// The config as written (every key; the sections of other commands kept as JSON).
+struct ConfigForm {
+  std::string name, description;
+  PlantForm plant;
+  double b0 = 0.0;
+  int relative_order = 0, measured_derivatives = 0;
+  ControllerForm controller;
+  ObserverForm observer;
   std::vector<Disturbance> disturbances;
   std::optional<Spec> spec;
   std::optional<DesignInput> design;
-  // Sections owned by other commands, validated by their parsers (robust_io, tuning_io,
-  // anf_io); null when absent.
+  json robust, tuning, anf;
+
+  template <class Archive>
+  void visit(Archive& a) {
+    a("name", name, "title of the reports (default: the config path)");
+    a("description", description, "free text");
+    a.section("plant", plant, "the true plant, used for analysis", any_value().required());
+    a("b0", b0, "nominal input gain of (1), non-zero", "", any_value().required());
+    a("relative_order", relative_order, "n of (1)", "", in(1, 8).note("an integer from 1 to 8").required());
+    a("measured_derivatives", measured_derivatives, "q: y, ..., y^(q-1) are measured; 1 <= q <= n", "",
+      any_value().required());
+    a.section("controller", controller, "gains, or bandwidth (+ damping)", any_value().required());
+    a.section("observer", observer, "the observer's structure", any_value().required());
+    a.list("disturbances", disturbances, "one per narrow-band component (rgeso: at least one)");
+    a.section("spec", spec, "the constraints of (52) (tune)");
+    a.section("design", design, "a design to analyse (margins, robust-check) or to start tuning from");
+    a.template opaque<RobustSettings>("robust", robust, "robust-check options (docs/robust.md)");
+    a.template opaque<tuning::Options>("tuning", tuning, "tuning options (docs/tuning.md)");
+    a.template opaque<estimation::CampaignOptions>("anf", anf, "adaptive notch filter campaign (docs/anf.md)");
+  }
+};
+
+struct Config {
+  ConfigForm form;                     // as written
+  std::string name;
+  LoopStructure loop;                  // plant, b0, n, q, gains, observer structure
+  std::vector<Disturbance> disturbances;
+  std::optional<Spec> spec;            // lists expanded to one value per disturbance
+  std::optional<DesignInput> design;
+  // Sections owned by other commands, validated by their parsers (robust_config,
+  // tuning_config, anf_config); null when absent.
   json robust;
   json tuning;
   json anf;
@@ -40,7 +124,15 @@ struct Config {
   ClosedLoop closed_loop(const DesignInput& d, const std::vector<double>& resonance_omegas) const;
 };
 
-// Parses and validates; `source` is used only in messages.
+// Parses and validates the config text.
 Config parse_config(const std::string& text);
+
+// The config as parse_config reads it back: every key with its value after parsing
+// (defaults filled in, per-disturbance lists expanded); the robust, tuning and anf
+// sections, when present, parsed and written in full.
+json config_json(const Config& c);
+
+// The JSON Schema (draft 2020-12) of the whole config, from the same declarations.
+json config_schema();
 
 }  // namespace rgeso::io

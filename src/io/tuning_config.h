@@ -1,4 +1,5 @@
-// The `tuning` config section: the tuner's Options (docs/tuning.md lists the keys).
+// The `tuning` config section: the tuner's Options, read and written through their
+// visit() list (docs/tuning.md lists the keys).
 #pragma once
 
 #include <string>
@@ -8,9 +9,12 @@
 
 namespace rgeso::io {
 
-// Parses the optional `tuning` section (null -> defaults). Every key is an Options field
-// (docs/tuning.md lists them); unknown keys, wrong types and values breaking
-// Options::validate() are ConfigError naming the pointer, e.g. /tuning/starts.
+// Parses the optional `tuning` section (null -> defaults) found at `pointer`. Unknown
+// keys, wrong types and values breaking Options::validate() are ConfigError naming the
+// pointer, e.g. /tuning/starts.
 tuning::Options parse_tuning_options(const json& section, const std::string& pointer = "/tuning");
+
+// Every field of `o` (the section as parse_tuning_options reads it back).
+json tuning_options_json(const tuning::Options& o);
 
 }  // namespace rgeso::io

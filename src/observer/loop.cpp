@@ -25,12 +25,12 @@ double binomial(int n, int k) {
 }  // namespace
 
 void LoopStructure::validate() const {
-  if (plant_den.is_zero()) throw InvalidArgument("plant/den", "must not be the zero polynomial");
-  if (plant_num.is_zero()) throw InvalidArgument("plant/num", "must not be the zero polynomial");
+  if (plant_den.is_zero()) throw InvalidArgument("plant.den", "must not be the zero polynomial");
+  if (plant_num.is_zero()) throw InvalidArgument("plant.num", "must not be the zero polynomial");
   for (double c : plant_num.coefficients())
-    if (!std::isfinite(c)) throw InvalidArgument("plant/num", "coefficients must be finite");
+    if (!std::isfinite(c)) throw InvalidArgument("plant.num", "coefficients must be finite");
   for (double c : plant_den.coefficients())
-    if (!std::isfinite(c)) throw InvalidArgument("plant/den", "coefficients must be finite");
+    if (!std::isfinite(c)) throw InvalidArgument("plant.den", "coefficients must be finite");
   if (plant_num.degree() > plant_den.degree())
     throw InvalidArgument("plant", "improper plant: degree of num (" + std::to_string(plant_num.degree()) +
                                        ") exceeds degree of den (" + std::to_string(plant_den.degree()) + ")");
@@ -46,35 +46,35 @@ void LoopStructure::validate() const {
                               ") must be at least the number of measured derivatives (" + std::to_string(q) +
                               "), or y^(q-1) would depend on u directly");
   if (static_cast<int>(k.size()) != n)
-    throw InvalidArgument("controller/gains", "needs relative_order = " + std::to_string(n) + " gains, got " +
+    throw InvalidArgument("controller.gains", "needs relative_order = " + std::to_string(n) + " gains, got " +
                                                   std::to_string(k.size()));
   for (std::size_t i = 0; i < k.size(); ++i)
-    if (!std::isfinite(k[i])) throw InvalidArgument("controller/gains/" + std::to_string(i), "must be finite");
-  if (m < 1) throw InvalidArgument("observer/disturbance_states", "must be at least 1, got " + std::to_string(m));
+    if (!std::isfinite(k[i])) throw InvalidArgument("controller.gains." + std::to_string(i), "must be finite");
+  if (m < 1) throw InvalidArgument("observer.disturbance_states", "must be at least 1, got " + std::to_string(m));
   if (n_o < n - q || n_o > n)
-    throw InvalidArgument("observer/plant_states",
+    throw InvalidArgument("observer.plant_states",
                           "must satisfy n - q <= n_o <= n (" + std::to_string(n - q) + " <= n_o <= " +
                               std::to_string(n) + ") so that f_hat needs only measured derivatives, got " +
                               std::to_string(n_o));
 }
 
 void ObserverDesign::validate(ObserverType type) const {
-  if (!finite_positive(omega_o)) throw InvalidArgument("design/omega_o", "must be finite and positive, got " + format_value(omega_o));
+  if (!finite_positive(omega_o)) throw InvalidArgument("design.omega_o", "must be finite and positive, got " + format_value(omega_o));
   if (type == ObserverType::geso && !resonances.empty())
     throw InvalidArgument("design", "a geso observer has no resonant terms");
   for (std::size_t i = 0; i < resonances.size(); ++i) {
     const auto& r = resonances[i];
     const std::string idx = std::to_string(i);
-    if (!finite_positive(r.omega)) throw InvalidArgument("disturbances/" + idx + "/frequency", "must be finite and positive");
-    if (!finite_positive(r.zeta_n)) throw InvalidArgument("design/zeta_n/" + idx, "must be finite and positive, got " + format_value(r.zeta_n));
-    if (!finite_positive(r.zeta_d)) throw InvalidArgument("design/zeta_d/" + idx, "must be finite and positive, got " + format_value(r.zeta_d));
+    if (!finite_positive(r.omega)) throw InvalidArgument("disturbances." + idx + ".frequency", "must be finite and positive");
+    if (!finite_positive(r.zeta_n)) throw InvalidArgument("design.zeta_n." + idx, "must be finite and positive, got " + format_value(r.zeta_n));
+    if (!finite_positive(r.zeta_d)) throw InvalidArgument("design.zeta_d." + idx, "must be finite and positive, got " + format_value(r.zeta_d));
   }
 }
 
 std::vector<double> controller_gains_from_bandwidth(int n, double omega_c, double damping) {
-  if (!finite_positive(omega_c)) throw InvalidArgument("controller/bandwidth", "must be finite and positive");
+  if (!finite_positive(omega_c)) throw InvalidArgument("controller.bandwidth", "must be finite and positive");
   if (n == 2) {
-    if (!finite_positive(damping)) throw InvalidArgument("controller/damping", "must be finite and positive");
+    if (!finite_positive(damping)) throw InvalidArgument("controller.damping", "must be finite and positive");
     return {omega_c * omega_c, 2.0 * damping * omega_c};
   }
   // (s + w_c)^n = s^n + k_n s^(n-1) + ... + k_1.

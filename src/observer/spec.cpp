@@ -9,28 +9,15 @@ namespace rgeso {
 std::string to_string(DesignFrequencies d) { return d == DesignFrequencies::nominal ? "nominal" : "max"; }
 
 void Spec::validate(std::size_t n) const {
-  auto check_list = [n](const std::vector<double>& v, const char* key) {
-    if (!v.empty() && v.size() != n)
-      throw InvalidArgument(std::string("spec/") + key, "needs one value per disturbance (" + std::to_string(n) +
-                                                            "), got " + std::to_string(v.size()));
-    for (std::size_t i = 0; i < v.size(); ++i)
-      if (!std::isfinite(v[i])) throw InvalidArgument(std::string("spec/") + key + "/" + std::to_string(i), "must be finite");
-  };
-  check_list(attenuation_db, "attenuation_db");
-  check_list(band_db, "band_db");
-  check_list(band_fraction, "band_fraction");
+  check_fields(*this, "spec");
+  for (const auto& [v, key] : {std::pair{&attenuation_db, "attenuation_db"}, {&band_db, "band_db"}, {&band_fraction, "band_fraction"}})
+    if (!v->empty() && v->size() != n)
+      throw InvalidArgument(std::string("spec.") + key, "needs one value per disturbance (" + std::to_string(n) +
+                                                            "), got " + std::to_string(v->size()));
   if (band_db.empty() != band_fraction.empty())
-    throw InvalidArgument(band_db.empty() ? "spec/band_db" : "spec/band_fraction",
+    throw InvalidArgument(band_db.empty() ? "spec.band_db" : "spec.band_fraction",
                           "band_db and band_fraction go together (both or neither)");
-  for (std::size_t i = 0; i < band_fraction.size(); ++i)
-    if (!(band_fraction[i] > 0.0 && band_fraction[i] < 1.0))
-      throw InvalidArgument("spec/band_fraction/" + std::to_string(i), "must satisfy 0 < gamma < 1");
-  if (!(std::isfinite(omega_min) && omega_min > 0.0)) throw InvalidArgument("spec/omega_min", "must be finite and positive");
-  if (hinf_db && !std::isfinite(*hinf_db)) throw InvalidArgument("spec/hinf_db", "must be finite");
-  if (!(std::isfinite(zeta_min) && zeta_min > 0.0)) throw InvalidArgument("spec/zeta_min", "must be finite and positive");
-  if (!(std::isfinite(zeta_max) && zeta_max > zeta_min)) throw InvalidArgument("spec/zeta_max", "must be finite and greater than zeta_min");
-  if (!(std::isfinite(stability_margin) && stability_margin >= 0.0))
-    throw InvalidArgument("spec/stability_margin", "must be finite and non-negative");
+  if (!(zeta_max > zeta_min)) throw InvalidArgument("spec.zeta_max", "must be greater than zeta_min, got " + format_value(zeta_max));
 }
 
 std::vector<double> design_frequencies(const std::vector<Disturbance>& d, DesignFrequencies which) {

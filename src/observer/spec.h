@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "algebra/fields.h"
 #include "observer/analysis.h"
 
 namespace rgeso {
@@ -17,6 +18,14 @@ struct Disturbance {
   double frequency = 0.0;  // nominal w_i, rad/s
   double min = 0.0;        // lower end of its range, rad/s
   double max = 0.0;        // upper end, rad/s
+
+  // Config keys of disturbances[i]; min, max absent (0 here) mean the frequency.
+  template <class Archive>
+  void visit(Archive& a) {
+    a("frequency", frequency, "nominal w_i", "rad/s", above(0).required());
+    a("min", min, "lower end of its range (default: frequency); min <= frequency", "rad/s", above(0));
+    a("max", max, "upper end of its range (default: frequency); frequency <= max", "rad/s", above(0));
+  }
 };
 
 // Constraints of (52). Empty per-disturbance lists are not imposed.
@@ -31,7 +40,25 @@ struct Spec {
   double zeta_max = 1e6;
   double stability_margin = 0.0;           // Re p <= -stability_margin
 
-  // Throws InvalidArgument for lists whose length is not N or values breaking a rule.
+  // Config keys of `spec`; a per-disturbance entry is one number (every disturbance) or N.
+  template <class Archive>
+  void visit(Archive& a) {
+    a("omega_min", omega_min, "w_l: w_o >= w_l", "rad/s", above(0).required());
+    a.per_disturbance("attenuation_db", attenuation_db, "S_i: |G_d^y(j w_i)| <= S_i", "dB");
+    a.per_disturbance("band_db", band_db, "P_i at w_i (1 -+ gamma_i); with band_fraction", "dB");
+    a.per_disturbance("band_fraction", band_fraction, "gamma_i; with band_db", "1",
+                      in_open(0, 1).note("0 < gamma < 1"));
+    a("hinf_db", hinf_db, "M: ||G_d^y||_inf <= M", "dB");
+    a("design_frequencies", design_frequencies,
+      "where the resonances sit and S_i, P_i are evaluated: the nominal frequencies or the max ends of the ranges");
+    a("zeta_min", zeta_min, "lower bound of zeta_n, zeta_d", "rad/s", above(0));
+    a("zeta_max", zeta_max, "upper bound of zeta_n, zeta_d, above zeta_min", "rad/s", above(0));
+    a("stability_margin", stability_margin, "closed-loop poles must satisfy Re p <= -stability_margin", "rad/s",
+      at_least(0));
+  }
+
+  // The declared rules (visit), lists of length N, band_db with band_fraction and
+  // zeta_max > zeta_min; throws InvalidArgument("spec.<key>", rule).
   void validate(std::size_t n_disturbances) const;
 };
 

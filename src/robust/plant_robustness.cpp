@@ -22,17 +22,14 @@ std::vector<double> pade_coefficients(int n) {
 
 }  // namespace
 
-void PlantPerturbationOptions::validate() const {
-  if (!(fraction >= 0.0 && fraction < 1.0)) throw InvalidArgument("perturb", "fraction must be in [0, 1), got " + format_value(fraction));
-  if (samples < 0 || samples > 10000000) throw InvalidArgument("samples", "must be in [0, 1e7], got " + std::to_string(samples));
-}
+void PlantPerturbationOptions::validate() const { check_fields(*this, "robust.plant_perturbation"); }
 
 void DelayOptions::validate() const {
-  if (pade_order < 1 || pade_order > 20) throw InvalidArgument("pade_order", "must be in [1, 20], got " + std::to_string(pade_order));
+  check_fields(*this, "robust");
   if (!(relative_tolerance > 0.0 && relative_tolerance < 0.1))
-    throw InvalidArgument("relative_tolerance", "must be in (0, 0.1), got " + format_value(relative_tolerance));
+    throw InvalidArgument("robust.delay.relative_tolerance", "must be in (0, 0.1), got " + format_value(relative_tolerance));
   if (!(check_fraction > 0.0 && check_fraction < 0.5))
-    throw InvalidArgument("check_fraction", "must be in (0, 0.5), got " + format_value(check_fraction));
+    throw InvalidArgument("robust.delay.check_fraction", "must be in (0, 0.5), got " + format_value(check_fraction));
 }
 
 PlantPerturbationResult plant_monte_carlo(const ClosedLoop& loop, const PlantPerturbationOptions& opt) {
@@ -80,7 +77,7 @@ PlantPerturbationResult plant_monte_carlo(const ClosedLoop& loop, const PlantPer
 }
 
 bool delayed_loop_stable(const ClosedLoop& loop, double tau, int pade_order, double stability_tolerance) {
-  if (!(tau >= 0.0) || !std::isfinite(tau)) throw InvalidArgument("tau", "must be finite and non-negative, got " + format_value(tau));
+  if (!(tau >= 0.0) || !std::isfinite(tau)) throw InvalidArgument("robust.delay.tau", "must be finite and non-negative, got " + format_value(tau));
   const auto& st = loop.structure();
   const Polynomial den = loop.controller_denominator() * st.plant_den;
   const Polynomial nm = loop.controller_numerator() * st.plant_num;

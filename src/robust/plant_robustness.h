@@ -12,6 +12,7 @@
 #include <optional>
 #include <vector>
 
+#include "algebra/fields.h"
 #include "observer/analysis.h"
 
 namespace rgeso::robust {
@@ -22,7 +23,17 @@ struct PlantPerturbationOptions {
   std::uint64_t seed = 1;      // seed of the samples
   bool corners = true;         // also every extreme combination (each coefficient at +-F), up to 2^12 of them
   PoleOptions poles;           // stability tolerance of the closed-loop pole computation
-  void validate() const;       // throws InvalidArgument naming the field
+
+  // The config keys (section `robust.plant_perturbation`; poles is not a key).
+  template <class Archive>
+  void visit(Archive& a) {
+    a("fraction", fraction, "F: each coefficient within (1 -+ F) of its value", "1", in_right_open(0, 1));
+    a("samples", samples, "uniformly random perturbations", "", in(0, 1e7));
+    a("seed", seed, "seed of the samples", "", at_least(0));
+    a("corners", corners, "also every extreme combination (each coefficient at +-F), up to 2^12 of them");
+  }
+  // Throws InvalidArgument("robust.plant_perturbation.<key>", rule with the value).
+  void validate() const;
 };
 
 struct PerturbedPlant {
@@ -50,6 +61,13 @@ struct DelayOptions {
   int pade_order = 8;            // (n, n) Pade approximant of exp(-s tau) in the delayed loop
   double relative_tolerance = 1e-4;  // bisection on tau stops at this relative bracket width
   double check_fraction = 0.02;  // stability is also reported at tau = t_m (1 -+ this)
+
+  // The config key (in section `robust`; the tolerances are not keys).
+  template <class Archive>
+  void visit(Archive& a) {
+    a("delay_pade_order", pade_order, "(n, n) Pade order of the delay", "", in(1, 20));
+  }
+  // Throws InvalidArgument("robust.<key>", ...); the tolerances by their member names.
   void validate() const;
 };
 

@@ -229,7 +229,7 @@ void check_ranges(const ClosedLoop& loop, const std::vector<Disturbance>& d) {
                                               "), got " + std::to_string(d.size()));
   for (std::size_t i = 0; i < d.size(); ++i)
     if (!(d[i].min <= d[i].frequency && d[i].frequency <= d[i].max))
-      throw InvalidArgument("disturbances/" + std::to_string(i), "needs min <= frequency <= max, got [" + format_value(d[i].min) +
+      throw InvalidArgument(field_path("disturbances", i), "needs min <= frequency <= max, got [" + format_value(d[i].min) +
                                                                       ", " + format_value(d[i].frequency) + ", " + format_value(d[i].max) + "]");
   box_of(d).validate();
 }
@@ -255,25 +255,15 @@ std::pair<double, double> refine_min(const std::vector<double>& v, const std::ve
 }  // namespace
 
 void RobustOptions::validate() const {
-  if (points_per_decade < 1) throw InvalidArgument("points_per_decade", "must be at least 1, got " + std::to_string(points_per_decade));
-  if (max_box_splits < 0) throw InvalidArgument("max_box_splits", "must be non-negative, got " + std::to_string(max_box_splits));
-  if (max_tests < 1) throw InvalidArgument("max_tests", "must be at least 1, got " + std::to_string(max_tests));
-  if (max_box_depth < 0 || max_box_depth > 60)
-    throw InvalidArgument("max_box_depth", "must be in [0, 60], got " + std::to_string(max_box_depth));
+  check_fields(*this, "robust");
   if (!(min_interval_rel > 0.0 && min_interval_rel < 1.0))
-    throw InvalidArgument("min_interval_rel", "must be in (0, 1), got " + format_value(min_interval_rel));
-  if (!(error_safety >= 1.0) || !std::isfinite(error_safety))
-    throw InvalidArgument("error_safety", "must be finite and at least 1, got " + format_value(error_safety));
-  if (random_members < 0) throw InvalidArgument("random_members", "must be non-negative, got " + std::to_string(random_members));
-  if (!(variation_resolution > 0.0 && variation_resolution <= 0.5))
-    throw InvalidArgument("variation_resolution", "must be in (0, 0.5], got " + format_value(variation_resolution));
-  if (!(variation_max > 0.0 && variation_max < 1.0))
-    throw InvalidArgument("variation_max", "must be in (0, 1), got " + format_value(variation_max));
-  if (!(poles.stability_tolerance >= 0.0)) throw InvalidArgument("poles/stability_tolerance", "must be non-negative");
+    throw InvalidArgument("robust.min_interval_rel", "must be in (0, 1), got " + format_value(min_interval_rel));
+  if (!(poles.stability_tolerance >= 0.0))
+    throw InvalidArgument("robust.poles.stability_tolerance", "must be >= 0, got " + format_value(poles.stability_tolerance));
 }
 
 std::vector<Disturbance> with_variation(const std::vector<Disturbance>& d, double F) {
-  if (!(F >= 0.0 && F < 1.0)) throw InvalidArgument("variation", "must be in [0, 1), got " + format_value(F));
+  if (!(F >= 0.0 && F < 1.0)) throw InvalidArgument("robust.variation", "must be in [0, 1), got " + format_value(F));
   std::vector<Disturbance> out = d;
   for (auto& x : out) {
     x.min = x.frequency * (1.0 - F);

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "algebra/fields.h"
 #include "observer/analysis.h"
 #include "observer/spec.h"
 #include "robust/hull.h"
@@ -40,7 +41,27 @@ struct RobustOptions {
   double variation_max = 0.95;       // largest F tried
   PoleOptions poles;                 // stability tolerance and cross-check of every pole computation
 
-  // Throws InvalidArgument naming the field, its value and the rule.
+  // The config keys (section `robust`; min_interval_rel and poles are not keys).
+  template <class Archive>
+  void visit(Archive& a) {
+    a("certified_variation", certify_variation, "compute the certified variation (bisection on F)");
+    a("variation_resolution", variation_resolution, "bisection stops when the bracket is this narrow", "1",
+      in_left_open(0, 0.5));
+    a("variation_max", variation_max, "largest F tried", "1", in_open(0, 1));
+    a("points_per_decade", points_per_decade, "initial log-spaced frequency grid (refined where needed)", "",
+      in(1, 10000));
+    a("max_box_splits", max_box_splits, "box bisections per check (0: the plain single-hull test (57))", "",
+      in(0, 1e8));
+    a("max_tests", max_tests, "(frequency interval, box) tests per check", "", in(1, 1e9));
+    a("max_box_depth", max_box_depth, "bisections of one box at most", "", in(0, 60));
+    a("random_members", random_members, "seeded random members of the box checked for stability", "", in(0, 1e7));
+    a("seed", seed, "seed of the random members", "", at_least(0));
+    a("error_safety", error_safety, "multiplier on the rounding-error estimate that sets the hull tolerance", "",
+      at_least(1));
+  }
+
+  // The declared rules (visit), min_interval_rel and poles; throws
+  // InvalidArgument("robust.<key>", rule with the value).
   void validate() const;
 };
 

@@ -50,9 +50,9 @@ void FrequencyBox::validate() const {
   if (lo.size() > 20) throw InvalidArgument("box", "at most 20 resonances (2^20 vertices), got " + std::to_string(lo.size()));
   for (std::size_t i = 0; i < lo.size(); ++i) {
     const std::string idx = std::to_string(i);
-    if (!std::isfinite(lo[i]) || !(lo[i] > 0)) throw InvalidArgument("disturbances/" + idx + "/min", "must be finite and positive");
+    if (!std::isfinite(lo[i]) || !(lo[i] > 0)) throw InvalidArgument("disturbances." + idx + ".min", "must be finite and positive");
     if (!std::isfinite(hi[i]) || !(hi[i] >= lo[i]))
-      throw InvalidArgument("disturbances/" + idx + "/max", "must be finite and at least min");
+      throw InvalidArgument("disturbances." + idx + ".max", "must be finite and at least min");
   }
 }
 

@@ -95,7 +95,7 @@ CompareResult compare_observers(const ClosedLoop& rgeso, const std::vector<Distu
                                 const Spec& spec) {
   if (disturbances.empty()) throw InvalidArgument("disturbances", "compare needs at least one disturbance");
   if (spec.attenuation_db.size() != disturbances.size())
-    throw InvalidArgument("spec/attenuation_db", "compare needs S_i for every disturbance (66)");
+    throw InvalidArgument("spec.attenuation_db", "compare needs S_i for every disturbance (66)");
   CompareResult r;
   // (65)-(66): the highest narrow-band disturbance, at the top of its range (the paper's
   // 1.1 x 600 = 660 rad/s), with its S_i.

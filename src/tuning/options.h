@@ -8,6 +8,8 @@
 #include <functional>
 #include <string>
 
+#include "algebra/fields.h"
+
 namespace rgeso::tuning {
 
 // NLopt algorithm of the global phase (all derivative-free, bound-constrained).
@@ -19,7 +21,7 @@ enum class GlobalAlgorithm {
   mlsl_lds,  // G_MLSL_LDS: multi-level single linkage on a Sobol sequence, LN_BOBYQA locally
 };
 std::string to_string(GlobalAlgorithm a);
-// Throws InvalidArgument("tuning/global_algorithm", ...) for an unknown name.
+// Throws InvalidArgument("tuning.global_algorithm", ...) for an unknown name.
 GlobalAlgorithm global_algorithm_from_string(const std::string& name);
 
 // What one tuning run concluded (docs/tuning.md, "Statuses").
@@ -65,7 +67,44 @@ struct Options {
   double max_seconds = 120.0;          // wall-time budget of the whole run (s)
   std::function<void(const Progress&)> progress;  // called every ~100 global evaluations (may be empty)
 
-  // Throws InvalidArgument("tuning/<field>", ...) naming the value and the rule it breaks.
+  // Every field but `progress` with its config key, meaning, unit and rule (algebra/fields.h).
+  template <class Archive>
+  void visit(Archive& a) {
+    a("seed", seed, "NLopt random seed: same config and seed -> same design", "", in(0, 4294967295.0));
+    a("global_algorithm", global_algorithm, "NLopt algorithm of the global phase (derivative-free, bound-constrained)");
+    a("global_evaluations", global_evaluations,
+      "merit evaluations of the global phase (0: no global phase; the config's design is then the start)", "",
+      in(0, 1e7));
+    a("global_runs", global_runs, "independent NLopt runs (seeds seed + 7919 k) sharing the budget", "", in(1, 1000));
+    a("polish_starts", polish_starts, "global-phase points polished by NLopt LD_SLSQP", "", in(0, 1e4));
+    a("polish_evaluations", polish_evaluations, "SLSQP evaluations per polish (0: no polishing)", "", in(0, 1e5));
+    a("starts", starts, "Ipopt solves, from the best polished points", "", in(1, 1000));
+    a("start_separation", start_separation, "min inf-norm distance between two starts", "ln units", at_least(0));
+    a("penalty_per_db", penalty_per_db, "merit = ln w_o + penalty_per_db * sum of violations (dB)", "1/dB", above(0));
+    a("omega_o_max", omega_o_max, "upper end of the w_o box; 0: 100 x max(omega_min, w_i), 1e4 x for a geso", "rad/s",
+      at_least(0).note("0 = automatic"));
+    a("global_points_per_decade", global_points_per_decade,
+      "density of the H-inf frequency set (merit, SLSQP, Ipopt's fixed set)", "", in(2, 1000));
+    a("max_iterations", max_iterations, "Ipopt iterations per solve", "", in(1, 1e5));
+    a("persist_solves", persist_solves,
+      "second pass (no start gave a verdict): re-solves from the last iterate after max_iterations", "", in(0, 1000));
+    a("exact_hessian", exact_hessian, "Hessian by central differences of the exact Jacobian (false: L-BFGS)");
+    a("tolerance", tolerance, "Ipopt `tol`", "", in_open(0, 1));
+    a("acceptable_tolerance", acceptable_tolerance, "Ipopt `acceptable_tol`, at least tolerance", "", in_right_open(0, 1));
+    a("role_moves", role_moves, "rounds of re-solving the best optimum with its resonances' roles permuted", "",
+      in(0, 1000));
+    a("exchange_rounds", exchange_rounds, "max exchange rounds per start", "", in(1, 1000));
+    a("backoff_db", backoff_db, "internal gain limits are the spec's minus this", "dB",
+      in_right_open(0, 0.01).note("below the re-check tolerance"));
+    a("exchange_tolerance_db", exchange_tolerance_db, "a verified peak this far above the internal limit is added", "dB",
+      in_left_open(0, 0.01));
+    a("stability_backoff", stability_backoff, "internal stability constraint: Re p <= -(margin + this)", "rad/s",
+      at_least(0));
+    a("max_seconds", max_seconds, "wall-time budget of the whole run", "s", above(0));
+  }
+
+  // The declared rules (visit) and acceptable_tolerance >= tolerance; throws
+  // InvalidArgument("tuning.<key>", rule with the value).
   void validate() const;
 };
 

@@ -17,7 +17,7 @@ Problem::Problem(LoopStructure structure, std::vector<double> omegas, Spec spec)
   spec_.validate(omegas_.size());
   for (std::size_t i = 0; i < omegas_.size(); ++i)
     if (!(std::isfinite(omegas_[i]) && omegas_[i] > 0.0))
-      throw InvalidArgument("disturbances/" + std::to_string(i) + "/frequency", "must be finite and positive");
+      throw InvalidArgument("disturbances." + std::to_string(i) + ".frequency", "must be finite and positive");
   for (std::size_t i = 0; i < spec_.attenuation_db.size(); ++i)
     points_.push_back({"attenuation", static_cast<int>(i), omegas_[i], spec_.attenuation_db[i]});
   for (std::size_t i = 0; i < spec_.band_db.size(); ++i) {

@@ -247,7 +247,7 @@ Result tune(const LoopStructure& structure, const std::vector<Disturbance>& dist
   const double box_factor = structure.observer == ObserverType::geso ? 1e4 : 100.0;
   res.omega_o_max = options.omega_o_max > 0.0 ? options.omega_o_max : box_factor * wmax;
   if (!(res.omega_o_max > spec.omega_min))
-    throw InvalidArgument("tuning/omega_o_max", "must exceed spec.omega_min (" + fmt(spec.omega_min) + "), got " +
+    throw InvalidArgument("tuning.omega_o_max", "must exceed spec.omega_min (" + fmt(spec.omega_min) + "), got " +
                                                     fmt(res.omega_o_max));
 
   Context cx;

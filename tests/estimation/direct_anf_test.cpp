@@ -363,14 +363,14 @@ TEST(Options, ValidateNamesTheField) {
   };
   AnfOptions o;
   EXPECT_EQ(field_of(o), "none");
-  o = AnfOptions{}; o.sample_time = 0.0; EXPECT_EQ(field_of(o), "sample_time");
-  o = AnfOptions{}; o.lambda_inf = 1.5; EXPECT_EQ(field_of(o), "lambda_inf");
-  o = AnfOptions{}; o.gamma_inf = 1.0; EXPECT_EQ(field_of(o), "gamma_inf");
-  o = AnfOptions{}; o.epsilon = 0.5; EXPECT_EQ(field_of(o), "epsilon");
-  o = AnfOptions{}; o.kappa = 1.0; EXPECT_EQ(field_of(o), "kappa");
-  o = AnfOptions{}; o.p_0 = std::nan(""); EXPECT_EQ(field_of(o), "p_0");
-  o = AnfOptions{}; o.delta_0 = -1.0; EXPECT_EQ(field_of(o), "delta_0");
-  o = AnfOptions{}; o.prefilter.enabled = true; EXPECT_EQ(field_of(o), "prefilter.low");
+  o = AnfOptions{}; o.sample_time = 0.0; EXPECT_EQ(field_of(o), "anf.sample_time");
+  o = AnfOptions{}; o.lambda_inf = 1.5; EXPECT_EQ(field_of(o), "anf.lambda_inf");
+  o = AnfOptions{}; o.gamma_inf = 1.0; EXPECT_EQ(field_of(o), "anf.gamma_inf");
+  o = AnfOptions{}; o.epsilon = 0.5; EXPECT_EQ(field_of(o), "anf.epsilon");
+  o = AnfOptions{}; o.kappa = 1.0; EXPECT_EQ(field_of(o), "anf.kappa");
+  o = AnfOptions{}; o.p_0 = std::nan(""); EXPECT_EQ(field_of(o), "anf.p_0");
+  o = AnfOptions{}; o.delta_0 = -1.0; EXPECT_EQ(field_of(o), "anf.delta_0");
+  o = AnfOptions{}; o.prefilter.enabled = true; EXPECT_EQ(field_of(o), "anf.prefilter.low");
 }
 
 TEST(Folding, EquivalentNotchesGiveTheSameFrequency) {

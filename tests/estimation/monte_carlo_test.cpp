@@ -178,25 +178,25 @@ TEST(Campaign, ValidateNamesTheField) {
   EXPECT_EQ(field_of(small_campaign()), "none");
   CampaignOptions o = small_campaign();
   o.frequencies = {};
-  EXPECT_EQ(field_of(o), "frequencies");
+  EXPECT_EQ(field_of(o), "anf.frequencies");
   o = small_campaign();
   o.frequencies = {200.0, 400.0, 4000.0};  // above pi/dT
-  EXPECT_EQ(field_of(o), "frequencies");
+  EXPECT_EQ(field_of(o), "anf.frequencies");
   o = small_campaign();
   o.bounds.omega_max = {220.0};
-  EXPECT_EQ(field_of(o), "bounds");
+  EXPECT_EQ(field_of(o), "anf.bounds");
   o = small_campaign();
   o.runs = 0;
-  EXPECT_EQ(field_of(o), "runs");
+  EXPECT_EQ(field_of(o), "anf.runs");
   o = small_campaign();
   o.snr_db = {NAN};
-  EXPECT_EQ(field_of(o), "snr_db");
+  EXPECT_EQ(field_of(o), "anf.snr_db.0");
   o = small_campaign();
   o.ramp_rates = {1000.0};  // 200 - 1000 * 1 s < 0
-  EXPECT_EQ(field_of(o), "ramp_rates");
+  EXPECT_EQ(field_of(o), "anf.tracking.rates");
   o = small_campaign();
   o.amplitudes = {1.0};
-  EXPECT_EQ(field_of(o), "amplitudes");
+  EXPECT_EQ(field_of(o), "anf.amplitudes");
 }
 
 }  // namespace

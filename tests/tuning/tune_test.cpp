@@ -192,7 +192,7 @@ TEST(TuneOptions, ValidateNamesTheField) {
     o.validate();
     FAIL();
   } catch (const InvalidArgument& e) {
-    EXPECT_EQ(e.field(), "tuning/starts");
+    EXPECT_EQ(e.field(), "tuning.starts");
   }
   o = Options{};
   o.backoff_db = 0.5;

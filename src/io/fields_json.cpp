@@ -1,0 +1,109 @@
+#include "io/fields_json.h"
+
+#include "estimation/anf.h"
+#include "observer/loop.h"
+#include "observer/spec.h"
+#include "tuning/options.h"
+
+namespace rgeso::io {
+
+std::string field_location(const std::string& field, const Origins& origins) {
+  std::string best;
+  for (const auto& [prefix, where] : origins)
+    if ((field == prefix || field.rfind(prefix + ".", 0) == 0) && prefix.size() >= best.size()) best = prefix;
+  std::string where = best.empty() ? "" : origins.at(best);
+  if (!where.empty() && where[0] != '/') return where;  // a flag
+  // A pointer origin relocates the subtree: the rest of the path follows it.
+  for (std::size_t i = best.size(); i < field.size(); ++i) {
+    if (i == 0 && field[0] != '.') where += '/';
+    where += field[i] == '.' ? '/' : field[i];
+  }
+  return where;
+}
+
+void throw_config_error(const InvalidArgument& e, const Origins& origins) {
+  throw ConfigError(field_location(e.field(), origins), e.rule());
+}
+
+// The enums that appear in a config, each value listed once.
+#define RGESO_ENUM_VALUES(E, ...)                  \
+  template <>                                      \
+  const std::vector<E>& enum_values<E>() {         \
+    static const std::vector<E> values{__VA_ARGS__}; \
+    return values;                                 \
+  }
+using tuning::GlobalAlgorithm;
+using estimation::CascadedGradient;
+using estimation::Method;
+RGESO_ENUM_VALUES(GlobalAlgorithm, GlobalAlgorithm::crs2_lm, GlobalAlgorithm::isres, GlobalAlgorithm::direct_l,
+                  GlobalAlgorithm::esch, GlobalAlgorithm::mlsl_lds)
+RGESO_ENUM_VALUES(Method, Method::rlm, Method::sgn, Method::cascaded_rpe)
+RGESO_ENUM_VALUES(CascadedGradient, CascadedGradient::exact, CascadedGradient::printed)
+RGESO_ENUM_VALUES(ObserverType, ObserverType::rgeso, ObserverType::geso)
+RGESO_ENUM_VALUES(StateFeedback, StateFeedback::measured, StateFeedback::observer)
+RGESO_ENUM_VALUES(ReferencePath, ReferencePath::derivatives, ReferencePath::position)
+RGESO_ENUM_VALUES(DesignFrequencies, DesignFrequencies::nominal, DesignFrequencies::max)
+#undef RGESO_ENUM_VALUES
+
+SchemaWriter::SchemaWriter(json& schema, std::vector<KeyRow>* rows, std::string prefix)
+    : schema_(schema), rows_(rows), prefix_(std::move(prefix)) {
+  schema_ = {{"type", "object"}, {"additionalProperties", false}, {"properties", json::object()}};
+}
+
+json SchemaWriter::number_schema(bool integer, const Rule& rule) {
+  json s = {{"type", integer ? "integer" : "number"}};
+  if (std::isfinite(rule.lo)) s[rule.lo_open ? "exclusiveMinimum" : "minimum"] = rule.lo;
+  if (std::isfinite(rule.hi)) s[rule.hi_open ? "exclusiveMaximum" : "maximum"] = rule.hi;
+  return s;
+}
+
+std::string SchemaWriter::rule_text(const Rule& rule) {
+  if (std::isfinite(rule.lo) && std::isfinite(rule.hi))
+    return " in " + std::string(rule.lo_open ? "(" : "[") + format_value(rule.lo) + ", " + format_value(rule.hi) +
+           (rule.hi_open ? ")" : "]");
+  if (std::isfinite(rule.lo)) return std::string(rule.lo_open ? " > " : " >= ") + format_value(rule.lo);
+  if (std::isfinite(rule.hi)) return std::string(rule.hi_open ? " < " : " <= ") + format_value(rule.hi);
+  return "";
+}
+
+void SchemaWriter::add(const char* key, json s, const char* doc, const char* unit, const Rule& rule,
+                       const std::string& def, const std::string& type) {
+  std::string d = doc;
+  if (*unit && std::string(unit) != "1") d += " [" + std::string(unit) + "]";
+  if (*rule.extra) d += " (" + std::string(rule.extra) + ")";
+  s["description"] = d;
+  schema_["properties"][key] = s;
+  if (rule.is_required) schema_["required"].push_back(key);
+  if (rows_)
+    rows_->push_back({field_path(prefix_, key), type, rule.is_required ? "required" : def, unit,
+                      *rule.extra ? std::string(doc) + " (" + rule.extra + ")" : std::string(doc)});
+}
+
+void SchemaWriter::per_disturbance(const char* key, const std::vector<double>& v, const char* doc, const char* unit,
+                                   const Rule& rule) {
+  json one = number_schema(false, rule);
+  json s = {{"oneOf", json::array({one, json{{"type", "array"}, {"items", one}, {"minItems", 1}}})}};
+  add(key, s, doc, unit, rule, v.empty() ? "none" : default_text(v),
+      "number" + rule_text(rule) + ", or one per disturbance");
+}
+
+void SchemaWriter::add_object(const char* key, json s, const char* doc, const Rule& rule) {
+  s["description"] = doc;
+  schema_["properties"][key] = s;
+  if (rule.is_required) schema_["required"].push_back(key);
+}
+
+std::string markdown_key_table(const std::vector<KeyRow>& rows) {
+  auto cell = [](std::string s) {
+    std::string out;
+    for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
+    return out;
+  };
+  std::string t = "| key | type | default | unit | meaning |\n|---|---|---|---|---|\n";
+  for (const KeyRow& r : rows)
+    t += "| `" + r.key + "` | " + cell(r.type) + " | " + cell(r.default_value) + " | " + (r.unit.empty() ? "-" : r.unit) +
+         " | " + cell(r.doc) + " |\n";
+  return t;
+}
+
+}  // namespace rgeso::io
