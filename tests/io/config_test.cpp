@@ -19,6 +19,13 @@ std::string vcm_text() {
 
 json vcm() { return json::parse(vcm_text()); }
 
+// The shipped text with the first `what` replaced by `with`.
+std::string vcm_with(const std::string& what, const std::string& with) {
+  std::string t = vcm_text();
+  t.replace(t.find(what), what.size(), with);
+  return t;
+}
+
 // Expects a ConfigError whose pointer is `ptr` and whose message contains `rule`.
 void expect_error(const std::string& text, const std::string& ptr, const std::string& rule) {
   try {
@@ -47,21 +54,13 @@ TEST(Config, MalformedEmptyAndDuplicate) {
   expect_error("   \n", "", "empty");
   expect_error("{\"b0\": 1,", "", "malformed JSON");
   expect_error("[1, 2]", "", "must be an object");
-  std::string dup = vcm_text();
-  dup.replace(dup.find("\"b0\""), 4, "\"b0\": 1, \"b0\"");
-  expect_error(dup, "/b0", "duplicate key");
-  std::string dup2 = vcm_text();
-  dup2.replace(dup2.find("\"max\": 440"), 10, "\"max\": 440, \"max\": 450");
-  expect_error(dup2, "/disturbances/1/max", "duplicate key");
+  expect_error(vcm_with("\"b0\"", "\"b0\": 1, \"b0\""), "/b0", "duplicate key");
+  expect_error(vcm_with("\"max\": 440", "\"max\": 440, \"max\": 450"), "/disturbances/1/max", "duplicate key");
 }
 
 TEST(Config, NonFiniteAndOverflow) {
-  std::string t = vcm_text();
-  t.replace(t.find("712.19"), 6, "1e400");
-  expect_error(t, "/design/omega_o", "overflow");
-  std::string n = vcm_text();
-  n.replace(n.find("712.19"), 6, "NaN");
-  expect_error(n, "", "malformed JSON");
+  expect_error(vcm_with("712.19", "1e400"), "/design/omega_o", "overflow");
+  expect_error(vcm_with("712.19", "NaN"), "", "malformed JSON");
 }
 
 TEST(Config, WrongTypesMissingAndUnknownKeys) {
