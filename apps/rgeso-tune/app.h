@@ -13,6 +13,7 @@
 #include "observer/analysis.h"
 #include "observer/spec.h"
 #include "tuning/tune.h"
+#include "io/fields_json.h"
 
 namespace rgeso::app {
 
@@ -56,10 +57,11 @@ void say(const CommonOptions& o, const std::string& text);
 // temporary file renamed into place, then prints the JSON when --json.
 void emit(const CommonOptions& o, const Outputs& out);
 
-// Runs a command body and maps exceptions to exit codes with a one-line message on
-// stderr: ConfigError and InvalidArgument -> 2; NumericalError -> 3; any other
-// exception (e.g. std::runtime_error when an output file cannot be written) -> 3.
-int guarded(const std::function<int()>& body);
+// Runs a command body and maps exceptions to exit codes with a
+// one-line message on stderr (ConfigError / InvalidArgument -> 2, NumericalError -> 3,
+// anything else -> 3). An InvalidArgument's field is named by io::field_location: the
+// flag in `flags` that set it, else its JSON pointer.
+int guarded(const std::function<int()>& body, const io::Origins& flags = {});
 
 // The analysis outputs of `margins`, `tune` and `compare`: the analysis report keys, a
 // report.md titled report_title(cfg, o, what) and the Bode plots of the loop.

@@ -23,6 +23,7 @@ struct Command {
   // command) and returns its body. Option values live in state the body owns, so
   // nothing outlives the parse in a static.
   std::function<Body(CLI::App& sub, const CommonOptions& common)> setup;
+  bool takes_config = true;  // false: no config positional and no output options (schema)
 };
 
 // A command with only the common options.
@@ -37,7 +38,8 @@ void add_common_options(CLI::App* sub, CommonOptions& o);
   X(margins)              \
   X(validate)             \
   X(robust_check)         \
-  X(anf)
+  X(anf)                  \
+  X(schema)
 
 #define RGESO_DECLARE_COMMAND(name) Command name##_command();
 RGESO_COMMANDS(RGESO_DECLARE_COMMAND)

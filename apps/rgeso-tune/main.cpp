@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
   int rc = kOk;
   for (const Command& c : all_commands()) {
     CLI::App* sub = app.add_subcommand(c.name, c.help);
-    add_common_options(sub, common);
+    if (c.takes_config) add_common_options(sub, common);
     Body body = c.setup(*sub, common);
     sub->callback([&rc, body] { rc = guarded(body); });
   }

@@ -260,7 +260,7 @@ double omega_o_box(const LoopStructure& structure, const Spec& spec, const std::
   const double box_factor = structure.observer == ObserverType::geso ? 1e4 : 100.0;
   const double top = options.omega_o_max > 0.0 ? options.omega_o_max : box_factor * wmax;
   if (!(top > spec.omega_min))
-    throw InvalidArgument("tuning/omega_o_max",
+    throw InvalidArgument("tuning.omega_o_max",
                           "must exceed spec.omega_min (" + fmt(spec.omega_min) + "), got " + fmt(top));
   return top;
 }
