@@ -163,7 +163,8 @@ json robust_json(const RobustResult& r) {
                        {"max_depth", r.coverage.max_depth},
                        {"gap_count", r.coverage.gaps.size()},
                        {"gaps", gaps},
-                       {"factor_intervals", r.coverage.factor_intervals}};
+                       {"factor_intervals", r.coverage.factor_intervals},
+                       {"joint_intervals", r.coverage.joint_intervals}};
   json uncovered = json::array();
   for (const auto& b : r.coverage.uncovered) {
     json causes = json::array();

@@ -29,7 +29,7 @@ struct Caps {
 
 // The result of one grid interval's tree.
 struct Piece {
-  std::size_t tests = 0, intervals = 0, factor_intervals = 0;
+  std::size_t tests = 0, intervals = 0, factor_intervals = 0, joint_intervals = 0;
   int splits = 0, max_depth = 0;
   std::vector<PlainSample> plain;
   std::vector<Gap> gaps;
@@ -66,9 +66,92 @@ FrequencyBox members_box(const FrequencyBox& box, const Task& k) {
   return out;
 }
 
+// The joint bound on a piece (docs/robust.md, "Joint bound"): with s = jv each factor is
+// v (t_i + j zeta), so Gc(jv, w) = v^N P(v, t) with
+//   P(v, t) = Cd(jv) A(t) + Cn(jv) B(t),  A = prod_i (t_i + j zeta_d,i),  B = prod_i (t_i + j zeta_n,i).
+// For fixed v, P is multilinear in t, so its values over a t-box lie in the hull of the
+// 2^N t-vertex values (mapping theorem in t); for fixed t, P depends on v only through
+// Cd(jv) and Cn(jv), which carry no resonance: |p(jv) - p(jc)| <= h max_[a,b] |p'(jv)|
+// <= h sum_k k |p_k| b^(k-1). So the piece excludes zero when the hull at the midpoint
+// c separates the origin (direction u, margin m) and m exceeds the variation bound plus
+// the rounding allowance. Unlike the factor bound, the hull keeps the resonances
+// together, which is what pieces where two lightly damped ranges overlap need.
+class JointBound {
+ public:
+  explicit JointBound(const ClosedLoop& loop) : cd_(loop.cd_polynomial()), cn_(loop.cn_polynomial()) {
+    for (const Resonance& r : loop.design().resonances) {
+      zd_.push_back(r.zeta_d);
+      zn_.push_back(r.zeta_n);
+    }
+  }
+
+  bool excludes(double a, double b, const std::vector<Range>& t, std::vector<cplx>* out = nullptr) const {
+    for (const Range& r : t)
+      if (r.empty()) return true;  // no members
+    if (!(a > 0.0) || !(b >= a) || t.size() != zd_.size() || t.size() > 16) return false;
+    const double c = 0.5 * (a + b), h = 0.5 * (b - a);
+    const cplx cd = cd_.at_jw(c), cn = cn_.at_jw(c);
+    const double scale = std::abs(cn);
+    if (!(scale > 0.0) || !std::isfinite(scale)) return false;
+    // Each resonance's factors divided by s_i = max |t_i + j zeta| over the interval (a
+    // constant per piece, which keeps P multilinear and the values O(1)).
+    const std::size_t N = t.size();
+    std::vector<double> s(N);
+    double max_a = 1.0, max_b = 1.0;
+    for (std::size_t i = 0; i < N; ++i) {
+      const double tm = std::max(std::abs(t[i].lo), std::abs(t[i].hi));
+      s[i] = std::hypot(tm, std::max(zd_[i], zn_[i]));
+      max_a *= std::hypot(tm, zd_[i]) / s[i];
+      max_b *= std::hypot(tm, zn_[i]) / s[i];
+    }
+    const cplx kd = cd / scale, kn = cn / scale;
+    std::vector<cplx> vals(std::size_t{1} << N);
+    for (std::size_t k = 0; k < vals.size(); ++k) {
+      cplx pa = kd, pb = kn;
+      for (std::size_t i = 0; i < N; ++i) {
+        const double ti = ((k >> i) & 1u) ? t[i].hi : t[i].lo;
+        pa *= cplx(ti, zd_[i]) / s[i];
+        pb *= cplx(ti, zn_[i]) / s[i];
+      }
+      vals[k] = pa + pb;
+    }
+    const OriginMargin om = origin_margin(convex_hull(vals));
+    if (out) *out = vals;
+    if (!(om.margin > 0.0)) return false;
+    // Variation over [a, b] for every t in the box, and the rounding allowance (each
+    // vertex value is a sum of two products of N + 1 factors and a Horner sum: far below
+    // 1e-12 of the magnitudes involved, and the hull's own rounding likewise).
+    const double var = h * (derivative_bound(cd_, b) * max_a + derivative_bound(cn_, b) * max_b) / scale;
+    const double err = 1e-12 * (abs_sum(cd_, c) * max_a + abs_sum(cn_, c) * max_b) / scale;
+    return om.margin > var + err;
+  }
+
+ private:
+  // max over |x| <= b of |p'(jx)| <= sum_k k |p_k| b^(k-1).
+  static double derivative_bound(const Polynomial& p, double b) {
+    double out = 0.0, pw = 1.0;
+    for (int k = 1; k <= p.degree(); ++k) {
+      out += k * std::abs(p[k]) * pw;
+      pw *= b;
+    }
+    return out;
+  }
+  static double abs_sum(const Polynomial& p, double v) {
+    double out = 0.0, pw = 1.0;
+    for (int k = 0; k <= p.degree(); ++k) {
+      out += std::abs(p[k]) * pw;
+      pw *= v;
+    }
+    return out;
+  }
+
+  Polynomial cd_, cn_;
+  std::vector<double> zd_, zn_;
+};
+
 class Tree {
  public:
-  explicit Tree(const CoverInputs& in) : in_(in), opt_(in.options) {}
+  explicit Tree(const CoverInputs& in) : in_(in), opt_(in.options), joint_(in.loop) {}
 
   Piece run(double a, double b, Caps caps) const {
     Piece p;
@@ -99,6 +182,23 @@ class Tree {
   }
 
  private:
+  // The resonance along which the vertex values spread most (largest |F_k - F_k'| over
+  // vertex pairs that differ in that bit).
+  static std::size_t split_dimension(const std::vector<cplx>& f, std::size_t N) {
+    std::size_t best = 0;
+    double spread = -1.0;
+    for (std::size_t i = 0; i < N; ++i) {
+      double s = 0.0;
+      for (std::size_t k = 0; k < f.size(); ++k)
+        if (!((k >> i) & 1u)) s = std::max(s, std::abs(f[k] - f[k | (std::size_t{1} << i)]));
+      if (s > spread) {
+        spread = s;
+        best = i;
+      }
+    }
+    return best;
+  }
+
   void gap(Piece& p, const Task& k, GapCause cause) const {
     p.gaps.push_back({k.a, k.b, cause, members_box(in_.box, k)});
     // Where refinement itself stopped the piece is small and near trouble: look there
@@ -149,7 +249,16 @@ class Tree {
     } else if (best == kIntervalSplit) {
       push_v_split(k, stack);
     } else {
-      const std::size_t i = static_cast<std::size_t>(best);
+      std::size_t i = static_cast<std::size_t>(best);
+      // Which resonance: the one along which the joint bound's t-vertex values spread
+      // most (where several resonant factors vary at once, the factor bound's widths
+      // cannot tell which one keeps the hull around the origin).
+      std::vector<cplx> vals;
+      joint_.excludes(k.a, k.b, k.t, &vals);
+      if (vals.size() == (std::size_t{1} << k.t.size())) {
+        const std::size_t j = split_dimension(vals, k.t.size());
+        if (k.depth[j] < opt_.max_box_depth && k.t[j].width() > 0.0) i = j;
+      }
       ++p.splits;
       Task lo = k, hi = std::move(k);
       lo.t[i].hi = hi.t[i].lo = lo.t[i].mid();
@@ -166,9 +275,15 @@ class Tree {
   // vertex values with the continuity bound; records the plain-hull sample.
   bool certifies(Piece& p, const Task& k, bool& hull_excludes) const {
     const bool factor = opt_.max_box_splits != 0 && in_.factor.usable();
+    // The factor bound, then the joint bound on the same t-box.
     auto by_factor = [&] {
-      if (!factor || !(in_.factor.slack(k.a, k.b, k.t) > FactorBound::kSlackTolerance)) return false;
-      ++p.factor_intervals;
+      if (!factor) return false;
+      if (in_.factor.slack(k.a, k.b, k.t) > FactorBound::kSlackTolerance) {
+        ++p.factor_intervals;
+        return true;
+      }
+      if (!joint_.excludes(k.a, k.b, k.t)) return false;
+      ++p.joint_intervals;
       return true;
     };
     if (!k.unsplit) return by_factor();
@@ -293,6 +408,7 @@ class Tree {
 
   const CoverInputs& in_;
   const RobustOptions& opt_;
+  JointBound joint_;
 };
 
 // The initial grid on [lo, hi]: log-spaced plus the range ends, the nominal
@@ -384,6 +500,7 @@ CoverResult cover(const CoverInputs& in) {
     cov.tests += p.tests;
     cov.intervals += p.intervals;
     cov.factor_intervals += p.factor_intervals;
+    cov.joint_intervals += p.joint_intervals;
     cov.box_splits += p.splits;
     cov.max_depth = std::max(cov.max_depth, p.max_depth);
     out.plain.insert(out.plain.end(), p.plain.begin(), p.plain.end());

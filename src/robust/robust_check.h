@@ -80,7 +80,8 @@ struct Coverage {
   int box_splits = 0;          // box bisections used
   int max_depth = 0;           // deepest box bisection
   bool certified = false;      // the whole of [0, inf) is covered
-  std::size_t factor_intervals = 0;  // of `intervals`: certified by the factor bound (the rest by a hull)
+  std::size_t factor_intervals = 0;  // of `intervals`: certified by the factor bound
+  std::size_t joint_intervals = 0;   // of `intervals`: certified by the joint bound (the rest by the vertex hull)
   std::vector<std::pair<double, double>> gaps;  // frequency intervals that could not be certified
   std::vector<GapCause> gap_causes;  // why, one per gap
   std::vector<UncoveredBand> uncovered;  // the gaps merged into bands

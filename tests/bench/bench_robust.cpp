@@ -111,12 +111,34 @@ void BM_LightlyDamped(benchmark::State& state) {
   state.counters["stable"] = r.verdict == robust::Verdict::robustly_stable ? 1 : 0;
   state.counters["tests"] = static_cast<double>(r.coverage.tests);
   state.counters["factor"] = static_cast<double>(r.coverage.factor_intervals);
+  state.counters["joint"] = static_cast<double>(r.coverage.joint_intervals);
   state.counters["cv"] = r.certified_variation.value_or(NAN);
 }
 BENCHMARK(BM_LightlyDamped)
     ->Args({3, 1, 0})->Args({3, 2, 0})->Args({3, 2, 1})
     ->Args({4, 1, 0})->Args({4, 2, 0})->Args({6, 1, 0})->Args({6, 2, 0})
     ->Unit(benchmark::kMillisecond);
+
+// The N = 3 lightly damped design at +-F where its two lightly damped ranges overlap
+// (F > 1/3), with the full default budget; arg: F in percent.
+void BM_LightlyDampedOverlap(benchmark::State& state) {
+  const ClosedLoop loop = lightly_damped(3);
+  robust::RobustOptions o;
+  o.certify_variation = false;
+  o.random_members = 0;
+  o.witness_search = false;
+  const auto d = ranges(loop, static_cast<double>(state.range(0)) / 100.0);
+  robust::RobustResult r;
+  for (auto _ : state) {
+    r = robust::check_family(loop, d, o);
+    benchmark::DoNotOptimize(r);
+  }
+  if (r.verdict != robust::Verdict::robustly_stable) state.SkipWithError("not certified");
+  state.counters["tests"] = static_cast<double>(r.coverage.tests);
+  state.counters["splits"] = static_cast<double>(r.coverage.box_splits);
+  state.counters["joint"] = static_cast<double>(r.coverage.joint_intervals);
+}
+BENCHMARK(BM_LightlyDampedOverlap)->Arg(35)->Arg(41)->Arg(45)->Arg(60)->Unit(benchmark::kMillisecond);
 
 void BM_ScalingN(benchmark::State& state) {
   const int N = static_cast<int>(state.range(0));

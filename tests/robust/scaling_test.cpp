@@ -100,6 +100,83 @@ TEST(LightlyDamped, FourAndSixResonancesGiveAVerdict) {
   }
 }
 
+// The N = 3 design at +-F with F > 1/3: the ranges of its two lightly damped
+// resonances overlap (w_1 up to 200 (1 + F), w_2 from 400 (1 - F)), so near the
+// frequencies they share two resonant factors vary at once. Oracle for the certified
+// variation: the check before the factor bound (hull refinement on boxes of w, every
+// probe with the full budget) certified 0.409 for this design; the certificate must
+// reach at least that with each probe's hundredth of the budget, and every sampled
+// member of the certified box (a grid, plus the diagonal w_1 = w_2 where the two
+// resonances coincide) must be stable.
+TEST(LightlyDamped, OverlappingRangesCertifiedVariationAtLeastTheHullRefinements) {
+  const ClosedLoop loop = lightly_damped_n3();
+  const VariationResult cv = certified_variation(loop, {200, 400, 600}, RobustOptions{}, 0.0, -1.0);
+  EXPECT_GE(cv.value, 0.409);
+  EXPECT_LE(cv.probes, 10);
+  const std::vector<Disturbance> d = ranges(loop, cv.value);
+  int checked = 0;
+  auto stable = [&](double w1, double w2, double w3) {
+    ObserverDesign m = loop.design();
+    m.resonances[0].omega = w1;
+    m.resonances[1].omega = w2;
+    m.resonances[2].omega = w3;
+    ++checked;
+    return closed_loop_poles(ClosedLoop(loop.structure(), m)).stable;
+  };
+  for (int i = 0; i <= 16; ++i)
+    for (int j = 0; j <= 16; ++j)
+      for (int k = 0; k <= 2; ++k) {
+        const double w1 = d[0].min + (d[0].max - d[0].min) * i / 16, w2 = d[1].min + (d[1].max - d[1].min) * j / 16;
+        EXPECT_TRUE(stable(w1, w2, d[2].min + (d[2].max - d[2].min) * k / 2)) << w1 << " " << w2;
+      }
+  ASSERT_LT(d[1].min, d[0].max);  // the ranges overlap
+  for (int i = 0; i <= 200; ++i) {
+    const double w = d[1].min + (d[0].max - d[1].min) * i / 200;
+    EXPECT_TRUE(stable(w, w, 600.0)) << w;
+    EXPECT_TRUE(stable(w, w * (1 + 1e-3), d[2].max)) << w;
+  }
+  EXPECT_GT(checked, 1000);
+  // One probe as the bisection runs it at +-40.9 %: certified, and the joint bound (not
+  // the factor bound alone) covers part of the band the two resonances share.
+  RobustOptions probe = quick();
+  probe.random_members = 0;
+  probe.witness_search = false;
+  probe.max_tests = 2000;
+  probe.max_box_splits = 200;
+  const RobustResult r = check_family(loop, ranges(loop, 0.409), probe);
+  ASSERT_EQ(r.verdict, Verdict::robustly_stable) << r.reason;
+  EXPECT_GT(r.coverage.joint_intervals, 0u);
+  EXPECT_LE(r.coverage.tests, 2000u);
+}
+
+// Soundness where the joint bound works: beyond the certified range the same design
+// has unstable members (the two lightly damped resonances together near 140 rad/s at
+// +-65 %, found here by a dense scan of the diagonal w_1 = w_2); the check must not
+// certify that family, whatever the budget.
+TEST(LightlyDamped, OverlappingRangesWithAnUnstableMemberAreNotCertified) {
+  const ClosedLoop loop = lightly_damped_n3();
+  const std::vector<Disturbance> d = ranges(loop, 0.65);
+  bool unstable = false;
+  for (int i = 0; i <= 400 && !unstable; ++i) {
+    const double w = d[1].min + (d[0].max - d[1].min) * i / 400;
+    for (double w3 : {d[2].min, 600.0, d[2].max}) {
+      ObserverDesign m = loop.design();
+      m.resonances[0].omega = m.resonances[1].omega = w;
+      m.resonances[2].omega = w3;
+      unstable = unstable || testing::routh_rhp_count(ClosedLoop(loop.structure(), m).characteristic_polynomial()) >= 1;
+    }
+  }
+  ASSERT_TRUE(unstable) << "the scan found no unstable member at +-65 %";
+  RobustOptions o = quick();
+  o.max_tests = 20000;
+  const RobustResult r = check_family(loop, d, o);
+  EXPECT_NE(r.verdict, Verdict::robustly_stable) << r.reason;
+  RobustOptions no_search = o;
+  no_search.witness_search = false;
+  no_search.random_members = 0;
+  EXPECT_NE(check_family(loop, d, no_search).verdict, Verdict::robustly_stable);
+}
+
 // Two lightly damped resonances that may coincide: w1 in [240, 260], w2 in [200, 300].
 // Where w2 is close to w1 the closed loop is unstable; the vertices are stable, so only
 // the search in the uncovered band can produce the witness.

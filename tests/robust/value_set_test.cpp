@@ -207,6 +207,34 @@ TEST(RandomFamilies, VerdictsAgreeWithDenseBruteForce) {
   std::printf("random families: %d, brute-force stable %d, certified %d, not_robust %d (seed %llu)\n", families, brute_stable,
               certified, not_robust, static_cast<unsigned long long>(seed));
   ASSERT_EQ(families, count) << "too few stable nominal designs drawn (seed " << seed << ")";
+  // A random draw need not hold an unstable family (seeds 3 and 21 draw none), so the
+  // not_robust side is built for every seed: the published design with a seeded
+  // variation F in [0.5, 0.7], whose box holds the member (100, 600, 900) rad/s, unstable
+  // by Routh-Hurwitz (checked here). The check must find an unstable member.
+  {
+    const double F = 0.5 + 0.2 * u(rng);
+    ObserverDesign m = testing::vcm_loop().design();
+    const double bad[] = {100, 600, 900};
+    for (std::size_t i = 0; i < 3; ++i) m.resonances[i].omega = bad[i];
+    ASSERT_GE(testing::routh_rhp_count(ClosedLoop(testing::vcm_structure(), m).characteristic_polynomial()), 1);
+    RobustOptions o;
+    o.certify_variation = false;
+    o.random_members = 32;
+    o.seed = seed;
+    const RobustResult r = check_family(testing::vcm_loop(), with_variation(testing::vcm_nominal(), F), o);
+    const std::string where = "built family, F " + std::to_string(F) + " (seed " + std::to_string(seed) + "): " + r.reason;
+    ASSERT_EQ(r.verdict, Verdict::not_robust) << where;
+    ++not_robust;
+    ASSERT_TRUE(r.counter_example.has_value()) << where;
+    ObserverDesign c = m;
+    for (std::size_t i = 0; i < 3; ++i) {
+      c.resonances[i].omega = r.counter_example->omega[i];
+      const double w0 = testing::vcm_nominal()[i].frequency;
+      EXPECT_GE(c.resonances[i].omega, w0 * (1 - F) * (1 - 1e-12)) << where;
+      EXPECT_LE(c.resonances[i].omega, w0 * (1 + F) * (1 + 1e-12)) << where;
+    }
+    EXPECT_GE(testing::routh_rhp_count(ClosedLoop(testing::vcm_structure(), c).characteristic_polynomial()), 1) << where;
+  }
   // Both kinds of family occur, and certification is not vacuous.
   EXPECT_GT(not_robust, 0) << "seed " << seed;
   EXPECT_GE(certified, (brute_stable * 3) / 4) << "certified " << certified << " of " << brute_stable
