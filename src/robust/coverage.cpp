@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "robust/hull.h"
+#include "robust/joint_bound.h"
 #include "observer/analysis.h"
 #include "robust/parallel.h"
 #include "robust/witness.h"
@@ -65,89 +66,6 @@ FrequencyBox members_box(const FrequencyBox& box, const Task& k) {
   }
   return out;
 }
-
-// The joint bound on a piece (docs/robust.md, "Joint bound"): with s = jv each factor is
-// v (t_i + j zeta), so Gc(jv, w) = v^N P(v, t) with
-//   P(v, t) = Cd(jv) A(t) + Cn(jv) B(t),  A = prod_i (t_i + j zeta_d,i),  B = prod_i (t_i + j zeta_n,i).
-// For fixed v, P is multilinear in t, so its values over a t-box lie in the hull of the
-// 2^N t-vertex values (mapping theorem in t); for fixed t, P depends on v only through
-// Cd(jv) and Cn(jv), which carry no resonance: |p(jv) - p(jc)| <= h max_[a,b] |p'(jv)|
-// <= h sum_k k |p_k| b^(k-1). So the piece excludes zero when the hull at the midpoint
-// c separates the origin (direction u, margin m) and m exceeds the variation bound plus
-// the rounding allowance. Unlike the factor bound, the hull keeps the resonances
-// together, which is what pieces where two lightly damped ranges overlap need.
-class JointBound {
- public:
-  explicit JointBound(const ClosedLoop& loop) : cd_(loop.cd_polynomial()), cn_(loop.cn_polynomial()) {
-    for (const Resonance& r : loop.design().resonances) {
-      zd_.push_back(r.zeta_d);
-      zn_.push_back(r.zeta_n);
-    }
-  }
-
-  bool excludes(double a, double b, const std::vector<Range>& t, std::vector<cplx>* out = nullptr) const {
-    for (const Range& r : t)
-      if (r.empty()) return true;  // no members
-    if (!(a > 0.0) || !(b >= a) || t.size() != zd_.size() || t.size() > 16) return false;
-    const double c = 0.5 * (a + b), h = 0.5 * (b - a);
-    const cplx cd = cd_.at_jw(c), cn = cn_.at_jw(c);
-    const double scale = std::abs(cn);
-    if (!(scale > 0.0) || !std::isfinite(scale)) return false;
-    // Each resonance's factors divided by s_i = max |t_i + j zeta| over the interval (a
-    // constant per piece, which keeps P multilinear and the values O(1)).
-    const std::size_t N = t.size();
-    std::vector<double> s(N);
-    double max_a = 1.0, max_b = 1.0;
-    for (std::size_t i = 0; i < N; ++i) {
-      const double tm = std::max(std::abs(t[i].lo), std::abs(t[i].hi));
-      s[i] = std::hypot(tm, std::max(zd_[i], zn_[i]));
-      max_a *= std::hypot(tm, zd_[i]) / s[i];
-      max_b *= std::hypot(tm, zn_[i]) / s[i];
-    }
-    const cplx kd = cd / scale, kn = cn / scale;
-    std::vector<cplx> vals(std::size_t{1} << N);
-    for (std::size_t k = 0; k < vals.size(); ++k) {
-      cplx pa = kd, pb = kn;
-      for (std::size_t i = 0; i < N; ++i) {
-        const double ti = ((k >> i) & 1u) ? t[i].hi : t[i].lo;
-        pa *= cplx(ti, zd_[i]) / s[i];
-        pb *= cplx(ti, zn_[i]) / s[i];
-      }
-      vals[k] = pa + pb;
-    }
-    const OriginMargin om = origin_margin(convex_hull(vals));
-    if (out) *out = vals;
-    if (!(om.margin > 0.0)) return false;
-    // Variation over [a, b] for every t in the box, and the rounding allowance (each
-    // vertex value is a sum of two products of N + 1 factors and a Horner sum: far below
-    // 1e-12 of the magnitudes involved, and the hull's own rounding likewise).
-    const double var = h * (derivative_bound(cd_, b) * max_a + derivative_bound(cn_, b) * max_b) / scale;
-    const double err = 1e-12 * (abs_sum(cd_, c) * max_a + abs_sum(cn_, c) * max_b) / scale;
-    return om.margin > var + err;
-  }
-
- private:
-  // max over |x| <= b of |p'(jx)| <= sum_k k |p_k| b^(k-1).
-  static double derivative_bound(const Polynomial& p, double b) {
-    double out = 0.0, pw = 1.0;
-    for (int k = 1; k <= p.degree(); ++k) {
-      out += k * std::abs(p[k]) * pw;
-      pw *= b;
-    }
-    return out;
-  }
-  static double abs_sum(const Polynomial& p, double v) {
-    double out = 0.0, pw = 1.0;
-    for (int k = 0; k <= p.degree(); ++k) {
-      out += std::abs(p[k]) * pw;
-      pw *= v;
-    }
-    return out;
-  }
-
-  Polynomial cd_, cn_;
-  std::vector<double> zd_, zn_;
-};
 
 class Tree {
  public:
@@ -253,8 +171,7 @@ class Tree {
       // Which resonance: the one along which the joint bound's t-vertex values spread
       // most (where several resonant factors vary at once, the factor bound's widths
       // cannot tell which one keeps the hull around the origin).
-      std::vector<cplx> vals;
-      joint_.excludes(k.a, k.b, k.t, &vals);
+      const std::vector<cplx> vals = joint_.evaluate(k.a, k.b, k.t).vertex_values;
       if (vals.size() == (std::size_t{1} << k.t.size())) {
         const std::size_t j = split_dimension(vals, k.t.size());
         if (k.depth[j] < opt_.max_box_depth && k.t[j].width() > 0.0) i = j;
@@ -282,7 +199,7 @@ class Tree {
         ++p.factor_intervals;
         return true;
       }
-      if (!joint_.excludes(k.a, k.b, k.t)) return false;
+      if (!joint_.evaluate(k.a, k.b, k.t).excluded) return false;
       ++p.joint_intervals;
       return true;
     };

@@ -1,8 +1,10 @@
 // The factor bound (robust/factor_bound.h): root inclusion discs from chosen roots,
 // analytic ranges of one resonant factor, the exclusion slack on hand-made enclosures,
 // and the property that every enclosure holds the sampled values of H on random
-// boxes, frequency intervals and t-sub-boxes of varied loops (seeded).
+// boxes, frequency intervals and t-sub-boxes of varied loops (seeded); the joint bound's
+// claim checked the same way against the closed loop's characteristic polynomial.
 #include "robust/factor_bound.h"
+#include "robust/joint_bound.h"
 
 #include <gtest/gtest.h>
 
@@ -164,6 +166,81 @@ TEST(FactorBound, EnclosesSampledValuesOnRandomBoxes) {
   }
   std::printf("factor bound: %d sampled members checked (seed %llu)\n", checked, static_cast<unsigned long long>(seed));
   EXPECT_GT(checked, 10000);
+}
+
+// The joint bound's claim (robust/joint_bound.h): on a piece it excludes, every member
+// (v in [a, b], t in T with w_i^2 = v (t_i + v) >= 0) has Re(conj(u) Gc(jv, w) / v^N) /
+// scale >= clearance > 0, Gc from the closed loop's characteristic polynomial (an
+// independent evaluation). Random loops as above, lightly damped resonances sharing a
+// frequency band (so the pieces where the factor bound fails occur), narrow intervals
+// and t-sub-boxes so that exclusions are common; also the vertex values against P.
+TEST(JointBound, ClaimHoldsOnSampledMembersOfRandomPieces) {
+  const std::uint64_t seed = test_seed();
+  std::mt19937_64 rng(seed + 101);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto log_uniform = [&](double a, double b) { return a * std::pow(b / a, u(rng)); };
+  int checked = 0, excluded = 0, not_by_factor = 0;
+  for (int family = 0; family < 60; ++family) {
+    const int variant = family % 3;
+    const LoopStructure st = testing::vcm_structure(ObserverType::rgeso, variant == 1 ? 1 : 0, variant == 2 ? 2 : 1);
+    ObserverDesign d;
+    d.omega_o = log_uniform(200, 5000);
+    const int N = 1 + family % 3;
+    for (int i = 0; i < N; ++i) d.resonances.push_back({250.0 + 20.0 * i, log_uniform(1e-2, 1e3), log_uniform(1e-3, 1)});
+    const ClosedLoop loop(st, d);
+    const JointBound jb(loop);
+    const FactorBound fb(loop);
+    for (int trial = 0; trial < 80; ++trial) {
+      const double a = log_uniform(150, 400), b = a * (1 + log_uniform(1e-5, 1e-2));
+      std::vector<Range> t;
+      for (int i = 0; i < N; ++i) {
+        // Half the pieces near the resonances (t around 0, where the factor bound fails
+        // when several factors vary at once), half anywhere.
+        const bool near = trial % 2 == 0;
+        const double lo = near ? -log_uniform(1e-4, 1.0) : -log_uniform(1e-3, 100) * (u(rng) < 0.5 ? 1 : -1e-2);
+        const double width = near ? log_uniform(1e-4, 2.0) : log_uniform(1e-3, 200);
+        t.push_back({lo, lo + width});
+      }
+      const JointResult r = jb.evaluate(a, b, t);
+      ASSERT_EQ(r.vertex_values.size(), std::size_t{1} << N);
+      const std::string where = "seed " + std::to_string(seed) + " family " + std::to_string(family) + " trial " + std::to_string(trial);
+      for (std::size_t k = 0; k < r.vertex_values.size(); ++k) {  // the vertex values are P(c, t_k) / scale
+        const double c = 0.5 * (a + b);
+        std::vector<double> w(static_cast<std::size_t>(N));
+        bool real = true;
+        for (std::size_t i = 0; i < w.size(); ++i) {
+          const double ti = ((k >> i) & 1u) ? t[i].hi : t[i].lo, q = c * (ti + c);
+          real = real && q >= 0.0;
+          w[i] = std::sqrt(std::max(q, 0.0));
+        }
+        if (!real) continue;
+        const cplx p = loop.characteristic_with(cplx(0, c), w) / std::pow(c, N) / r.scale;
+        EXPECT_LE(std::abs(p - r.vertex_values[k]), 1e-8 * (1 + std::abs(p))) << where;
+      }
+      if (!r.excluded) continue;
+      ++excluded;
+      if (!(fb.slack(a, b, t) > FactorBound::kSlackTolerance)) ++not_by_factor;
+      for (int s = 0; s < 40; ++s) {
+        const double v = a + u(rng) * (b - a);
+        std::vector<double> w(static_cast<std::size_t>(N));
+        bool real = true;
+        for (std::size_t i = 0; i < w.size(); ++i) {
+          const double ti = t[i].lo + (s == 0 ? 0.0 : s == 1 ? 1.0 : u(rng)) * t[i].width(), q = v * (ti + v);
+          real = real && q >= 0.0;
+          w[i] = std::sqrt(std::max(q, 0.0));
+        }
+        if (!real) continue;
+        const cplx p = loop.characteristic_with(cplx(0, v), w) / std::pow(v, N) / r.scale;
+        EXPECT_GE((std::conj(r.direction) * p).real(), r.clearance - 1e-9 * (1 + std::abs(p))) << where << " v " << v;
+        ++checked;
+      }
+    }
+  }
+  std::printf("joint bound: %d excluded pieces (%d not by the factor bound), %d sampled members (seed %llu)\n", excluded,
+              not_by_factor, checked, static_cast<unsigned long long>(seed));
+  EXPECT_GT(excluded, 100);
+  EXPECT_GT(not_by_factor, 3);
+  EXPECT_GT(checked, 2000);
 }
 
 }  // namespace
