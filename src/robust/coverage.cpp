@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "robust/hull.h"
+#include "robust/joint_bound.h"
 #include "observer/analysis.h"
 #include "robust/parallel.h"
 #include "robust/witness.h"
@@ -29,7 +30,7 @@ struct Caps {
 
 // The result of one grid interval's tree.
 struct Piece {
-  std::size_t tests = 0, intervals = 0, factor_intervals = 0;
+  std::size_t tests = 0, intervals = 0, factor_intervals = 0, joint_intervals = 0;
   int splits = 0, max_depth = 0;
   std::vector<PlainSample> plain;
   std::vector<Gap> gaps;
@@ -68,7 +69,7 @@ FrequencyBox members_box(const FrequencyBox& box, const Task& k) {
 
 class Tree {
  public:
-  explicit Tree(const CoverInputs& in) : in_(in), opt_(in.options) {}
+  explicit Tree(const CoverInputs& in) : in_(in), opt_(in.options), joint_(in.loop) {}
 
   Piece run(double a, double b, Caps caps) const {
     Piece p;
@@ -99,6 +100,23 @@ class Tree {
   }
 
  private:
+  // The resonance along which the vertex values spread most (largest |F_k - F_k'| over
+  // vertex pairs that differ in that bit).
+  static std::size_t split_dimension(const std::vector<cplx>& f, std::size_t N) {
+    std::size_t best = 0;
+    double spread = -1.0;
+    for (std::size_t i = 0; i < N; ++i) {
+      double s = 0.0;
+      for (std::size_t k = 0; k < f.size(); ++k)
+        if (!((k >> i) & 1u)) s = std::max(s, std::abs(f[k] - f[k | (std::size_t{1} << i)]));
+      if (s > spread) {
+        spread = s;
+        best = i;
+      }
+    }
+    return best;
+  }
+
   void gap(Piece& p, const Task& k, GapCause cause) const {
     p.gaps.push_back({k.a, k.b, cause, members_box(in_.box, k)});
     // Where refinement itself stopped the piece is small and near trouble: look there
@@ -149,7 +167,15 @@ class Tree {
     } else if (best == kIntervalSplit) {
       push_v_split(k, stack);
     } else {
-      const std::size_t i = static_cast<std::size_t>(best);
+      std::size_t i = static_cast<std::size_t>(best);
+      // Which resonance: the one along which the joint bound's t-vertex values spread
+      // most (where several resonant factors vary at once, the factor bound's widths
+      // cannot tell which one keeps the hull around the origin).
+      const std::vector<cplx> vals = joint_.evaluate(k.a, k.b, k.t).vertex_values;
+      if (vals.size() == (std::size_t{1} << k.t.size())) {
+        const std::size_t j = split_dimension(vals, k.t.size());
+        if (k.depth[j] < opt_.max_box_depth && k.t[j].width() > 0.0) i = j;
+      }
       ++p.splits;
       Task lo = k, hi = std::move(k);
       lo.t[i].hi = hi.t[i].lo = lo.t[i].mid();
@@ -166,9 +192,15 @@ class Tree {
   // vertex values with the continuity bound; records the plain-hull sample.
   bool certifies(Piece& p, const Task& k, bool& hull_excludes) const {
     const bool factor = opt_.max_box_splits != 0 && in_.factor.usable();
+    // The factor bound, then the joint bound on the same t-box.
     auto by_factor = [&] {
-      if (!factor || !(in_.factor.slack(k.a, k.b, k.t) > FactorBound::kSlackTolerance)) return false;
-      ++p.factor_intervals;
+      if (!factor) return false;
+      if (in_.factor.slack(k.a, k.b, k.t) > FactorBound::kSlackTolerance) {
+        ++p.factor_intervals;
+        return true;
+      }
+      if (!joint_.evaluate(k.a, k.b, k.t).excluded) return false;
+      ++p.joint_intervals;
       return true;
     };
     if (!k.unsplit) return by_factor();
@@ -293,6 +325,7 @@ class Tree {
 
   const CoverInputs& in_;
   const RobustOptions& opt_;
+  JointBound joint_;
 };
 
 // The initial grid on [lo, hi]: log-spaced plus the range ends, the nominal
@@ -384,6 +417,7 @@ CoverResult cover(const CoverInputs& in) {
     cov.tests += p.tests;
     cov.intervals += p.intervals;
     cov.factor_intervals += p.factor_intervals;
+    cov.joint_intervals += p.joint_intervals;
     cov.box_splits += p.splits;
     cov.max_depth = std::max(cov.max_depth, p.max_depth);
     out.plain.insert(out.plain.end(), p.plain.begin(), p.plain.end());
