@@ -40,8 +40,6 @@ int run_robust_check(const CommonOptions& o, const RobustCli& cli) {
   if ((cli.samples || cli.seed) && !cli.perturb)
     throw InvalidArgument(cli.samples ? "robust.plant_perturbation.samples" : "robust.plant_perturbation.seed",
                           "--samples and --seed need --perturb F");
-  if (cli.samples && *cli.samples < 0)
-    throw InvalidArgument("robust.plant_perturbation.samples", "must be >= 0, got " + std::to_string(*cli.samples));
   if (cli.seed && *cli.seed < 0)
     throw InvalidArgument("robust.plant_perturbation.seed", "must be >= 0, got " + std::to_string(*cli.seed));
   if (cli.jobs && (*cli.jobs < 1 || *cli.jobs > 1024))
