@@ -7,11 +7,19 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
+# compile_commands.json for clang-tidy and editors (docs/architecture.md, Tooling).
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(RGESO_BUILD_TESTS "Build the unit and CLI tests" ON)
 option(RGESO_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
-# Every dependency is a Debian package (README, docs/dependencies.md).
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(RgesoSanitize)
+include(RgesoArea)
+
+# Every dependency is a Debian package (README, docs/dependencies.md). The installed
+# package finds the same ones again (cmake/rgesoConfig.cmake.in).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
@@ -20,12 +28,29 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3.2 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 
-# Warnings apply to our targets only (added per target through this interface).
+# Warnings apply to our targets only (added per target through this interface; not
+# exported, so consumers of the installed package do not inherit them).
 add_library(rgeso_warnings INTERFACE)
 target_compile_options(rgeso_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion-null)
 
 add_subdirectory(src)
 add_subdirectory(apps)
+
+# Installed tree: bin/rgeso-tune, the library areas and their headers as the CMake
+# package `rgeso` (find_package(rgeso) -> rgeso::algebra ... rgeso::io), the shipped
+# configs as examples and the docs.
+install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rgeso-tune/examples FILES_MATCHING PATTERN "*.json")
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} FILES_MATCHING PATTERN "*.md")
+install(FILES README.md CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+include(CMakePackageConfigHelpers)
+set(RGESO_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/rgeso)
+install(EXPORT rgesoTargets NAMESPACE rgeso:: DESTINATION ${RGESO_CMAKE_DIR})
+configure_package_config_file(cmake/rgesoConfig.cmake.in ${PROJECT_BINARY_DIR}/rgesoConfig.cmake
+                              INSTALL_DESTINATION ${RGESO_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/rgesoConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/rgesoConfig.cmake ${PROJECT_BINARY_DIR}/rgesoConfigVersion.cmake
+        DESTINATION ${RGESO_CMAKE_DIR})
 
 if(RGESO_BUILD_TESTS)
   enable_testing()

@@ -1,45 +1,117 @@
 include(GoogleTest)
-# One test program per area: tests/<area>/*_test.cpp (tests mirror src/).
-foreach(area algebra lti observer robust tuning estimation io cli)
-  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*_test.cpp)
-  if(_src)
-    add_executable(${area}_tests ${_src})
-    target_include_directories(${area}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    # Each area's tests link only that area (and what it stands on), so one area's
-    # work in progress does not stop another's tests from building.
-    set(_lib rgeso_${area})
-    if(area STREQUAL "algebra" OR area STREQUAL "lti")
-      set(_lib rgeso_observer)
-    elseif(area STREQUAL "cli")
-      set(_lib rgeso_io)
-    endif()
-    target_link_libraries(${area}_tests PRIVATE ${_lib} GTest::gtest_main Threads::Threads rgeso_warnings)
-    target_compile_definitions(${area}_tests PRIVATE
-      RGESO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      RGESO_CLI="$<TARGET_FILE:rgeso-tune>")
-    if(area STREQUAL "tuning")
-      target_link_libraries(${area}_tests PRIVATE PkgConfig::IPOPT PkgConfig::NLOPT)
-    endif()
-    if(area STREQUAL "cli")
-      add_dependencies(${area}_tests rgeso-tune)
-    endif()
-    gtest_discover_tests(${area}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# rgeso_add_test_program(AREA LIBS ... SOURCES ...): the test program <AREA>_tests of
+# tests/<AREA>/ (tests mirror src/). Each links only its own area (and what that area
+# stands on), so one area's work in progress does not stop another's tests from
+# building. Every test gets the label <AREA>; the sanitizer run of .ci/run selects by
+# label (docs/architecture.md, Tooling).
+function(rgeso_add_test_program area)
+  cmake_parse_arguments(PARSE_ARGV 1 A "" "" "LIBS;SOURCES")
+  set(_t ${area}_tests)
+  add_executable(${_t} ${A_SOURCES})
+  target_include_directories(${_t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${_t} PRIVATE ${A_LIBS} GTest::gtest_main Threads::Threads rgeso_warnings)
+  target_compile_definitions(${_t} PRIVATE
+    RGESO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    RGESO_CLI="$<TARGET_FILE:rgeso-tune>")
+  set(_props LABELS ${area} TIMEOUT 600)
+  if(RGESO_SANITIZE)
+    list(APPEND _props ENVIRONMENT "${RGESO_SANITIZER_TEST_ENVIRONMENT}")
   endif()
-endforeach()
+  gtest_discover_tests(${_t} DISCOVERY_TIMEOUT 60 PROPERTIES ${_props})
+endfunction()
+
+rgeso_add_test_program(algebra
+  LIBS
+    rgeso_algebra
+  SOURCES
+    algebra/polynomial_test.cpp)
+
+# lti_tests also links observer: three tests of margins_test.cpp check the margin
+# invariants on the VCM closed loop (ClosedLoop, analyse()).
+rgeso_add_test_program(lti
+  LIBS
+    rgeso_observer
+  SOURCES
+    lti/margins_test.cpp)
+
+rgeso_add_test_program(observer
+  LIBS
+    rgeso_observer
+  SOURCES
+    observer/loop_test.cpp
+    observer/vcm_tables_test.cpp)
+
+rgeso_add_test_program(robust
+  LIBS
+    rgeso_robust
+  SOURCES
+    robust/hull_test.cpp
+    robust/value_set_test.cpp
+    robust/vcm_robust_test.cpp)
+
+rgeso_add_test_program(tuning
+  LIBS
+    rgeso_tuning
+  SOURCES
+    tuning/compare_test.cpp
+    tuning/geso_tune_test.cpp
+    tuning/realisation_test.cpp
+    tuning/tune_test.cpp)
+
+rgeso_add_test_program(estimation
+  LIBS
+    rgeso_estimation
+  SOURCES
+    estimation/convergence_test.cpp
+    estimation/direct_anf_test.cpp
+    estimation/monte_carlo_test.cpp)
+
+rgeso_add_test_program(io
+  LIBS
+    rgeso_io
+  SOURCES
+    io/config_test.cpp)
+
+rgeso_add_test_program(cli
+  LIBS
+    rgeso_io
+  SOURCES
+    cli/all_configs_test.cpp
+    cli/anf_cli_test.cpp
+    cli/margins_cli_test.cpp
+    cli/robust_cli_test.cpp
+    cli/tune_cli_test.cpp)
+add_dependencies(cli_tests rgeso-tune)
+
+# The installed package: install into a temporary prefix, then configure, build and run
+# the consumer project tests/consumer/ against it.
+add_test(NAME install.consumer
+         COMMAND ${CMAKE_COMMAND}
+                 -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DCXX=${CMAKE_CXX_COMPILER}
+                 -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+                 -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/install_and_build.cmake)
+set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 600)
+if(RGESO_SANITIZE)
+  set_tests_properties(install.consumer PROPERTIES ENVIRONMENT "${RGESO_SANITIZER_TEST_ENVIRONMENT}")
+endif()
 
 if(RGESO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  file(GLOB _bench CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
-  foreach(b ${_bench})
-    get_filename_component(_name ${b} NAME_WE)
-    add_executable(${_name} ${b})
-    target_include_directories(${_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_compile_definitions(${_name} PRIVATE RGESO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    string(REPLACE "bench_" "" _area ${_name})
-    set(_blib rgeso_io)
-    if(_name STREQUAL "bench_margins")
-      set(_blib rgeso_observer)
-    endif()
-    target_link_libraries(${_name} PRIVATE ${_blib} benchmark::benchmark Threads::Threads rgeso_warnings)
-  endforeach()
+  # rgeso_add_benchmark(NAME LIB): tests/bench/NAME.cpp (not run by ctest).
+  function(rgeso_add_benchmark name lib)
+    add_executable(${name} bench/${name}.cpp)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(${name} PRIVATE RGESO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_link_libraries(${name} PRIVATE ${lib} benchmark::benchmark Threads::Threads rgeso_warnings)
+  endfunction()
+  rgeso_add_benchmark(bench_anf rgeso_io)
+  rgeso_add_benchmark(bench_margins rgeso_observer)
+  rgeso_add_benchmark(bench_robust rgeso_io)
+  rgeso_add_benchmark(bench_tune rgeso_io)
+  rgeso_add_benchmark(count_margins rgeso_io)
 endif()

@@ -1,4 +1,13 @@
-file(GLOB RGESO_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(rgeso-tune ${RGESO_APP_SOURCES})
+# The CLI: one file per subcommand (cmd_*.cpp), registered in main.cpp via commands.h.
+add_executable(rgeso-tune
+  app.cpp
+  cmd_anf.cpp
+  cmd_compare.cpp
+  cmd_margins.cpp
+  cmd_robust.cpp
+  cmd_tune.cpp
+  main.cpp
+  plots.cpp)
 target_compile_definitions(rgeso-tune PRIVATE RGESO_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rgeso-tune PRIVATE rgeso_io CLI11::CLI11 Threads::Threads rgeso_warnings)
+install(TARGETS rgeso-tune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

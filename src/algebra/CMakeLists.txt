@@ -1,3 +1,13 @@
-add_library(rgeso_algebra polynomial.cpp linalg.cpp scalar_solvers.cpp)
-target_include_directories(rgeso_algebra PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(rgeso_algebra PUBLIC Eigen3::Eigen PRIVATE rgeso_warnings)
+# Polynomials, roots, balancing + eigenvalues, scalar solvers, errors (Eigen only).
+rgeso_add_area(algebra
+  SOURCES
+    linalg.cpp
+    polynomial.cpp
+    scalar_solvers.cpp
+  HEADERS
+    errors.h
+    linalg.h
+    polynomial.h
+    scalar_solvers.h
+  PUBLIC_LIBS
+    Eigen3::Eigen)

@@ -1,7 +1,26 @@
 # Config parsing and report serialisation (to and from strings; files are the app's).
-# Only this area sees nlohmann-json.
-file(GLOB RGESO_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(rgeso_io ${RGESO_IO_SOURCES})
-target_compile_definitions(rgeso_io PUBLIC RGESO_VERSION_STRING="${PROJECT_VERSION}")
-target_link_libraries(rgeso_io PUBLIC rgeso_observer rgeso_robust rgeso_tuning rgeso_estimation nlohmann_json::nlohmann_json
-                      PRIVATE rgeso_warnings)
+# Only this area sees nlohmann-json (its headers expose the json type, hence PUBLIC).
+rgeso_add_area(io
+  SOURCES
+    anf_io.cpp
+    config.cpp
+    json_reader.cpp
+    report.cpp
+    robust_io.cpp
+    svg.cpp
+    tuning_io.cpp
+  HEADERS
+    anf_io.h
+    config.h
+    json_reader.h
+    report.h
+    robust_io.h
+    svg.h
+    tuning_io.h
+  PUBLIC_LIBS
+    rgeso_observer
+    rgeso_robust
+    rgeso_tuning
+    rgeso_estimation
+    nlohmann_json::nlohmann_json)
+target_compile_definitions(rgeso_io PRIVATE RGESO_VERSION_STRING="${PROJECT_VERSION}")

@@ -1,3 +1,10 @@
-file(GLOB RGESO_LTI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(rgeso_lti ${RGESO_LTI_SOURCES})
-target_link_libraries(rgeso_lti PUBLIC rgeso_algebra PRIVATE rgeso_warnings)
+# Frequency grids, adaptive sampling, margins, peaks, state space.
+rgeso_add_area(lti
+  SOURCES
+    frequency_response.cpp
+    state_space.cpp
+  HEADERS
+    frequency_response.h
+    state_space.h
+  PUBLIC_LIBS
+    rgeso_algebra)

@@ -1,3 +1,12 @@
-file(GLOB RGESO_OBSERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(rgeso_observer ${RGESO_OBSERVER_SOURCES})
-target_link_libraries(rgeso_observer PUBLIC rgeso_lti PRIVATE rgeso_warnings)
+# GESO/RGESO closed loop, its analysis (poles, margins, peaks) and the spec (52).
+rgeso_add_area(observer
+  SOURCES
+    analysis.cpp
+    loop.cpp
+    spec.cpp
+  HEADERS
+    analysis.h
+    loop.h
+    spec.h
+  PUBLIC_LIBS
+    rgeso_lti)

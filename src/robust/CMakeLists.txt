@@ -1,12 +1,15 @@
 # Value sets, hulls, zero exclusion, refinement, Monte Carlo (depends on observer).
-file(GLOB RGESO_ROBUST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(RGESO_ROBUST_SOURCES)
-  add_library(rgeso_robust ${RGESO_ROBUST_SOURCES})
-else()
-  add_library(rgeso_robust INTERFACE)
-endif()
-if(RGESO_ROBUST_SOURCES)
-  target_link_libraries(rgeso_robust PUBLIC rgeso_observer Threads::Threads PRIVATE rgeso_warnings)
-else()
-  target_link_libraries(rgeso_robust INTERFACE rgeso_observer)
-endif()
+rgeso_add_area(robust
+  SOURCES
+    hull.cpp
+    plant_robustness.cpp
+    robust_check.cpp
+    value_set.cpp
+  HEADERS
+    hull.h
+    plant_robustness.h
+    robust_check.h
+    value_set.h
+  PUBLIC_LIBS
+    rgeso_observer
+    Threads::Threads)

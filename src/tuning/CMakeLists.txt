@@ -1,10 +1,25 @@
 # Problem (52), Ipopt adapter, NLopt global phase, verification. Only this area sees
-# the Ipopt and NLopt headers.
-file(GLOB RGESO_TUNING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(RGESO_TUNING_SOURCES)
-  add_library(rgeso_tuning ${RGESO_TUNING_SOURCES})
-  target_link_libraries(rgeso_tuning PUBLIC rgeso_observer PRIVATE PkgConfig::IPOPT PkgConfig::NLOPT rgeso_warnings)
-else()
-  add_library(rgeso_tuning INTERFACE)
-  target_link_libraries(rgeso_tuning INTERFACE rgeso_observer)
-endif()
+# the Ipopt and NLopt headers (PRIVATE: the static library still carries them to the
+# link of whatever uses it).
+rgeso_add_area(tuning
+  SOURCES
+    compare.cpp
+    global_phase.cpp
+    local_solver.cpp
+    options.cpp
+    problem.cpp
+    realisation.cpp
+    tune.cpp
+  HEADERS
+    compare.h
+    global_phase.h
+    local_solver.h
+    options.h
+    problem.h
+    realisation.h
+    tune.h
+  PUBLIC_LIBS
+    rgeso_observer
+  PRIVATE_LIBS
+    PkgConfig::IPOPT
+    PkgConfig::NLOPT)

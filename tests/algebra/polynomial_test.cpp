@@ -15,11 +15,6 @@ namespace {
 
 using test::Close;
 
-unsigned seed_from_env(unsigned fallback) {
-  const char* s = std::getenv("RGESO_TEST_SEED");
-  return s ? static_cast<unsigned>(std::strtoul(s, nullptr, 10)) : fallback;
-}
-
 TEST(Polynomial, ArithmeticAndEvaluation) {
   const Polynomial p({1.0, -3.0, 2.0});  // 2 s^2 - 3 s + 1 = (2s - 1)(s - 1)
   EXPECT_EQ(p.degree(), 2);
@@ -37,7 +32,7 @@ TEST(Polynomial, ArithmeticAndEvaluation) {
 // Build inputs from known answers: random roots (seeded, overridable with
 // RGESO_TEST_SEED) spread over many decades, as closed-loop poles of the VCM are.
 TEST(Polynomial, RootsRecoverKnownRootsOverManyDecades) {
-  const unsigned seed = seed_from_env(2024);
+  const std::uint64_t seed = test::test_seed(2024);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> lg(-1.0, 5.0), ang(0.1, 1.4);
   for (int trial = 0; trial < 200; ++trial) {

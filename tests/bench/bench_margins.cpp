@@ -3,7 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "observer/analysis.h"
-#include "test_util.h"
+#include "vcm_fixture.h"
 
 namespace {
 
@@ -11,7 +11,7 @@ using namespace rgeso;
 
 void BM_VcmMargins(benchmark::State& state) {
   const auto st = test::vcm_structure();
-  const auto d = test::table4_rgeso();
+  const auto d = test::table4_design();
   for (auto _ : state) {
     const ClosedLoop loop(st, d);
     Margins m = loop_margins(loop);
@@ -22,7 +22,7 @@ BENCHMARK(BM_VcmMargins)->Unit(benchmark::kMicrosecond);
 
 void BM_VcmFullAnalysis(benchmark::State& state) {  // poles + margins + H-inf peak
   const auto st = test::vcm_structure();
-  const auto d = test::table4_rgeso();
+  const auto d = test::table4_design();
   for (auto _ : state) {
     const ClosedLoop loop(st, d);
     LoopAnalysis a = analyse(loop);
@@ -32,7 +32,7 @@ void BM_VcmFullAnalysis(benchmark::State& state) {  // poles + margins + H-inf p
 BENCHMARK(BM_VcmFullAnalysis)->Unit(benchmark::kMicrosecond);
 
 void BM_VcmPoles(benchmark::State& state) {
-  const ClosedLoop loop(test::vcm_structure(), test::table4_rgeso());
+  const ClosedLoop loop(test::vcm_structure(), test::table4_design());
   for (auto _ : state) {
     ClosedLoopPoles p = closed_loop_poles(loop);
     benchmark::DoNotOptimize(p);

@@ -6,7 +6,7 @@
 //    no certificate at all: 11 points per axis (11^N members) for the comparison.
 #include <benchmark/benchmark.h>
 
-#include "test_util.h"
+#include "vcm_fixture.h"
 
 #include <algorithm>
 #include <cmath>
@@ -21,12 +21,7 @@ using namespace rgeso;
 
 using test::vcm_structure;  // VCM (58), Section 6.2
 
-ClosedLoop vcm_paper() {
-  ObserverDesign d;
-  d.omega_o = 712.19;  // Table 4
-  d.resonances = {{200, 1.00e6, 2.21}, {400, 33.85, 0.23}, {600, 95.61, 0.36}};
-  return ClosedLoop(vcm_structure(), d);
-}
+ClosedLoop vcm_paper() { return test::vcm_loop(); }  // Table 4
 
 // N resonances at 200, 400, ... rad/s with moderate peaks (zeta_n / zeta_d = 20): a
 // stable family for the scaling runs.

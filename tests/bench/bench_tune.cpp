@@ -4,7 +4,7 @@
 // start, and `compare` (GESO bandwidths from (66) and five analyses).
 #include <benchmark/benchmark.h>
 
-#include "tuning/vcm_fixture.h"
+#include "vcm_fixture.h"
 
 #include "tuning/compare.h"
 #include "tuning/tune.h"
@@ -63,9 +63,7 @@ BENCHMARK(BM_TuneVcmGlobalOnly)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // One start: the published Table 4 design as the config's start, no global phase.
 void BM_TuneVcmFromTable4(benchmark::State& state) {
-  ObserverDesign d;
-  d.omega_o = 712.19;
-  d.resonances = {{200, 1.00e6, 2.21}, {400, 33.85, 0.23}, {600, 95.61, 0.36}};
+  const ObserverDesign d = test::table4_design();
   tuning::Options o;
   o.global_evaluations = 0;
   o.role_moves = 0;
@@ -79,10 +77,7 @@ void BM_TuneVcmFromTable4(benchmark::State& state) {
 BENCHMARK(BM_TuneVcmFromTable4)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 void BM_CompareTable4(benchmark::State& state) {
-  ObserverDesign d;
-  d.omega_o = 712.19;
-  d.resonances = {{200, 1.00e6, 2.21}, {400, 33.85, 0.23}, {600, 95.61, 0.36}};
-  const ClosedLoop loop(vcm_structure(), d);
+  const ClosedLoop loop = test::vcm_loop();
   for (auto _ : state) {
     const tuning::CompareResult c = tuning::compare_observers(loop, vcm_disturbances(), vcm_spec(true));
     benchmark::DoNotOptimize(c.entries.size());

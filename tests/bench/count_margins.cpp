@@ -4,12 +4,12 @@
 #include <cstdio>
 
 #include "observer/analysis.h"
-#include "test_util.h"
+#include "vcm_fixture.h"
 
 int main() {
   using namespace rgeso;
   const auto st = test::vcm_structure();
-  const auto d = test::table4_rgeso();
+  const auto d = test::table4_design();
   double acc = 0.0;
   for (int i = 0; i < 200; ++i) {
     const ClosedLoop loop(st, d);

@@ -24,7 +24,7 @@ using json = nlohmann::json;
 const fs::path kPaper = fs::path(RGESO_SOURCE_DIR) / "configs" / "vcm_paper.json";
 
 TEST(RobustCli, PaperDesignTenPercentIsRobustlyStable) {
-  if (!fs::exists(kPaper)) GTEST_SKIP() << kPaper << " not present";
+  ASSERT_TRUE(fs::exists(kPaper)) << kPaper << ": shipped config missing";
   const fs::path dir = rgeso::test::scratch("ten");
   const rgeso::test::CliResult r = rgeso::test::run_cli("robust-check '" + kPaper.string() + "' --variation 0.1 --perturb 0.5 --samples 1000 --seed 1 -o '" +
                                (dir / "out").string() + "' --json",
@@ -67,7 +67,7 @@ TEST(RobustCli, PaperDesignTenPercentIsRobustlyStable) {
 }
 
 TEST(RobustCli, SweepListsEveryVariation) {
-  if (!fs::exists(kPaper)) GTEST_SKIP() << kPaper << " not present";
+  ASSERT_TRUE(fs::exists(kPaper)) << kPaper << ": shipped config missing";
   const fs::path dir = rgeso::test::scratch("sweep");
   const rgeso::test::CliResult r = rgeso::test::run_cli("robust-check '" + kPaper.string() + "' --sweep 0.1:0.5:0.2 --quiet -o '" + (dir / "out").string() + "'", dir);
   ASSERT_EQ(r.code, 0) << r.err;  // the exit status follows the config's own ranges (+-10 %)
@@ -87,7 +87,7 @@ TEST(RobustCli, SweepListsEveryVariation) {
 }
 
 TEST(RobustCli, NotRobustExitsOne) {
-  if (!fs::exists(kPaper)) GTEST_SKIP() << kPaper << " not present";
+  ASSERT_TRUE(fs::exists(kPaper)) << kPaper << ": shipped config missing";
   const fs::path dir = rgeso::test::scratch("wide");
   const rgeso::test::CliResult r = rgeso::test::run_cli("robust-check '" + kPaper.string() + "' --variation 0.5 --quiet -o '" + (dir / "out").string() + "'", dir);
   EXPECT_EQ(r.code, 1) << r.err;
@@ -95,7 +95,7 @@ TEST(RobustCli, NotRobustExitsOne) {
 }
 
 TEST(RobustCli, BadSweepIsBadInputWithoutReport) {
-  if (!fs::exists(kPaper)) GTEST_SKIP() << kPaper << " not present";
+  ASSERT_TRUE(fs::exists(kPaper)) << kPaper << ": shipped config missing";
   for (const std::string bad : {"0.1:0.5", "0.5:0.1:0.1", "a:b:c", "0.1:0.5:0", "0.1:1.5:0.1", "0.1:0.2:0.1:0.3"}) {
     const fs::path dir = rgeso::test::scratch("bad" + std::to_string(std::hash<std::string>{}(bad)));
     const rgeso::test::CliResult r = rgeso::test::run_cli("robust-check '" + kPaper.string() + "' --sweep '" + bad + "' -o '" + (dir / "out").string() + "'", dir);
@@ -106,7 +106,7 @@ TEST(RobustCli, BadSweepIsBadInputWithoutReport) {
 }
 
 TEST(RobustCli, BadRobustSectionNamesThePointer) {
-  if (!fs::exists(kPaper)) GTEST_SKIP() << kPaper << " not present";
+  ASSERT_TRUE(fs::exists(kPaper)) << kPaper << ": shipped config missing";
   const fs::path dir = rgeso::test::scratch("section");
   json cfg = json::parse(rgeso::test::slurp(kPaper));
   cfg["robust"] = json{{"variation", 1.5}};

@@ -13,21 +13,14 @@
 
 #include "algebra/errors.h"
 #include "estimation/anf.h"
+#include "test_util.h"
 
 namespace rgeso::estimation {
 namespace {
 
 using cplx = std::complex<double>;
 
-// Relative comparison with an absolute floor; prints both sides.
-::testing::AssertionResult near_rel(double actual, double expected, double rel, double abs_floor) {
-  const double tol = std::max(abs_floor, rel * std::abs(expected));
-  if (std::abs(actual - expected) <= tol) return ::testing::AssertionSuccess();
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "actual %.17g, expected %.17g, |diff| %.3g > tol %.3g", actual, expected,
-                std::abs(actual - expected), tol);
-  return ::testing::AssertionFailure() << buf;
-}
+using test::Close;
 
 std::vector<double> random_theta(std::mt19937_64& rng, std::size_t n) {
   std::uniform_real_distribution<double> u(0.05, 3.0);
@@ -65,8 +58,8 @@ TEST(NotchPolynomial, AnalyticTwoNotchCoefficientsAndZeros) {
   const auto a = notch_coefficients(theta);
   const double c1 = std::cos(0.3), c2 = std::cos(1.1);
   // (1 - 2 c1 z^-1 + z^-2)(1 - 2 c2 z^-1 + z^-2) = 1 - 2(c1 + c2) z^-1 + (2 + 4 c1 c2) z^-2 + ...
-  EXPECT_TRUE(near_rel(a[1], -2.0 * (c1 + c2), 1e-15, 1e-15));
-  EXPECT_TRUE(near_rel(a[2], 2.0 + 4.0 * c1 * c2, 1e-15, 1e-15));
+  EXPECT_TRUE(Close(a[1], -2.0 * (c1 + c2), 1e-15, 1e-15));
+  EXPECT_TRUE(Close(a[2], 2.0 + 4.0 * c1 * c2, 1e-15, 1e-15));
   // The zeros are e^{+-j theta_i} on the unit circle (23).
   for (double th : theta) EXPECT_LT(std::abs(evaluate_mirror_symmetric(a, std::polar(1.0, th))), 1e-14);
 }
@@ -85,7 +78,7 @@ TEST(CoefficientJacobian, RecursionMatchesCentralDifferences) {
       for (std::size_t i = 1; i <= n; ++i) {
         const double fd = (ap[i] - am[i]) / (2.0 * h);
         // Central difference error ~ h^2 |a'''| + eps |a| / h, |a| <= 4^N: 1e-7 relative.
-        EXPECT_TRUE(near_rel(jac(static_cast<Eigen::Index>(i - 1), static_cast<Eigen::Index>(j)), fd, 1e-7, 1e-7))
+        EXPECT_TRUE(Close(jac(static_cast<Eigen::Index>(i - 1), static_cast<Eigen::Index>(j)), fd, 1e-7, 1e-7))
             << "N = " << n << ", d a_" << i << " / d theta_" << j;
       }
     }
@@ -140,7 +133,7 @@ TEST(DirectAnf, PredictionErrorEqualsNotchFilterOutput) {
     }
     x = y;
   }
-  for (std::size_t k = 0; k < v.size(); ++k) EXPECT_TRUE(near_rel(run.e[k], x[k], 1e-10, 1e-11)) << "k = " << k;
+  for (std::size_t k = 0; k < v.size(); ++k) EXPECT_TRUE(Close(run.e[k], x[k], 1e-10, 1e-11)) << "k = " << k;
 }
 
 TEST(DirectAnf, GradientMatchesFiniteDifferencesOfPredictionError) {
@@ -158,7 +151,7 @@ TEST(DirectAnf, GradientMatchesFiniteDifferencesOfPredictionError) {
     for (std::size_t k = 0; k < v.size(); ++k) {
       const double fd = -(rp.e[k] - rm.e[k]) / (2.0 * h * dt);
       // |psi| up to ~10; central-difference error ~1e-7 here.
-      EXPECT_TRUE(near_rel(base.psi[k](static_cast<Eigen::Index>(j)), fd, 1e-6, 1e-6)) << "k = " << k << ", j = " << j;
+      EXPECT_TRUE(Close(base.psi[k](static_cast<Eigen::Index>(j)), fd, 1e-6, 1e-6)) << "k = " << k << ", j = " << j;
     }
   }
 }

@@ -7,7 +7,7 @@
 #include "lti/frequency_response.h"
 #include "lti/state_space.h"
 #include "observer/analysis.h"
-#include "test_util.h"
+#include "vcm_fixture.h"
 
 namespace rgeso {
 namespace {
@@ -61,7 +61,7 @@ TEST(Margins, TangentialGainCrossingIsReported) {
 // Invariants: GM(k L) = GM(L) - 20 log10 k; under s -> s/a the margins are unchanged and
 // the frequencies scale by a. Checked on the VCM loop, which has four phase crossings.
 TEST(Margins, GainAndFrequencyScalingInvariants) {
-  const ClosedLoop loop(test::vcm_structure(), test::table4_rgeso());
+  const ClosedLoop loop(test::vcm_structure(), test::table4_design());
   const auto features = analysis_features(loop, closed_loop_poles(loop).poles);
   const Margins m0 = margins_of([&](double w) { return loop.loop(w); }, features);
   ASSERT_EQ(m0.phase_crossings.size(), 4u);
@@ -89,7 +89,7 @@ TEST(Margins, GainAndFrequencyScalingInvariants) {
 // Residuals: |L(j W_k)| = 1 at every gain crossing, Im L = 0 and Re L < 0 at every phase
 // crossing, for the VCM loop.
 TEST(Margins, CrossingResidualsOnVcm) {
-  const ClosedLoop loop(test::vcm_structure(), test::table4_rgeso());
+  const ClosedLoop loop(test::vcm_structure(), test::table4_design());
   const LoopAnalysis a = analyse(loop);
   for (const auto& c : a.margins.gain_crossings) EXPECT_NEAR(std::abs(loop.loop(c.frequency)), 1.0, 1e-12);
   for (const auto& c : a.margins.phase_crossings) {
@@ -102,7 +102,7 @@ TEST(Margins, CrossingResidualsOnVcm) {
 // Narrow resonances (zeta_d down to 1e-3): every crossing a brute-force dense scan finds
 // near the resonances is found, and no more.
 TEST(Margins, CrossingsInNarrowResonanceBandsAreNotMissed) {
-  ObserverDesign d = test::table4_rgeso();
+  ObserverDesign d = test::table4_design();
   for (auto& r : d.resonances) r.zeta_d = 1e-3;
   const ClosedLoop loop(test::vcm_structure(), d);
   const LoopAnalysis a = analyse(loop);

@@ -10,7 +10,7 @@
 #include "lti/state_space.h"
 #include "observer/analysis.h"
 #include "observer/loop.h"
-#include "test_util.h"
+#include "vcm_fixture.h"
 
 namespace rgeso {
 namespace {
@@ -23,7 +23,7 @@ using test::kP2;
 // (61): Gc = Rd C1 + Rn C2 with C1 = s^3 + (w_o + k2 + p1) s^2 + (w_o k2 + k1 + p2) s + w_o k1,
 // C2 = s^2 + k2 s + k1 (the paper's p0 read as p2, design-notes section 2); ours is b0 times it.
 TEST(VcmModel, CharacteristicPolynomialIsPaperEq61) {
-  const ClosedLoop loop(test::vcm_structure(), test::table4_rgeso());
+  const ClosedLoop loop(test::vcm_structure(), test::table4_design());
   const double wo = 712.19, k1 = 20 * kB0, k2 = 0.2 * kB0;
   const Polynomial c1({wo * k1, wo * k2 + k1 + kP2, wo + k2 + kP1, 1.0});
   const Polynomial c2({k1, k2, 1.0});
@@ -36,7 +36,7 @@ TEST(VcmModel, CharacteristicPolynomialIsPaperEq61) {
 // G_d^y = b0 s Rd / Gc(s) (design-notes section 2, from (51) and (61)), evaluated here from
 // the expanded paper form at frequencies away from the resonances where Horner is accurate.
 TEST(VcmModel, GdyMatchesPaperClosedForm) {
-  const ClosedLoop loop(test::vcm_structure(), test::table4_rgeso());
+  const ClosedLoop loop(test::vcm_structure(), test::table4_design());
   const Polynomial rd = loop.rd_polynomial();
   const Polynomial gc = loop.characteristic_polynomial();
   for (double w : {1.0, 10.0, 50.0, 150.0, 300.0, 500.0, 918.0, 3000.0, 1e4}) {
@@ -99,7 +99,7 @@ TEST(VcmModel, GesoFiltersMatchEq62) {
 // (60): the VCM RGESO filter (w_o + R) / ((s + w_o) + R); at each w_i it is 1 to within
 // 1 / k_ir (8).
 TEST(VcmModel, RgesoFilterIsEq60AndUnityAtResonance) {
-  const ClosedLoop loop(test::vcm_structure(), test::table4_rgeso());
+  const ClosedLoop loop(test::vcm_structure(), test::table4_design());
   for (double w : {20.0, 200.0, 333.0, 600.0, 5000.0}) {
     const cplx s(0.0, w);
     const cplx R = loop.resonant(s);
@@ -111,7 +111,7 @@ TEST(VcmModel, RgesoFilterIsEq60AndUnityAtResonance) {
 
 // Invariant: every closed-loop pole is a root of Gc, relative to the size of its terms.
 TEST(VcmModel, PolesAreRootsOfCharacteristic) {
-  const ClosedLoop loop(test::vcm_structure(), test::table4_rgeso());
+  const ClosedLoop loop(test::vcm_structure(), test::table4_design());
   const ClosedLoopPoles p = closed_loop_poles(loop);
   ASSERT_EQ(p.poles.size(), 9u);
   const Polynomial gc = loop.characteristic_polynomial();
@@ -127,7 +127,7 @@ TEST(VcmModel, PolesAreRootsOfCharacteristic) {
 // Structural invariants: 1 + L = Gc / (b0 s^m Rd Pa Dp) so G_d^y = Gp / (1 + L), and
 // G_n^u = -C_F / (1 + L), G_r^y = C_R Gp / (1 + L) with C_R = K / (b0 (1 - Q)) for q = n.
 TEST(VcmModel, ResponsesAreConsistentWithTheLoop) {
-  const ClosedLoop loop(test::vcm_structure(), test::table4_rgeso());
+  const ClosedLoop loop(test::vcm_structure(), test::table4_design());
   for (double w : {3.0, 199.0, 200.0, 401.0, 918.0, 5080.0, 2e5}) {
     const cplx s(0.0, w);
     const cplx gp = kB0 / (s * s + kP1 * s + kP2);
@@ -141,7 +141,7 @@ TEST(VcmModel, ResponsesAreConsistentWithTheLoop) {
 // Exact gradient of ln|G_d^y| against central differences in every variable.
 TEST(VcmModel, GradientOfLogGdyMatchesFiniteDifferences) {
   const auto st = test::vcm_structure();
-  const ObserverDesign d0 = test::table4_rgeso();
+  const ObserverDesign d0 = test::table4_design();
   for (double w : {200.0, 204.0, 392.0, 612.0, 918.0, 3000.0}) {
     std::vector<double> g;
     ClosedLoop(st, d0).log_abs_gdy(w, &g);

@@ -5,12 +5,12 @@
 
 #include "observer/analysis.h"
 #include "observer/loop.h"
-#include "test_util.h"
+#include "vcm_fixture.h"
 
 namespace rgeso {
 namespace {
 
-using test::table4_rgeso;
+using test::table4_design;
 using test::vcm_structure;
 
 struct Row {
@@ -22,7 +22,7 @@ class Table5 : public ::testing::TestWithParam<Row> {};
 
 TEST_P(Table5, MarginsMatchPrintedDigits) {
   const Row r = GetParam();
-  ClosedLoop loop(vcm_structure(ObserverType::rgeso, 0, 1), table4_rgeso(r.omega_o));
+  ClosedLoop loop(vcm_structure(ObserverType::rgeso, 0, 1), table4_design(r.omega_o));
   const LoopAnalysis a = analyse(loop);
   ASSERT_TRUE(a.margins.gain_margin_db.has_value());
   // Tolerance: one unit in the last printed digit. The paper's last digit is not

@@ -8,18 +8,13 @@
 #include <cstdlib>
 #include <random>
 
+#include "test_util.h"
+
 namespace rgeso::robust {
 namespace {
 
 // Seed and count overridable: RGESO_TEST_SEED, RGESO_TEST_COUNT.
-std::uint64_t test_seed() {
-  const char* s = std::getenv("RGESO_TEST_SEED");
-  return s ? std::strtoull(s, nullptr, 10) : 20240501u;
-}
-int test_count(int fallback) {
-  const char* s = std::getenv("RGESO_TEST_COUNT");
-  return s ? std::atoi(s) : fallback;
-}
+using test::test_count;
 
 double cross(cplx a, cplx b, cplx c) {
   const cplx u = b - a, v = c - a;
@@ -125,7 +120,7 @@ TEST(ConvexHull, RejectsNonFinitePoints) {
 // its vertices are input points, every input point is inside or on it, and the sign
 // of the origin margin agrees with the angular-gap criterion (gap > pi <=> outside).
 TEST(ConvexHull, RandomSetsSatisfyInvariants) {
-  const std::uint64_t seed = test_seed();
+  const std::uint64_t seed = test::test_seed(20240501);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::uniform_int_distribution<int> npts(1, 40);

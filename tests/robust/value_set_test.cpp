@@ -12,29 +12,16 @@
 
 #include "observer/analysis.h"
 #include "robust/robust_check.h"
+#include "routh.h"
 #include "vcm_fixture.h"
 
 namespace rgeso::robust {
 namespace {
 
-using testing::vcm_loop;
-using testing::vcm_nominal;
-
-std::uint64_t test_seed() {
-  const char* s = std::getenv("RGESO_TEST_SEED");
-  return s ? std::strtoull(s, nullptr, 10) : 7u;
-}
-int test_count(int fallback) {
-  const char* s = std::getenv("RGESO_TEST_COUNT");
-  return s ? std::atoi(s) : fallback;
-}
-
-// One comparison helper: relative with an absolute floor, printing both sides.
-::testing::AssertionResult close(cplx a, cplx b, double rel, double abs_floor = 0.0) {
-  const double d = std::abs(a - b), tol = std::max(abs_floor, rel * std::max(std::abs(a), std::abs(b)));
-  if (d <= tol) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << a << " vs " << b << " (|diff| " << d << " > " << tol << ")";
-}
+using test::Close;
+using test::test_count;
+using test::vcm_loop;
+using test::vcm_nominal;
 
 TEST(ValueSet, AgreesWithTheClosedLoopsCharacteristic) {
   // Residual oracle: the evaluator's Gc(jv, w) equals ClosedLoop::characteristic_with
@@ -45,8 +32,8 @@ TEST(ValueSet, AgreesWithTheClosedLoopsCharacteristic) {
   for (double v : {0.0, 3.0, 120.0, 404.0, 431.0, 2000.0, 1e5}) {
     double rel = 0.0;
     const cplx g = ev.value(v, w, &rel);
-    EXPECT_TRUE(close(g, loop.characteristic_with(cplx(0, v), w), 1e-12)) << "v = " << v;
-    EXPECT_TRUE(close(g, ev.polynomial(w)(cplx(0, v)), 1e-9)) << "v = " << v;
+    EXPECT_TRUE(Close(g, loop.characteristic_with(cplx(0, v), w), 1e-12)) << "v = " << v;
+    EXPECT_TRUE(Close(g, ev.polynomial(w)(cplx(0, v)), 1e-9)) << "v = " << v;
     EXPECT_LT(rel, 1e-12);
   }
 }
@@ -57,7 +44,7 @@ TEST(ValueSet, MappingTheoremMembersLieInTheVertexHull) {
   const ClosedLoop loop = vcm_loop();
   const ValueSetEvaluator ev(loop, {200, 400, 600});
   FrequencyBox box{{160, 320, 480}, {240, 480, 720}};
-  std::mt19937_64 rng(test_seed());
+  std::mt19937_64 rng(test::test_seed(7));
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (double v : {150.0, 210.0, 404.0, 447.0, 633.0, 900.0}) {
     const VertexValues vv = ev.vertex_values(v, box);
@@ -157,7 +144,7 @@ TEST(Coverage, PlainHullTestCoversTheEnds) {
 // independently by Routh-Hurwitz on its polynomial) are unstable. Completeness: when
 // the brute force finds nothing, the check certifies most families.
 TEST(RandomFamilies, VerdictsAgreeWithDenseBruteForce) {
-  const std::uint64_t seed = test_seed();
+  const std::uint64_t seed = test::test_seed(7);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   auto log_uniform = [&](double a, double b) { return a * std::pow(b / a, u(rng)); };
@@ -169,7 +156,7 @@ TEST(RandomFamilies, VerdictsAgreeWithDenseBruteForce) {
     ObserverDesign d;
     d.omega_o = omega_o;
     for (double w : w0) d.resonances.push_back({w, log_uniform(5, 500), log_uniform(0.3, 10)});
-    const ClosedLoop loop(testing::vcm_structure(), d);
+    const ClosedLoop loop(test::vcm_structure(), d);
     if (!closed_loop_poles(loop).stable) continue;  // the theorem needs a stable nominal member
     ++families;
     std::vector<Disturbance> dist;
@@ -185,7 +172,7 @@ TEST(RandomFamilies, VerdictsAgreeWithDenseBruteForce) {
         ObserverDesign m = d;
         m.resonances[0].omega = dist[0].min + i / 6.0 * (dist[0].max - dist[0].min);
         m.resonances[1].omega = dist[1].min + j / 6.0 * (dist[1].max - dist[1].min);
-        brute_unstable = !closed_loop_poles(ClosedLoop(testing::vcm_structure(), m)).stable;
+        brute_unstable = !closed_loop_poles(ClosedLoop(test::vcm_structure(), m)).stable;
       }
     const std::string where = "seed " + std::to_string(seed) + " t " + std::to_string(t) + " omega_o " +
                               std::to_string(omega_o) + " F " + std::to_string(F) + ": " + r.reason;
@@ -199,8 +186,8 @@ TEST(RandomFamilies, VerdictsAgreeWithDenseBruteForce) {
       ASSERT_TRUE(r.counter_example.has_value()) << where;
       ObserverDesign m = d;
       for (std::size_t i = 0; i < 2; ++i) m.resonances[i].omega = r.counter_example->omega[i];
-      const Polynomial gc = ClosedLoop(testing::vcm_structure(), m).characteristic_polynomial();
-      EXPECT_GE(testing::routh_rhp_count(gc), 1) << where;
+      const Polynomial gc = ClosedLoop(test::vcm_structure(), m).characteristic_polynomial();
+      EXPECT_GE(test::routh_rhp_count(gc), 1) << where;
       EXPECT_GE(r.counter_example->spectral_abscissa, 0.0) << where;
     }
   }

@@ -9,13 +9,14 @@
 
 #include "robust/plant_robustness.h"
 #include "robust/robust_check.h"
+#include "routh.h"
 #include "vcm_fixture.h"
 
 namespace rgeso::robust {
 namespace {
 
-using testing::vcm_loop;
-using testing::vcm_nominal;
+using test::vcm_loop;
+using test::vcm_nominal;
 
 RobustOptions no_bisection() {
   RobustOptions o;
@@ -91,7 +92,7 @@ TEST(VcmRobust, FiftyPercentHasAnUnstableVertex) {
   // counts right half-plane roots, and every reported pole is a root (small residual
   // relative to the sum of the absolute terms).
   const Polynomial gc = vcm_loop(712.19, c.omega).characteristic_polynomial();
-  EXPECT_GE(testing::routh_rhp_count(gc), 1);
+  EXPECT_GE(test::routh_rhp_count(gc), 1);
   EXPECT_EQ(c.poles.size(), static_cast<std::size_t>(gc.degree()));
   for (const cplx& p : c.poles) {
     double scale = 0.0;
@@ -99,7 +100,7 @@ TEST(VcmRobust, FiftyPercentHasAnUnstableVertex) {
     EXPECT_LT(std::abs(gc(p)), 1e-8 * scale) << p;
   }
   // The nominal member's polynomial has no right half-plane root (Routh-Hurwitz).
-  EXPECT_EQ(testing::routh_rhp_count(vcm_loop().characteristic_polynomial()), 0);
+  EXPECT_EQ(test::routh_rhp_count(vcm_loop().characteristic_polynomial()), 0);
   ASSERT_TRUE(r.certified_variation.has_value());
   EXPECT_LT(*r.certified_variation, 0.5);  // stays below the counter-example
 }
@@ -143,10 +144,10 @@ TEST(VcmRobust, PlantMonteCarloDetectsUnstablePlants) {
   EXPECT_GT(r.stable, 0);
   ASSERT_TRUE(r.first_unstable.has_value());
   EXPECT_GE(r.first_unstable->spectral_abscissa, 0.0);
-  LoopStructure s = testing::vcm_structure();
+  LoopStructure s = test::vcm_structure();
   s.plant_num = Polynomial(r.first_unstable->num);
   s.plant_den = Polynomial(r.first_unstable->den);
-  EXPECT_GE(testing::routh_rhp_count(ClosedLoop(s, loop.design()).characteristic_polynomial()), 1);
+  EXPECT_GE(test::routh_rhp_count(ClosedLoop(s, loop.design()).characteristic_polynomial()), 1);
 }
 
 TEST(VcmRobust, DelayToleranceEqualsTheDelayMargin) {
@@ -187,7 +188,7 @@ TEST(RobustOptions, ValidateNamesTheField) {
 
 TEST(GesoFamily, SingleMemberIsItsOwnCertificate) {
   // A GESO has no resonances: the family is one member, robustly stable iff stable.
-  LoopStructure s = testing::vcm_structure();
+  LoopStructure s = test::vcm_structure();
   s.observer = ObserverType::geso;
   ObserverDesign d;
   d.omega_o = 5.0e5;  // Table 4, GESO_1

@@ -6,7 +6,7 @@
 
 #include "tuning/compare.h"
 #include "tuning/tune.h"
-#include "tuning/vcm_fixture.h"
+#include "vcm_fixture.h"
 
 namespace rgeso {
 namespace {

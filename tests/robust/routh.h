@@ -1,30 +1,14 @@
-// The VCM example of the RGESO paper (Section 6, (58)-(61), Table 4) for the robust
-// tests, built directly (configs/vcm_paper.json is checked through the CLI tests).
+// Routh-Hurwitz count of right half-plane roots: an oracle for the robust tests that is
+// independent of the eigenvalue solver the library uses.
 #pragma once
 
+#include <cmath>
+#include <cstddef>
 #include <vector>
 
-#include "observer/loop.h"
-#include "observer/spec.h"
-#include "test_util.h"
+#include "algebra/polynomial.h"
 
-namespace rgeso::robust::testing {
-
-using rgeso::test::kB0;
-using rgeso::test::kP1;
-using rgeso::test::kP2;
-using rgeso::test::vcm_structure;  // (58), Section 6.2 gains, (60)
-
-// Table 4, RGESO column, resonances at `omega` (default the nominal 200, 400, 600 rad/s).
-inline ClosedLoop vcm_loop(double omega_o = 712.19, std::vector<double> omega = {200, 400, 600}) {
-  ObserverDesign d;
-  d.omega_o = omega_o;
-  const double zn[] = {1.00e6, 33.85, 95.61}, zd[] = {2.21, 0.23, 0.36};
-  for (std::size_t i = 0; i < 3; ++i) d.resonances.push_back({omega[i], zn[i], zd[i]});
-  return ClosedLoop(vcm_structure(), d);
-}
-
-inline std::vector<Disturbance> vcm_nominal() { return {{200, 200, 200}, {400, 400, 400}, {600, 600, 600}}; }
+namespace rgeso::test {
 
 // Routh-Hurwitz count of roots in the open right half-plane (sign changes in the first
 // column), in the scaled variable s = alpha t that brings the coefficients to O(1).
@@ -52,4 +36,4 @@ inline int routh_rhp_count(const Polynomial& p) {
   return changes;
 }
 
-}  // namespace rgeso::robust::testing
+}  // namespace rgeso::test
