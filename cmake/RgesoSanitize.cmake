@@ -24,10 +24,12 @@ if(RGESO_SANITIZE)
   message(STATUS "rgeso: sanitizers ${_sanitizers}")
 endif()
 
-# Run-time options for every test ctest runs (and the CLI they start, which inherits
-# the environment). A sanitizer finding exits with 86, an exit code the CLI never uses
-# (0-3), so a CLI test expecting 1 cannot mistake a finding for a verdict. Leaks found
-# by LeakSanitizer fail the test as well.
-set(RGESO_SANITIZER_TEST_ENVIRONMENT
-    "ASAN_OPTIONS=exitcode=86:detect_leaks=1:detect_stack_use_after_return=1:check_initialization_order=1"
-    "UBSAN_OPTIONS=exitcode=86:print_stacktrace=1:halt_on_error=1")
+# rgeso_executable_sanitizer_defaults(TARGET): in a sanitizer build, compiles
+# cmake/sanitizer_defaults.cpp into the executable TARGET: the run-time options (exit
+# status 86 on any finding, LeakSanitizer on) hold whoever starts the program, ctest,
+# a developer or a CLI test's child process. No-op otherwise.
+function(rgeso_executable_sanitizer_defaults target)
+  if(RGESO_SANITIZE)
+    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/cmake/sanitizer_defaults.cpp)
+  endif()
+endfunction()

@@ -14,11 +14,8 @@ function(rgeso_add_test_program area)
   target_compile_definitions(${_t} PRIVATE
     RGESO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     RGESO_CLI="$<TARGET_FILE:rgeso-tune>")
-  set(_props LABELS ${area} TIMEOUT 600)
-  if(RGESO_SANITIZE)
-    list(APPEND _props ENVIRONMENT "${RGESO_SANITIZER_TEST_ENVIRONMENT}")
-  endif()
-  gtest_discover_tests(${_t} DISCOVERY_TIMEOUT 60 PROPERTIES ${_props})
+  rgeso_executable_sanitizer_defaults(${_t})
+  gtest_discover_tests(${_t} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area} TIMEOUT 600)
 endfunction()
 
 rgeso_add_test_program(algebra
@@ -96,9 +93,6 @@ add_test(NAME install.consumer
                  -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/install_and_build.cmake)
 set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 600)
-if(RGESO_SANITIZE)
-  set_tests_properties(install.consumer PROPERTIES ENVIRONMENT "${RGESO_SANITIZER_TEST_ENVIRONMENT}")
-endif()
 
 if(RGESO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
@@ -108,6 +102,7 @@ if(RGESO_BUILD_BENCHMARKS)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${name} PRIVATE RGESO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     target_link_libraries(${name} PRIVATE ${lib} benchmark::benchmark Threads::Threads rgeso_warnings)
+    rgeso_executable_sanitizer_defaults(${name})
   endfunction()
   rgeso_add_benchmark(bench_anf rgeso_io)
   rgeso_add_benchmark(bench_margins rgeso_observer)
