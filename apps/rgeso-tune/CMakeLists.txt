@@ -1,4 +1,15 @@
-file(GLOB RGESO_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(rgeso-tune ${RGESO_APP_SOURCES})
+# The CLI: one file per subcommand (cmd_*.cpp), registered through the RGESO_COMMANDS list of commands.h.
+add_executable(rgeso-tune
+  app.cpp
+  cmd_anf.cpp
+  cmd_compare.cpp
+  cmd_margins.cpp
+  cmd_robust.cpp
+  cmd_schema.cpp
+  cmd_tune.cpp
+  cmd_validate.cpp
+  main.cpp)
 target_compile_definitions(rgeso-tune PRIVATE RGESO_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rgeso-tune PRIVATE rgeso_io CLI11::CLI11 Threads::Threads rgeso_warnings)
+rgeso_executable_sanitizer_defaults(rgeso-tune)
+install(TARGETS rgeso-tune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

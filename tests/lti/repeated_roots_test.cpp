@@ -9,6 +9,7 @@
 #include "lti/frequency_response.h"
 #include "observer/analysis.h"
 #include "test_util.h"
+#include "vcm_fixture.h"
 
 namespace rgeso {
 namespace {

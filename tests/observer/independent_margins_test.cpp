@@ -34,6 +34,7 @@
 #include "observer/analysis.h"
 #include "observer/loop.h"
 #include "test_util.h"
+#include "vcm_fixture.h"
 
 namespace rgeso {
 namespace {
@@ -644,7 +645,7 @@ TEST(IndependentMargins, PaperVcmTable4) {
   c.n_o = 0;
   c.m = 1;
   c.omega_o = 712.19;
-  c.res = test::table4_rgeso().resonances;
+  c.res = test::table4_design().resonances;
   check(c);
 }
 

@@ -113,7 +113,7 @@ TEST(FactorBound, EnclosesSampledValuesOnRandomBoxes) {
     // VCM plant with the observer variants n_o = 0, m = 1; n_o = 1; m = 2, 1 to 4
     // resonances, damping from very light to heavy.
     const int variant = family % 3;
-    const LoopStructure st = testing::vcm_structure(ObserverType::rgeso, variant == 1 ? 1 : 0, variant == 2 ? 2 : 1);
+    const LoopStructure st = test::vcm_structure(ObserverType::rgeso, variant == 1 ? 1 : 0, variant == 2 ? 2 : 1);
     ObserverDesign d;
     d.omega_o = log_uniform(200, 5000);
     const int N = 1 + family % 4;
@@ -182,7 +182,7 @@ TEST(JointBound, ClaimHoldsOnSampledMembersOfRandomPieces) {
   int checked = 0, excluded = 0, not_by_factor = 0;
   for (int family = 0; family < 60; ++family) {
     const int variant = family % 3;
-    const LoopStructure st = testing::vcm_structure(ObserverType::rgeso, variant == 1 ? 1 : 0, variant == 2 ? 2 : 1);
+    const LoopStructure st = test::vcm_structure(ObserverType::rgeso, variant == 1 ? 1 : 0, variant == 2 ? 2 : 1);
     ObserverDesign d;
     d.omega_o = log_uniform(200, 5000);
     const int N = 1 + family % 3;

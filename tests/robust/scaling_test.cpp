@@ -14,12 +14,13 @@
 
 #include "observer/analysis.h"
 #include "robust/robust_check.h"
+#include "routh.h"
 #include "vcm_fixture.h"
 
 namespace rgeso::robust {
 namespace {
 
-using testing::vcm_structure;
+using test::vcm_structure;
 
 // Designs of the shape `tune` returns on the VCM without the band constraints: the
 // lightly damped resonances have zeta_d at the 1e-3 bound and small zeta_n (rad/s).
@@ -94,7 +95,7 @@ TEST(LightlyDamped, FourAndSixResonancesGiveAVerdict) {
     } else if (r.counter_example) {
       ObserverDesign m = loop.design();
       for (std::size_t i = 0; i < N; ++i) m.resonances[i].omega = r.counter_example->omega[i];
-      EXPECT_GE(testing::routh_rhp_count(ClosedLoop(loop.structure(), m).characteristic_polynomial()), 1);
+      EXPECT_GE(test::routh_rhp_count(ClosedLoop(loop.structure(), m).characteristic_polynomial()), 1);
     }
     EXPECT_EQ(r.worst_case.has_value(), true);
   }
@@ -163,7 +164,7 @@ TEST(LightlyDamped, OverlappingRangesWithAnUnstableMemberAreNotCertified) {
       ObserverDesign m = loop.design();
       m.resonances[0].omega = m.resonances[1].omega = w;
       m.resonances[2].omega = w3;
-      unstable = unstable || testing::routh_rhp_count(ClosedLoop(loop.structure(), m).characteristic_polynomial()) >= 1;
+      unstable = unstable || test::routh_rhp_count(ClosedLoop(loop.structure(), m).characteristic_polynomial()) >= 1;
     }
   }
   ASSERT_TRUE(unstable) << "the scan found no unstable member at +-65 %";
@@ -190,7 +191,7 @@ TEST(UnstableMember, FoundInsideTheBoxWithItsWitness) {
     ObserverDesign m = d;
     m.resonances[0].omega = w1;
     m.resonances[1].omega = w2;
-    return testing::routh_rhp_count(ClosedLoop(vcm_structure(), m).characteristic_polynomial()) >= 1;
+    return test::routh_rhp_count(ClosedLoop(vcm_structure(), m).characteristic_polynomial()) >= 1;
   };
   // The premises, by Routh-Hurwitz: stable vertices, an unstable member w1 = w2 = 250.
   for (double w1 : {240.0, 260.0})
@@ -275,9 +276,9 @@ TEST(Jobs, ResultsDoNotDependOnTheThreadCount) {
   // With the bisection for certified_variation too (published design).
   RobustOptions cv;
   cv.jobs = 1;
-  const RobustResult a = check_family(testing::vcm_loop(), with_variation(testing::vcm_nominal(), 0.1), cv);
+  const RobustResult a = check_family(test::vcm_loop(), with_variation(test::vcm_nominal(), 0.1), cv);
   cv.jobs = 2;
-  expect_same(a, check_family(testing::vcm_loop(), with_variation(testing::vcm_nominal(), 0.1), cv));
+  expect_same(a, check_family(test::vcm_loop(), with_variation(test::vcm_nominal(), 0.1), cv));
 }
 
 TEST(BudgetRule, InconclusiveNamesTheBandAndTheBudget) {
