@@ -14,6 +14,16 @@ using estimation::CampaignOptions;
 using estimation::CampaignResult;
 using estimation::Method;
 
+// The keys that name a Monte Carlo case and count its runs (Table 2 rows, Table 3 cells).
+template <class Case>
+json case_json(const Case& c) {
+  return json{{"method", estimation::to_string(c.method)},
+              {"supervision", c.supervision},
+              {"snr_db", c.snr_db},
+              {"runs", c.runs},
+              {"converged", c.converged}};
+}
+
 json list_or_null(const std::vector<double>& v) {
   json a = json::array();
   for (double x : v) a.push_back(number_or_null(x));
@@ -53,33 +63,26 @@ json anf_json(const CampaignOptions& o, const CampaignResult& result) {
   a["parameters"] = p;
   json results = json::array();
   for (const auto& c : result.results) {
-    results.push_back({{"method", estimation::to_string(c.method)},
-                       {"supervision", c.supervision},
-                       {"snr_db", c.snr_db},
-                       {"runs", c.runs},
-                       {"converged", c.converged},
-                       {"final_relative_error_median", number_or_null(c.final_relative_error_median)},
-                       {"final_relative_error_max", number_or_null(c.final_relative_error_max)},
-                       {"final_frequency_mean", list_or_null(c.final_frequency_mean)}});
+    json j = case_json(c);
+    j["final_relative_error_median"] = number_or_null(c.final_relative_error_median);
+    j["final_relative_error_max"] = number_or_null(c.final_relative_error_max);
+    j["final_frequency_mean"] = list_or_null(c.final_frequency_mean);
+    results.push_back(j);
   }
   a["results"] = results;
   json tracking = json::array();
   for (const auto& t : result.tracking) {
-    tracking.push_back({{"method", estimation::to_string(t.method)},
-                        {"supervision", t.supervision},
-                        {"rate", t.rate},
-                        {"snr_db", t.snr_db},
-                        {"runs", t.runs},
-                        {"finite_runs", t.finite_runs},
-                        {"converged", t.converged},
-                        {"bias_sd", list_or_null(t.bias_sd)},
-                        {"bias_mean", list_or_null(t.bias_mean)}});
+    json j = case_json(t);
+    j["rate"] = t.rate;
+    j["finite_runs"] = t.finite_runs;
+    j["bias_sd"] = list_or_null(t.bias_sd);
+    j["bias_mean"] = list_or_null(t.bias_mean);
+    tracking.push_back(j);
   }
   a["tracking"] = tracking;
   json failed = json::array();
   for (const auto* c : estimation::unconverged_supervised_cases(result))
-    failed.push_back({{"method", estimation::to_string(c->method)}, {"snr_db", c->snr_db},
-                      {"converged", c->converged}, {"runs", c->runs}});
+    failed.push_back(case_json(*c));
   a["requirement"] = {{"name", "supervised_runs_all_converge"},
                       {"satisfied", estimation::anf_requirement_met(result)},
                       {"failed_cases", failed}};

@@ -64,22 +64,14 @@ json tuning_json(const tuning::Result& r, const tuning::Options& o) {
 }
 
 json realisation_json(const RgesoRealisation& r) {
-  return json{{"n", r.n},
-              {"plant_states", r.n_o},
-              {"disturbance_states", r.m},
-              {"resonances", r.N},
-              {"input_derivative", r.input_derivative},
-              {"alpha", r.alpha},
-              {"beta", r.beta},
-              {"A_z", matrix(r.A_z)},
-              {"B_1z", matrix(r.B_1z)},
-              {"B_2z", matrix(r.B_2z)},
-              {"C_z", matrix(r.C_z)},
-              {"D_1z", matrix(r.D_1z)},
-              {"A_M", matrix(r.A_M)},
-              {"B_1M", matrix(r.B_1M)},
-              {"B_2M", matrix(r.B_2M)},
-              {"L_M", matrix(r.L_M)}};
+  json j{{"n", r.n}, {"plant_states", r.n_o}, {"disturbance_states", r.m}, {"resonances", r.N},
+         {"input_derivative", r.input_derivative}, {"alpha", r.alpha}, {"beta", r.beta}};
+  // The matrices of (11) (z-realisation) and (12) (the observer's M), as lists of rows.
+  const std::pair<const char*, const Eigen::MatrixXd*> matrices[] = {
+      {"A_z", &r.A_z}, {"B_1z", &r.B_1z}, {"B_2z", &r.B_2z}, {"C_z", &r.C_z}, {"D_1z", &r.D_1z},
+      {"A_M", &r.A_M}, {"B_1M", &r.B_1M}, {"B_2M", &r.B_2M}, {"L_M", &r.L_M}};
+  for (const auto& [name, m] : matrices) j[name] = matrix(*m);
+  return j;
 }
 
 json comparison_json(const tuning::CompareResult& c) {

@@ -6,6 +6,7 @@
 
 #include "algebra/errors.h"
 #include "algebra/scalar_solvers.h"
+#include "lti/log_grid.h"
 
 namespace rgeso {
 
@@ -34,12 +35,7 @@ std::vector<double> make_grid(const std::vector<FrequencyFeature>& features, con
   }
   const double a = std::log10(lo) - opt.decades_beyond, b = std::log10(hi) + opt.decades_beyond;
   const int n = std::max(2, static_cast<int>(std::ceil((b - a) * opt.points_per_decade)) + 1);
-  // Base grid by a constant ratio (the accumulated rounding is ~n eps, far below the spacing).
-  std::vector<double> base;
-  base.reserve(static_cast<std::size_t>(n));
-  const double ratio = std::pow(10.0, (b - a) / (n - 1));
-  double x = std::pow(10.0, a);
-  for (int i = 0; i < n; ++i, x *= ratio) base.push_back(x);
+  const std::vector<double> base = log_space(std::pow(10.0, a), std::pow(10.0, b), n);
   static const double offsets[] = {0.0, 0.1, 0.3, 0.6, 1.0, 2.0, 4.0, 10.0, 30.0};
   std::vector<double> local;
   local.reserve(18 * features.size());

@@ -9,6 +9,7 @@
 
 #include "algebra/errors.h"
 #include "algebra/scalar_solvers.h"
+#include "lti/log_grid.h"
 
 namespace rgeso::robust {
 
@@ -78,12 +79,7 @@ class Checker {
     if (!std::isfinite(cov.high_start)) cov.gaps.push_back({start, INFINITY});
     const double lo = cov.low_end > 0.0 ? cov.low_end : 1e-6 * start;
     const double hi = std::isfinite(cov.high_start) ? cov.high_start : start;
-    std::vector<double> grid;
-    const double decades = std::log10(hi / lo);
-    const int n = std::max(2, static_cast<int>(std::ceil(decades * opt_.points_per_decade)) + 1);
-    for (int i = 0; i < n; ++i) grid.push_back(lo * std::pow(hi / lo, static_cast<double>(i) / (n - 1)));
-    grid.front() = lo;
-    grid.back() = hi;
+    std::vector<double> grid = log_grid(lo, hi, opt_.points_per_decade);
     auto add = [&](double v) {
       if (v > lo && v < hi) grid.push_back(v);
     };

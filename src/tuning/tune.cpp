@@ -8,6 +8,7 @@
 #include "algebra/errors.h"
 #include "algebra/scalar_solvers.h"
 #include "lti/frequency_response.h"
+#include "lti/log_grid.h"
 #include "tuning/global_phase.h"
 #include "tuning/local_solver.h"
 #include "tuning/problem.h"
@@ -19,14 +20,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-std::vector<double> log_grid(double lo, double hi, int per_decade) {
-  const double a = std::log10(lo), b = std::log10(hi);
-  const int n = std::max(2, static_cast<int>(std::ceil((b - a) * per_decade)) + 1);
-  std::vector<double> g;
-  for (int i = 0; i < n; ++i) g.push_back(std::pow(10.0, a + (b - a) * i / (n - 1)));
-  return g;
-}
 
 std::string fmt(double x) {
   std::ostringstream o;

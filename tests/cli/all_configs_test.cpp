@@ -1,7 +1,7 @@
 // Every config under configs/ runs through the CLI and its report is checked: the
 // command is chosen from the config's content (anf section -> anf, design -> margins,
 // otherwise tune), the exit code must be a verdict (0 or 1, never 2 or 3), and the
-// report must carry the contract's keys for that command.
+// report must carry the required keys of docs/report.md for that command.
 #include <gtest/gtest.h>
 
 #include <filesystem>

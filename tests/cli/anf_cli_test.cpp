@@ -1,5 +1,5 @@
 // `rgeso-tune anf` end to end on configs/vcm_anf.json (shrunk to a few short runs so the
-// test stays fast): report keys of the contract, output files, the exit-code rule
+// test stays fast): the report keys of docs/anf.md, output files, the exit-code rule
 // (docs/anf.md: 1 iff a supervised Table 2 case has a run that did not converge) and
 // bad-input handling (exit 2 naming the JSON pointer).
 #include <gtest/gtest.h>

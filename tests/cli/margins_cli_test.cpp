@@ -77,8 +77,9 @@ TEST(MarginsCli, Table5EveryCell) {
   }
 }
 
-// design-notes section 3: the published design meets S_i (at the nominal frequencies) and
-// M (active, about 918 rad/s) but misses P_2 and P_3 (-63 to -65 dB), meets P_1 (-88.5 dB).
+// The published design (Table 4; docs/tuning.md) meets S_i (at the nominal frequencies)
+// and M (active, about 918 rad/s) but misses P_2 and P_3 (-63 to -65 dB), meets P_1
+// (-88.5 dB).
 TEST(MarginsCli, PublishedDesignConstraintTable) {
   const json r = margins_report("configs/vcm_paper.json", 1);
   EXPECT_EQ(r["tool"]["name"], "rgeso-tune");

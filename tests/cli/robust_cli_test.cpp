@@ -35,7 +35,7 @@ TEST(RobustCli, PaperDesignTenPercentIsRobustlyStable) {
   EXPECT_EQ(stdout_report, rep);
   EXPECT_EQ(rep.at("command"), "robust-check");
   const json& rb = rep.at("robust");
-  // contract.md keys.
+  // The required keys (docs/robust.md).
   EXPECT_EQ(rb.at("verdict"), "robustly_stable");
   EXPECT_DOUBLE_EQ(rb.at("variation").get<double>(), 0.1);
   EXPECT_GE(rb.at("certified_variation").get<double>(), 0.30);  // issue 4

@@ -11,12 +11,6 @@
 namespace rgeso::test {
 namespace {
 
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
-  return n;
-}
-
 // Runs `tune` on a shipped config and checks the status words in stdout and report.md.
 void expect_status_once(const std::string& config, const std::string& status, int code) {
   const std::string dir = temp_dir("summary_" + status);
@@ -26,17 +20,17 @@ void expect_status_once(const std::string& config, const std::string& status, in
   ASSERT_EQ(report["tuning"]["status"], status);
   // stdout: the line starts with the status, which appears nowhere else in that line.
   const std::string line = r.out.substr(0, r.out.find('\n'));
-  EXPECT_EQ(line.rfind("tuning " + status + ": ", 0), 0u) << line;
-  EXPECT_EQ(count(line, status), 1u) << line;
+  const std::string prefix = "tuning " + status + ": ";
+  EXPECT_EQ(line.rfind(prefix, 0), 0u) << line;
+  EXPECT_EQ(line.find(status, prefix.size()), std::string::npos) << line;
   // report.md: "Status: **<status>**: <what the tuner says>", the status once in the line.
   const std::string md = slurp(dir + "/out/report.md");
   const std::size_t at = md.find("Status: **" + status + "**: ");
   ASSERT_NE(at, std::string::npos) << md;
   const std::string md_line = md.substr(at, md.find('\n', at) - at);
-  EXPECT_EQ(count(md_line, status), 1u) << md_line;
+  EXPECT_EQ(md_line.find(status, std::string("Status: **" + status).size()), std::string::npos) << md_line;
   // The report key keeps the tuner's whole message.
-  EXPECT_NE(report["tuning"]["message"].get<std::string>().find(line.substr(std::string("tuning " + status + ": ").size())),
-            std::string::npos);
+  EXPECT_NE(report["tuning"]["message"].get<std::string>().find(line.substr(prefix.size())), std::string::npos);
 }
 
 TEST(SummaryCli, OptimalStatusIsPrintedOnce) { expect_status_once("configs/vcm_tune.json", "optimal", 0); }

@@ -1,5 +1,5 @@
 // `rgeso-tune tune` and `rgeso-tune compare` end to end: exit codes and report keys for
-// the shipped tuning configs (contract.md).
+// the shipped tuning configs (docs/tuning.md, docs/report.md).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -60,7 +60,7 @@ TEST(TuneCli, InfeasibleSpecExitsOneAndNamesTheConstraint) {
 
 TEST(TuneCli, ComparePaperDesign) {
   const std::string out = temp_dir("compare");
-  // The published design misses P_2, P_3 (design-notes 3): exit 1.
+  // The published design misses P_2, P_3 (docs/tuning.md): exit 1.
   const json r = run_ok("compare " + source_path("configs/vcm_paper.json"), out, 1);
   EXPECT_EQ(r["command"], "compare");
   ASSERT_EQ(r["comparison"].size(), 5u);

@@ -12,12 +12,6 @@
 namespace rgeso::io {
 namespace {
 
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
-  return n;
-}
-
 TEST(Format, NumbersForPeopleReportsAndCsv) {
   EXPECT_EQ(format_number(712.19), "712.19");
   EXPECT_EQ(format_number(-10.849, "%.2f"), "-10.85");
@@ -53,9 +47,11 @@ TEST(TuningReport, StatusAppearsOnce) {
       EXPECT_EQ(tuning_outcome(r), "omega_o = 712.19 rad/s") << what;
       const std::string line = tuning_summary(r);
       EXPECT_EQ(line, "tuning " + text + ": omega_o = 712.19 rad/s\n");
-      const std::string md = tuning_markdown(r);
-      EXPECT_NE(md.find("Status: **" + text + "**: omega_o = 712.19 rad/s.\n"), std::string::npos) << md;
-      EXPECT_EQ(count(md, text), 1u) << md;
+      const std::string md = tuning_markdown(r), status_line = "Status: **" + text + "**: omega_o = 712.19 rad/s.\n";
+      const std::size_t at = md.find(status_line);
+      EXPECT_NE(at, std::string::npos) << md;
+      EXPECT_EQ(md.find(text), at + 10) << md;  // the first mention, and the only one
+      EXPECT_EQ(md.find(text, at + 10 + text.size()), std::string::npos) << md;
     }
   }
   // Only a leading status word is dropped.
