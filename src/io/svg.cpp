@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+
+#include "io/format.h"
 
 namespace rgeso::io {
 
@@ -13,10 +14,7 @@ namespace {
 const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#17becf", "#7f7f7f"};
 
 std::string tick_label(double v) {
-  char b[32];
-  if (std::abs(v) >= 1e4 || (std::abs(v) < 1e-2 && v != 0)) std::snprintf(b, sizeof b, "%.0e", v);
-  else std::snprintf(b, sizeof b, "%g", v);
-  return b;
+  return format_number(v, std::abs(v) >= 1e4 || (std::abs(v) < 1e-2 && v != 0) ? "%.0e" : "%g");
 }
 
 // A tick step giving 4 to 10 ticks over span.
@@ -42,11 +40,7 @@ std::string escape(const std::string& s) {
   return o;
 }
 
-std::string px(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f", x);
-  return b;
-}
+std::string px(double x) { return format_number(x, "%.2f"); }
 
 const char* series_colour(std::size_t k) { return kColours[k % 8]; }
 
