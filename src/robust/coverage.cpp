@@ -6,6 +6,7 @@
 
 #include "robust/hull.h"
 #include "robust/joint_bound.h"
+#include "lti/log_grid.h"
 #include "observer/analysis.h"
 #include "robust/parallel.h"
 #include "robust/witness.h"
@@ -331,12 +332,7 @@ class Tree {
 // The initial grid on [lo, hi]: log-spaced plus the range ends, the nominal
 // frequencies and the nominal pole frequencies.
 std::vector<double> initial_grid(const CoverInputs& in, double lo, double hi) {
-  std::vector<double> grid;
-  const double decades = std::log10(hi / lo);
-  const int n = std::max(2, static_cast<int>(std::ceil(decades * in.options.points_per_decade)) + 1);
-  for (int i = 0; i < n; ++i) grid.push_back(lo * std::pow(hi / lo, static_cast<double>(i) / (n - 1)));
-  grid.front() = lo;
-  grid.back() = hi;
+  std::vector<double> grid = log_grid(lo, hi, in.options.points_per_decade);
   auto add = [&](double v) {
     if (v > lo && v < hi) grid.push_back(v);
   };
