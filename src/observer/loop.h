@@ -1,4 +1,4 @@
-// Closed loop of GESO/RGESO-based control (design-notes sections 1-2).
+// Closed loop of GESO/RGESO-based control (docs/paper-notes.md sections 1-2; docs/model.md).
 //
 // Conventions: s in rad/s; polynomials in ascending powers (algebra/polynomial.h);
 // responses are complex values at s = j w; magnitudes in reports are dB = 20 log10|G|.

@@ -1,4 +1,4 @@
-// Benchmarks of the tuner (docs/performance.md, "Tuning"): the VCM spec of contract.md
+// Benchmarks of the tuner (docs/performance.md, "Tuning"): the VCM spec of Sec. 6 (docs/paper-notes.md section 3)
 // with and without the band constraints P_i (wall time, closed-loop evaluations, Ipopt
 // iterations, the w_o reached), the global phase alone, one Ipopt solve from a polished
 // start, and `compare` (GESO bandwidths from (66) and five analyses).

@@ -122,7 +122,7 @@ TEST(RobustCli, BadRobustSectionNamesThePointer) {
   EXPECT_NE(r.err.find("/robust/no_such_key"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out" / "report.json"));
   // A valid section is used: +-20 % from the config with the plain hull test only is
-  // inconclusive (exit 1), design notes section 4.
+  // inconclusive (exit 1), docs/paper-notes.md section 4.
   cfg["robust"] = json{{"variation", 0.2}, {"max_box_splits", 0}, {"certified_variation", false}, {"delay", false}};
   std::ofstream(path) << cfg.dump(2);
   r = rgeso::test::run_cli("robust-check '" + path.string() + "' --quiet -o '" + (dir / "out").string() + "'", dir);

@@ -21,7 +21,7 @@ using test::kP1;
 using test::kP2;
 
 // (61): Gc = Rd C1 + Rn C2 with C1 = s^3 + (w_o + k2 + p1) s^2 + (w_o k2 + k1 + p2) s + w_o k1,
-// C2 = s^2 + k2 s + k1 (the paper's p0 read as p2, design-notes section 2); ours is b0 times it.
+// C2 = s^2 + k2 s + k1 (the paper's p0 read as p2, docs/paper-notes.md section 2); ours is b0 times it.
 TEST(VcmModel, CharacteristicPolynomialIsPaperEq61) {
   const ClosedLoop loop(test::vcm_structure(), test::table4_design());
   const double wo = 712.19, k1 = 20 * kB0, k2 = 0.2 * kB0;
@@ -33,7 +33,7 @@ TEST(VcmModel, CharacteristicPolynomialIsPaperEq61) {
   for (int k = 0; k <= 9; ++k) EXPECT_TRUE(Close(got[k], expected[k], 1e-13)) << "coefficient of s^" << k;
 }
 
-// G_d^y = b0 s Rd / Gc(s) (design-notes section 2, from (51) and (61)), evaluated here from
+// G_d^y = b0 s Rd / Gc(s) (docs/paper-notes.md section 2, from (51) and (61)), evaluated here from
 // the expanded paper form at frequencies away from the resonances where Horner is accurate.
 TEST(VcmModel, GdyMatchesPaperClosedForm) {
   const ClosedLoop loop(test::vcm_structure(), test::table4_design());
@@ -121,7 +121,7 @@ TEST(VcmModel, PolesAreRootsOfCharacteristic) {
     EXPECT_LT(std::abs(loop.characteristic(x)) / scale, 1e-12) << x;
   }
   EXPECT_TRUE(p.stable);
-  EXPECT_NEAR(p.spectral_abscissa, -17.85, 0.01);  // design-notes section 3: slowest near -17.9
+  EXPECT_NEAR(p.spectral_abscissa, -17.85, 0.01);  // docs/paper-notes.md section 3: slowest near -17.9
 }
 
 // Structural invariants: 1 + L = Gc / (b0 s^m Rd Pa Dp) so G_d^y = Gp / (1 + L), and
