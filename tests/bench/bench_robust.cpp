@@ -9,6 +9,7 @@
 //    no certificate at all: 11 points per axis (11^N members) for the comparison.
 #include <benchmark/benchmark.h>
 
+#include "robust/tuned_designs.h"
 #include "vcm_fixture.h"
 
 #include <algorithm>
@@ -36,28 +37,8 @@ ClosedLoop vcm_n(int N) {
   return ClosedLoop(vcm_structure(), d);
 }
 
-// The designs of tests/robust/scaling_test.cpp (lightly damped resonances).
-ClosedLoop lightly_damped(int N) {
-  ObserverDesign d;
-  if (N == 3) {
-    d.omega_o = 484.45;
-    d.resonances = {{200, 0.7277, 1e-3}, {400, 0.2466, 1e-3}, {600, 1e6, 2.003}};
-  } else if (N == 4) {
-    d.omega_o = 9239.3;
-    d.resonances = {{200, 1e6, 22.16}, {400, 1e6, 6738.7}, {600, 0.002, 0.00111}, {800, 0.00254, 1e-3}};
-  } else {
-    d.omega_o = 3547.4;
-    d.resonances = {{200, 1e6, 47.97}, {400, 2089.0, 27024.0}, {600, 1e6, 139.39},
-                    {800, 0.00199, 0.001125}, {1000, 0.003778, 1e-3}, {1200, 0.006073, 1e-3}};
-  }
-  return ClosedLoop(vcm_structure(), d);
-}
-
-std::vector<Disturbance> ranges(const ClosedLoop& loop, double F) {
-  std::vector<Disturbance> d;
-  for (const auto& r : loop.design().resonances) d.push_back({r.omega, r.omega * (1 - F), r.omega * (1 + F)});
-  return d;
-}
+using test::lightly_damped;
+using test::ranges;
 
 void BM_VcmTenPercent(benchmark::State& state) {
   const ClosedLoop loop = vcm_paper();

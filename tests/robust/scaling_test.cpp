@@ -15,6 +15,7 @@
 #include "observer/analysis.h"
 #include "robust/robust_check.h"
 #include "routh.h"
+#include "tuned_designs.h"
 #include "vcm_fixture.h"
 
 namespace rgeso::robust {
@@ -22,33 +23,10 @@ namespace {
 
 using test::vcm_structure;
 
-// Designs of the shape `tune` returns on the VCM without the band constraints: the
-// lightly damped resonances have zeta_d at the 1e-3 bound and small zeta_n (rad/s).
-ClosedLoop lightly_damped_n3() {
-  ObserverDesign d;
-  d.omega_o = 484.45;
-  d.resonances = {{200, 0.7277, 1e-3}, {400, 0.2466, 1e-3}, {600, 1e6, 2.003}};
-  return ClosedLoop(vcm_structure(), d);
-}
-ClosedLoop lightly_damped_n4() {
-  ObserverDesign d;
-  d.omega_o = 9239.3;
-  d.resonances = {{200, 1e6, 22.16}, {400, 1e6, 6738.7}, {600, 0.002, 0.00111}, {800, 0.00254, 1e-3}};
-  return ClosedLoop(vcm_structure(), d);
-}
-ClosedLoop lightly_damped_n6() {
-  ObserverDesign d;
-  d.omega_o = 3547.4;
-  d.resonances = {{200, 1e6, 47.97}, {400, 2089.0, 27024.0}, {600, 1e6, 139.39},
-                  {800, 0.00199, 0.001125}, {1000, 0.003778, 1e-3}, {1200, 0.006073, 1e-3}};
-  return ClosedLoop(vcm_structure(), d);
-}
-
-std::vector<Disturbance> ranges(const ClosedLoop& loop, double F) {
-  std::vector<Disturbance> d;
-  for (const auto& r : loop.design().resonances) d.push_back({r.omega, r.omega * (1 - F), r.omega * (1 + F)});
-  return d;
-}
+ClosedLoop lightly_damped_n3() { return test::lightly_damped(3); }
+ClosedLoop lightly_damped_n4() { return test::lightly_damped(4); }
+ClosedLoop lightly_damped_n6() { return test::lightly_damped(6); }
+using test::ranges;
 
 RobustOptions quick() {
   RobustOptions o;
