@@ -95,10 +95,12 @@ json analysis_report(const std::string& command, const std::string& config_path,
   r["design"] = design_json(loop);
   r["closed_loop"] = closed_loop_json(a.poles);
   r["margins"] = margins_json(a.margins);
-  r["hinf"] = json{{"gdy_peak_db", 20.0 * std::log10(a.gdy_peak.gain)}, {"frequency", a.gdy_peak.frequency}};
-  r["margins"]["modulus_margin"] = 1.0 / a.sensitivity_peak.gain;
-  r["margins"]["sensitivity_peak_db"] = 20.0 * std::log10(a.sensitivity_peak.gain);
-  r["margins"]["sensitivity_peak_frequency"] = a.sensitivity_peak.frequency;
+  // A peak at w -> inf (the limit, docs/margins.md) has an infinite frequency: null.
+  r["hinf"] = json{{"gdy_peak_db", number_or_null(20.0 * std::log10(a.gdy_peak.gain))},
+                   {"frequency", number_or_null(a.gdy_peak.frequency)}};
+  r["margins"]["modulus_margin"] = number_or_null(1.0 / a.sensitivity_peak.gain);
+  r["margins"]["sensitivity_peak_db"] = number_or_null(20.0 * std::log10(a.sensitivity_peak.gain));
+  r["margins"]["sensitivity_peak_frequency"] = number_or_null(a.sensitivity_peak.frequency);
   r["warnings"] = robustness_warnings(a);
   r["constraints"] = constraints_json(constraints);
   r["spec_met"] = all_satisfied(constraints);

@@ -163,5 +163,29 @@ TEST(MarginsCli, BadInputExitsTwoWithoutReport) {
   EXPECT_EQ(badopt.code, 2);
 }
 
+
+// Issue config of the false crossing near 0 rad/s: controller.bandwidth with n = 3 gives
+// K a repeated root, and the GESO loop on a plant with an integrator has no phase
+// crossing at all (its phase stays above -180 deg), so the GM is infinite (null) and
+// phase_crossings is empty. |1 + L| exceeds 1 at every finite frequency here, so the
+// modulus margin is the limit 1 as w -> inf (L strictly proper), whose frequency is null.
+TEST(MarginsCli, NoPhaseCrossingGivesNullGainMargin) {
+  const std::string cfg = write_temp_config("no_phase_crossing", R"({
+    "plant": {"num": [5000.0], "den": [1.0, 100.0, 2400.0, 0.0]},
+    "b0": 5000.0, "relative_order": 3, "measured_derivatives": 3,
+    "controller": {"bandwidth": 10.0},
+    "observer": {"type": "geso", "plant_states": 0, "disturbance_states": 1},
+    "design": {"omega_o": 50.0}})");
+  const std::string out = temp_dir("m_no_phase_crossing");
+  const CliResult r = run_cli("margins " + cfg + " -o " + out + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = read_json(out + "/report.json");
+  EXPECT_TRUE(j["margins"]["gain_margin_db"].is_null()) << j["margins"].dump();
+  EXPECT_TRUE(j["margins"]["phase_crossings"].empty()) << j["margins"]["phase_crossings"].dump();
+  EXPECT_LE(j["margins"]["modulus_margin"].get<double>(), 1.0 + 1e-12);
+  EXPECT_NEAR(j["margins"]["modulus_margin"].get<double>(), 1.0, 1e-9);
+  EXPECT_TRUE(j["margins"]["sensitivity_peak_frequency"].is_null());
+}
+
 }  // namespace
 }  // namespace rgeso::test
