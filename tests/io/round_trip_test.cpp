@@ -84,7 +84,11 @@ void expect_round_trip(const std::string& text, const std::string& what) {
     EXPECT_EQ(a.spec->hinf_db, b.spec->hinf_db);
   }
   ASSERT_EQ(a.design.has_value(), b.design.has_value());
-  if (a.design) EXPECT_EQ(a.design->zeta_n, b.design->zeta_n);
+  if (a.design) {
+    EXPECT_EQ(a.design->omega_o, b.design->omega_o);
+    EXPECT_EQ(a.design->zeta_n, b.design->zeta_n);
+    EXPECT_EQ(a.design->zeta_d, b.design->zeta_d);
+  }
 }
 
 TEST(RoundTrip, EveryShippedConfig) {
