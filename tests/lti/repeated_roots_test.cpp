@@ -73,8 +73,7 @@ TEST(RepeatedRoots, CloseDistinctRootsStaySeparate) {
 // root within 1e-7 (two triple roots 2 % apart limit the conditioning of each to ~1e-9)
 // and with its multiplicity.
 TEST(RepeatedRoots, RandomProducts) {
-  unsigned seed = 20261214;
-  if (const char* e = std::getenv("RGESO_TEST_SEED")) seed = static_cast<unsigned>(std::stoul(e));
+  const auto seed = static_cast<unsigned>(test::test_seed(20261214));
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> logmag(-1.0, 3.0);
   std::uniform_int_distribution<int> mult(1, 3), count(1, 3);

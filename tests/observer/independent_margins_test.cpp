@@ -655,11 +655,8 @@ TEST(IndependentMargins, PaperVcmTable4) {
 // integrators, unstable poles, lightly damped modes and zeros, K from the bandwidth
 // (repeated roots) or from distinct roots. RGESO_TEST_SEED and RGESO_TEST_COUNT override.
 TEST(IndependentMargins, SeededRandomLoops) {
-  unsigned seed = 20261214;
-  int count = 24;
-  if (const char* e = std::getenv("RGESO_TEST_SEED")) seed = static_cast<unsigned>(std::stoul(e));
-  if (const char* e = std::getenv("RGESO_TEST_COUNT")) count = std::stoi(e);
-  std::printf("SeededRandomLoops: seed %u, %d loops\n", seed, count);
+  const auto seed = static_cast<unsigned>(test::test_seed(20261214));
+  const int count = test::test_count(24);
   std::mt19937 rng(seed);
   auto uni = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
   auto logu = [&](double a, double b) { return std::exp(uni(std::log(a), std::log(b))); };

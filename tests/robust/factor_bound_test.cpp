@@ -13,15 +13,11 @@
 #include <cstdlib>
 #include <random>
 
+#include "test_util.h"
 #include "vcm_fixture.h"
 
 namespace rgeso::robust {
 namespace {
-
-std::uint64_t test_seed() {
-  const char* s = std::getenv("RGESO_TEST_SEED");
-  return s ? std::strtoull(s, nullptr, 10) : 11u;
-}
 
 // Is x (an angle) within [r.lo, r.hi] modulo 2 pi, up to tol?
 bool angle_in(double x, Range r, double tol) {
@@ -104,7 +100,7 @@ cplx direct_h(const ClosedLoop& loop, double v, const std::vector<double>& w) {
 }
 
 TEST(FactorBound, EnclosesSampledValuesOnRandomBoxes) {
-  const std::uint64_t seed = test_seed();
+  const std::uint64_t seed = test::test_seed(11);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   auto log_uniform = [&](double a, double b) { return a * std::pow(b / a, u(rng)); };
@@ -175,7 +171,7 @@ TEST(FactorBound, EnclosesSampledValuesOnRandomBoxes) {
 // frequency band (so the pieces where the factor bound fails occur), narrow intervals
 // and t-sub-boxes so that exclusions are common; also the vertex values against P.
 TEST(JointBound, ClaimHoldsOnSampledMembersOfRandomPieces) {
-  const std::uint64_t seed = test_seed();
+  const std::uint64_t seed = test::test_seed(11);
   std::mt19937_64 rng(seed + 101);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   auto log_uniform = [&](double a, double b) { return a * std::pow(b / a, u(rng)); };
