@@ -30,6 +30,7 @@ rgeso_add_test_program(lti
   LIBS
     rgeso_observer
   SOURCES
+    lti/discrete_test.cpp
     lti/log_grid_test.cpp
     lti/margins_test.cpp
     lti/repeated_roots_test.cpp)
