@@ -74,6 +74,14 @@ rgeso_add_test_program(estimation
     estimation/monte_carlo_test.cpp
     estimation/requirement_test.cpp)
 
+rgeso_add_test_program(dob
+  LIBS
+    rgeso_dob
+  SOURCES
+    dob/dc_motor_test.cpp
+    dob/design_test.cpp
+    dob/robustness_test.cpp)
+
 rgeso_add_test_program(io
   LIBS
     rgeso_io

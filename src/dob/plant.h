@@ -1,0 +1,63 @@
+// Plants in state space for the low-order DOB (docs/dob.md): x' = A x + B u + F d,
+// y = C x, with x in R^n, u in R^m, a scalar disturbance d and y in R^l. The config form
+// keeps the matrices as lists of rows (vectors of vectors) so that the declared-field
+// machinery reads, writes and documents them; make_plant() checks the dimensions and
+// turns them into Eigen matrices.
+#pragma once
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "algebra/fields.h"
+
+namespace rgeso::dob {
+
+using Matrix = Eigen::MatrixXd;
+using Vector = Eigen::VectorXd;
+
+// The matrices as written: A (n x n), B (n x m), C (l x n) as lists of rows, F as the n
+// entries of the column.
+struct StateSpaceForm {
+  std::vector<std::vector<double>> A, B, C;
+  std::vector<double> F;
+
+  template <class Archive>
+  void visit(Archive& a) {
+    a("A", A, "state matrix (n x n), a list of n rows of n numbers", "", any_value().required().non_empty());
+    a("B", B, "input matrix (n x m), a list of n rows of m numbers", "", any_value().required().non_empty());
+    a("C", C, "measured outputs (l x n, full row rank), a list of l rows of n numbers", "",
+      any_value().required().non_empty());
+    a("F", F, "disturbance column (n numbers, not all zero): x' = A x + B u + F d", "",
+      any_value().required().non_empty());
+  }
+};
+
+struct Plant {
+  Matrix A, B, C;
+  Vector F;
+  int n() const { return static_cast<int>(A.rows()); }
+  int m() const { return static_cast<int>(B.cols()); }
+  int l() const { return static_cast<int>(C.rows()); }
+};
+
+// The plant of `form`, checked: A square and non-empty, B with n rows of one common
+// length m >= 1, C with rows of n entries, F with n entries, every entry finite, F not
+// zero and C of full row rank l (singular values above rank_tolerance times the
+// largest). Errors are InvalidArgument naming the matrix and the row below `field`
+// (plant.state_space.A.2: the third row of A).
+Plant make_plant(const StateSpaceForm& form, const std::string& field = "plant.state_space",
+                 double rank_tolerance = 1e-9);
+
+// The form of a plant (make_plant's inverse).
+StateSpaceForm plant_form(const Plant& p);
+
+// Numerical rank: the number of singular values above tol * sigma_max (0 for a zero or
+// empty matrix).
+int numerical_rank(const Matrix& M, double tol);
+
+// Moore-Penrose pseudoinverse through the SVD, singular values below tol * sigma_max
+// taken as zero.
+Matrix pseudo_inverse(const Matrix& M, double tol);
+
+}  // namespace rgeso::dob

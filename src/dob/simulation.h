@@ -1,0 +1,42 @@
+// The comparison of Section 4.2.3 (Figs 4-6): the true plant under the nominal control
+// (37) with each observer of Table 2 (prop, pio, fm_obs), a constant reference and the
+// disturbance d(t) = bias + sum_k a_k sin(omega_k (t - start)) switched on at `start`.
+// The closed loop and the disturbance generator form one autonomous linear system,
+// stepped exactly by its matrix exponential at the fixed step (lti/discrete.h): no
+// integration error, only rounding. Times in s.
+#pragma once
+
+#include <vector>
+
+#include "dob/controllers.h"
+
+namespace rgeso::dob {
+
+struct SimulationRun {
+  Method method = Method::prop;
+  int observer_order = 0;
+  bool stable = false;  // the closed loop with the true plant
+  std::vector<double> t, y, velocity, velocity_estimate, d_hat, u;  // every record_every-th step
+  // After the disturbance starts (t >= start), e = y_t - reference:
+  double peak_error = 0.0, rms_error = 0.0;
+  // Velocity estimate error (NaN without velocity rows).
+  double peak_velocity_error = 0.0, rms_velocity_error = 0.0;
+  // |e| at each omega_k: the amplitude of e's Fourier component over the whole periods of
+  // omega_k in the second half of [start, duration] (NaN when no whole period fits).
+  std::vector<double> harmonic_residual;
+};
+
+struct SimulationResult {
+  double step = 0.0;
+  std::vector<SimulationRun> runs;  // prop, pio, fm_obs
+  // b / b_hat of the true plant against the nominal one: the ratio of the first non-zero
+  // Markov parameters C_t A^k B of the tracked output (NaN when they differ in k).
+  double true_b_ratio = 0.0;
+};
+
+// InvalidArgument at dob.simulation.* for a true plant of other sizes, rows of the wrong
+// length, a start that is not a whole number of steps, or an amplitude list that does
+// not match omega.
+SimulationResult simulate(const DobDesign& design, const ControllerOptions& controller, const SimulationOptions& o);
+
+}  // namespace rgeso::dob
