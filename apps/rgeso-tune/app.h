@@ -38,6 +38,9 @@ struct Outputs {
   std::map<std::string, std::string> files;   // other files (name -> contents), e.g. bode_gdy.svg
 };
 
+// The text of the config file; ConfigError when it cannot be read (exit 2).
+std::string read_config_text(const std::string& path);
+
 // Reads and parses the config; throws io::ConfigError for an unreadable file as for a
 // bad one (exit 2).
 io::Config load_config(const std::string& path);

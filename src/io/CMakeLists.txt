@@ -5,6 +5,8 @@ rgeso_add_area(io
     anf_config.cpp
     anf_report.cpp
     config.cpp
+    dob_config.cpp
+    dob_report.cpp
     fields_json.cpp
     format.cpp
     json_reader.cpp
@@ -19,6 +21,8 @@ rgeso_add_area(io
     anf_config.h
     anf_report.h
     config.h
+    dob_config.h
+    dob_report.h
     fields_json.h
     format.h
     json_reader.h
@@ -34,5 +38,6 @@ rgeso_add_area(io
     rgeso_robust
     rgeso_tuning
     rgeso_estimation
+    rgeso_dob
     nlohmann_json::nlohmann_json)
 target_compile_definitions(rgeso_io PRIVATE RGESO_VERSION_STRING="${PROJECT_VERSION}")

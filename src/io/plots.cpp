@@ -181,4 +181,32 @@ Files anf_trace_plots(const estimation::CampaignResult& result) {
   return f;
 }
 
+Files dob_simulation_plots(const dob::SimulationResult& result, double start, double reference) {
+  auto plot = [&](double lo, double hi, const std::string& title) {
+    std::vector<LineSeries> series;
+    for (const auto& r : result.runs) {
+      if (!r.stable) continue;
+      LineSeries s{dob::to_string(r.method), {}, {}};
+      for (std::size_t i = 0; i < r.t.size(); ++i)
+        if (r.t[i] >= lo && r.t[i] <= hi) {
+          s.x.push_back(r.t[i]);
+          s.y.push_back(r.y[i]);
+        }
+      series.push_back(s);
+    }
+    if (!series.empty() && !series.front().x.empty())
+      series.push_back({"reference", {series.front().x.front(), series.front().x.back()}, {reference, reference}});
+    PlotAxes ax;
+    ax.title = title;
+    ax.xlabel = "time (s)";
+    ax.ylabel = "theta_m (rad)";
+    return svg_lines(ax, series);
+  };
+  Files f;
+  const double end = result.runs.empty() || result.runs.front().t.empty() ? start : result.runs.front().t.back();
+  f["dob_theta.svg"] = plot(0.0, end, "Position theta_m(t) (Fig. 4)");
+  f["dob_theta_zoom.svg"] = plot(start - 0.05, start + 0.25, "Position theta_m(t) near the disturbance (Fig. 6)");
+  return f;
+}
+
 }  // namespace rgeso::io

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "dob/simulation.h"
 #include "estimation/monte_carlo.h"
 #include "io/config.h"
 #include "io/svg.h"
@@ -44,5 +45,10 @@ std::string anf_trace_svg(const estimation::Trace& trace);
 
 // anf_trace_<method>.svg for every trace.
 Files anf_trace_plots(const estimation::CampaignResult& result);
+
+// The simulated tracked output of every stable run against time (theta_m(t) of the DOB
+// study): dob_theta.svg over the whole run (Fig. 4) and dob_theta_zoom.svg over
+// [start - 0.05, start + 0.25] s (Fig. 6), with the reference as a dashed series.
+Files dob_simulation_plots(const dob::SimulationResult& result, double start, double reference);
 
 }  // namespace rgeso::io

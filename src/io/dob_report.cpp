@@ -1,0 +1,208 @@
+#include "io/dob_report.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "io/format.h"
+#include "io/plots.h"
+#include "io/report.h"
+
+namespace rgeso::io {
+namespace {
+
+json matrix_json(const Eigen::MatrixXd& M) {
+  json rows = json::array();
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    json r = json::array();
+    for (Eigen::Index j = 0; j < M.cols(); ++j) r.push_back(number_or_null(M(i, j)));
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+json vector_json(const std::vector<double>& v) {
+  json a = json::array();
+  for (double x : v) a.push_back(number_or_null(x));
+  return a;
+}
+
+json complex_list(const std::vector<cplx>& v) {
+  json a = json::array();
+  for (const cplx& z : v) a.push_back(json::array({z.real(), z.imag()}));
+  return a;
+}
+
+double db(double ratio) { return 20.0 * std::log10(ratio); }
+
+json loop_json(const dob::DobLoopAnalysis& a, const std::vector<double>& omega) {
+  json j;
+  j["method"] = dob::to_string(a.method);
+  j["controller_gains"] = {{"K", matrix_json(a.gains.K)}, {"k0", a.gains.k0}, {"tracked_output", a.gains.tracked_output}};
+  j["observer_order"] = a.observer_order;
+  j["controller_order"] = a.controller_order;
+  j["closed_loop"] = {{"stable", a.stable}, {"spectral_abscissa", a.spectral_abscissa}, {"poles", complex_list(a.poles)}};
+  j["margins"] = margins_json(a.margins);
+  json at = json::array();
+  for (std::size_t k = 0; k < omega.size(); ++k)
+    at.push_back({{"frequency", omega[k]}, {"value_db", number_or_null(db(a.gdy_at_harmonics[k]))}});
+  j["gdy"] = {{"peak_db", number_or_null(db(a.gdy_peak.gain))},
+              {"peak_frequency", number_or_null(a.gdy_peak.frequency)},
+              {"dc_db", number_or_null(db(a.gdy_dc))},
+              {"at_harmonics", at}};
+  return j;
+}
+
+json simulation_json(const dob::SimulationResult& s) {
+  json j;
+  j["step"] = s.step;
+  j["true_b_ratio"] = number_or_null(s.true_b_ratio);
+  json runs = json::array();
+  for (const auto& r : s.runs)
+    runs.push_back({{"method", dob::to_string(r.method)},
+                    {"observer_order", r.observer_order},
+                    {"stable", r.stable},
+                    {"peak_error", number_or_null(r.peak_error)},
+                    {"rms_error", number_or_null(r.rms_error)},
+                    {"peak_velocity_error", number_or_null(r.peak_velocity_error)},
+                    {"rms_velocity_error", number_or_null(r.rms_velocity_error)},
+                    {"harmonic_residual", vector_json(r.harmonic_residual)}});
+  j["runs"] = runs;
+  return j;
+}
+
+std::string range_text(const dob::BRatioRange& r) {
+  return "(" + format_number(r.lo, "%.6g") + ", " + (std::isfinite(r.hi) ? format_number(r.hi, "%.6g") : "inf") + ")";
+}
+
+}  // namespace
+
+json dob_json(const DobOutcome& o) {
+  const dob::DobDesign& d = o.design;
+  json j;
+  j["U"] = matrix_json(d.U);
+  j["V"] = matrix_json(d.V);
+  j["Q"] = matrix_json(d.Q);
+  j["R"] = matrix_json(d.R);
+  j["S"] = matrix_json(d.S);
+  j["rank"] = d.w;
+  j["order"] = d.order;
+  j["full_order"] = d.full_order;
+  j["reduced_order"] = d.reduced_order;
+  j["lower_than_reduced"] = d.lower_than_reduced;
+  j["condition_19"] = d.condition_19;
+  j["condition_17"] = d.condition_17;
+  j["residual_17a"] = d.residual_17a;
+  j["residual_17b"] = d.residual_17b;
+  j["R_target"] = d.R_target;
+  j["R_target_reached"] = d.R_target_reached;
+  j["R_eigenvalues"] = complex_list(d.R_eigenvalues);
+  if (o.b_ratio) {
+    j["b_ratio_range"] = json::array({o.b_ratio->lo, number_or_null(o.b_ratio->hi)});
+  } else {
+    j["b_ratio_range"] = nullptr;
+    j["b_ratio_not_applicable"] = o.b_ratio_reason;
+  }
+  j["model"] = {{"omega", d.model.omega},
+                {"tau", d.model.tau},
+                {"alpha", d.model.alpha},
+                {"order", d.model.order},
+                {"A_delta", matrix_json(d.model.A_delta)},
+                {"B_delta", matrix_json(d.model.B_delta)}};
+  j["F_pinv"] = matrix_json(d.F_pinv);
+  j["N_c"] = matrix_json(d.N_c);
+  j["observer"] = {{"A", matrix_json(d.observer.A)},
+                   {"B", matrix_json(d.observer.B)},
+                   {"C", matrix_json(d.observer.C)},
+                   {"D", matrix_json(d.observer.D)}};
+  if (o.loop) j["loop"] = loop_json(*o.loop, d.model.omega);
+  if (o.simulation) j["simulation"] = simulation_json(*o.simulation);
+  return j;
+}
+
+std::string dob_markdown(const std::string& title, const DobOutcome& o) {
+  const dob::DobDesign& d = o.design;
+  std::ostringstream m;
+  m << "# " << title << "\n\n";
+  m << "Plant: n = " << d.plant.n() << " states, m = " << d.plant.m() << " inputs, l = " << d.plant.l()
+    << " outputs. Disturbance model: bias and " << d.model.omega.size() << " harmonic(s), order p = " << d.model.order
+    << ", tau = " << format_number(d.model.tau) << " s.\n\n";
+  m << "## Design\n\n| quantity | value |\n|---|---|\n";
+  m << "| rank w of (13) | " << d.w << " |\n";
+  m << "| observer order p + w | " << d.order << " |\n";
+  m << "| full-order / reduced-order observers (Remark 3) | " << d.full_order << " / " << d.reduced_order << " |\n";
+  m << "| w < n - l (Proposition 1) | " << (d.lower_than_reduced ? "yes" : "no") << " |\n";
+  m << "| condition (19) | " << (d.condition_19 ? "holds" : "fails") << " |\n";
+  m << "| residuals of (17a), (17b) | " << format_number(d.residual_17a, "%.2e") << ", "
+    << format_number(d.residual_17b, "%.2e") << " |\n";
+  m << "| R (target " << format_number(d.R_target) << (d.R_target_reached ? ", reached" : ", not reachable") << ") | ";
+  for (Eigen::Index i = 0; i < d.R.size(); ++i) m << format_number(d.R.data()[i]) << " ";
+  m << "|\n";
+  m << "| admissible b / b_hat (28) | " << (o.b_ratio ? range_text(*o.b_ratio) : "n/a: " + o.b_ratio_reason) << " |\n";
+  if (o.loop) {
+    const auto& a = *o.loop;
+    m << "\n## Compensated loop (nominal control (37) + DOB)\n\n";
+    m << "Closed loop " << (a.stable ? "stable" : "UNSTABLE") << ", spectral abscissa "
+      << format_number(a.spectral_abscissa) << "; controller order " << a.controller_order << ".\n";
+    m << "Margins at the plant input: GM " << (a.margins.gain_margin_db ? format_number(*a.margins.gain_margin_db) + " dB" : "inf")
+      << ", PM " << (a.margins.phase_margin_deg ? format_number(*a.margins.phase_margin_deg) + " deg" : "none")
+      << "; peak |G_d^y| " << format_number(db(a.gdy_peak.gain)) << " dB.\n";
+  }
+  if (o.simulation) {
+    m << "\n## Simulation (t >= " << format_number(o.disturbance_start) << " s, step " << format_number(o.simulation->step)
+      << " s, true b / b_hat " << format_number(o.simulation->true_b_ratio) << ")\n\n";
+    m << "| controller | observer order | stable | peak error | RMS error | RMS velocity-estimate error | harmonic residual |\n"
+         "|---|---|---|---|---|---|---|\n";
+    for (const auto& r : o.simulation->runs) {
+      m << "| " << dob::to_string(r.method) << " | " << r.observer_order << " | " << (r.stable ? "yes" : "no") << " | "
+        << format_number(r.peak_error, "%.4g") << " | " << format_number(r.rms_error, "%.4g") << " | "
+        << format_number(r.rms_velocity_error, "%.4g") << " |";
+      for (double x : r.harmonic_residual) m << " " << format_number(x, "%.3g");
+      m << " |\n";
+    }
+  }
+  return m.str();
+}
+
+std::string dob_summary(const DobOutcome& o) {
+  const dob::DobDesign& d = o.design;
+  std::ostringstream s;
+  s << "dob: rank w = " << d.w << ", observer order " << d.order << " (full " << d.full_order << ", reduced "
+    << d.reduced_order << "), (19) " << (d.condition_19 ? "holds" : "fails") << ", b/b_hat in "
+    << (o.b_ratio ? range_text(*o.b_ratio) : "n/a") << "\n";
+  if (o.loop)
+    s << "  loop: " << (o.loop->stable ? "stable" : "UNSTABLE") << ", spectral abscissa "
+      << format_number(o.loop->spectral_abscissa) << "\n";
+  if (o.simulation)
+    for (const auto& r : o.simulation->runs)
+      s << "  " << dob::to_string(r.method) << ": " << (r.stable ? "" : "UNSTABLE, ") << "peak error "
+        << format_number(r.peak_error, "%.4g") << ", RMS " << format_number(r.rms_error, "%.4g")
+        << ", RMS velocity-estimate error " << format_number(r.rms_velocity_error, "%.4g") << "\n";
+  return s.str();
+}
+
+std::map<std::string, std::string> dob_files(const DobOutcome& o) {
+  std::map<std::string, std::string> f;
+  if (o.simulation) {
+    std::ostringstream c;
+    c << "method,time,theta,velocity,velocity_estimate,d_hat,u\n";
+    for (const auto& r : o.simulation->runs)
+      for (std::size_t i = 0; i < r.t.size(); ++i)
+        c << dob::to_string(r.method) << "," << csv_number(r.t[i]) << "," << csv_number(r.y[i]) << ","
+          << csv_number(r.velocity[i]) << "," << csv_number(r.velocity_estimate[i]) << "," << csv_number(r.d_hat[i])
+          << "," << csv_number(r.u[i]) << "\n";
+    f["dob_traces.csv"] = c.str();
+    const Files plots = dob_simulation_plots(*o.simulation, o.disturbance_start, o.reference);
+    f.insert(plots.begin(), plots.end());
+  }
+  if (o.loop) {
+    BodeSeries s{"G_d^y (DOB loop)", {}, {}};
+    for (const auto& p : o.loop->gdy_samples) {
+      s.w.push_back(p.w);
+      s.g.push_back(p.g);
+    }
+    f["bode_gdy_dob.svg"] = svg_bode("G_d^y of the DOB-compensated loop", {s});
+  }
+  return f;
+}
+
+}  // namespace rgeso::io
