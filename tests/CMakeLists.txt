@@ -100,6 +100,7 @@ rgeso_add_test_program(cli
     cli/all_configs_test.cpp
     cli/anf_cli_test.cpp
     cli/config_cli_test.cpp
+    cli/dob_cli_test.cpp
     cli/margins_cli_test.cpp
     cli/robust_cli_test.cpp
     cli/summary_cli_test.cpp

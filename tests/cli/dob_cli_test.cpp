@@ -1,0 +1,138 @@
+// `rgeso-tune dob` end to end: the shipped configs (dc_motor_dob.json against Table 1,
+// vcm_dob.json), the report keys of docs/report.md, the output files, and bad input
+// (exit 2 naming the JSON pointer, no report written).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "cli/cli_util.h"
+
+namespace rgeso::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+json shipped(const std::string& name) {
+  const std::string p = source_path("configs/" + name);
+  EXPECT_TRUE(fs::exists(p)) << p;  // a shipped example that disappears is a defect
+  std::ifstream f(p);
+  return json::parse(f);
+}
+
+TEST(DobCli, DcMotorConfigIsTable1) {
+  const json c = shipped("dc_motor_dob.json");
+  // Table 1 in SI units, nominal and real; (36) and (35) computed here independently.
+  const double Ra = 0.06, La = 0.229e-3, Kb = 0.0277, Kt = 0.0252, Jm = 94.7e-7, Bm = 0.2108e-3;
+  const double a1 = (Ra * Bm + Kt * Kb) / (La * Jm), a2 = (La * Bm + Ra * Jm) / (La * Jm), b = Kt / (La * Jm);
+  const json& ss = c["plant"]["state_space"];
+  EXPECT_NEAR(ss["A"][2][1].get<double>() / -a1, 1.0, 1e-12);
+  EXPECT_NEAR(ss["A"][2][2].get<double>() / -a2, 1.0, 1e-12);
+  EXPECT_NEAR(ss["B"][2][0].get<double>() / b, 1.0, 1e-12);
+  EXPECT_NEAR(ss["C"][1][1].get<double>() / (Bm / Kt), 1.0, 1e-12);
+  EXPECT_NEAR(ss["C"][1][2].get<double>() / (Jm / Kt), 1.0, 1e-12);
+  const double rRa = 0.6, rLa = 0.191e-3, rKb = 0.0252, rKt = 0.0277, rJm = 84.9e-7, rBm = 0.2318e-3;
+  const json& tp = c["dob"]["simulation"]["plant"];
+  EXPECT_NEAR(tp["A"][1][1].get<double>() / (-rBm / rJm), 1.0, 1e-12);
+  EXPECT_NEAR(tp["A"][1][2].get<double>() / (rKt / rJm), 1.0, 1e-12);
+  EXPECT_NEAR(tp["A"][2][1].get<double>() / (-rKb / rLa), 1.0, 1e-12);
+  EXPECT_NEAR(tp["A"][2][2].get<double>() / (-rRa / rLa), 1.0, 1e-12);
+  EXPECT_NEAR(tp["B"][2][0].get<double>() * rLa, 1.0, 1e-12);
+  EXPECT_NEAR(c["dob"]["omega"].get<double>() / (40 * M_PI), 1.0, 1e-15);
+}
+
+TEST(DobCli, DcMotorReport) {
+  const std::string out = temp_dir("dob_motor");
+  const CliResult r = run_cli("dob " + source_path("configs/dc_motor_dob.json") + " -o " + out + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json rep = read_json(out + "/report.json");
+  EXPECT_EQ(rep["command"], "dob");
+  const json& d = rep["dob"];
+  for (const char* k : {"U", "V", "Q", "R", "S", "rank", "order", "full_order", "reduced_order", "condition_19", "b_ratio_range"})
+    EXPECT_TRUE(d.contains(k)) << k;
+  // Table 2: the proposed observer's order 4; (n + 3, n - l + 3) = (6, 4).
+  EXPECT_EQ(d["rank"], 1);
+  EXPECT_EQ(d["order"], 4);
+  EXPECT_EQ(d["full_order"], 6);
+  EXPECT_EQ(d["reduced_order"], 4);
+  EXPECT_NEAR(d["R"][0][0].get<double>(), -1000.0, 1e-9);
+  // (28): b / b_hat > (alpha_0 - alpha_2 k) / (alpha_2 (alpha_1 - k)), k = (tau w)^2.
+  const double k = std::pow(1e-3 * 40 * M_PI, 2);
+  EXPECT_NEAR(d["b_ratio_range"][0].get<double>(), (1 - 3 * k) / (3 * (3 - k)), 1e-12);
+  EXPECT_TRUE(d["b_ratio_range"][1].is_null());
+  EXPECT_TRUE(d["loop"]["closed_loop"]["stable"].get<bool>());
+  ASSERT_EQ(d["simulation"]["runs"].size(), 3u);
+  const json& prop = d["simulation"]["runs"][0];
+  const json& pio = d["simulation"]["runs"][1];
+  EXPECT_EQ(prop["method"], "prop");
+  EXPECT_GT(pio["harmonic_residual"][0].get<double>(), 100 * prop["harmonic_residual"][0].get<double>());
+  for (const char* f : {"report.md", "dob_traces.csv", "dob_theta.svg", "dob_theta_zoom.svg", "bode_gdy_dob.svg"})
+    EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+}
+
+TEST(DobCli, VcmStateSpaceConfig) {
+  const std::string out = temp_dir("dob_vcm");
+  const CliResult r = run_cli("dob " + source_path("configs/vcm_dob.json") + " -o " + out + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json d = read_json(out + "/report.json")["dob"];
+  // y and y' measured: nothing unmeasured, w = 0, the order is p = 2 * 3 + 1.
+  EXPECT_EQ(d["rank"], 0);
+  EXPECT_EQ(d["order"], 7);
+  // The internal model: |G_d^y| at each harmonic far below its peak.
+  for (const json& h : d["loop"]["gdy"]["at_harmonics"])
+    EXPECT_LT(h["value_db"].get<double>(), d["loop"]["gdy"]["peak_db"].get<double>() - 150.0);
+  const CliResult v = run_cli("validate " + source_path("configs/vcm_dob.json") + " --quiet");
+  EXPECT_EQ(v.code, 0) << v.err;
+}
+
+// Exit 2, the pointer in the message, no report.
+void expect_rejected(json c, const std::string& pointer, const std::string& what) {
+  const std::string path = write_temp_config("dob_bad", c.dump());
+  const std::string out = temp_dir("dob_bad_out");
+  const CliResult r = run_cli("dob " + path + " -o " + out + " --quiet");
+  EXPECT_EQ(r.code, 2) << what << ": " << r.err;
+  EXPECT_NE(r.err.find(pointer), std::string::npos) << what << ": " << r.err;
+  EXPECT_FALSE(fs::exists(out + "/report.json")) << what;
+}
+
+TEST(DobCli, BadInput) {
+  const json base = shipped("vcm_dob.json");
+  json c = base;
+  c["plant"]["state_space"]["A"][1] = {1.0};
+  expect_rejected(c, "/plant/state_space/A/1", "short row of A");
+  c = base;
+  c["plant"]["state_space"]["C"] = {{1, 0}, {2, 0}};
+  expect_rejected(c, "/plant/state_space/C", "C without full row rank");
+  c = base;
+  c["plant"]["state_space"]["F"] = {0, 0};
+  expect_rejected(c, "/plant/state_space/F", "F = 0");
+  c = base;
+  c["plant"]["state_space"]["B"] = {{0}};
+  expect_rejected(c, "/plant/state_space/B", "B of n - 1 rows");
+  c = base;
+  c["dob"]["tau"] = 0;
+  expect_rejected(c, "/dob/tau", "tau = 0");
+  c = base;
+  c["dob"]["alpha"] = {100, 1, 1, 1, 1, 1, 1};
+  expect_rejected(c, "/dob/alpha", "non-Hurwitz alpha");
+  c = base;
+  c["dob"]["unknown"] = 1;
+  expect_rejected(c, "/dob/unknown", "unknown key");
+  // No solution of (17): four states in a chain, one measurement (x4), d entering x1:
+  // w = 2 and [V^T; C; C A] (4 rows) cannot also satisfy (17b).
+  c = base;
+  c["plant"]["state_space"] = {{"A", {{0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}, {-1, -2, -3, -4}}},
+                               {"B", {{0}, {0}, {0}, {1}}},
+                               {"C", {{0, 0, 0, 1}}},
+                               {"F", {1, 0, 0, 0}}};
+  c["dob"].erase("controller");
+  const std::string path = write_temp_config("dob_19", c.dump());
+  const CliResult r = run_cli("dob " + path + " --quiet -o " + temp_dir("dob_19_out"));
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find("no low-order DOB of this form exists"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace rgeso::test
