@@ -11,6 +11,7 @@
 
 #include "io/anf_config.h"
 #include "io/config.h"
+#include "io/dob_config.h"
 #include "io/fields_json.h"
 #include "io/robust_config.h"
 #include "io/tuning_config.h"
@@ -228,11 +229,13 @@ TEST(DocsTables, MatchTheDeclarations) {
     std::vector<KeyRow> rows;
   };
   std::vector<Table> tables = {{"docs/config.md", "config", {}}, {"docs/tuning.md", "tuning", {}},
-                               {"docs/robust.md", "robust", {}}, {"docs/anf.md", "anf", {}}};
+                               {"docs/robust.md", "robust", {}}, {"docs/anf.md", "anf", {}},
+                               {"docs/dob.md", "dob", {}}};
   schema_of<ConfigForm>(&tables[0].rows);
   schema_of<tuning::Options>(&tables[1].rows);
   schema_of<RobustSettings>(&tables[2].rows);
   schema_of<estimation::CampaignOptions>(&tables[3].rows);
+  schema_of<DobConfigForm>(&tables[4].rows);
   const bool update = std::getenv("RGESO_UPDATE_DOCS") != nullptr;
   for (const Table& t : tables) {
     const fs::path path = fs::path(RGESO_SOURCE_DIR) / t.doc;
