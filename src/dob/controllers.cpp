@@ -132,9 +132,10 @@ Matrix place_observer(const Matrix& A, const Matrix& C, double pole, const std::
     }
   }
   if (!(best < 1e12))
-    throw InvalidArgument(field, "the observer's pair (A, C) is not observable through any single output "
-                                 "combination (condition number of the observability matrix " +
-                                     format_value(best) + ")");
+    throw InvalidArgument(field,
+                          "the observer's pair (A, C) is not observable through any single output "
+                          "combination (condition number of the observability matrix " +
+                              format_value(best) + ")");
   const RowVector cb = h * C * D.asDiagonal();
   const Vector Lb = ackermann_observer(Ab, cb, q);  // eig(Ab - Lb cb) = -1
   // A - L C = c D (Ab - D^-1 L h C D / c) D^-1: L h = c D Lb h.

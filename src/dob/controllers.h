@@ -19,7 +19,9 @@
 
 namespace rgeso::dob {
 
-enum class Method { prop, pio, fm_obs };
+enum class Method { prop,
+                    pio,
+                    fm_obs };
 std::string to_string(Method m);
 
 // x_o' = A x_o + Bu u + By y; x_hat = Cx x_o + Dx y; d_hat = Cd x_o + Dd y.

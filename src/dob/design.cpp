@@ -167,9 +167,11 @@ DobDesign design_dob(const Plant& plant, const DobOptions& o) {
     const LinearFamily family = solve_left(M, RHS, tol);
     d.condition_17 = family.residual <= tol;
     if (!d.condition_19)
-      throw InvalidArgument("dob", "condition (19) fails: the rows of V^T A are not in the row space of [V^T; C; C A] "
-                                   "(relative residual " + format_value(only_17a.residual) +
-                                   "), so (17a) has no solution: no low-order DOB of this form exists for this plant");
+      throw InvalidArgument("dob",
+                            "condition (19) fails: the rows of V^T A are not in the row space of [V^T; C; C A] "
+                            "(relative residual " +
+                                format_value(only_17a.residual) +
+                                "), so (17a) has no solution: no low-order DOB of this form exists for this plant");
     if (!d.condition_17)
       throw InvalidArgument("dob", "(17a) and (17b) have no common solution (relative residual " +
                                        format_value(family.residual) +

@@ -56,19 +56,19 @@ struct DobDesign {
   Plant plant;
   HarmonicModel model;
   double rank_tolerance = 1e-9;
-  RowVector F_pinv;      // (8)
-  Matrix C_pinv, N_c;    // (11)
-  Matrix factorised;     // [F^+ N_c; -F^+ A N_c], 2 x n
-  Matrix U;              // 2 x w, rows U_1, U_2
-  Matrix V;              // n x w (eta = V^T x)
-  int w = 0;             // rank of (13)
+  RowVector F_pinv;    // (8)
+  Matrix C_pinv, N_c;  // (11)
+  Matrix factorised;   // [F^+ N_c; -F^+ A N_c], 2 x n
+  Matrix U;            // 2 x w, rows U_1, U_2
+  Matrix V;            // n x w (eta = V^T x)
+  int w = 0;           // rank of (13)
   // Remark 2 / (19), read as the solvability of (17a): the rows of V^T A lie in the row
   // space of [V^T; C; C A] (rank equality with V^T A appended).
   bool condition_19 = true;
   // (17a) and (17b) solvable together (a solution of (15) exists).
   bool condition_17 = true;
-  Matrix Q, R, S;        // w x l, w x w, w x l
-  double R_target = 0.0; // the requested R = R_target I_w
+  Matrix Q, R, S;         // w x l, w x w, w x l
+  double R_target = 0.0;  // the requested R = R_target I_w
   bool R_target_reached = true;
   std::vector<cplx> R_eigenvalues;
   double residual_17a = 0.0, residual_17b = 0.0;  // relative to the data's size

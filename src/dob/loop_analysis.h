@@ -29,18 +29,18 @@ ControlledLoop controlled_loop(const Plant& true_plant, const NominalGains& gain
 
 struct DobLoopAnalysis {
   Method method = Method::prop;
-  std::vector<cplx> poles;             // closed-loop poles
-  bool stable = false;                 // every pole with Re p < -1e-9 max(1, |p|)
+  std::vector<cplx> poles;  // closed-loop poles
+  bool stable = false;      // every pole with Re p < -1e-9 max(1, |p|)
   double spectral_abscissa = 0.0;
-  Margins margins;                     // of L at the plant input
-  Response loop;                       // L(j w) at the plant input
-  Response gdy;                        // G_d^y(j w): d -> y_t
-  std::vector<Sample> gdy_samples;     // on the analysis grid (adaptive)
-  Peak gdy_peak;                       // sup_w |G_d^y(j w)|
+  Margins margins;                       // of L at the plant input
+  Response loop;                         // L(j w) at the plant input
+  Response gdy;                          // G_d^y(j w): d -> y_t
+  std::vector<Sample> gdy_samples;       // on the analysis grid (adaptive)
+  Peak gdy_peak;                         // sup_w |G_d^y(j w)|
   std::vector<double> gdy_at_harmonics;  // |G_d^y(j omega_k)| (ratio; 0 for a perfect internal model)
-  double gdy_dc = 0.0;                 // |G_d^y(0)|
+  double gdy_dc = 0.0;                   // |G_d^y(0)|
   int observer_order = 0;
-  int controller_order = 0;            // observer + the integrator of (37)
+  int controller_order = 0;  // observer + the integrator of (37)
   NominalGains gains;
 };
 

@@ -25,7 +25,7 @@ inline Rule negative() {
 // of gamma(s), the product of the given factors (degree n + 1). Single-input plants.
 struct ControllerOptions {
   std::vector<std::vector<double>> characteristic;  // factors of gamma(s), descending powers
-  int tracked_output = 0;                            // index of y_t in y
+  int tracked_output = 0;                           // index of y_t in y
 
   template <class Archive>
   void visit(Archive& a) {
@@ -54,14 +54,14 @@ struct DisturbanceSignal {
 // The comparison of Section 4.2.3: the true plant driven by the nominal control with the
 // proposed DOB (prop), the PIO (42) and the full-model observer (43).
 struct SimulationOptions {
-  StateSpaceForm plant;                  // the true plant (same u, d and y as the nominal one)
-  std::vector<double> velocity_true;     // row of the true plant's state giving the velocity
-  std::vector<double> velocity_estimate; // row of the nominal state x giving the velocity
-  double reference = 5.0;                // theta* (constant)
-  double duration = 1.2;                 // s
-  double step = 1e-5;                    // s, the fixed step
-  int record_every = 10;                 // store every k-th step
-  double observer_pole = -1000.0;        // every pole of the PIO and FM-Obs. observers
+  StateSpaceForm plant;                   // the true plant (same u, d and y as the nominal one)
+  std::vector<double> velocity_true;      // row of the true plant's state giving the velocity
+  std::vector<double> velocity_estimate;  // row of the nominal state x giving the velocity
+  double reference = 5.0;                 // theta* (constant)
+  double duration = 1.2;                  // s
+  double step = 1e-5;                     // s, the fixed step
+  int record_every = 10;                  // store every k-th step
+  double observer_pole = -1000.0;         // every pole of the PIO and FM-Obs. observers
   DisturbanceSignal disturbance;
 
   template <class Archive>
@@ -80,11 +80,11 @@ struct SimulationOptions {
 };
 
 struct DobOptions {
-  std::vector<double> omega;      // rad/s, one per harmonic (empty: bias only)
-  double tau = 0.0;               // s, (5)
-  std::vector<double> alpha;      // alpha_0 .. alpha_{p-1} (empty: (lambda + 1)^p)
-  std::optional<double> R;        // R = R I_w (default -1 / tau)
-  double rank_tolerance = 1e-9;   // relative SVD tolerance of every rank decision
+  std::vector<double> omega;     // rad/s, one per harmonic (empty: bias only)
+  double tau = 0.0;              // s, (5)
+  std::vector<double> alpha;     // alpha_0 .. alpha_{p-1} (empty: (lambda + 1)^p)
+  std::optional<double> R;       // R = R I_w (default -1 / tau)
+  double rank_tolerance = 1e-9;  // relative SVD tolerance of every rank decision
   std::optional<ControllerOptions> controller;
   std::optional<SimulationOptions> simulation;
 

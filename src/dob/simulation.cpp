@@ -54,8 +54,8 @@ SimulationResult simulate(const DobDesign& d, const ControllerOptions& controlle
     throw InvalidArgument(field_path(f, "velocity_estimate"), "must have n = " + std::to_string(d.plant.n()) + " entries");
   if (o.disturbance.amplitudes.size() != d.model.omega.size())
     throw InvalidArgument(field_path(f, "disturbance.amplitudes"), "must have one entry per omega (" +
-                                                                      std::to_string(d.model.omega.size()) + "), got " +
-                                                                      std::to_string(o.disturbance.amplitudes.size()));
+                                                                       std::to_string(d.model.omega.size()) + "), got " +
+                                                                       std::to_string(o.disturbance.amplitudes.size()));
   const double h = o.step;
   const long long start_steps = std::llround(o.disturbance.start / h);
   if (std::abs(static_cast<double>(start_steps) * h - o.disturbance.start) > 1e-9 * std::max(h, o.disturbance.start))

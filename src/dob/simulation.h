@@ -15,7 +15,7 @@ namespace rgeso::dob {
 struct SimulationRun {
   Method method = Method::prop;
   int observer_order = 0;
-  bool stable = false;  // the closed loop with the true plant
+  bool stable = false;                                              // the closed loop with the true plant
   std::vector<double> t, y, velocity, velocity_estimate, d_hat, u;  // every record_every-th step
   // After the disturbance starts (t >= start), e = y_t - reference:
   double peak_error = 0.0, rms_error = 0.0;

@@ -36,7 +36,7 @@ struct DobConfigForm {
 struct DobConfig {
   DobConfigForm form;  // as written, defaults filled in
   std::string name;
-  dob::Plant plant;    // checked (dimensions, finite, F != 0, C full row rank)
+  dob::Plant plant;  // checked (dimensions, finite, F != 0, C full row rank)
   dob::DobOptions options;
 };
 

@@ -20,10 +20,10 @@ using dob::DobOptions;
 // none of U, V, Q, R, S depends on B, so any 5 x 3 matrix serves (two are compared below).
 dob::Plant section41_plant(const Matrix& B) {
   Matrix A(5, 5);
-  A << 0, 0, -0.0034, 0, 0,  //
+  A << 0, 0, -0.0034, 0, 0,     //
       0, -0.041, 0.0013, 0, 0,  //
-      0, 0, -1.1471, 0, 0,  //
-      0, 0, -0.0036, 0, 0,  //
+      0, 0, -1.1471, 0, 0,      //
+      0, 0, -0.0036, 0, 0,      //
       0, 0.094, 0.0057, 0, -0.051;
   Matrix C = Matrix::Zero(2, 5);
   C(0, 0) = 1;
@@ -34,11 +34,11 @@ dob::Plant section41_plant(const Matrix& B) {
 }
 
 Matrix section41_B() {
-  Matrix B(5, 3);  // one reading of the printed entries (docs/dob.md)
-  B << -1, 0, 0,  //
-      0, 0, 0,  //
+  Matrix B(5, 3);   // one reading of the printed entries (docs/dob.md)
+  B << -1, 0, 0,    //
+      0, 0, 0,      //
       0, 0, 0.916,  //
-      0, -1, 0,  //
+      0, -1, 0,     //
       -0.598, 0, 0;
   return B;
 }
