@@ -28,4 +28,11 @@ DobConfig parse_dob_config(const json& doc) {
 
 json dob_config_json(const DobConfig& c) { return write_fields(c.form); }
 
+json dob_config_schema() {
+  json s = schema_of<DobConfigForm>();
+  s["$schema"] = "https://json-schema.org/draft/2020-12/schema";
+  s["title"] = "rgeso-tune dob config";
+  return s;
+}
+
 }  // namespace rgeso::io

@@ -52,4 +52,7 @@ DobConfig parse_dob_config(const json& doc);
 // The config as read back (every key, defaults filled in).
 json dob_config_json(const DobConfig& c);
 
+// The JSON Schema (draft 2020-12) of a dob config, from the same declarations.
+json dob_config_schema();
+
 }  // namespace rgeso::io

@@ -95,7 +95,16 @@ void expect_round_trip(const std::string& text, const std::string& what) {
 TEST(RoundTrip, EveryShippedConfig) {
   const auto configs = shipped_configs();
   ASSERT_GE(configs.size(), 10u) << "the shipped configs are missing";
-  for (const fs::path& p : configs) expect_round_trip(slurp(p), p.filename().string());
+  for (const fs::path& p : configs) {
+    if (is_dob_config(json::parse(slurp(p)))) {  // a `dob` config: its own reader and writer
+      SCOPED_TRACE(p.filename().string());
+      const json ja = dob_config_json(parse_dob_config(slurp(p)));
+      EXPECT_EQ(dob_config_json(parse_dob_config(ja.dump())), ja);
+      expect_contains(json::parse(slurp(p)), ja, "");
+      continue;
+    }
+    expect_round_trip(slurp(p), p.filename().string());
+  }
 }
 
 json vcm() { return json::parse(slurp(fs::path(RGESO_SOURCE_DIR) / "configs" / "vcm_paper.json")); }
@@ -173,6 +182,14 @@ TEST(Schema, IsDraft202012WithTheTopLevelKeys) {
 TEST(Schema, AcceptsEveryShippedConfigAndGeneratedVariant) {
   const json s = config_schema();
   for (const fs::path& p : shipped_configs()) {
+    if (is_dob_config(json::parse(slurp(p)))) {
+      const json ds = dob_config_schema();
+      const auto errors = test::schema_errors(ds, json::parse(slurp(p)));
+      EXPECT_TRUE(errors.empty()) << p.filename() << ": " << (errors.empty() ? "" : errors.front());
+      const auto written = test::schema_errors(ds, dob_config_json(parse_dob_config(slurp(p))));
+      EXPECT_TRUE(written.empty()) << p.filename() << " as written: " << (written.empty() ? "" : written.front());
+      continue;
+    }
     const auto errors = test::schema_errors(s, json::parse(slurp(p)));
     EXPECT_TRUE(errors.empty()) << p.filename() << ": " << (errors.empty() ? "" : errors.front());
     // What the reader writes back is valid too.
