@@ -74,6 +74,14 @@ rgeso_add_test_program(estimation
     estimation/monte_carlo_test.cpp
     estimation/requirement_test.cpp)
 
+rgeso_add_test_program(dob
+  LIBS
+    rgeso_dob
+  SOURCES
+    dob/dc_motor_test.cpp
+    dob/design_test.cpp
+    dob/robustness_test.cpp)
+
 rgeso_add_test_program(io
   LIBS
     rgeso_io
@@ -92,6 +100,7 @@ rgeso_add_test_program(cli
     cli/all_configs_test.cpp
     cli/anf_cli_test.cpp
     cli/config_cli_test.cpp
+    cli/dob_cli_test.cpp
     cli/margins_cli_test.cpp
     cli/robust_cli_test.cpp
     cli/summary_cli_test.cpp
