@@ -1,7 +1,9 @@
 # Dependency direction (docs/architecture.md): arrows point down only.
-#   io -> {tuning, robust} -> observer -> lti -> algebra;  estimation -> (Eigen only)
+#   io -> comparison -> {tuning, robust, bsf}; tuning, robust -> observer -> lti -> algebra;
+#   bsf -> lti;  estimation -> (Eigen only)
 add_subdirectory(algebra)
 add_subdirectory(lti)
+add_subdirectory(bsf)
 add_subdirectory(observer)
 add_subdirectory(robust)
 add_subdirectory(tuning)

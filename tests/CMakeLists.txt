@@ -35,6 +35,12 @@ rgeso_add_test_program(lti
     lti/margins_test.cpp
     lti/repeated_roots_test.cpp)
 
+rgeso_add_test_program(bsf
+  LIBS
+    rgeso_bsf
+  SOURCES
+    bsf/design_test.cpp)
+
 rgeso_add_test_program(observer
   LIBS
     rgeso_observer

@@ -1,5 +1,6 @@
 #include "lti/discrete.h"
 
+#include <algorithm>
 #include <cmath>
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -156,6 +157,39 @@ DiscreteTransferFunction tustin(const Polynomial& num, const Polynomial& den, do
   out.num = out.num * (1.0 / d0);
   out.den = out.den * (1.0 / d0);
   return out;
+}
+
+std::vector<cplx> z_roots(const Polynomial& p) {
+  if (p.degree() <= 0) return {};
+  return reversed(p).roots();  // z^n p(1/z): p(0) = 0 lowers its degree (a root at z = inf)
+}
+
+DiscreteStateSpace realisation(const DiscreteTransferFunction& g) {
+  const double d0 = g.den[0];
+  if (d0 == 0.0 || !std::isfinite(d0)) throw InvalidArgument("den", "den[0] must be finite and non-zero");
+  const int m = std::max(std::max(g.num.degree(), g.den.degree()), 0);
+  // z^m num(1/z) / z^m den(1/z) = (n_0 z^m + ... + n_m) / (z^m + a_1 z^(m-1) + ... + a_m).
+  std::vector<double> a(static_cast<std::size_t>(m) + 1), n(static_cast<std::size_t>(m) + 1);
+  for (int k = 0; k <= m; ++k) {
+    a[static_cast<std::size_t>(k)] = g.den[k] / d0;
+    n[static_cast<std::size_t>(k)] = g.num[k] / d0;
+  }
+  DiscreteStateSpace s;
+  s.sample_time = g.sample_time;
+  s.A = Eigen::MatrixXd::Zero(m, m);
+  s.B = Eigen::MatrixXd::Zero(m, 1);
+  s.C = Eigen::MatrixXd::Zero(1, m);
+  s.D = Eigen::MatrixXd::Constant(1, 1, n[0]);
+  if (m == 0) return s;
+  // State x_i = z^(i - m) v with v = u / den(z): x_i+1 = x_(i+1) for i < m, and the last
+  // row carries -a_m .. -a_1; y = sum (n_k - n_0 a_k) x_(m + 1 - k) + n_0 u.
+  for (int i = 0; i + 1 < m; ++i) s.A(i, i + 1) = 1.0;
+  for (int k = 1; k <= m; ++k) {
+    s.A(m - 1, m - k) = -a[static_cast<std::size_t>(k)];
+    s.C(0, m - k) = n[static_cast<std::size_t>(k)] - n[0] * a[static_cast<std::size_t>(k)];
+  }
+  s.B(m - 1, 0) = 1.0;
+  return s;
 }
 
 }  // namespace rgeso

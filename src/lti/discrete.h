@@ -55,4 +55,14 @@ DiscreteTransferFunction tustin(const Polynomial& num, const Polynomial& den, do
 // The Tustin constant c of the map above (validates T and w_p).
 double tustin_constant(double sample_time, double prewarp_frequency = 0.0);
 
+// A state-space realisation of num(z^-1) / den(z^-1) (den[0] != 0): with m the larger
+// degree, z^m num / z^m den in the controllable canonical form of z (A the companion
+// matrix of the monic z^m den / den[0] with ones on its superdiagonal, B = e_m, D = the
+// direct term num[0] / den[0]). States: m.
+DiscreteStateSpace realisation(const DiscreteTransferFunction& g);
+
+// The roots in z of p(z^-1) (ascending powers of z^-1): the roots of z^n p(1/z), n = deg p;
+// a root at x = z^-1 = 0 of p has no finite z and is not returned.
+std::vector<cplx> z_roots(const Polynomial& p);
+
 }  // namespace rgeso
