@@ -97,6 +97,7 @@ rgeso_add_test_program(cli
   SOURCES
     cli/all_configs_test.cpp
     cli/anf_cli_test.cpp
+    cli/bsf_cli_test.cpp
     cli/config_cli_test.cpp
     cli/margins_cli_test.cpp
     cli/robust_cli_test.cpp

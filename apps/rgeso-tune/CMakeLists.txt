@@ -2,6 +2,7 @@
 add_executable(rgeso-tune
   app.cpp
   cmd_anf.cpp
+  cmd_bsf.cpp
   cmd_compare.cpp
   cmd_margins.cpp
   cmd_robust.cpp

@@ -17,13 +17,15 @@ namespace rgeso::app {
 
 namespace fs = std::filesystem;
 
-io::Config load_config(const std::string& path) {
+std::string read_config_text(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw io::ConfigError("", "cannot read config file '" + path + "'");
   std::ostringstream ss;
   ss << f.rdbuf();
-  return io::parse_config(ss.str());
+  return ss.str();
 }
+
+io::Config load_config(const std::string& path) { return io::parse_config(read_config_text(path)); }
 
 std::string default_output_dir(const std::string& config_path) {
   return (fs::path("out") / fs::path(config_path).stem()).string();

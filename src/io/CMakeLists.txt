@@ -4,6 +4,8 @@ rgeso_add_area(io
   SOURCES
     anf_config.cpp
     anf_report.cpp
+    bsf_config.cpp
+    bsf_report.cpp
     config.cpp
     fields_json.cpp
     format.cpp
@@ -18,6 +20,8 @@ rgeso_add_area(io
   HEADERS
     anf_config.h
     anf_report.h
+    bsf_config.h
+    bsf_report.h
     config.h
     fields_json.h
     format.h
@@ -30,6 +34,8 @@ rgeso_add_area(io
     tuning_config.h
     tuning_report.h
   PUBLIC_LIBS
+    rgeso_bsf
+    rgeso_comparison
     rgeso_observer
     rgeso_robust
     rgeso_tuning

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bsf/design.h"
 #include "estimation/monte_carlo.h"
 #include "io/json_reader.h"
 #include "io/robust_config.h"
@@ -79,7 +80,7 @@ struct ConfigForm {
   std::vector<Disturbance> disturbances;
   std::optional<Spec> spec;
   std::optional<DesignInput> design;
-  json robust, tuning, anf;
+  json robust, tuning, anf, bsf;
 
   template <class Archive>
   void visit(Archive& a) {
@@ -98,6 +99,7 @@ struct ConfigForm {
     a.template opaque<RobustSettings>("robust", robust, "robust-check options (docs/robust.md)");
     a.template opaque<tuning::Options>("tuning", tuning, "tuning options (docs/tuning.md)");
     a.template opaque<estimation::CampaignOptions>("anf", anf, "adaptive notch filter campaign (docs/anf.md)");
+    a.template opaque<bsf::Options>("bsf", bsf, "band-stop-filter design (docs/bsf.md)");
   }
 };
 
@@ -113,6 +115,7 @@ struct Config {
   json robust;
   json tuning;
   json anf;
+  json bsf;
 
   // Frequencies of the resonances and of S_i, P_i (spec.design_frequencies; nominal
   // without a spec).

@@ -79,6 +79,22 @@ Files comparison_plots(const tuning::CompareResult& c, const Config& cfg) {
   return f;
 }
 
+Files bsf_plots(const bsf::Design& d, const bsf::Analysis& a) {
+  const bsf::Responses r = bsf::responses(d, d.direct);
+  std::vector<BodeLimit> limits;
+  for (std::size_t i = 0; i < d.filters.size(); ++i) {
+    const auto& f = d.filters[i];
+    limits.push_back({"-M", f.omega, f.omega, -f.attenuation_db});
+    for (double e : {a.bands[i].lo, a.bands[i].hi}) limits.push_back({"band", e, e, -f.attenuation_db / 2});
+  }
+  Files out;
+  out["bsf_syp.svg"] = svg_bode("BSF design: S_yp (output disturbance to output) and S_up, up to Nyquist",
+                                {sample("S_yp", a.grid, [&](double x) { return r.syp(x); }),
+                                 sample("S_up", a.grid, [&](double x) { return r.sup(x); })},
+                                limits);
+  return out;
+}
+
 namespace {
 
 std::string hue(double t) {  // t in [0, 1]: blue -> red through the hue circle

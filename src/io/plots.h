@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bsf/analysis.h"
 #include "estimation/monte_carlo.h"
 #include "io/config.h"
 #include "io/svg.h"
@@ -32,6 +33,10 @@ Files analysis_plots(const ClosedLoop& loop, const Config& cfg, const std::vecto
 // (Fig. 8): every observer of the comparison on the union of their analysis grids
 // within [1, 1e7] rad/s, points closer than 0.1 % merged.
 Files comparison_plots(const tuning::CompareResult& c, const Config& cfg);
+
+// bsf_syp.svg: |S_yp| and |S_up| of a BSF design on its analysis grid up to Nyquist,
+// -M_i marked at each w_i and the attenuation bands' edges at -M_i / 2.
+Files bsf_plots(const bsf::Design& d, const bsf::Analysis& a);
 
 // value_sets.svg like Figure 5: left, the hulls at every sampled frequency (coloured by
 // frequency, blue to red) with the origin marked; right, a zoom on the origin at the

@@ -1,0 +1,9 @@
+# The method-neutral comparison of `compare --methods` (above tuning and bsf).
+rgeso_add_area(comparison
+  SOURCES
+    comparison.cpp
+  HEADERS
+    comparison.h
+  PUBLIC_LIBS
+    rgeso_tuning
+    rgeso_bsf)

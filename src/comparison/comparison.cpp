@@ -1,0 +1,154 @@
+#include "comparison/comparison.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "algebra/errors.h"
+#include "bsf/analysis.h"
+#include "observer/analysis.h"
+#include "tuning/compare.h"
+
+namespace rgeso::comparison {
+
+namespace {
+
+double db(double g) { return 20.0 * std::log10(g); }
+
+// Per-w_i values, band worsts and the worst amplification outside the bands of a row
+// whose responses are set, on `grid` (which must resolve the responses) up to `top`.
+void fill_frequency_figures(Row& r, const Context& c, const std::vector<double>& grid) {
+  const std::vector<double> g = band_fractions(c);
+  std::vector<std::pair<double, double>> bands;
+  for (std::size_t i = 0; i < c.disturbances.size(); ++i) {
+    const double w = c.disturbances[i].frequency;
+    r.output_db.push_back(db(std::abs(r.output(w))));
+    r.input_db.push_back(db(std::abs(r.input(w))));
+    const double lo = w * (1 - g[i]), hi = std::min(w * (1 + g[i]), r.top_frequency);
+    bands.push_back({lo, hi});
+    r.output_band_db.push_back(db(bsf::interval_peak(r.output, lo, hi, grid).gain));
+    r.input_band_db.push_back(db(bsf::interval_peak(r.input, lo, hi, grid).gain));
+  }
+  std::sort(bands.begin(), bands.end());
+  double lo = grid.empty() ? 0.0 : std::min(grid.front(), 1.0);
+  bsf::IntervalPeak worst;
+  auto scan = [&](double a, double b) {
+    if (b <= a) return;
+    const bsf::IntervalPeak p = bsf::interval_peak(r.output, a, b, grid);
+    if (p.gain > worst.gain) worst = p;
+  };
+  for (const auto& [a, b] : bands) {
+    scan(lo, a);
+    lo = std::max(lo, b);
+  }
+  scan(lo, r.top_frequency);
+  r.worst_amplification_db = db(worst.gain);
+  r.worst_amplification_frequency = worst.frequency;
+}
+
+Row observer_row(const std::string& name, const std::string& family, const ClosedLoop& l, const Context& c) {
+  auto loop = std::make_shared<ClosedLoop>(l);
+  const LoopAnalysis a = analyse(*loop);
+  Row r;
+  r.method = name;
+  r.family = family;
+  r.time_domain = "continuous";
+  r.output_response = "S = 1 / (1 + L), L = C_F G_p";
+  r.input_response = "G_d^y";
+  r.output = [loop](double w) { return loop->sensitivity(w); };
+  r.input = [loop](double w) { return loop->gdy(w); };
+  double wmax = 0.0;
+  for (const auto& d : c.disturbances) wmax = std::max(wmax, d.max);
+  r.top_frequency = 100.0 * wmax;
+  fill_frequency_figures(r, c, a.grid);
+  r.modulus_margin = 1.0 / a.sensitivity_peak.gain;
+  r.gain_margin_db = a.margins.gain_margin_db;
+  r.phase_margin_deg = a.margins.phase_margin_deg;
+  r.delay_margin_s = a.margins.delay_margin_s;
+  r.controller_order = closed_loop_state_space(*loop).ss.states() - loop->structure().plant_den.degree();
+  r.stable = a.poles.stable;
+  return r;
+}
+
+std::vector<Row> rgeso_rows(const Context& c) {
+  Row r = observer_row("RGESO", "rgeso", ClosedLoop(c.structure, c.rgeso), c);
+  r.redesign = "resonant terms (7) re-centred at the new w_i with the same zeta_n, zeta_d: no solve (re-tuning "
+               "zeta by (52) is an optimisation run)";
+  return {r};
+}
+
+std::vector<Row> geso_rows(const Context& c) {
+  LoopStructure st = c.structure;
+  st.observer = ObserverType::rgeso;
+  const tuning::CompareResult cr = tuning::compare_observers(ClosedLoop(st, c.rgeso), c.disturbances, c.spec);
+  std::vector<Row> out;
+  for (const auto& e : cr.entries) {
+    if (e.observer == "RGESO") continue;
+    Row r = observer_row(e.observer, "geso", ClosedLoop(e.structure, e.design), c);
+    r.redesign = "none: the GESO has no frequency parameter (its bandwidth (66) covers the highest range)";
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::vector<Row> bsf_rows(const Context& c) {
+  if (!c.bsf_plant || !c.bsf_options) throw InvalidArgument("methods", "bsf needs a bsf section in the config");
+  auto d = std::make_shared<bsf::Design>(bsf::design(*c.bsf_plant, *c.bsf_options));
+  const bsf::Analysis a = bsf::analyse(*d, d->direct);
+  const bsf::Responses rsp = bsf::responses(*d, d->direct);
+  Row r;
+  r.method = "BSF";
+  r.family = "bsf";
+  r.time_domain = "discrete";
+  r.output_response = "S_yp = A S / P";
+  r.input_response = "G S_yp = z^-d B S / P";
+  r.output = [d, rsp](double w) { return rsp.syp(w); };
+  r.input = [d, rsp](double w) { return rsp.input_to_output(w); };
+  r.top_frequency = a.nyquist * (1 - 1e-7);
+  fill_frequency_figures(r, c, a.grid);
+  r.modulus_margin = a.modulus_margin;
+  r.gain_margin_db = a.margins.gain_margin_db;
+  r.phase_margin_deg = a.margins.phase_margin_deg;
+  r.delay_margin_s = a.margins.delay_margin_s;
+  r.controller_order = std::max(d->direct.r.degree(), d->direct.s.degree());
+  r.redesign_system_size = d->yk.bezout.dimension;
+  r.redesign = "Youla-Kucera (27): a " + std::to_string(d->yk.bezout.dimension) + " x " +
+               std::to_string(d->yk.bezout.dimension) + " Sylvester solve (direct (18): " +
+               std::to_string(d->direct.bezout.dimension) + " x " + std::to_string(d->direct.bezout.dimension) + ")";
+  r.stable = a.poles.stable;
+  return {r};
+}
+
+}  // namespace
+
+std::vector<double> band_fractions(const Context& c) {
+  std::vector<double> g;
+  for (std::size_t i = 0; i < c.disturbances.size(); ++i) {
+    const Disturbance& d = c.disturbances[i];
+    if (i < c.spec.band_fraction.size()) g.push_back(c.spec.band_fraction[i]);
+    else if (d.max > d.min) g.push_back(std::max(d.frequency - d.min, d.max - d.frequency) / d.frequency);
+    else g.push_back(0.02);
+  }
+  return g;
+}
+
+const std::vector<Method>& methods() {
+  static const std::vector<Method> m = {{"rgeso", rgeso_rows}, {"geso", geso_rows}, {"bsf", bsf_rows}};
+  return m;
+}
+
+std::vector<Row> compare(const Context& c, const std::vector<std::string>& names) {
+  std::vector<Row> out;
+  for (const std::string& n : names) {
+    const auto it = std::find_if(methods().begin(), methods().end(), [&](const Method& m) { return m.name == n; });
+    if (it == methods().end()) {
+      std::string known;
+      for (const Method& m : methods()) known += (known.empty() ? "" : ", ") + m.name;
+      throw InvalidArgument("methods", "unknown method \"" + n + "\" (known: " + known + ")");
+    }
+    for (Row& r : it->rows(c)) out.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace rgeso::comparison
