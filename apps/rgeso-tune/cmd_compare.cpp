@@ -3,8 +3,17 @@
 // the noise figures of G_n^u (Fig. 8), the G_r^y bandwidth (Fig. 7) and one SVG per
 // response overlaying all five (Fig. 6: G_d^y). Exit 0 when every loop is stable and the
 // RGESO meets its spec; 1 otherwise; 3 when the tuner failed.
+// With --methods rgeso,geso,bsf (docs/compare.md) the report key `comparison` is instead
+// one method-neutral row per design (src/comparison), with both disturbance responses
+// of every method and their overlay plots.
+#include <algorithm>
+#include <memory>
+#include <optional>
+
 #include "app.h"
 #include "commands.h"
+#include "comparison/comparison.h"
+#include "io/bsf_config.h"
 #include "io/plots.h"
 #include "io/report.h"
 #include "io/tuning_config.h"
@@ -16,7 +25,22 @@ namespace rgeso::app {
 
 namespace {
 
-int run_compare(const CommonOptions& o) {
+std::vector<std::string> split_methods(const std::string& s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char ch : s + ",") {
+    if (ch == ',') {
+      if (cur.empty()) throw InvalidArgument("methods", "a comma-separated list of method names, got \"" + s + "\"");
+      out.push_back(cur);
+      cur.clear();
+    } else if (ch != ' ') {
+      cur += ch;
+    }
+  }
+  return out;
+}
+
+int run_compare(const CommonOptions& o, const std::optional<std::string>& methods) {
   const io::Config cfg = load_config(o.config_path);
   if (!cfg.spec) throw io::ConfigError("/spec", "compare needs a spec (S_i of (66))");
   if (cfg.loop.observer != ObserverType::rgeso)
@@ -33,6 +57,35 @@ int run_compare(const CommonOptions& o) {
     design = tuned->design;
   }
   const ClosedLoop rgeso(cfg.loop, design);
+  if (methods) {
+    comparison::Context ctx;
+    ctx.structure = cfg.loop;
+    ctx.rgeso = design;
+    ctx.disturbances = cfg.disturbances;
+    ctx.spec = *cfg.spec;
+    const std::vector<std::string> names = split_methods(*methods);
+    if (std::find(names.begin(), names.end(), "bsf") != names.end()) {
+      const io::BsfSetup s = io::bsf_setup(cfg);
+      (void)io::design_of(s);  // bad bsf input is named by its config key
+      ctx.bsf_plant = s.plant;
+      ctx.bsf_options = s.options;
+    }
+    const std::vector<comparison::Row> rows = comparison::compare(ctx, names);
+    const std::vector<double> g = comparison::band_fractions(ctx);
+    const LoopAnalysis a = analyse(rgeso);
+    const std::vector<ConstraintValue> cs = evaluate_constraints(rgeso, a, *cfg.spec, cfg.resonance_frequencies());
+    Outputs out = analysis_outputs(o, "compare", cfg, rgeso, a, cs, "compare --methods " + *methods);
+    out.report["methods"] = names;
+    out.report["comparison"] = io::method_rows_json(rows, g);
+    if (tuned) out.report["tuning"] = io::tuning_json(*tuned, opt);
+    out.markdown += "\n" + io::method_rows_markdown(rows, cfg.disturbances, g);
+    out.files.merge(io::method_plots(rows, cfg.disturbances));
+    say(o, io::method_rows_summary(rows));
+    emit(o, out);
+    bool ok = all_satisfied(cs);
+    for (const auto& r : rows) ok = ok && r.stable;
+    return ok ? kOk : kRequirement;
+  }
   const tuning::CompareResult c = tuning::compare_observers(rgeso, cfg.disturbances, *cfg.spec);
   const LoopAnalysis& a = c.entries.back().analysis;
   const std::vector<ConstraintValue> cs = evaluate_constraints(rgeso, a, *cfg.spec, cfg.resonance_frequencies());
@@ -55,7 +108,15 @@ int run_compare(const CommonOptions& o) {
 }  // namespace
 
 Command compare_command() {
-  return simple_command("compare", "GESO_1..4 of (62) against the RGESO (Tables 4, 6; Figs 6-8)", &run_compare);
+  auto setup = [](CLI::App& sub, const CommonOptions& common) -> Body {
+    auto methods = std::make_shared<std::optional<std::string>>();
+    sub.add_option("--methods", *methods,
+                   "methods side by side, comma-separated: rgeso, geso, bsf (default: GESO_1..4 against the RGESO)");
+    return [methods, &common]() -> int {
+      return guarded([&] { return run_compare(common, *methods); }, {{"methods", "--methods"}});
+    };
+  };
+  return {"compare", "GESO_1..4 of (62) against the RGESO (Tables 4, 6; Figs 6-8), or --methods side by side", setup};
 }
 
 }  // namespace rgeso::app

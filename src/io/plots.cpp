@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "io/format.h"
+#include "lti/log_grid.h"
 
 namespace rgeso::io {
 
@@ -76,6 +77,27 @@ Files comparison_plots(const tuning::CompareResult& c, const Config& cfg) {
   f["compare_gdy.svg"] = svg_bode("G_d^y of GESO_1..4 and the RGESO (Fig. 6)", gdy, spec_limits(cfg, lo, hi));
   f["compare_gry.svg"] = svg_bode("G_r^y of GESO_1..4 and the RGESO (Fig. 7)", gry);
   f["compare_gnu.svg"] = svg_bode("G_n^u of GESO_1..4 and the RGESO (Fig. 8)", gnu);
+  return f;
+}
+
+Files method_plots(const std::vector<comparison::Row>& rows, const std::vector<Disturbance>& d) {
+  double wmin = INFINITY;
+  for (const auto& x : d) wmin = std::min(wmin, x.min > 0 ? x.min : x.frequency);
+  std::vector<BodeSeries> out, in;
+  for (const auto& r : rows) {
+    std::vector<double> w = log_grid(wmin / 10.0, r.top_frequency, 200);
+    for (const auto& x : d)
+      for (int k = -200; k <= 200; ++k) {
+        const double v = x.frequency * (1 + 0.05 * k / 200.0);
+        if (v < r.top_frequency) w.push_back(v);
+      }
+    std::sort(w.begin(), w.end());
+    out.push_back(sample(r.method + " (" + r.output_response + ")", w, r.output));
+    in.push_back(sample(r.method + " (" + r.input_response + ")", w, r.input));
+  }
+  Files f;
+  f["compare_methods_output.svg"] = svg_bode("Output disturbance to output, every method", out);
+  f["compare_methods_input.svg"] = svg_bode("Input disturbance to output, every method", in);
   return f;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bsf/analysis.h"
+#include "comparison/comparison.h"
 #include "estimation/monte_carlo.h"
 #include "io/config.h"
 #include "io/svg.h"
@@ -33,6 +34,11 @@ Files analysis_plots(const ClosedLoop& loop, const Config& cfg, const std::vecto
 // (Fig. 8): every observer of the comparison on the union of their analysis grids
 // within [1, 1e7] rad/s, points closer than 0.1 % merged.
 Files comparison_plots(const tuning::CompareResult& c, const Config& cfg);
+
+// compare_methods_output.svg and compare_methods_input.svg: the output and input
+// disturbance responses of every row of `compare --methods`, each up to its top
+// frequency (Nyquist for a discrete design), dense around every w_i.
+Files method_plots(const std::vector<comparison::Row>& rows, const std::vector<Disturbance>& d);
 
 // bsf_syp.svg: |S_yp| and |S_up| of a BSF design on its analysis grid up to Nyquist,
 // -M_i marked at each w_i and the attenuation bands' edges at -M_i / 2.

@@ -204,4 +204,76 @@ std::string analysis_summary(const ClosedLoop& loop, const LoopAnalysis& a, cons
   return o.str();
 }
 
+json method_rows_json(const std::vector<comparison::Row>& rows, const std::vector<double>& band_fractions) {
+  json a = json::array();
+  for (const auto& r : rows) {
+    a.push_back({{"method", r.method},
+                 {"family", r.family},
+                 {"time_domain", r.time_domain},
+                 {"output_response", r.output_response},
+                 {"input_response", r.input_response},
+                 {"output_db", r.output_db},
+                 {"input_db", r.input_db},
+                 {"output_band_db", r.output_band_db},
+                 {"input_band_db", r.input_band_db},
+                 {"band_fraction", band_fractions},
+                 {"worst_amplification_db", number_or_null(r.worst_amplification_db)},
+                 {"worst_amplification_frequency", number_or_null(r.worst_amplification_frequency)},
+                 {"top_frequency", number_or_null(r.top_frequency)},
+                 {"modulus_margin", number_or_null(r.modulus_margin)},
+                 {"gain_margin_db", opt(r.gain_margin_db)},
+                 {"phase_margin_deg", opt(r.phase_margin_deg)},
+                 {"delay_margin_s", opt(r.delay_margin_s)},
+                 {"controller_order", r.controller_order},
+                 {"redesign_system_size", r.redesign_system_size},
+                 {"redesign", r.redesign},
+                 {"stable", r.stable}});
+  }
+  return a;
+}
+
+std::string method_rows_markdown(const std::vector<comparison::Row>& rows, const std::vector<Disturbance>& d,
+                                 const std::vector<double>& g) {
+  std::ostringstream o;
+  auto num = [](double x) { return format_number(x, "%.4g"); };
+  auto optn = [&](const std::optional<double>& x) { return x ? num(*x) : std::string("none"); };
+  auto list = [&](const std::vector<double>& v) {
+    std::string s;
+    for (double x : v) s += (s.empty() ? "" : " / ") + num(x);
+    return s;
+  };
+  o << "## Methods side by side\n\n";
+  o << "Output response: disturbance added at the plant output (S = 1/(1+L); S_yp of the RST loop). Input response: "
+       "disturbance at the plant input (G_d^y; G S_yp of the RST loop). Values at w_i = " << [&] {
+         std::string s;
+         for (const auto& x : d) s += (s.empty() ? "" : ", ") + num(x.frequency);
+         return s;
+       }() << " rad/s; bands w_i (1 -+ gamma_i), gamma = " << list(g) << "; worst amplification: max of the output "
+       "response outside the bands up to the top frequency.\n\n";
+  o << "| method | domain | output at w_i (dB) | output band worst (dB) | input at w_i (dB) | input band worst (dB) | "
+       "worst amplification (dB @ rad/s) | modulus margin | GM (dB) | PM (deg) | DM (s) | order | redesign | stable |\n";
+  o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows)
+    o << "| " << r.method << " | " << r.time_domain << " | " << list(r.output_db) << " | " << list(r.output_band_db)
+      << " | " << list(r.input_db) << " | " << list(r.input_band_db) << " | " << num(r.worst_amplification_db) << " @ "
+      << num(r.worst_amplification_frequency) << " | " << num(r.modulus_margin) << " | " << optn(r.gain_margin_db)
+      << " | " << optn(r.phase_margin_deg) << " | " << optn(r.delay_margin_s) << " | " << r.controller_order << " | "
+      << r.redesign << " | " << (r.stable ? "yes" : "NO") << " |\n";
+  return o.str();
+}
+
+std::string method_rows_summary(const std::vector<comparison::Row>& rows) {
+  std::ostringstream o;
+  o << "method   output@w_i (dB)              worst ampl. (dB)  modulus  order\n";
+  for (const auto& r : rows) {
+    std::string att;
+    for (double x : r.output_db) att += format_number(x, "%8.2f");
+    char line[256];
+    std::snprintf(line, sizeof line, "%-8s %-28s %8.2f          %6.3f   %d\n", r.method.c_str(), att.c_str(),
+                  r.worst_amplification_db, r.modulus_margin, r.controller_order);
+    o << line;
+  }
+  return o.str();
+}
+
 }  // namespace rgeso::io

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "comparison/comparison.h"
 #include "io/config.h"
 #include "io/format.h"
 #include "observer/analysis.h"
@@ -34,5 +35,12 @@ std::string analysis_markdown(const std::string& title, const ClosedLoop& loop, 
 
 // Fixed-width summary for stdout.
 std::string analysis_summary(const ClosedLoop& loop, const LoopAnalysis& a, const std::vector<ConstraintValue>& constraints);
+
+// `compare --methods`: report key `comparison` (one object per row, each with `method`,
+// both responses named) and its Markdown table (docs/compare.md).
+json method_rows_json(const std::vector<comparison::Row>& rows, const std::vector<double>& band_fractions);
+std::string method_rows_markdown(const std::vector<comparison::Row>& rows, const std::vector<Disturbance>& d,
+                                 const std::vector<double>& band_fractions);
+std::string method_rows_summary(const std::vector<comparison::Row>& rows);
 
 }  // namespace rgeso::io

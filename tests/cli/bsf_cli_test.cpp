@@ -170,5 +170,48 @@ TEST(BsfCli, BadInputExitsTwoNamingTheKey) {
   EXPECT_NE(s.err.find("/bsf"), std::string::npos) << s.err;
 }
 
+TEST(CompareMethodsCli, OneTableOfEveryMethodWithBothResponses) {
+  const std::string out = temp_dir("compare_methods");
+  const CliResult r =
+      run_cli("compare " + source_path("configs/vcm_bsf.json") + " --methods rgeso,geso,bsf -o " + out + " --quiet");
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  const json rep = read_json(out + "/report.json");
+  const json& rows = rep["comparison"];
+  ASSERT_EQ(rows.size(), 6u);
+  const std::vector<std::string> names = {"RGESO", "GESO_1", "GESO_2", "GESO_3", "GESO_4", "BSF"};
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i]["method"], names[i]);
+    EXPECT_FALSE(rows[i]["output_response"].get<std::string>().empty());
+    EXPECT_FALSE(rows[i]["input_response"].get<std::string>().empty());
+    EXPECT_EQ(rows[i]["output_db"].size(), 3u);
+    EXPECT_EQ(rows[i]["input_db"].size(), 3u);
+    for (std::size_t k = 0; k < 3; ++k)  // the band's worst is no better than its centre
+      EXPECT_GE(rows[i]["output_band_db"][k].get<double>(), rows[i]["output_db"][k].get<double>() - 1e-9);
+    EXPECT_GT(rows[i]["modulus_margin"].get<double>(), 0.0);
+  }
+  EXPECT_EQ(rows[5]["time_domain"], "discrete");
+  EXPECT_EQ(rows[5]["redesign_system_size"], 9);  // (28) + 1 for the VCM
+  // The BSF row's S_yp at w_i is the bsf command's (an independent run of the design).
+  const std::string bout = temp_dir("compare_methods_bsf");
+  ASSERT_EQ(run_cli("bsf " + source_path("configs/vcm_bsf.json") + " -o " + bout + " --quiet").code, 0);
+  const json b = read_json(bout + "/report.json")["bsf"];
+  for (std::size_t k = 0; k < 3; ++k)
+    EXPECT_NEAR(rows[5]["output_db"][k].get<double>(), b["attenuation"][k]["value_db"].get<double>(), 1e-9);
+  // The RGESO row's G_d^y at w_i is the spec's attenuation constraint value (observer/spec.h).
+  int checked = 0;
+  for (const json& c : rep["constraints"])
+    if (c["name"] == "attenuation") {
+      EXPECT_NEAR(rows[0]["input_db"][c["index"].get<std::size_t>()].get<double>(), c["value_db"].get<double>(), 1e-6);
+      ++checked;
+    }
+  EXPECT_EQ(checked, 3);
+  EXPECT_TRUE(fs::exists(out + "/compare_methods_output.svg"));
+  EXPECT_TRUE(fs::exists(out + "/compare_methods_input.svg"));
+  // An unknown method names the flag.
+  const CliResult u = run_cli("compare " + source_path("configs/vcm_bsf.json") + " --methods rgeso,lqg --quiet");
+  EXPECT_EQ(u.code, 2) << u.err;
+  EXPECT_NE(u.err.find("--methods"), std::string::npos) << u.err;
+}
+
 }  // namespace
 }  // namespace rgeso::test
