@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "algebra/errors.h"
@@ -127,6 +128,32 @@ TEST(Discretisation, RejectsBadSampleTimeAndPrewarp) {
   EXPECT_THROW(zoh(Polynomial({0.0, 0.0, 1.0}), Polynomial({1.0, 1.0}), 1e-3), InvalidArgument);
   EXPECT_THROW(tustin(Polynomial({1.0}), Polynomial({1.0, 1.0}), 1e-3, 4000.0), InvalidArgument);
   EXPECT_THROW(tustin(Polynomial({1.0}), Polynomial({1.0, 1.0}), -1e-3), InvalidArgument);
+}
+
+// A realisation of num(z^-1) / den(z^-1) has the transfer function's response, and its
+// poles are the roots in z of den (built from chosen roots).
+TEST(Realisation, MatchesTheTransferFunctionAndItsPoles) {
+  // den = (1 - 0.5 z^-1)(1 + 0.25 z^-1)(1 - 0.9 z^-1), num with a direct term and a delay.
+  const Polynomial den = Polynomial({1.0, -0.5}) * Polynomial({1.0, 0.25}) * Polynomial({1.0, -0.9});
+  const Polynomial num({0.3, 0.0, -1.2, 0.7, 0.2});  // degree 4 > deg den: m = 4 states
+  const DiscreteTransferFunction g{num, den, 1e-3};
+  const DiscreteStateSpace s = realisation(g);
+  EXPECT_EQ(s.states(), 4);
+  for (double w : {0.0, 10.0, 500.0, 3000.0}) EXPECT_TRUE(Close(s.frequency_response(w), g.frequency_response(w), 1e-13, 1e-14)) << w;
+  std::vector<cplx> z = z_roots(den);
+  std::sort(z.begin(), z.end(), [](cplx a, cplx b) { return a.real() < b.real(); });
+  ASSERT_EQ(z.size(), 3u);
+  EXPECT_TRUE(Close(z[0], -0.25, 1e-14, 1e-15));
+  EXPECT_TRUE(Close(z[1], 0.5, 1e-14, 1e-15));
+  EXPECT_TRUE(Close(z[2], 0.9, 1e-14, 1e-15));
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(s.A);
+  std::vector<double> e;
+  for (int i = 0; i < 4; ++i) e.push_back(es.eigenvalues()(i).real());
+  std::sort(e.begin(), e.end());
+  EXPECT_NEAR(e[0], -0.25, 1e-12);  // then the padding root at z = 0
+  EXPECT_NEAR(e[1], 0.0, 1e-12);
+  EXPECT_NEAR(e[2], 0.5, 1e-12);
+  EXPECT_NEAR(e[3], 0.9, 1e-12);
 }
 
 }  // namespace
