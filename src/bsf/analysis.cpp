@@ -15,8 +15,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kPoleCrossCheck = 1e-6;  // as the continuous loops' cross-check (observer/analysis.h)
 constexpr int kPointsPerDecade = 100;
-constexpr double kLowestDecades = 5.0;   // the grid starts 5 decades below Nyquist
-constexpr double kTopGap = 1e-7;         // and stops just short of it (H_R1 may vanish there)
+constexpr double kLowestDecades = 5.0;  // the grid starts 5 decades below Nyquist
+constexpr double kTopGap = 1e-7;        // and stops just short of it (H_R1 may vanish there)
 
 double db(double g) { return 20.0 * std::log10(g); }
 

@@ -19,11 +19,11 @@ namespace rgeso::bsf {
 struct Responses {
   const Design* design = nullptr;
   const RstController* controller = nullptr;
-  cplx syp(double w) const;   // S_yp = A S / P: output disturbance p -> y (17)
-  cplx sup(double w) const;   // S_up = -A R / P: output disturbance p -> u
+  cplx syp(double w) const;              // S_yp = A S / P: output disturbance p -> y (17)
+  cplx sup(double w) const;              // S_up = -A R / P: output disturbance p -> u
   cplx input_to_output(double w) const;  // z^-d B S / P = G S_yp: disturbance at the plant input -> y
-  cplx loop(double w) const;  // L = z^-d B R / (A S), loop broken at the plant input
-  cplx central_syp(double w) const;  // A S_0 / P_0: the central controller's S_yp
+  cplx loop(double w) const;             // L = z^-d B R / (A S), loop broken at the plant input
+  cplx central_syp(double w) const;      // A S_0 / P_0: the central controller's S_yp
 };
 Responses responses(const Design& d, const RstController& k);
 
@@ -72,7 +72,7 @@ struct Analysis {
   double modulus_margin = 0;       // 1 / ||S_yp||_inf = min |1 + L|
   Margins margins;                 // of L (delay margin in seconds)
   ClosedLoopPoles poles;
-  std::vector<double> grid;        // frequencies the responses were sampled at
+  std::vector<double> grid;  // frequencies the responses were sampled at
 };
 
 // The discrete closed loop as a state-space model (input: output disturbance p; output

@@ -254,8 +254,8 @@ RstController yk_design(const DiscretePlant& plant, const CentralController& c, 
   k.s_prime = k.bezout.u;
   k.r_prime = c.bezout.v * p_bsf + plant.a * c.hs1 * k.q;  // R / H_R1 by (23)
   const Polynomial fixed = c.hr1 * c.hs1 * k.q;
-  k.r = c.r0 * p_bsf + plant.a * fixed;                // (23)
-  k.s = c.s0 * p_bsf - plant.delayed_b() * fixed;      // (24)
+  k.r = c.r0 * p_bsf + plant.a * fixed;            // (23)
+  k.s = c.s0 * p_bsf - plant.delayed_b() * fixed;  // (24)
   k.paper_size = bezout_size_yk(plant, c, static_cast<int>(f.size()));
   return k;
 }

@@ -32,15 +32,15 @@ struct ExtraPoles {
 
 // The config's "bsf" section, plus the frequencies that come from the disturbances.
 struct Options {
-  double sampling_frequency_hz = 0.0;  // f_s = 1 / T; 0: the one of plant.discrete
-  std::vector<double> attenuation_db;  // M_i of (12), one per disturbance
-  double zeta_d = 0.04;                // damping ratio of the BSF denominators (11)
-  int delay = 0;                       // extra samples of delay added to the plant's d
-  ExtraPoles extra_poles;              // of P_0
+  double sampling_frequency_hz = 0.0;      // f_s = 1 / T; 0: the one of plant.discrete
+  std::vector<double> attenuation_db;      // M_i of (12), one per disturbance
+  double zeta_d = 0.04;                    // damping ratio of the BSF denominators (11)
+  int delay = 0;                           // extra samples of delay added to the plant's d
+  ExtraPoles extra_poles;                  // of P_0
   std::vector<double> hr1{1.0}, hs1{1.0};  // fixed parts H_R1, H_S1, ascending powers of z^-1
   // Not in the section: from the disturbances.
-  std::vector<double> frequencies;   // w_i of the BSFs (the disturbances' frequency), rad/s
-  std::vector<double> highest;       // the top of each disturbance's range (its max), rad/s
+  std::vector<double> frequencies;  // w_i of the BSFs (the disturbances' frequency), rad/s
+  std::vector<double> highest;      // the top of each disturbance's range (its max), rad/s
 
   template <class Archive>
   void visit(Archive& a) {
@@ -105,8 +105,8 @@ std::vector<BandStopFilter> band_stop_filters(const Options& o, double sample_ti
 // column-pivoted Householder QR with one step of iterative refinement.
 struct BezoutSolution {
   Polynomial u, v;
-  int dimension = 0;             // deg X + deg Y unknowns and equations
-  double relative_residual = 0;  // ||X U + Y V - P||_inf / (||X|| ||U|| + ||Y|| ||V|| + ||P||)_inf, coefficients
+  int dimension = 0;                // deg X + deg Y unknowns and equations
+  double relative_residual = 0;     // ||X U + Y V - P||_inf / (||X|| ||U|| + ||Y|| ||V|| + ||P||)_inf, coefficients
   double reciprocal_condition = 0;  // |r_min| / |r_max| of the pivoted R (an estimate of 1 / cond)
 };
 // Throws NumericalError when the system is singular to working precision (X and Y have
@@ -123,9 +123,9 @@ struct CentralController {
 struct RstController {
   Polynomial r, s;
   Polynomial r_prime, s_prime;  // R = H_R1 R', S = H_S1 S_BSF S'
-  Polynomial q;            // YK only: the FIR filter Q of order 2n - 1
+  Polynomial q;                 // YK only: the FIR filter Q of order 2n - 1
   BezoutSolution bezout;
-  int paper_size = 0;      // n_Bez of (19) or n_Bez_YK of (28)
+  int paper_size = 0;  // n_Bez of (19) or n_Bez_YK of (28)
 };
 
 // P_0 = A (1 - radius z^-1)^count.
@@ -151,8 +151,8 @@ int bezout_size_yk(const DiscretePlant& plant, const CentralController& c, int n
 struct Design {
   DiscretePlant plant;
   std::vector<BandStopFilter> filters;
-  Polynomial s_bsf, p_bsf, p;   // S_BSF, P_BSF, P = P_0 P_BSF
-  ExtraPoles extra;             // of P_0
+  Polynomial s_bsf, p_bsf, p;  // S_BSF, P_BSF, P = P_0 P_BSF
+  ExtraPoles extra;            // of P_0
   CentralController central;
   RstController direct, yk;
   double yk_direct_difference = 0;  // max |coefficient of R or S, direct - YK|

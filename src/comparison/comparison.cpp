@@ -72,8 +72,9 @@ Row observer_row(const std::string& name, const std::string& family, const Close
 
 std::vector<Row> rgeso_rows(const Context& c) {
   Row r = observer_row("RGESO", "rgeso", ClosedLoop(c.structure, c.rgeso), c);
-  r.redesign = "resonant terms (7) re-centred at the new w_i with the same zeta_n, zeta_d: no solve (re-tuning "
-               "zeta by (52) is an optimisation run)";
+  r.redesign =
+      "resonant terms (7) re-centred at the new w_i with the same zeta_n, zeta_d: no solve (re-tuning "
+      "zeta by (52) is an optimisation run)";
   return {r};
 }
 

@@ -22,31 +22,31 @@
 namespace rgeso::comparison {
 
 struct Context {
-  LoopStructure structure;             // the RGESO's plant, b0, n, q, gains (GESOs share them)
-  ObserverDesign rgeso;                // the RGESO design
+  LoopStructure structure;  // the RGESO's plant, b0, n, q, gains (GESOs share them)
+  ObserverDesign rgeso;     // the RGESO design
   std::vector<Disturbance> disturbances;
-  Spec spec;                           // attenuation_db (GESO bandwidths (66)), band_fraction
+  Spec spec;                                    // attenuation_db (GESO bandwidths (66)), band_fraction
   std::optional<bsf::DiscretePlant> bsf_plant;  // the BSF design's plant and options
   std::optional<bsf::Options> bsf_options;
 };
 
 struct Row {
-  std::string method;                 // RGESO, GESO_1..4, BSF
-  std::string family;                 // the methods() entry that made it: rgeso, geso, bsf
-  std::string time_domain;            // "continuous" or "discrete"
-  std::string output_response, input_response;  // what the two responses are, by name
-  std::vector<double> output_db, input_db;  // at each w_i
+  std::string method;                                 // RGESO, GESO_1..4, BSF
+  std::string family;                                 // the methods() entry that made it: rgeso, geso, bsf
+  std::string time_domain;                            // "continuous" or "discrete"
+  std::string output_response, input_response;        // what the two responses are, by name
+  std::vector<double> output_db, input_db;            // at each w_i
   std::vector<double> output_band_db, input_band_db;  // worst (largest) over w_i (1 -+ gamma_i)
-  double worst_amplification_db = 0;  // max |output response| outside the bands, (0, top]
+  double worst_amplification_db = 0;                  // max |output response| outside the bands, (0, top]
   double worst_amplification_frequency = 0;
-  double top_frequency = 0;           // top of the search: Nyquist (discrete) or 100 max w_i
-  double modulus_margin = 0;          // 1 / ||S||_inf
+  double top_frequency = 0;   // top of the search: Nyquist (discrete) or 100 max w_i
+  double modulus_margin = 0;  // 1 / ||S||_inf
   std::optional<double> gain_margin_db, phase_margin_deg, delay_margin_s;
   int controller_order = 0;
-  int redesign_system_size = 0;       // unknowns of the linear system solved when one w_i moves (0: none)
-  std::string redesign;               // what a redesign for a moved w_i costs
+  int redesign_system_size = 0;  // unknowns of the linear system solved when one w_i moves (0: none)
+  std::string redesign;          // what a redesign for a moved w_i costs
   bool stable = false;
-  Response output, input;             // for the overlay plots (valid while the rows live)
+  Response output, input;  // for the overlay plots (valid while the rows live)
 };
 
 struct Method {

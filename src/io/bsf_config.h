@@ -61,11 +61,11 @@ struct BsfConfigForm {
 };
 
 struct BsfSetup {
-  std::string name;                        // "" = none given
+  std::string name;  // "" = none given
   bsf::DiscretePlant plant;
-  bsf::Options options;                    // frequencies and highest filled in
+  bsf::Options options;  // frequencies and highest filled in
   std::vector<Disturbance> disturbances;
-  bool discrete_plant = false;             // given as plant.discrete
+  bool discrete_plant = false;  // given as plant.discrete
 };
 
 // Either form of the text (above); validates the options and the plant.

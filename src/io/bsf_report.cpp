@@ -24,8 +24,9 @@ json poles_json(const std::vector<cplx>& z) {
 }  // namespace
 
 json bezout_json(const bsf::BezoutSolution& b, int paper_size) {
-  return json{{"method", "Sylvester matrix, columns scaled to unit 2-norm, column-pivoted Householder QR, one step of "
-                         "iterative refinement"},
+  return json{{"method",
+               "Sylvester matrix, columns scaled to unit 2-norm, column-pivoted Householder QR, one step of "
+               "iterative refinement"},
               {"paper_size", paper_size},
               {"dimension", b.dimension},
               {"relative_residual", b.relative_residual},
@@ -50,8 +51,7 @@ json bsf_json(const bsf::Design& d, const bsf::Analysis& a) {
   j["p_bsf"] = coefficients(d.p_bsf);
   json filters = json::array();
   for (const auto& f : d.filters)
-    filters.push_back({{"frequency", f.omega}, {"attenuation_db", f.attenuation_db}, {"zeta_n", f.zeta_n},
-                       {"zeta_d", f.zeta_d}, {"num", coefficients(f.num)}, {"den", coefficients(f.den)}});
+    filters.push_back({{"frequency", f.omega}, {"attenuation_db", f.attenuation_db}, {"zeta_n", f.zeta_n}, {"zeta_d", f.zeta_d}, {"num", coefficients(f.num)}, {"den", coefficients(f.den)}});
   j["filters"] = filters;
   j["bezout_size_direct"] = d.direct.paper_size;
   j["bezout_size_yk"] = d.yk.paper_size;
@@ -61,8 +61,7 @@ json bsf_json(const bsf::Design& d, const bsf::Analysis& a) {
   j["yk_direct_difference"] = d.yk_direct_difference;
   json att = json::array();
   for (const auto& p : a.attenuation)
-    att.push_back({{"frequency", p.frequency}, {"value_db", number_or_null(p.value_db)}, {"target_db", p.target_db},
-                   {"filter_db", number_or_null(p.filter_db)}, {"central_db", number_or_null(p.central_db)}});
+    att.push_back({{"frequency", p.frequency}, {"value_db", number_or_null(p.value_db)}, {"target_db", p.target_db}, {"filter_db", number_or_null(p.filter_db)}, {"central_db", number_or_null(p.central_db)}});
   j["attenuation"] = att;
   json bands = json::array();
   for (const auto& b : a.bands) bands.push_back({{"lo", b.lo}, {"hi", b.hi}});
@@ -118,7 +117,8 @@ std::string bsf_markdown(const std::string& title, const bsf::Design& d, const b
     o << "| " << name << " | " << size << " | " << b->dimension << " | " << format_number(b->relative_residual, "%.3g")
       << " | " << format_number(b->reciprocal_condition, "%.3g") << " |\n";
   o << "\nLargest R, S coefficient difference, YK - direct: " << format_number(d.yk_direct_difference, "%.3g") << ".\n\n";
-  o << "## Closed loop\n\n" << (a.poles.stable ? "Stable" : "UNSTABLE") << ", spectral radius "
+  o << "## Closed loop\n\n"
+    << (a.poles.stable ? "Stable" : "UNSTABLE") << ", spectral radius "
     << format_number(a.poles.spectral_radius) << "; state-space poles match the roots of P_0 P_BSF to "
     << format_number(a.poles.discrepancy, "%.3g") << " (relative).\n";
   return o.str();

@@ -78,10 +78,22 @@ void redesign(benchmark::State& state, const Case& c) {
   }
 }
 
-void BM_VcmDirect(benchmark::State& s) { static const Case c = vcm(); redesign<false>(s, c); }
-void BM_VcmYk(benchmark::State& s) { static const Case c = vcm(); redesign<true>(s, c); }
-void BM_Order14Direct(benchmark::State& s) { static const Case c = order14(); redesign<false>(s, c); }
-void BM_Order14Yk(benchmark::State& s) { static const Case c = order14(); redesign<true>(s, c); }
+void BM_VcmDirect(benchmark::State& s) {
+  static const Case c = vcm();
+  redesign<false>(s, c);
+}
+void BM_VcmYk(benchmark::State& s) {
+  static const Case c = vcm();
+  redesign<true>(s, c);
+}
+void BM_Order14Direct(benchmark::State& s) {
+  static const Case c = order14();
+  redesign<false>(s, c);
+}
+void BM_Order14Yk(benchmark::State& s) {
+  static const Case c = order14();
+  redesign<true>(s, c);
+}
 
 BENCHMARK(BM_VcmDirect);
 BENCHMARK(BM_VcmYk);

@@ -5,8 +5,8 @@
 // (19), (28); the closed-loop poles are the roots of P_0 P_BSF (an independent singular-
 // value test on the state-space closed loop); S_yp, S_up from the RST polynomials equal
 // those of a state-space closed loop; and the rules of bad input.
-#include "bsf/analysis.h"
 #include "bsf/design.h"
+#include "bsf/analysis.h"
 
 #include <gtest/gtest.h>
 

@@ -31,11 +31,9 @@ json discrete_config() {
   return json{{"name", "discrete plant"},
               {"plant",
                {{"discrete",
-                 {{"a", {1.0, -1.6, 1.1, -0.4, 0.06}}, {"b", {0.0, 0.3, 0.2, -0.1}}, {"d", 1},
-                  {"sampling_frequency_hz", 800.0}}}}},
+                 {{"a", {1.0, -1.6, 1.1, -0.4, 0.06}}, {"b", {0.0, 0.3, 0.2, -0.1}}, {"d", 1}, {"sampling_frequency_hz", 800.0}}}}},
               {"disturbances", {{{"frequency", 400.0}}, {{"frequency", 550.0}}}},
-              {"bsf", {{"attenuation_db", 40}, {"zeta_d", 0.04}, {"extra_poles", {{"count", 2}, {"radius", 0.42}}},
-                       {"hr1", {1.0, 0.0, -1.0}}}}};
+              {"bsf", {{"attenuation_db", 40}, {"zeta_d", 0.04}, {"extra_poles", {{"count", 2}, {"radius", 0.42}}}, {"hr1", {1.0, 0.0, -1.0}}}}};
 }
 
 std::vector<double> vec(const json& j) { return j.get<std::vector<double>>(); }
@@ -72,8 +70,8 @@ TEST(BsfCli, VcmConfigReportsTheContractKeys) {
   for (const char* k : {"a", "b", "d", "r", "s", "q", "p", "bezout_size_direct", "bezout_size_yk", "yk_direct_difference",
                         "attenuation", "max_amplification_db", "margins", "closed_loop"})
     EXPECT_TRUE(b.contains(k)) << k;
-  EXPECT_EQ(b["a"][0], 1.0);  // A monic
-  EXPECT_EQ(b["b"][0], 0.0);  // B = b_1 z^-1 + ...
+  EXPECT_EQ(b["a"][0], 1.0);                         // A monic
+  EXPECT_EQ(b["b"][0], 0.0);                         // B = b_1 z^-1 + ...
   EXPECT_NEAR(b["s"][0].get<double>(), 1.0, 1e-14);  // S monic
   EXPECT_LT(identity_error(b), 1e-12);
   // VCM by ZOH: nA = nB = 2, d = 0; hr1 = 1 + z^-1 (nHR1 = 1), hs1 = 1; n = 3.
