@@ -1,11 +1,13 @@
 # Dependency direction (docs/architecture.md): arrows point down only.
-#   io -> {tuning, robust} -> observer -> lti -> algebra;  estimation -> (Eigen only);
-#   io -> dob -> lti
+#   io -> comparison -> {tuning, robust, bsf}; tuning, robust -> observer -> lti -> algebra;
+#   bsf -> lti;  io -> dob -> lti;  estimation -> (Eigen only)
 add_subdirectory(algebra)
 add_subdirectory(lti)
+add_subdirectory(bsf)
 add_subdirectory(dob)
 add_subdirectory(observer)
 add_subdirectory(robust)
 add_subdirectory(tuning)
 add_subdirectory(estimation)
+add_subdirectory(comparison)
 add_subdirectory(io)

@@ -35,6 +35,12 @@ rgeso_add_test_program(lti
     lti/margins_test.cpp
     lti/repeated_roots_test.cpp)
 
+rgeso_add_test_program(bsf
+  LIBS
+    rgeso_bsf
+  SOURCES
+    bsf/design_test.cpp)
+
 rgeso_add_test_program(observer
   LIBS
     rgeso_observer
@@ -99,6 +105,7 @@ rgeso_add_test_program(cli
   SOURCES
     cli/all_configs_test.cpp
     cli/anf_cli_test.cpp
+    cli/bsf_cli_test.cpp
     cli/config_cli_test.cpp
     cli/dob_cli_test.cpp
     cli/margins_cli_test.cpp
@@ -131,6 +138,7 @@ if(RGESO_BUILD_BENCHMARKS)
     rgeso_executable_sanitizer_defaults(${name})
   endfunction()
   rgeso_add_benchmark(bench_anf rgeso_io)
+  rgeso_add_benchmark(bench_bsf rgeso_bsf)
   rgeso_add_benchmark(bench_margins rgeso_observer)
   rgeso_add_benchmark(bench_robust rgeso_io)
   rgeso_add_benchmark(bench_tune rgeso_io)

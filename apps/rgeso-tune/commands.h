@@ -40,6 +40,7 @@ void add_common_options(CLI::App* sub, CommonOptions& o);
   X(robust_check)         \
   X(anf)                  \
   X(dob)                  \
+  X(bsf)                  \
   X(schema)
 
 #define RGESO_DECLARE_COMMAND(name) Command name##_command();

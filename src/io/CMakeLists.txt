@@ -4,6 +4,8 @@ rgeso_add_area(io
   SOURCES
     anf_config.cpp
     anf_report.cpp
+    bsf_config.cpp
+    bsf_report.cpp
     config.cpp
     dob_config.cpp
     dob_report.cpp
@@ -20,6 +22,8 @@ rgeso_add_area(io
   HEADERS
     anf_config.h
     anf_report.h
+    bsf_config.h
+    bsf_report.h
     config.h
     dob_config.h
     dob_report.h
@@ -34,6 +38,8 @@ rgeso_add_area(io
     tuning_config.h
     tuning_report.h
   PUBLIC_LIBS
+    rgeso_bsf
+    rgeso_comparison
     rgeso_observer
     rgeso_robust
     rgeso_tuning

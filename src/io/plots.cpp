@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "io/format.h"
+#include "lti/log_grid.h"
 
 namespace rgeso::io {
 
@@ -77,6 +78,43 @@ Files comparison_plots(const tuning::CompareResult& c, const Config& cfg) {
   f["compare_gry.svg"] = svg_bode("G_r^y of GESO_1..4 and the RGESO (Fig. 7)", gry);
   f["compare_gnu.svg"] = svg_bode("G_n^u of GESO_1..4 and the RGESO (Fig. 8)", gnu);
   return f;
+}
+
+Files method_plots(const std::vector<comparison::Row>& rows, const std::vector<Disturbance>& d) {
+  double wmin = INFINITY;
+  for (const auto& x : d) wmin = std::min(wmin, x.min > 0 ? x.min : x.frequency);
+  std::vector<BodeSeries> out, in;
+  for (const auto& r : rows) {
+    std::vector<double> w = log_grid(wmin / 10.0, r.top_frequency, 200);
+    for (const auto& x : d)
+      for (int k = -200; k <= 200; ++k) {
+        const double v = x.frequency * (1 + 0.05 * k / 200.0);
+        if (v < r.top_frequency) w.push_back(v);
+      }
+    std::sort(w.begin(), w.end());
+    out.push_back(sample(r.method + " (" + r.output_response + ")", w, r.output));
+    in.push_back(sample(r.method + " (" + r.input_response + ")", w, r.input));
+  }
+  Files f;
+  f["compare_methods_output.svg"] = svg_bode("Output disturbance to output, every method", out);
+  f["compare_methods_input.svg"] = svg_bode("Input disturbance to output, every method", in);
+  return f;
+}
+
+Files bsf_plots(const bsf::Design& d, const bsf::Analysis& a) {
+  const bsf::Responses r = bsf::responses(d, d.direct);
+  std::vector<BodeLimit> limits;
+  for (std::size_t i = 0; i < d.filters.size(); ++i) {
+    const auto& f = d.filters[i];
+    limits.push_back({"-M", f.omega, f.omega, -f.attenuation_db});
+    for (double e : {a.bands[i].lo, a.bands[i].hi}) limits.push_back({"band", e, e, -f.attenuation_db / 2});
+  }
+  Files out;
+  out["bsf_syp.svg"] = svg_bode("BSF design: S_yp (output disturbance to output) and S_up, up to Nyquist",
+                                {sample("S_yp", a.grid, [&](double x) { return r.syp(x); }),
+                                 sample("S_up", a.grid, [&](double x) { return r.sup(x); })},
+                                limits);
+  return out;
 }
 
 namespace {
