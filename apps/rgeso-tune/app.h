@@ -44,8 +44,6 @@ std::string read_config_text(const std::string& path);
 // Reads and parses the config; throws io::ConfigError for an unreadable file as for a
 // bad one (exit 2).
 io::Config load_config(const std::string& path);
-// The config file's text (ConfigError when it cannot be read).
-std::string read_config_text(const std::string& path);
 
 std::string default_output_dir(const std::string& config_path);
 
