@@ -30,6 +30,7 @@ rgeso_add_test_program(lti
   LIBS
     rgeso_observer
   SOURCES
+    lti/disk_margin_test.cpp
     lti/log_grid_test.cpp
     lti/margins_test.cpp
     lti/repeated_roots_test.cpp)
@@ -61,6 +62,7 @@ rgeso_add_test_program(tuning
     tuning/compare_test.cpp
     tuning/constraint_kind_test.cpp
     tuning/geso_tune_test.cpp
+    tuning/goals_test.cpp
     tuning/realisation_test.cpp
     tuning/tune_test.cpp)
 
@@ -94,6 +96,7 @@ rgeso_add_test_program(cli
     cli/margins_cli_test.cpp
     cli/robust_cli_test.cpp
     cli/summary_cli_test.cpp
+    cli/goals_cli_test.cpp
     cli/tune_cli_test.cpp)
 add_dependencies(cli_tests rgeso-tune)
 

@@ -81,6 +81,7 @@ int run_robust_check(const CommonOptions& o, const RobustCli& cli) {
   out.report["design"] = io::design_json(loop);
   out.report["closed_loop"] = io::closed_loop_json(a.poles);
   out.report["margins"] = io::margins_json(a.margins);
+  out.report["margins"]["disk_margin"] = io::disk_margin_json(a.disk_margin);
   io::json rj = io::robust_json(r);
   if (!s.sweep.empty()) {
     rj["sweep"] = io::json::array();

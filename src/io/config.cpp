@@ -117,15 +117,39 @@ DesignInput build_design(const DesignInput& d, ObserverType type, std::size_t n)
   return d;
 }
 
+// spec.robust_variation is a fraction (declared in Spec::visit) or the string "ranges":
+// the string is taken out of the tree before the declared fields are read.
+bool take_robust_ranges(json& root) {
+  if (!root.is_object() || !root.contains("spec") || !root["spec"].is_object()) return false;
+  json& spec = root["spec"];
+  if (!spec.contains("robust_variation") || !spec["robust_variation"].is_string()) return false;
+  const std::string v = spec["robust_variation"].get<std::string>();
+  if (v != "ranges")
+    throw ConfigError("/spec/robust_variation", "must be a fraction in (0, 1) or the string \"ranges\", got \"" + v + "\"");
+  spec.erase("robust_variation");
+  return true;
+}
+
+// Goals the config's loop cannot be checked against: the robust goal needs resonances
+// to vary (robust-check certifies the rgeso family), and the modulus and disk limits
+// above 1 and 2 need an L that is not strictly proper (|1 + L| -> 1, |S - 1/2| -> 1/2).
+void check_goals(const Spec& spec, const LoopStructure& loop) {
+  if (spec.has_robust_goal() && loop.observer != ObserverType::rgeso)
+    throw ConfigError("/spec/robust_variation",
+                      "needs an rgeso observer: robust-check certifies the family of resonance frequencies, a geso has none");
+}
+
 }  // namespace
 
 Config parse_config(const std::string& text) {
-  const json root = parse_json_strict(text);
+  json root = parse_json_strict(text);
+  const bool robust_ranges = take_robust_ranges(root);
   Config c;
   std::set<std::string> scalars;
   FieldReader reader(root, "", &scalars);
   c.form.visit(reader);
   reader.finish();
+  if (robust_ranges) c.form.spec->robust_ranges = true;
   const ConfigForm& f = c.form;
   c.name = f.name;
   build_plant(f, c.loop);
@@ -135,6 +159,7 @@ Config parse_config(const std::string& text) {
   const std::size_t N = c.disturbances.size();
   if (f.spec) c.spec = build_spec(*f.spec, scalars, N);
   if (f.design) c.design = build_design(*f.design, f.observer.type, N);
+  if (c.spec) check_goals(*c.spec, c.loop);
   c.robust = f.robust;
   c.tuning = f.tuning;
   c.anf = f.anf;
@@ -157,11 +182,22 @@ json config_json(const Config& c) {
   if (!f.robust.is_null()) f.robust = robust_settings_json(parse_robust_settings(f.robust));
   if (!f.tuning.is_null()) f.tuning = tuning_options_json(parse_tuning_options(f.tuning));
   if (!f.anf.is_null()) f.anf = anf_options_json(parse_anf_options(f.anf, c.disturbances));
-  return write_fields(f);
+  json out = write_fields(f);
+  if (c.spec && c.spec->robust_ranges) out["spec"]["robust_variation"] = "ranges";
+  return out;
 }
 
 json config_schema() {
   json s = schema_of<ConfigForm>();
+  // spec.robust_variation: the declared fraction or the string "ranges".
+  json& spec = s["properties"]["spec"];
+  if (spec.contains("properties") && spec["properties"].contains("robust_variation")) {
+    json& rv = spec["properties"]["robust_variation"];
+    const json desc = rv.value("description", json(""));
+    json fraction = rv;
+    fraction.erase("description");
+    rv = json{{"description", desc}, {"oneOf", json::array({fraction, json{{"type", "string"}, {"enum", json::array({"ranges"})}}})}};
+  }
   s["$schema"] = "https://json-schema.org/draft/2020-12/schema";
   s["title"] = "rgeso-tune config";
   return s;

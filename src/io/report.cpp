@@ -71,6 +71,14 @@ json margins_json(const Margins& m) {
               {"phase_crossings", ph}};
 }
 
+json disk_margin_json(const DiskMargin& d) {
+  return json{{"alpha", number_or_null(d.alpha)},
+              {"gain_low_db", number_or_null(d.gain_low_db)},
+              {"gain_high_db", number_or_null(d.gain_high_db)},
+              {"phase_deg", number_or_null(d.phase_deg)},
+              {"frequency", number_or_null(d.frequency)}};
+}
+
 json constraints_json(const std::vector<ConstraintValue>& cs) {
   json a = json::array();
   for (const auto& c : cs) {
@@ -101,10 +109,19 @@ json analysis_report(const std::string& command, const std::string& config_path,
   r["margins"]["modulus_margin"] = number_or_null(1.0 / a.sensitivity_peak.gain);
   r["margins"]["sensitivity_peak_db"] = number_or_null(20.0 * std::log10(a.sensitivity_peak.gain));
   r["margins"]["sensitivity_peak_frequency"] = number_or_null(a.sensitivity_peak.frequency);
+  r["margins"]["disk_margin"] = disk_margin_json(a.disk_margin);
   r["warnings"] = robustness_warnings(a);
   r["constraints"] = constraints_json(constraints);
   r["spec_met"] = all_satisfied(constraints);
   return r;
+}
+
+// " (gains [lo, hi] dB, phase +-p deg, at w rad/s)" of a disk margin.
+static std::string disk_margin_text(const DiskMargin& d) {
+  if (!(d.alpha > 0.0)) return " (none: the closed loop is unstable)";
+  const std::string gains = std::isfinite(d.gain_low_db) ? "[" + format_number(d.gain_low_db, "%.2f") + ", " + format_number(d.gain_high_db, "%.2f") + "] dB"
+                                                          : "every positive gain";
+  return " (gains " + gains + ", phase +-" + format_number(d.phase_deg, "%.2f") + " deg, at " + format_number(d.frequency, "%.1f") + " rad/s)";
 }
 
 static std::string constraint_label(const ConstraintValue& c) {
@@ -153,6 +170,7 @@ std::string analysis_markdown(const std::string& title, const ClosedLoop& loop, 
   o << "||G_d^y||_inf = " << format_number(20 * std::log10(a.gdy_peak.gain), "%.2f") << " dB at " << format_number(a.gdy_peak.frequency, "%.1f")
     << " rad/s. Modulus margin min|1 + L| = " << format_number(1.0 / a.sensitivity_peak.gain, "%.3f") << " (||S||_inf = "
     << format_number(20 * std::log10(a.sensitivity_peak.gain), "%.2f") << " dB at " << format_number(a.sensitivity_peak.frequency, "%.1f") << " rad/s).\n\n";
+  o << "Disk margin alpha = 1/||S - 1/2||_inf = " << format_number(a.disk_margin.alpha, "%.4f") << disk_margin_text(a.disk_margin) << ".\n\n";
   const auto warns = robustness_warnings(a);
   if (!warns.empty()) {
     o << "**Warnings** (not part of the spec):\n\n";
@@ -194,6 +212,8 @@ std::string analysis_summary(const ClosedLoop& loop, const LoopAnalysis& a, cons
   std::snprintf(b, sizeof b, "%-28s %s dB at %s rad/s\n", "||G_d^y||_inf", format_number(20 * std::log10(a.gdy_peak.gain), "%.2f").c_str(), format_number(a.gdy_peak.frequency, "%.1f").c_str());
   o << b;
   std::snprintf(b, sizeof b, "%-28s %s\n", "modulus margin min|1+L|", format_number(1.0 / a.sensitivity_peak.gain, "%.3f").c_str());
+  o << b;
+  std::snprintf(b, sizeof b, "%-28s %s%s\n", "disk margin alpha", format_number(a.disk_margin.alpha, "%.4f").c_str(), disk_margin_text(a.disk_margin).c_str());
   o << b;
   for (const auto& x : robustness_warnings(a)) o << "warning: " << x << "\n";
   for (const auto& c : cs) {

@@ -22,6 +22,8 @@ json report_header(const std::string& command, const std::string& config_path);
 json design_json(const ClosedLoop& loop);
 json closed_loop_json(const ClosedLoopPoles& p);
 json margins_json(const Margins& m);
+// margins.disk_margin: alpha, gain_low_db, gain_high_db, phase_deg, frequency (infinite values null).
+json disk_margin_json(const DiskMargin& d);
 json constraints_json(const std::vector<ConstraintValue>& c);
 
 // The common part of every analysing command's report.

@@ -20,6 +20,13 @@ json matrix(const Eigen::MatrixXd& m) {
   return rows;
 }
 
+// margins_json with margins.disk_margin, as every analysing command reports them.
+json margins_with_disk(const LoopAnalysis& a) {
+  json m = margins_json(a.margins);
+  m["disk_margin"] = disk_margin_json(a.disk_margin);
+  return m;
+}
+
 }  // namespace
 
 json tuning_json(const tuning::Result& r, const tuning::Options& o) {
@@ -43,7 +50,7 @@ json tuning_json(const tuning::Result& r, const tuning::Options& o) {
     attempts.push_back(j);
     codes.push_back(a.ipopt_status.empty() ? json(nullptr) : json(a.ipopt_code));
   }
-  return json{{"status", tuning::to_string(r.status)},
+  json t{{"status", tuning::to_string(r.status)},
               {"message", r.message},
               {"solver", "ipopt"},
               {"global_solver", "nlopt " + tuning::to_string(o.global_algorithm) + " + LD_SLSQP"},
@@ -61,6 +68,12 @@ json tuning_json(const tuning::Result& r, const tuning::Options& o) {
                 {"evaluations", r.global_evaluations},
                 {"seconds", r.global_seconds}}},
               {"attempts", attempts}};
+  if (r.certificate) {
+    t["robust_rounds"] = r.robust_rounds;
+    t["robust_members"] = r.robust_members;
+    t["robust_verdict"] = r.certificate->verdict;
+  }
+  return t;
 }
 
 json realisation_json(const RgesoRealisation& r) {
@@ -84,7 +97,7 @@ json comparison_json(const tuning::CompareResult& c) {
                     {"plant_states", e.structure.n_o},
                     {"disturbance_states", e.structure.m},
                     {"omega_o", e.design.omega_o},
-                    {"margins", margins_json(e.analysis.margins)},
+                    {"margins", margins_with_disk(e.analysis)},
                     {"stable", e.analysis.poles.stable},
                     {"spectral_abscissa", e.analysis.poles.spectral_abscissa},
                     {"gdy_peak_db", 20.0 * std::log10(e.analysis.gdy_peak.gain)},
@@ -115,6 +128,9 @@ std::string tuning_markdown(const tuning::Result& r) {
   o << "Global phase: " << r.global_evaluations << " evaluations (" << r.global_status << ", " << format_number(r.global_seconds, "%.3f")
     << " s); " << r.starts_tried << " Ipopt starts, " << r.iterations << " iterations, " << r.evaluations
     << " closed-loop evaluations in all, " << format_number(r.seconds, "%.3f") << " s.\n\n";
+  if (r.certificate)
+    o << "Robust goal: " << r.robust_rounds << " certificate(s), " << r.robust_members << " critical member(s) added; last verdict "
+      << r.certificate->verdict << ".\n\n";
   o << "| start | origin | start omega_o | Ipopt status | iterations | exchange rounds | omega_o | re-check |\n"
        "|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < r.attempts.size(); ++i) {

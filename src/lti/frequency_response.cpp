@@ -155,6 +155,31 @@ Peak peak_gain(const Response& g, const std::vector<Sample>& all, std::optional<
   return p;
 }
 
+DiskMargin disk_margin_from_alpha(double alpha, double frequency) {
+  DiskMargin d;
+  d.alpha = alpha;
+  d.frequency = frequency;
+  if (!(alpha > 0.0)) return d;
+  const double h = 0.5 * alpha;
+  d.phase_deg = 2.0 * std::atan(h) * kDeg;
+  if (h < 1.0 - 1e-12) {  // alpha within rounding of 2 (an all-pass S - 1/2) counts as 2
+    d.gain_low_db = 20.0 * std::log10((1.0 - h) / (1.0 + h));
+    d.gain_high_db = -d.gain_low_db;
+  } else {  // the disk holds 0 and infinity: every positive gain
+    d.gain_low_db = -std::numeric_limits<double>::infinity();
+    d.gain_high_db = std::numeric_limits<double>::infinity();
+  }
+  return d;
+}
+
+DiskMargin disk_margin(const Response& sensitivity, const std::vector<double>& grid, double at_infinity,
+                       const GridOptions& opt) {
+  const Response shifted = [&sensitivity](double w) { return sensitivity(w) - 0.5; };
+  const Peak p = peak_gain(shifted, sample_adaptive(shifted, grid, opt), at_infinity);
+  if (!(p.gain > 0.0) || !std::isfinite(p.gain)) throw NumericalError("disk margin: ||S - 1/2||_inf is not finite and positive");
+  return disk_margin_from_alpha(1.0 / p.gain, p.frequency);
+}
+
 namespace {
 
 // L(jw) / (gain (jw)^-r): 1 where L follows its low-frequency asymptote.

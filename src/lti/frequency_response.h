@@ -91,6 +91,26 @@ struct Margins {
   std::optional<double> sampling_frequency_hz;  // W_c / pi ("Shannon" f_s of the paper)
 };
 
+// Symmetric disk margin (docs/margins.md): alpha = 1/||S - 1/2||_inf with S = 1/(1 + L).
+// The loop stays stable for every multiplicative perturbation f = (1 + alpha d/2)/(1 - alpha d/2),
+// |d| <= 1, in particular for the real gains [gain_low, gain_high] and the phases +-phase.
+struct DiskMargin {
+  double alpha = 0.0;
+  double gain_low_db = 0.0;   // 20 log10 (1 - alpha/2)/(1 + alpha/2); -inf when alpha >= 2 (to 1e-12)
+  double gain_high_db = 0.0;  // 20 log10 (1 + alpha/2)/(1 - alpha/2); +inf when alpha >= 2
+  double phase_deg = 0.0;     // 2 atan(alpha/2)
+  double frequency = 0.0;     // rad/s where |S - 1/2| peaks (0 or +inf for its limits)
+};
+
+// The gain interval and phase of a disk margin alpha >= 0 (a = 0: no margin, 0 dB, 0 deg).
+DiskMargin disk_margin_from_alpha(double alpha, double frequency);
+
+// alpha from the peak of |S(jw) - 1/2| over [0, inf): S sampled adaptively on `grid`, the
+// peak refined as by peak_gain; `at_infinity` is lim |S(jw) - 1/2| as w -> inf (1/2 for
+// a strictly proper L). Meaningful for a stable closed loop only (the caller's check).
+DiskMargin disk_margin(const Response& sensitivity, const std::vector<double>& grid, double at_infinity,
+                       const GridOptions& opt = {});
+
 // L(s) ~ gain s^(-integrators) as s -> 0 (integrators < 0: zeros at the origin).
 struct LowFrequencyAsymptote {
   int integrators = 0;

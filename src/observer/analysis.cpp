@@ -167,6 +167,11 @@ LoopAnalysis analyse(const ClosedLoop& loop, const GridOptions& gopt, const Pole
   const Polynomial l_num = loop.controller_numerator() * loop.structure().plant_num;
   const Polynomial l_den = loop.controller_denominator() * loop.structure().plant_den;
   a.sensitivity_peak = peak_gain(S, sample_adaptive(S, a.grid, gopt), limit_at_infinity(l_den, l_den + l_num));
+  // S(j inf) = lim l_den / (l_den + l_num): real, 1 for a strictly proper L. An unstable
+  // closed loop has no disk margin (alpha = 0: the nominal loop already fails).
+  const Polynomial l_sum = l_den + l_num;
+  const double s_inf = l_num.degree() < l_den.degree() ? 1.0 : l_den.leading() / l_sum.leading();
+  a.disk_margin = a.poles.stable ? disk_margin(S, a.grid, std::abs(s_inf - 0.5), gopt) : disk_margin_from_alpha(0.0, 0.0);
   return a;
 }
 

@@ -52,6 +52,7 @@ struct LoopAnalysis {
   Margins margins;
   Peak gdy_peak;   // ||G_d^y||_inf
   Peak sensitivity_peak;  // ||S||_inf, S = 1/(1 + L); modulus margin = 1 / gain
+  DiskMargin disk_margin;  // symmetric disk margin; alpha = 0 for an unstable closed loop
   std::vector<double> grid;  // base grid used (features included)
 };
 

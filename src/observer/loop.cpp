@@ -336,35 +336,57 @@ Polynomial ClosedLoop::controller_denominator() const {
 }
 
 double ClosedLoop::log_abs_gdy(double w, std::vector<double>* grad) const {
+  if (!grad) {
+    const LoopTerms t = terms(cplx(0.0, w));
+    return std::log(std::abs(st_.b0 * t.Np * t.sm * t.Pa)) - std::log(std::abs(t.Cd + t.R * t.Cn));
+  }
+  std::vector<cplx> g;
+  const double value = log_gdy_derivatives(w, g);
+  grad->resize(g.size());
+  for (std::size_t k = 0; k < g.size(); ++k) (*grad)[k] = g[k].real();
+  return value;
+}
+
+double ClosedLoop::log_gdy_derivatives(double w, std::vector<cplx>& grad, cplx* dlogs_dlnw) const {
   const cplx s(0.0, w);
   const LoopTerms t = terms(s);
   const cplx den = t.Cd + t.R * t.Cn;
   const double value = std::log(std::abs(st_.b0 * t.Np * t.sm * t.Pa)) - std::log(std::abs(den));
-  if (grad) {
-    const std::size_t N = has_resonance() ? ds_.resonances.size() : 0;
-    grad->assign(1 + 2 * N, 0.0);
-    // d/d w_o: Pa and Cd depend on w_o through the l_k; Cn does not.
-    const int n = st_.n, m = st_.m, M = order_observer();
-    const cplx sn = ipow(s, n);
-    const cplx dDL = static_cast<double>(M) * ipow(s + ds_.omega_o, M - 1);
-    cplx du(0.0), kh(0.0);
-    for (int i = st_.measured_feedback() + 1; i <= n; ++i) {
-      const double ki = st_.k[static_cast<std::size_t>(i - 1)];
-      du += ki * ipow(s, i - 1 + m) * dtj_[static_cast<std::size_t>(i - st_.measured_feedback() - 1)](s);
-      kh += ki * ipow(s, i - 1);
-    }
-    const cplx dBd = kq_(s) * dDL + du + (kh + sn) * dnl_(s);
-    const cplx dPa = dpa_(s);
-    const cplx dCd = st_.b0 * t.sm * dPa * t.Dp + dBd * t.Np;
-    (*grad)[0] = (dPa / t.Pa - dCd / den).real();
-    for (std::size_t i = 0; i < N; ++i) {
-      const auto& r = ds_.resonances[i];
-      const cplx rn_i = quadratic_factor(s, r.zeta_n, r.omega);
-      const cplx rd_i = quadratic_factor(s, r.zeta_d, r.omega);
-      (*grad)[1 + i] = (-(t.Cn * t.R * s / rn_i) / den).real();
-      (*grad)[1 + N + i] = ((t.Cn * t.R * s / rd_i) / den).real();
-    }
+  const std::size_t N = has_resonance() ? ds_.resonances.size() : 0;
+  grad.assign(1 + 2 * N, cplx(0.0));
+  // d/d w_o: Pa and Cd depend on w_o through the l_k; Cn does not.
+  const int n = st_.n, m = st_.m, M = order_observer();
+  const cplx sn = ipow(s, n);
+  const cplx dDL = static_cast<double>(M) * ipow(s + ds_.omega_o, M - 1);
+  cplx du(0.0), kh(0.0);
+  for (int i = st_.measured_feedback() + 1; i <= n; ++i) {
+    const double ki = st_.k[static_cast<std::size_t>(i - 1)];
+    du += ki * ipow(s, i - 1 + m) * dtj_[static_cast<std::size_t>(i - st_.measured_feedback() - 1)](s);
+    kh += ki * ipow(s, i - 1);
   }
+  const cplx dBd = kq_(s) * dDL + du + (kh + sn) * dnl_(s);
+  const cplx dPa = dpa_(s);
+  const cplx dCd = st_.b0 * t.sm * dPa * t.Dp + dBd * t.Np;
+  grad[0] = dPa / t.Pa - dCd / den;
+  cplx dlogR(0.0);  // R'/R
+  for (std::size_t i = 0; i < N; ++i) {
+    const auto& r = ds_.resonances[i];
+    const cplx rn_i = quadratic_factor(s, r.zeta_n, r.omega);
+    const cplx rd_i = quadratic_factor(s, r.zeta_d, r.omega);
+    grad[1 + i] = -(t.Cn * t.R * s / rn_i) / den;
+    grad[1 + N + i] = (t.Cn * t.R * s / rd_i) / den;
+    dlogR += (2.0 * s + r.zeta_n) / rn_i - (2.0 * s + r.zeta_d) / rd_i;
+  }
+  if (!dlogs_dlnw) return value;
+  // S = b0 s^m Pa Dp / (Cd + R Cn): d log S / ds from the factors, times s = d/d ln w.
+  cplx pa, dpa, cd, dcd, cn, dcn;
+  pa_.eval_with_derivative(s, pa, dpa);
+  cd_.eval_with_derivative(s, cd, dcd);
+  cn_.eval_with_derivative(s, cn, dcn);
+  cplx dlogDp(0.0);
+  for (const cplx& r : dp_roots_) dlogDp += 1.0 / (s - r);
+  const cplx dden = dcd + t.R * dlogR * t.Cn + t.R * dcn;
+  *dlogs_dlnw = s * (static_cast<double>(m) / s + dpa / pa + dlogDp - dden / den);
   return value;
 }
 

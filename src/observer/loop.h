@@ -129,6 +129,10 @@ class ClosedLoop {
   // log|G_d^y(jw)| (natural log) and its gradient with respect to
   // (omega_o, zeta_n[0..N), zeta_d[0..N)) in that order (closed form per factor).
   double log_abs_gdy(double w, std::vector<double>* grad = nullptr) const;
+  // The complex derivatives behind it: d log G_d^y(jw) / d(omega_o, zeta_n.., zeta_d..)
+  // into `grad` (the same as those of log S: G_d^y = Gp S, Gp fixed) and, when `dlogs_dlnw`
+  // is given, d log S(jw) / d ln w (closed form per factor). Returns log|G_d^y(jw)|.
+  double log_gdy_derivatives(double w, std::vector<cplx>& grad, cplx* dlogs_dlnw = nullptr) const;
 
   // Natural frequencies of every pole, zero and resonance of the loop's pieces, plus
   // the half-widths of the resonances: where frequency grids must be dense.

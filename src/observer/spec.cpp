@@ -18,6 +18,8 @@ void Spec::validate(std::size_t n) const {
     throw InvalidArgument(band_db.empty() ? "spec.band_db" : "spec.band_fraction",
                           "band_db and band_fraction go together (both or neither)");
   if (!(zeta_max > zeta_min)) throw InvalidArgument("spec.zeta_max", "must be greater than zeta_min, got " + format_value(zeta_max));
+  if (robust_ranges && robust_variation)
+    throw InvalidArgument("spec.robust_variation", "is either a fraction or \"ranges\", not both");
 }
 
 std::vector<double> design_frequencies(const std::vector<Disturbance>& d, DesignFrequencies which) {
@@ -94,7 +96,59 @@ std::vector<ConstraintValue> evaluate_constraints(const ClosedLoop& loop, const 
                              spec.stability_margin > 0 ? -spec.stability_margin : 0.0, false);
   st.satisfied = a.poles.stable && a.poles.spectral_abscissa <= -spec.stability_margin;
   out.push_back(st);
+  for (auto& c : margin_constraints(a, spec)) out.push_back(c);
   return out;
+}
+
+std::vector<ConstraintValue> margin_constraints(const LoopAnalysis& a, const Spec& spec) {
+  using K = ConstraintKind;
+  std::vector<ConstraintValue> out;
+  const Margins& m = a.margins;
+  // No crossing of the kind: the margin is infinite and the goal holds.
+  if (spec.phase_margin_min_deg) {
+    double v = INFINITY, w = 0.0;
+    for (const auto& c : m.gain_crossings)
+      if (c.phase_margin_deg < v) {
+        v = c.phase_margin_deg;
+        w = c.frequency;
+      }
+    out.push_back(bound(K::phase_margin, -1, w, v, *spec.phase_margin_min_deg, false, true));
+  }
+  if (spec.gain_margin_min_db) {
+    double v = INFINITY, w = 0.0;
+    for (const auto& c : m.phase_crossings)
+      if (std::abs(c.gain_margin_db) < v) {
+        v = std::abs(c.gain_margin_db);
+        w = c.frequency;
+      }
+    out.push_back(bound(K::gain_margin, -1, w, v, *spec.gain_margin_min_db, false, true));
+  }
+  if (spec.modulus_margin_min)
+    out.push_back(bound(K::modulus_margin, -1, a.sensitivity_peak.frequency, 1.0 / a.sensitivity_peak.gain,
+                        *spec.modulus_margin_min, false, true));
+  if (spec.delay_margin_min_s) {
+    double v = INFINITY, w = 0.0;
+    for (const auto& c : m.gain_crossings) {
+      double pm = std::fmod(c.phase_margin_deg, 360.0);
+      if (pm < 0) pm += 360.0;
+      const double dm = pm * 3.14159265358979323846 / 180.0 / c.frequency;
+      if (dm < v) {
+        v = dm;
+        w = c.frequency;
+      }
+    }
+    out.push_back(bound(K::delay_margin, -1, w, v, *spec.delay_margin_min_s, false, true));
+  }
+  if (spec.disk_margin_min)
+    out.push_back(bound(K::disk_margin, -1, a.disk_margin.frequency, a.disk_margin.alpha, *spec.disk_margin_min, false,
+                        true));
+  return out;
+}
+
+ConstraintValue robust_constraint(bool certified, double critical_frequency) {
+  ConstraintValue c = bound(ConstraintKind::robust, -1, critical_frequency, certified ? 1.0 : 0.0, 1.0, false, true);
+  c.active = false;
+  return c;
 }
 
 bool all_satisfied(const std::vector<ConstraintValue>& c) {

@@ -23,10 +23,24 @@ void FiniteProblem::evaluate(const std::vector<double>& x, std::vector<double>& 
   for (std::size_t j = 0; j < gains.size(); ++j)
     g[j] = Problem::point_gain_db(loop, gains[j], jac ? jac->data() + j * n : nullptr) -
            (gains[j].limit_db - backoff_db);
+  for (std::size_t j = 0; j < crossings.size(); ++j) {
+    const std::size_t r = gains.size() + j;
+    g[r] = Problem::crossing_goal(loop, crossings[j], jac ? jac->data() + r * n : nullptr).g;
+  }
+  for (std::size_t j = 0; j < members.size(); ++j) {
+    const std::size_t r = gains.size() + crossings.size() + j;
+    ObserverDesign d = loop.design();
+    for (std::size_t i = 0; i < d.resonances.size() && i < members[j].omega.size(); ++i)
+      d.resonances[i].omega = members[j].omega[i];
+    const ClosedLoop member(loop.structure(), d);
+    const Abscissa a = problem->abscissa(member, jac != nullptr);
+    g[r] = a.value - members[j].target;
+    if (jac) std::copy(a.grad.begin(), a.grad.end(), jac->begin() + static_cast<std::ptrdiff_t>(r * n));
+  }
   std::vector<cplx> roots;
   if (pole_peaks || stability) roots = Problem::closed_loop_roots(loop);
   if (pole_peaks) {
-    const std::size_t r = gains.size();
+    const std::size_t r = gains.size() + crossings.size() + members.size();
     const double v = problem->pole_peak_db(loop, roots, jac ? jac->data() + r * n : nullptr);
     // Without lightly damped poles the constraint is slack; its gradient is zero.
     g[r] = std::isfinite(v) ? v - (problem->hinf_db() - backoff_db) : -100.0;
@@ -185,6 +199,18 @@ class Tnlp : public Ipopt::TNLP {
         lam.push_back(lambda[j]);
       }
     std::size_t r = fp_.gains.size();
+    sub.crossings.clear();
+    for (std::size_t j = 0; j < fp_.crossings.size(); ++j, ++r)
+      if (std::abs(lambda[r]) > 1e-10 * lmax) {
+        sub.crossings.push_back(fp_.crossings[j]);
+        lam.push_back(lambda[r]);
+      }
+    sub.members.clear();
+    for (std::size_t j = 0; j < fp_.members.size(); ++j, ++r)
+      if (std::abs(lambda[r]) > 1e-10 * lmax) {
+        sub.members.push_back(fp_.members[j]);
+        lam.push_back(lambda[r]);
+      }
     sub.pole_peaks = fp_.pole_peaks && std::abs(lambda[r]) > 1e-10 * lmax;
     if (fp_.pole_peaks) {
       if (sub.pole_peaks) lam.push_back(lambda[r]);

@@ -15,10 +15,18 @@
 namespace rgeso::tuning {
 
 // The finite problem one Ipopt solve sees: min x_0 subject to the box, every
-// gain point (at its limit minus the backoff) and, optionally, max Re p <= stability_target.
+// gain point (at its limit minus the backoff), every crossing goal and, optionally, max Re p <= stability_target.
 struct FiniteProblem {
   const Problem* problem = nullptr;
-  std::vector<GainPoint> gains;     // S_i, P_i and the current H-inf frequency set
+  std::vector<GainPoint> gains;     // S_i, P_i, the current H-inf set and the modulus/disk-margin points
+  std::vector<CrossingGoal> crossings;  // PM, GM, DM goals at the current crossings (rows after the gains)
+  // Robust goal: members of the frequency box (their resonance frequencies) whose
+  // closed loop must have max Re p <= target (rows after the crossings).
+  struct Member {
+    std::vector<double> omega;  // rad/s, one per resonance
+    double target = 0.0;        // rad/s
+  };
+  std::vector<Member> members;
   double backoff_db = 0.0;          // each gain limit is limit_db - backoff_db
   bool stability = true;
   bool pole_peaks = false;          // add the constraint pole_peak_db <= hinf limit - backoff
@@ -32,7 +40,9 @@ struct FiniteProblem {
   // Constraint values g (size gains + stability) and, when jac != nullptr, the dense
   // row-major Jacobian (rows = constraints, columns = x).
   void evaluate(const std::vector<double>& x, std::vector<double>& g, std::vector<double>* jac) const;
-  std::size_t constraints() const { return gains.size() + (pole_peaks ? 1 : 0) + (stability ? 1 : 0); }
+  std::size_t constraints() const {
+    return gains.size() + crossings.size() + members.size() + (pole_peaks ? 1 : 0) + (stability ? 1 : 0);
+  }
 };
 
 struct LocalResult {

@@ -65,6 +65,7 @@ struct Options {
   double exchange_tolerance_db = 0.001;  // a verified peak this far above the internal limit is added
   double stability_backoff = 1e-3;     // internal stability constraint: Re p <= -(margin + this), rad/s
   double max_seconds = 120.0;          // wall-time budget of the whole run (s)
+  int robust_rounds = 6;               // robust goal: certificates (and re-solves) at most
   std::function<void(const Progress&)> progress;  // called every ~100 global evaluations (may be empty)
 
   // Every field but `progress` with its config key, meaning, unit and rule (algebra/fields.h).
@@ -101,6 +102,9 @@ struct Options {
     a("stability_backoff", stability_backoff, "internal stability constraint: Re p <= -(margin + this)", "rad/s",
       at_least(0));
     a("max_seconds", max_seconds, "wall-time budget of the whole run", "s", above(0));
+    a("robust_rounds", robust_rounds,
+      "robust goal (spec.robust_variation): certify-and-resolve rounds at most, each adding the critical member", "",
+      in(1, 100));
   }
 
   // The declared rules (visit) and acceptable_tolerance >= tolerance; throws

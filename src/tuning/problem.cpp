@@ -75,17 +75,161 @@ double Problem::gain_db(const ClosedLoop& loop, double w, double* grad) {
   return v;
 }
 
+namespace {
+
+// d/d ln v = v d/dv for the variables (omega_o, zeta_n.., zeta_d..).
+void to_log_variables(const ObserverDesign& d, std::vector<cplx>& g) {
+  const std::size_t N = d.resonances.size();
+  g[0] *= d.omega_o;
+  for (std::size_t i = 0; i < N && 1 + N + i < g.size(); ++i) {
+    g[1 + i] *= d.resonances[i].zeta_n;
+    g[1 + N + i] *= d.resonances[i].zeta_d;
+  }
+}
+
+bool shapes_sensitivity(ConstraintKind k) { return k == ConstraintKind::modulus_margin || k == ConstraintKind::disk_margin; }
+
+constexpr double kRadToDeg = 57.295779513082320877;
+
+}  // namespace
+
+double Problem::response_db(const ClosedLoop& loop, ConstraintKind kind, double w, double* grad) {
+  if (!shapes_sensitivity(kind)) return gain_db(loop, w, grad);
+  const cplx S = loop.sensitivity(w);
+  const cplx H = kind == ConstraintKind::modulus_margin ? S : S - 0.5;
+  const double v = kDbPerNeper * std::log(std::abs(H));
+  if (grad) {
+    // d log S / dx = d log G_d^y / dx (G_d^y = Gp S); d log(S - 1/2) = S d log S / (S - 1/2).
+    std::vector<cplx> c;
+    loop.log_gdy_derivatives(w, c);
+    to_log_variables(loop.design(), c);
+    const cplx f = kind == ConstraintKind::modulus_margin ? cplx(1.0) : S / H;
+    for (std::size_t k = 0; k < c.size(); ++k) grad[k] = kDbPerNeper * (f * c[k]).real();
+  }
+  return v;
+}
+
+CrossingValue Problem::crossing_goal(const ClosedLoop& loop, const CrossingGoal& cg, double* grad) {
+  CrossingValue out;
+  const bool gain = cg.kind != ConstraintKind::gain_margin;
+  // Event functions in u = ln w: ln|L| (gain crossing), Im L / |L| = sin arg L (phase crossing).
+  auto event = [&](double u) {
+    const cplx L = loop.loop(std::exp(u));
+    return gain ? std::log(std::abs(L)) : L.imag() / std::abs(L);
+  };
+  // The root nearest to the stored crossing: brackets [u0 - t, u0] and [u0, u0 + t] with t
+  // doubling from 0.01 up to the track width, the first with a sign change refined.
+  const double u0 = std::log(cg.frequency), f0 = event(u0);
+  if (!std::isfinite(f0)) return out;
+  double u = u0;
+  bool bracketed = f0 == 0.0;
+  for (double t = std::min(0.01, cg.track); !bracketed; t = std::min(2.0 * t, cg.track)) {
+    const double fl = event(u0 - t), fr = event(u0 + t);
+    if (std::isfinite(fr) && fr * f0 <= 0.0) {
+      u = fr == 0.0 ? u0 + t : brent_root(event, u0, u0 + t, f0, fr);
+      bracketed = true;
+    } else if (std::isfinite(fl) && fl * f0 <= 0.0) {
+      u = fl == 0.0 ? u0 - t : brent_root(event, u0 - t, u0, fl, f0);
+      bracketed = true;
+    }
+    if (t >= cg.track) break;
+  }
+  if (!bracketed) return out;
+  const double w = std::exp(u);
+  const cplx L = loop.loop(w);
+  if (!gain && !(L.real() < 0.0)) return out;  // Im L = 0 on the positive real axis: no phase crossing
+  out.found = true;
+  out.frequency = w;
+  // dl = d log L = -(1 + L)/L d log S, for x and for u.
+  std::vector<cplx> c;
+  cplx dlogs_du;
+  loop.log_gdy_derivatives(w, c, &dlogs_du);
+  to_log_variables(loop.design(), c);
+  const cplx k = -(1.0 + L) / L;
+  const cplx dl_du = k * dlogs_du;
+  const std::size_t n = c.size();
+  double pm_deg = 180.0 + std::arg(L) * kRadToDeg;  // in (0, 360]
+  if (pm_deg > 180.0) pm_deg -= 360.0;                // (-180, 180]
+  switch (cg.kind) {
+    case ConstraintKind::phase_margin:
+      out.margin = pm_deg;
+      out.g = cg.limit - pm_deg;
+      break;
+    case ConstraintKind::delay_margin: {
+      double pm = pm_deg < 0.0 ? pm_deg + 360.0 : pm_deg;
+      out.margin = pm / kRadToDeg / w;
+      out.g = 1.0 - out.margin / cg.limit;
+      break;
+    }
+    default: {
+      const double gm = -kDbPerNeper * std::log(std::abs(L));
+      out.margin = gm;
+      out.g = cg.side < 0 ? cg.limit - gm : cg.limit + gm;
+      break;
+    }
+  }
+  if (!grad) return out;
+  for (std::size_t j = 0; j < n; ++j) {
+    const cplx dl = k * c[j];
+    if (gain) {
+      // On the crossing Re l = 0: du/dx = -Re dl/dx / Re dl/du.
+      const double du = -dl.real() / dl_du.real();
+      const double dphase = dl.imag() + dl_du.imag() * du;  // d arg L / dx along the crossing (rad)
+      if (cg.kind == ConstraintKind::phase_margin) {
+        grad[j] = -kRadToDeg * dphase;
+      } else {
+        double pm = pm_deg < 0.0 ? pm_deg + 360.0 : pm_deg;
+        const double pm_rad = pm / kRadToDeg;
+        // DM = PM / w, w = e^u: dDM = dPM / w - DM du.
+        grad[j] = -(dphase / w - pm_rad / w * du) / cg.limit;
+      }
+    } else {
+      // On the crossing Im l = pi: du/dx = -Im dl/dx / Im dl/du; GM = -kDb Re l.
+      const double du = -dl.imag() / dl_du.imag();
+      const double dgm = -kDbPerNeper * (dl.real() + dl_du.real() * du);
+      grad[j] = cg.side < 0 ? -dgm : dgm;
+    }
+  }
+  return out;
+}
+
+std::vector<CrossingGoal> Problem::crossing_goals(const Margins& m) const {
+  std::vector<CrossingGoal> out;
+  auto brackets = [](const std::vector<double>& w) {
+    std::vector<double> t(w.size(), 1.0);
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      if (i > 0) t[i] = std::min(t[i], 0.45 * std::log(w[i] / w[i - 1]));
+      if (i + 1 < w.size()) t[i] = std::min(t[i], 0.45 * std::log(w[i + 1] / w[i]));
+      t[i] = std::max(t[i], 1e-9);
+    }
+    return t;
+  };
+  std::vector<double> wg, wp;
+  for (const auto& c : m.gain_crossings) wg.push_back(c.frequency);
+  for (const auto& c : m.phase_crossings) wp.push_back(c.frequency);
+  const auto tg = brackets(wg), tp = brackets(wp);
+  for (std::size_t i = 0; i < wg.size(); ++i) {
+    if (spec_.phase_margin_min_deg) out.push_back({ConstraintKind::phase_margin, wg[i], tg[i], *spec_.phase_margin_min_deg});
+    if (spec_.delay_margin_min_s) out.push_back({ConstraintKind::delay_margin, wg[i], tg[i], *spec_.delay_margin_min_s});
+  }
+  if (spec_.gain_margin_min_db)
+    for (std::size_t i = 0; i < wp.size(); ++i)
+      out.push_back({ConstraintKind::gain_margin, wp[i], tp[i], *spec_.gain_margin_min_db,
+                     m.phase_crossings[i].gain_margin_db > 0.0 ? -1 : 1});
+  return out;
+}
+
 double Problem::point_gain_db(const ClosedLoop& loop, const GainPoint& p, double* grad, double* at) {
   double w = p.frequency;
   if (p.track > 0.0) {
     const double c = std::log(p.frequency);
     double fmax = 0.0;
-    const double lw = brent_maximise([&](double x) { return gain_db(loop, std::exp(x), nullptr); }, c - p.track,
-                                     c + p.track, &fmax, 1e-13);
+    const double lw = brent_maximise([&](double x) { return response_db(loop, p.kind, std::exp(x), nullptr); },
+                                     c - p.track, c + p.track, &fmax, 1e-13);
     w = std::exp(lw);
   }
   if (at) *at = w;
-  return gain_db(loop, w, grad);
+  return response_db(loop, p.kind, w, grad);
 }
 
 double Problem::pole_peak_db(const ClosedLoop& loop, double* grad, double* at) const {

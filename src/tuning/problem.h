@@ -14,9 +14,11 @@
 
 namespace rgeso::tuning {
 
-// One point constraint 20 log10|G_d^y(j w)| <= limit_db of (52).
+// One point constraint 20 log10|H(j w)| <= limit_db: H = G_d^y for (52)'s attenuation
+// (S_i), band_low / band_high (P_i) and hinf (M at one w); H = S = 1/(1 + L) for
+// modulus_margin (limit -20 log10 m); H = S - 1/2 for disk_margin (limit 20 log10 alpha).
 struct GainPoint {
-  ConstraintKind kind = ConstraintKind::hinf;  // attenuation (S_i), band_low / band_high (P_i), hinf (M at one w)
+  ConstraintKind kind = ConstraintKind::hinf;
   int index = -1;          // disturbance index, -1 for hinf
   double frequency = 0.0;  // rad/s
   double limit_db = 0.0;
@@ -24,6 +26,31 @@ struct GainPoint {
   // [frequency e^-track, frequency e^track] (Brent), its gradient that at the maximiser
   // (envelope theorem), so the constraint follows the peak smoothly as x moves.
   double track = 0.0;
+};
+
+// A margin goal at one crossing of L (docs/tuning.md, "Goals"): phase_margin and
+// delay_margin at a gain crossing |L| = 1, gain_margin at a phase crossing (L < 0 real).
+// The crossing followed is the root of ln|L| (or of Im L/|L|) nearest to `frequency`
+// within ln-distance `track` (brackets doubling from 0.01, refined by Brent); its value's
+// gradient includes the crossing's move (implicit function theorem). A crossing that
+// leaves that range makes the constraint vacuous until the next exchange round finds the
+// crossings again (the re-check is on the real margins, never on this surrogate).
+struct CrossingGoal {
+  ConstraintKind kind = ConstraintKind::phase_margin;
+  double frequency = 0.0;  // rad/s, where the crossing was found
+  double track = 1.0;      // ln-frequency reach of the search for the crossing
+  double limit = 0.0;      // deg, dB or s
+  int side = -1;           // gain_margin: -1 at |L| < 1 (GM > 0), +1 at |L| > 1 (GM < 0)
+};
+
+// Value g <= 0 of a crossing goal (scaled: deg for PM, dB for GM, g = 1 - DM/limit for
+// DM) and its gradient; `at` the crossing used; false (g = -1, zero gradient) when the
+// crossing has left its bracket.
+struct CrossingValue {
+  bool found = false;
+  double g = -1.0;
+  double frequency = 0.0;
+  double margin = 0.0;  // PM (deg), GM (dB) or DM (s) at the crossing
 };
 
 // Rightmost closed-loop pole and the gradient of its real part.
@@ -59,6 +86,14 @@ class Problem {
 
   // 20 log10|G_d^y(jw)| and, when grad != nullptr, its gradient w.r.t. x (dimension()).
   static double gain_db(const ClosedLoop& loop, double w, double* grad);
+  // 20 log10|H(jw)| of a point constraint's response H (G_d^y, S or S - 1/2, by kind) and its gradient.
+  static double response_db(const ClosedLoop& loop, ConstraintKind kind, double w, double* grad);
+  // A crossing goal at x's loop (gradient into grad when given).
+  static CrossingValue crossing_goal(const ClosedLoop& loop, const CrossingGoal& c, double* grad);
+  // The crossing goals of spec's PM, GM and DM limits at every crossing of the loop's
+  // margins; each one's reach is at most 1 and 0.45 of the ln distance to its neighbouring
+  // crossings of the same type.
+  std::vector<CrossingGoal> crossing_goals(const Margins& m) const;
   // The gain of one point constraint (tracked or fixed); `at` receives the frequency used.
   static double point_gain_db(const ClosedLoop& loop, const GainPoint& p, double* grad, double* at = nullptr);
   // Rightmost pole of Gc = Rd Cd + Rn Cn (54) and d Re p / dx from the implicit function

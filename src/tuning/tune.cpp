@@ -39,6 +39,7 @@ struct Context {
   std::vector<double> lower, upper, exchange_grid;
   double stability_target;
   Clock::time_point t0;
+  std::vector<FiniteProblem::Member> members;  // robust goal: critical members added so far
 };
 
 // The wall-time budget of the whole run (tuning.max_seconds) is spent.
@@ -83,6 +84,7 @@ FiniteProblem finite_problem(const Context& cx) {
   fp.stability_target = cx.stability_target;
   fp.lower = cx.lower;
   fp.upper = cx.upper;
+  fp.members = cx.members;
   return fp;
 }
 
@@ -124,22 +126,89 @@ LocalResult solve_persisting(const Context& cx, const FiniteProblem& fp, const s
   return lr;
 }
 
-// Exchange rounds from x (semi-infinite M): solve on the fixed set plus the tracked
+// The margin goals' part of the exchange (docs/tuning.md, "Goals"): tracked points of
+// |S| (modulus margin) and |S - 1/2| (disk margin), like M's peaks, and the PM/GM/DM
+// goals at the crossings of the real margins, found again at every round.
+struct GoalExchange {
+  const Problem* pb;
+  std::vector<GainPoint> tracked;       // modulus_margin / disk_margin points
+  std::vector<CrossingGoal> crossings;  // at the crossings of the last analysis
+
+  // Internal limit (dB) of a sensitivity kind: 20 log10 |S| <= -20 log10 m, |S - 1/2| <= 1/alpha.
+  double limit_db(ConstraintKind k) const {
+    const Spec& sp = pb->spec();
+    return -20.0 * std::log10(k == ConstraintKind::modulus_margin ? *sp.modulus_margin_min : *sp.disk_margin_min);
+  }
+  std::vector<ConstraintKind> kinds() const {
+    std::vector<ConstraintKind> k;
+    if (pb->spec().modulus_margin_min) k.push_back(ConstraintKind::modulus_margin);
+    if (pb->spec().disk_margin_min) k.push_back(ConstraintKind::disk_margin);
+    return k;
+  }
+  void add(ConstraintKind k, double w, double halfwidth) {
+    for (GainPoint& t : tracked)
+      if (t.kind == k && std::abs(std::log(w / t.frequency)) < 0.2 * t.track) {
+        t.frequency = w;
+        t.track = std::max(t.track, halfwidth);
+        return;
+      }
+    tracked.push_back({k, -1, w, limit_db(k), halfwidth});
+  }
+  // Peaks above the internal limit minus `below` dB become tracked points; returns how many.
+  int add_peaks(const ClosedLoop& loop, double below) {
+    int added = 0;
+    for (ConstraintKind k : kinds())
+      for (const auto& pk : response_peaks_above(loop, k, limit_db(k) - below)) {
+        add(k, pk.frequency, pk.halfwidth);
+        ++added;
+      }
+    return added;
+  }
+  // The real margins of x's loop (analyse, as the re-check): the crossing goals at every
+  // crossing, and a violated modulus / disk margin's peak added as a point. True when every
+  // margin goal holds.
+  bool check(const ClosedLoop& loop) {
+    for (GainPoint& t : tracked) Problem::point_gain_db(loop, t, nullptr, &t.frequency);
+    if (!pb->spec().has_margin_goal()) return true;
+    const LoopAnalysis a = analyse(loop);
+    crossings = pb->crossing_goals(a.margins);
+    bool ok = true;
+    for (const ConstraintValue& c : margin_constraints(a, pb->spec())) {
+      if (c.satisfied) continue;
+      ok = false;
+      if ((c.kind == ConstraintKind::modulus_margin || c.kind == ConstraintKind::disk_margin) && c.frequency > 0.0 &&
+          std::isfinite(c.frequency))
+        add(c.kind, c.frequency, 2e-3);
+    }
+    return ok;
+  }
+};
+
+// Exchange rounds from x (semi-infinite M and margin goals): solve on the fixed set plus the tracked
 // peaks, search the verified |G_d^y| for peaks above the internal limit, track them,
-// solve again, until none is found. Returns the last iterate; `at` gets the effort.
+// check the real margins (GoalExchange), solve again, until nothing is found. Returns the
+// last iterate; `at` gets the effort.
 std::vector<double> exchange(const Context& cx, FiniteProblem fp, std::vector<double> x, bool persist, Attempt& at) {
   const Problem& pb = *cx.problem;
   const Options& opt = *cx.opt;
   const std::vector<GainPoint> fixed = fp.gains;
   const double internal = pb.hinf_db() - opt.backoff_db;
   std::vector<GainPoint> tracked;
+  GoalExchange goals{&pb, {}, {}};
   if (pb.has_hinf()) {
     for (const auto& pk : gdy_peaks_above(pb.loop(x), internal - 6.0)) track(pb, tracked, pk);
     ++at.evaluations;
   }
+  if (pb.spec().has_margin_goal()) {
+    const ClosedLoop loop0 = pb.loop(x);
+    goals.add_peaks(loop0, 6.0);
+    goals.check(loop0);
+  }
   for (int round = 1; round <= opt.exchange_rounds; ++round) {
     fp.gains = fixed;
     fp.gains.insert(fp.gains.end(), tracked.begin(), tracked.end());
+    fp.gains.insert(fp.gains.end(), goals.tracked.begin(), goals.tracked.end());
+    fp.crossings = goals.crossings;
     const double left = opt.max_seconds - seconds_since(cx.t0);
     if (left <= 0.0) {
       at.error = "time budget (max_seconds) exhausted";
@@ -151,16 +220,18 @@ std::vector<double> exchange(const Context& cx, FiniteProblem fp, std::vector<do
     if (lr.x.empty()) break;
     x = lr.x;
     at.has_design = true;
-    if (!pb.has_hinf() || !verdict_code(lr.code)) break;
+    if (!(pb.has_hinf() || pb.spec().has_margin_goal()) || !verdict_code(lr.code)) break;
     const ClosedLoop loop = pb.loop(x);
     // Re-centre the tracked peaks on where they are now, then look for new ones.
     for (GainPoint& t : tracked) Problem::point_gain_db(loop, t, nullptr, &t.frequency);
-    const auto peaks = gdy_peaks_above(loop, internal + opt.exchange_tolerance_db);
+    const auto peaks = pb.has_hinf() ? gdy_peaks_above(loop, internal + opt.exchange_tolerance_db) : std::vector<GainPeak>{};
     ++at.evaluations;
-    if (peaks.empty()) break;
+    const bool goals_met = goals.check(loop) && goals.add_peaks(loop, -opt.exchange_tolerance_db) == 0;
+    if (peaks.empty() && goals_met) break;
     if (round == opt.exchange_rounds) {
       at.converged = false;
-      at.error = "exchange did not settle within exchange_rounds";
+      at.error = goals_met ? "exchange did not settle within exchange_rounds"
+                           : "the margin goals' re-check still fails after exchange_rounds";
       break;
     }
     for (const auto& pk : peaks) track(pb, tracked, pk);
@@ -405,12 +476,40 @@ bool choose_design(Result& res, const LoopStructure& structure, const Spec& spec
   return unconverged;
 }
 
+// Every constraint but the robust goal holds.
+bool all_satisfied_but_robust(const std::vector<ConstraintValue>& cs) {
+  for (const auto& c : cs)
+    if (!c.satisfied && c.kind != ConstraintKind::robust) return false;
+  return true;
+}
+
+// The goals beyond (52) among `cs`, comma-separated; with `binding_only`, those violated
+// or active.
+std::string goal_names(const std::vector<ConstraintValue>& cs, bool binding_only) {
+  std::string out;
+  for (const auto& c : cs) {
+    const bool goal = c.kind == ConstraintKind::phase_margin || c.kind == ConstraintKind::gain_margin ||
+                      c.kind == ConstraintKind::modulus_margin || c.kind == ConstraintKind::delay_margin ||
+                      c.kind == ConstraintKind::disk_margin || c.kind == ConstraintKind::robust;
+    if (!goal || (binding_only && c.satisfied && !c.active)) continue;
+    out += (out.empty() ? "" : ", ") + to_string(c.kind);
+  }
+  return out;
+}
+
 // The one-line outcome: the optimum, every violation of the least-violating design, or
 // the codes of the failed solves.
 std::string outcome_message(const Result& res, bool unconverged) {
   std::ostringstream m;
   if (res.status == Status::optimal) {
-    m << "optimal: omega_o = " << fmt(res.design.omega_o) << " rad/s, every constraint of (52) re-checked";
+    m << "optimal: omega_o = " << fmt(res.design.omega_o) << " rad/s, every constraint of (52)"
+      << (goal_names(res.constraints, false).empty() ? "" : " and every goal (" + goal_names(res.constraints, false) + ")")
+      << " re-checked";
+    if (res.certificate) m << "; certified robustly_stable after " << res.robust_rounds << " robust round(s)";
+  } else if (res.status == Status::infeasible && res.certificate && all_satisfied_but_robust(res.constraints)) {
+    m << "infeasible: omega_o = " << fmt(res.design.omega_o) << " rad/s meets (52) and the margin goals but is not certified robustly_stable ("
+      << res.certificate->verdict << ") after " << res.robust_rounds << " robust round(s) adding " << res.robust_members
+      << " critical member(s); binding goals: robust";
   } else if (res.status == Status::infeasible) {
     m << "infeasible: no start reached a design meeting (52) with omega_o <= " << fmt(res.omega_o_max)
       << " rad/s (tuning.omega_o_max); least-violating design violates";
@@ -421,6 +520,7 @@ std::string outcome_message(const Result& res, bool unconverged) {
         m << " by " << fmt(c.kind == ConstraintKind::stability ? c.value - c.limit : c.violation)
           << (c.in_db ? " dB" : "");
       }
+    if (!goal_names(res.constraints, true).empty()) m << "; binding goals: " << goal_names(res.constraints, true);
     if (unconverged) m << " (no solve converged: this is the least violation found, not a proven minimum)";
   } else {
     m << "failed: no local solve ended with a verdict (codes:";
@@ -430,14 +530,64 @@ std::string outcome_message(const Result& res, bool unconverged) {
   return m.str();
 }
 
+// Robust goal (spec.robust_variation), as MATLAB's robust systune does it: certify the
+// chosen design; while the certificate fails, add its critical member of the box as a
+// constraint (an unstable member: Re p <= the stability target; a stable member the
+// certificate could not clear: its abscissa pushed to 1.5 times further left, tightened
+// again if it comes back) and re-solve from the chosen design. Ends certified, or with
+// the status infeasible (the robust goal is not met) after robust_rounds certificates or
+// when a re-solve finds no design meeting the rest.
+void robust_goal(Context& cx, Result& res, const Certifier& certify, const LoopStructure& structure, const Spec& spec,
+                 const std::vector<double>& omegas) {
+  if (!spec.has_robust_goal() || res.status != Status::optimal) return;
+  for (int round = 1; round <= cx.opt->robust_rounds; ++round) {
+    const ClosedLoop loop(structure, res.design);
+    res.certificate = certify(loop);
+    res.robust_rounds = round;
+    const Certificate& c = *res.certificate;
+    if (c.certified || round == cx.opt->robust_rounds || c.member.empty() || out_of_time(cx)) break;
+    FiniteProblem::Member m{c.member, c.member_abscissa >= 0.0 ? cx.stability_target
+                                                               : std::min(cx.stability_target, 1.5 * c.member_abscissa)};
+    bool known = false;
+    for (auto& k : cx.members)
+      if (k.omega == m.omega) {
+        k.target = std::min(k.target, m.target);
+        known = true;
+      }
+    if (!known) cx.members.push_back(m);
+    ++res.robust_members;
+    const std::vector<double> x = cx.problem->variables(res.design);
+    Attempt at = solve_from(cx, x);
+    const bool ok = at.converged && at.verified;
+    record(cx, res, std::move(at), res.best_attempt, "robust", x);
+    if (!ok) break;
+    res.best_attempt = static_cast<int>(res.attempts.size() - 1);
+    res.design = res.attempts.back().design;
+    const ClosedLoop now(structure, res.design);
+    res.analysis = analyse(now);
+    res.constraints = evaluate_constraints(now, *res.analysis, spec, omegas);
+  }
+  const Certificate& c = *res.certificate;
+  res.constraints.push_back(robust_constraint(c.certified, c.critical_frequency));
+  if (!c.certified) res.status = Status::infeasible;
+}
+
 }  // namespace
 
 std::vector<GainPeak> gdy_peaks_above(const ClosedLoop& loop, double threshold_db) {
+  return response_peaks_above(loop, ConstraintKind::hinf, threshold_db);
+}
+
+std::vector<GainPeak> response_peaks_above(const ClosedLoop& loop, ConstraintKind kind, double threshold_db) {
   constexpr double kDb = 20.0 / 2.302585092994045684;
-  const Response G = [&loop](double w) { return loop.gdy(w); };
+  const Response G = [&loop, kind](double w) {
+    if (kind == ConstraintKind::modulus_margin) return loop.sensitivity(w);
+    if (kind == ConstraintKind::disk_margin) return loop.sensitivity(w) - 0.5;
+    return loop.gdy(w);
+  };
   const std::vector<Sample> s = sample_adaptive(G, make_grid(loop.features()));
   std::vector<GainPeak> out;
-  auto f = [&](double lw) { return kDb * loop.log_abs_gdy(std::exp(lw)); };
+  auto f = [&](double lw) { return Problem::response_db(loop, kind, std::exp(lw), nullptr); };
   for (std::size_t i = 1; i + 1 < s.size(); ++i) {
     const double a = std::abs(s[i].g);
     if (!(a >= std::abs(s[i - 1].g) && a >= std::abs(s[i + 1].g))) continue;
@@ -454,15 +604,17 @@ std::vector<GainPeak> gdy_peaks_above(const ClosedLoop& loop, double threshold_d
 }
 
 Result tune(const LoopStructure& structure, const std::vector<Disturbance>& disturbances, const Spec& spec,
-            const std::optional<ObserverDesign>& start, const Options& options) {
+            const std::optional<ObserverDesign>& start, const Options& options, const Certifier& certify) {
   const Clock::time_point t0 = Clock::now();
   options.validate();
+  if (spec.has_robust_goal() && !certify)
+    throw InvalidArgument("spec.robust_variation", "the robust goal needs a certifier (the robust check of the design)");
   const std::vector<double> omegas = design_frequencies(disturbances, spec.design_frequencies);
   const Problem pb(structure, omegas, spec);
   Result res;
   res.omega_o_max = omega_o_box(structure, spec, omegas, options);
 
-  Context cx;
+  Context cx;  // not const: the robust goal adds members
   cx.problem = &pb;
   cx.opt = &options;
   cx.lower = pb.lower();
@@ -495,6 +647,7 @@ Result tune(const LoopStructure& structure, const std::vector<Disturbance>& dist
   res.starts_tried = static_cast<int>(res.attempts.size());
 
   const bool unconverged = choose_design(res, structure, spec, omegas);
+  robust_goal(cx, res, certify, structure, spec, omegas);
   res.message = outcome_message(res, unconverged);
   res.seconds = seconds_since(t0);
   return res;

@@ -6,6 +6,7 @@
 // Conventions: rad/s, dB; see options.h and problem.h. docs/tuning.md describes the method.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,6 +39,19 @@ struct Attempt {
   std::string error;            // exception text when the attempt threw
 };
 
+// The robust goal's certificate of one design (spec.robust_variation), computed by the
+// caller (the value-set check is the robust area's; tuning does not depend on it).
+struct Certificate {
+  bool certified = false;        // verdict robustly_stable
+  std::string verdict;           // robustly_stable | inconclusive | not_robust
+  double critical_frequency = 0.0;  // rad/s
+  // The critical member of the box where the certificate fails (its resonance
+  // frequencies, rad/s) and its spectral abscissa; empty when none is known.
+  std::vector<double> member;
+  double member_abscissa = 0.0;
+};
+using Certifier = std::function<Certificate(const ClosedLoop&)>;
+
 struct Result {
   Status status = Status::failed;
   std::string message;          // one line: what was found
@@ -57,14 +71,19 @@ struct Result {
   double seconds = 0.0;
   int starts_tried = 0;
   double omega_o_max = 0.0;     // upper end of the w_o box used (rad/s)
+  // Robust goal (spec.robust_variation): certify-and-resolve rounds.
+  int robust_rounds = 0;        // certificates computed (1 = the first design was certified)
+  int robust_members = 0;       // critical members added as constraints
+  std::optional<Certificate> certificate;  // of `design`
 };
 
 // Solves (52) for `structure` (which must be an rgeso or geso loop; a geso loop has
 // only w_o as variable). Resonances sit at design_frequencies(disturbances, spec).
 // `start` (optional) is tried as an extra starting point. Throws InvalidArgument for a
 // bad spec or options; solver failures are reported in the Result, not thrown.
+// With spec.robust_variation, `certify` certifies a design over the goal's box (required then).
 Result tune(const LoopStructure& structure, const std::vector<Disturbance>& disturbances, const Spec& spec,
-            const std::optional<ObserverDesign>& start, const Options& options = {});
+            const std::optional<ObserverDesign>& start, const Options& options = {}, const Certifier& certify = {});
 
 // A local maximum of 20 log10|G_d^y(jw)|.
 struct GainPeak {
@@ -77,5 +96,7 @@ struct GainPeak {
 // refined by Brent's method on an adaptive grid that resolves the loop's features.
 // The exchange method adds these to the H-inf constraint as tracked peaks.
 std::vector<GainPeak> gdy_peaks_above(const ClosedLoop& loop, double threshold_db);
+// The same for the response of a point-constraint kind (Problem::response_db: G_d^y, S or S - 1/2).
+std::vector<GainPeak> response_peaks_above(const ClosedLoop& loop, ConstraintKind kind, double threshold_db);
 
 }  // namespace rgeso::tuning

@@ -13,8 +13,11 @@
 namespace rgeso {
 namespace {
 
-// The names report.json gives `constraints[].name` (docs/report.md), in this order.
-const char* const kReportNames[] = {"attenuation", "band_low", "band_high", "hinf", "omega_min", "stability"};
+// The names report.json gives `constraints[].name` (docs/report.md), in this order: (52)'s
+// and the goals beyond it.
+const char* const kReportNames[] = {"attenuation",  "band_low",     "band_high",   "hinf",
+                                    "omega_min",    "stability",    "phase_margin", "gain_margin",
+                                    "modulus_margin", "delay_margin", "disk_margin", "robust"};
 
 TEST(ConstraintKind, NamesAreTheReportNamesAndParseBack) {
   std::vector<ConstraintKind> kinds = {
