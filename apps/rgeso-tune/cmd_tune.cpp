@@ -16,32 +16,6 @@
 
 namespace rgeso::app {
 
-// The box of the robust goal (spec.robust_variation): the disturbances' ranges, or +-F.
-std::vector<Disturbance> robust_goal_box(const io::Config& cfg) {
-  const Spec& sp = *cfg.spec;
-  return sp.robust_ranges ? cfg.disturbances : robust::with_variation(cfg.disturbances, *sp.robust_variation);
-}
-
-// The robust goal's certificate: the value-set check over the goal's box (without the
-// certified-variation bisection); the critical member is its worst-case member.
-tuning::Certifier goal_certifier(const io::Config& cfg, const robust::RobustOptions& options) {
-  robust::RobustOptions ro = options;
-  ro.certify_variation = false;
-  const std::vector<Disturbance> box = robust_goal_box(cfg);
-  return [ro, box](const ClosedLoop& loop) {
-    const robust::RobustResult r = robust::check_family(loop, box, ro);
-    tuning::Certificate c;
-    c.certified = r.verdict == robust::Verdict::robustly_stable;
-    c.verdict = robust::to_string(r.verdict);
-    c.critical_frequency = r.critical_frequency;
-    if (r.worst_case) {
-      c.member = r.worst_case->omega;
-      c.member_abscissa = r.worst_case->spectral_abscissa;
-    }
-    return c;
-  };
-}
-
 tuning::Result tune_config(const CommonOptions& o, const io::Config& cfg, tuning::Options& opt,
                            const robust::RobustOptions& robust_options) {
   if (!cfg.spec) throw io::ConfigError("/spec", "tune needs a spec (the constraints of (52))");
@@ -55,7 +29,9 @@ tuning::Result tune_config(const CommonOptions& o, const io::Config& cfg, tuning
   std::optional<ObserverDesign> start;
   if (cfg.design) start = cfg.closed_loop(*cfg.design).design();
   const tuning::Certifier certify =
-      cfg.spec->has_robust_goal() ? goal_certifier(cfg, robust_options) : tuning::Certifier{};
+      cfg.spec->has_robust_goal()
+          ? io::robust_goal_certifier(io::robust_goal_box(*cfg.spec, cfg.disturbances), robust_options)
+          : tuning::Certifier{};
   tuning::Result r = tuning::tune(cfg.loop, cfg.disturbances, *cfg.spec, start, opt, certify);
   if (progress) std::fprintf(stderr, "\rglobal phase done: %d evaluations in %.2f s%40s\n", r.global_evaluations,
                              r.global_seconds, "");
@@ -91,7 +67,7 @@ int run_tune(const CommonOptions& o) {
   if (loop.has_resonance() && a.poles.stable) {
     // With a robust goal the report's check is over the goal's box.
     const std::vector<Disturbance> box =
-        cfg.spec->has_robust_goal() ? robust_goal_box(cfg) : robust_ranges(cfg, rs.variation);
+        cfg.spec->has_robust_goal() ? io::robust_goal_box(*cfg.spec, cfg.disturbances) : robust_ranges(cfg, rs.variation);
     const robust::RobustResult rr = robust::check_family(loop, box, rs.options);
     out.report["robust"] = io::robust_json(rr);
     out.markdown += "\n" + io::robust_markdown(rr, {}, std::nullopt, std::nullopt);

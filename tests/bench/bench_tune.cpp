@@ -6,6 +6,7 @@
 
 #include "vcm_fixture.h"
 
+#include "io/tuning_config.h"
 #include "tuning/compare.h"
 #include "tuning/tune.h"
 
@@ -45,6 +46,30 @@ void BM_TuneVcm(benchmark::State& state) {
   report(state, r);
 }
 BENCHMARK(BM_TuneVcm)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// The spec of configs/vcm_tune_margins.json (full (52) + PM >= 30 deg, |GM| >= 6 dB,
+// modulus margin >= 0.5); Arg 1 adds robust_variation 0.1 (configs/vcm_tune_robust.json)
+// with the certificate of robust-check's default options; tuning.max_iterations 400 as in
+// those configs.
+void BM_TuneVcmGoals(benchmark::State& state) {
+  Spec sp = vcm_spec(true);
+  sp.phase_margin_min_deg = 30;
+  sp.gain_margin_min_db = 6;
+  sp.modulus_margin_min = 0.5;
+  if (state.range(0) != 0) sp.robust_variation = 0.1;
+  const tuning::Certifier certify =
+      sp.has_robust_goal() ? io::robust_goal_certifier(io::robust_goal_box(sp, vcm_disturbances()), {}) : tuning::Certifier{};
+  tuning::Options opt;
+  opt.max_iterations = 400;  // as the shipped configs
+  tuning::Result r;
+  for (auto _ : state) {
+    r = tuning::tune(vcm_structure(), vcm_disturbances(), sp, std::nullopt, opt, certify);
+    keep(r);
+  }
+  report(state, r);
+  state.counters["robust_rounds"] = r.robust_rounds;
+}
+BENCHMARK(BM_TuneVcmGoals)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // The global phase alone (NLopt search + SLSQP polish), no Ipopt: `starts` = 0 is not
 // allowed, so the budget of the local phase is cut to one start without role moves.
