@@ -31,6 +31,7 @@ rgeso_add_test_program(lti
     rgeso_observer
   SOURCES
     lti/discrete_test.cpp
+    lti/disk_margin_test.cpp
     lti/log_grid_test.cpp
     lti/margins_test.cpp
     lti/repeated_roots_test.cpp)
@@ -68,6 +69,7 @@ rgeso_add_test_program(tuning
     tuning/compare_test.cpp
     tuning/constraint_kind_test.cpp
     tuning/geso_tune_test.cpp
+    tuning/goals_test.cpp
     tuning/realisation_test.cpp
     tuning/tune_test.cpp)
 
@@ -111,6 +113,7 @@ rgeso_add_test_program(cli
     cli/margins_cli_test.cpp
     cli/robust_cli_test.cpp
     cli/summary_cli_test.cpp
+    cli/goals_cli_test.cpp
     cli/tune_cli_test.cpp)
 add_dependencies(cli_tests rgeso-tune)
 
