@@ -4,8 +4,10 @@ add_executable(rgeso-tune
   cmd_anf.cpp
   cmd_compare.cpp
   cmd_margins.cpp
+  cmd_merge.cpp
   cmd_robust.cpp
   cmd_schema.cpp
+  cmd_table.cpp
   cmd_tune.cpp
   cmd_validate.cpp
   main.cpp)

@@ -56,7 +56,8 @@ void say(const CommonOptions& o, const std::string& text) {
   (o.json ? std::cerr : std::cout) << text << std::flush;
 }
 
-static void write_atomic(const fs::path& target, const std::string& contents) {
+void write_atomic(const std::string& target_path, const std::string& contents) {
+  const fs::path target(target_path);
   const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);

@@ -53,6 +53,10 @@ std::string report_title(const io::Config& cfg, const CommonOptions& o, const st
 // Human-readable text: stdout without --json, stderr with it; nothing with --quiet.
 void say(const CommonOptions& o, const std::string& text);
 
+// Writes `contents` to `target` through a temporary file in the same directory renamed
+// into place (a reader never sees a half-written file).
+void write_atomic(const std::string& target, const std::string& contents);
+
 // Writes report.json, report.md and the files into the output dir, each through a
 // temporary file renamed into place, then prints the JSON when --json.
 void emit(const CommonOptions& o, const Outputs& out);

@@ -13,6 +13,8 @@ rgeso_add_area(io
     robust_config.cpp
     robust_report.cpp
     svg.cpp
+    table_config.cpp
+    table_report.cpp
     tuning_config.cpp
     tuning_report.cpp
   HEADERS
@@ -27,6 +29,9 @@ rgeso_add_area(io
     robust_config.h
     robust_report.h
     svg.h
+    table_config.h
+    table_report.h
+    table_settings.h
     tuning_config.h
     tuning_report.h
   PUBLIC_LIBS
@@ -34,5 +39,6 @@ rgeso_add_area(io
     rgeso_robust
     rgeso_tuning
     rgeso_estimation
+    rgeso_table
     nlohmann_json::nlohmann_json)
 target_compile_definitions(rgeso_io PRIVATE RGESO_VERSION_STRING="${PROJECT_VERSION}")

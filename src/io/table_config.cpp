@@ -1,0 +1,176 @@
+#include "io/table_config.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <set>
+
+#include "algebra/errors.h"
+#include "io/tuning_config.h"
+#include "robust/robust_check.h"
+
+namespace rgeso::io {
+
+template <>
+const std::vector<table::Mode>& enum_values<table::Mode>() {
+  static const std::vector<table::Mode> v{table::Mode::tune, table::Mode::margins};
+  return v;
+}
+
+std::string config_hash(const json& config) {
+  std::uint64_t h = 14695981039346656037ull;  // FNV-1a offset basis
+  for (const unsigned char c : config.dump()) {
+    h ^= c;
+    h *= 1099511628211ull;  // FNV prime
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+std::vector<double> axis_values(const table::Axis& axis, const std::string& ptr) {
+  const int given = (axis.values ? 1 : 0) + (axis.linspace ? 1 : 0) + (axis.logspace ? 1 : 0);
+  if (given != 1) throw ConfigError(ptr, "needs exactly one of values, linspace, logspace");
+  if (axis.values) {
+    if (axis.values->empty()) throw ConfigError(child_pointer(ptr, "values"), "has no values");
+    return *axis.values;
+  }
+  const bool lin = axis.linspace.has_value();
+  const std::vector<double>& s = lin ? *axis.linspace : *axis.logspace;
+  const std::string p = child_pointer(ptr, lin ? "linspace" : "logspace");
+  if (s.size() != 3) throw ConfigError(p, "must be [a, b, n], got " + std::to_string(s.size()) + " numbers");
+  const double a = s[0], b = s[1], n_real = s[2];
+  if (!(n_real >= 1) || n_real != std::floor(n_real) || n_real > 1e6)
+    throw ConfigError(child_pointer(p, std::size_t{2}), "n must be an integer >= 1, got " + format_value(n_real));
+  const auto n = static_cast<std::size_t>(n_real);
+  if (n > 1 && !(b > a)) throw ConfigError(p, "needs a < b when n > 1, got a = " + format_value(a) + ", b = " + format_value(b));
+  if (!lin && !(a > 0 && b > 0)) throw ConfigError(p, "needs a > 0 and b > 0 (the values, not exponents)");
+  std::vector<double> v(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double t = n == 1 ? 0.0 : static_cast<double>(j) / static_cast<double>(n - 1);
+    v[j] = lin ? a + (b - a) * t : a * std::pow(b / a, t);
+  }
+  if (n > 1) v.back() = b;  // the end exactly as written
+  return v;
+}
+
+namespace {
+
+// The numeric key at pointer `p` of the config (ConfigError at `where` otherwise).
+void check_target(const json& root, const std::string& p, const std::string& where) {
+  if (p.empty() || p[0] != '/') throw ConfigError(where, "must be a JSON pointer starting with /, got \"" + p + "\"");
+  if (p == "/table" || p.rfind("/table/", 0) == 0) throw ConfigError(where, "must not point into the table section");
+  json::json_pointer jp;
+  try {
+    jp = json::json_pointer(p);
+  } catch (const json::exception&) {
+    throw ConfigError(where, "is not a valid JSON pointer: \"" + p + "\"");
+  }
+  if (!root.contains(jp)) throw ConfigError(where, "\"" + p + "\" does not resolve in the config");
+  if (!root.at(jp).is_number()) throw ConfigError(where, "\"" + p + "\" must name a number, it is " + root.at(jp).type_name());
+}
+
+}  // namespace
+
+TablePlan plan_table(const std::string& config_text) { return plan_table(parse_json_strict(config_text)); }
+
+TablePlan plan_table(const json& config) {
+  TablePlan plan;
+  plan.base = config;
+  plan.hash = config_hash(config);
+  if (!config.is_object() || !config.contains("table")) throw ConfigError("/table", "the table command needs a table section");
+  read_fields(config.at("table"), "/table", plan.settings);
+  std::vector<std::vector<double>> axes;
+  std::set<std::string> set_keys;
+  for (std::size_t k = 0; k < plan.settings.axes.size(); ++k) {
+    const table::Axis& a = plan.settings.axes[k];
+    const std::string ptr = child_pointer("/table/axes", k);
+    check_target(config, a.pointer, child_pointer(ptr, "pointer"));
+    if (!set_keys.insert(a.pointer).second) throw ConfigError(child_pointer(ptr, "pointer"), "\"" + a.pointer + "\" is set by an earlier axis or follow key");
+    for (std::size_t f = 0; f < a.follow.size(); ++f) {
+      const std::string fp = child_pointer(child_pointer(child_pointer(ptr, "follow"), f), "pointer");
+      check_target(config, a.follow[f].pointer, fp);
+      if (!set_keys.insert(a.follow[f].pointer).second)
+        throw ConfigError(fp, "\"" + a.follow[f].pointer + "\" is set by an earlier axis or follow key");
+    }
+    std::vector<double> v = axis_values(a, ptr);
+    for (std::size_t j = 1; j < v.size(); ++j)
+      if (!(v[j] > v[j - 1]))
+        throw ConfigError(a.values ? child_pointer(child_pointer(ptr, "values"), j) : ptr,
+                          "values must be strictly increasing, got " + format_value(v[j - 1]) + " then " + format_value(v[j]));
+    axes.push_back(std::move(v));
+    plan.pointers.push_back(a.pointer);
+  }
+  plan.grid = table::Grid(axes);
+  const json& obs = config.value("observer", json::object());
+  const bool geso = obs.is_object() && obs.value("type", std::string("rgeso")) == "geso";
+  const json& dist = config.value("disturbances", json::array());
+  plan.disturbances = geso || !dist.is_array() ? 0 : dist.size();
+  return plan;
+}
+
+json point_config_json(const TablePlan& plan, const std::vector<double>& x) {
+  json c = plan.base;
+  c.erase("table");
+  for (std::size_t k = 0; k < plan.settings.axes.size(); ++k) {
+    const table::Axis& a = plan.settings.axes[k];
+    c[json::json_pointer(a.pointer)] = x[k];
+    for (const table::Follow& f : a.follow) c[json::json_pointer(f.pointer)] = f.factor * x[k];
+  }
+  return c;
+}
+
+std::string point_label(const TablePlan& plan, const std::string& what, const std::vector<double>& x) {
+  std::string s = what + " (";
+  for (std::size_t k = 0; k < x.size(); ++k) s += (k ? ", " : "") + plan.pointers[k] + " = " + format_value(x[k]);
+  return s + ")";
+}
+
+PointConfig parse_point_config(const TablePlan& plan, const std::vector<double>& x, const std::string& label) {
+  try {
+    PointConfig pc{parse_config(point_config_json(plan, x).dump()), {}, {}};
+    pc.tuning = parse_tuning_options(pc.config.tuning);
+    pc.robust = parse_robust_settings(pc.config.robust);
+    if (plan.settings.mode == table::Mode::margins && !pc.config.design)
+      throw ConfigError("/design", "table mode margins analyses the config's design: give one");
+    if (plan.settings.mode == table::Mode::tune && !pc.config.spec)
+      throw ConfigError("/spec", "table mode tune needs a spec (the constraints of (52))");
+    return pc;
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    const std::string rule = what.substr(what.find(": ") + 2);
+    throw ConfigError(e.pointer(), label + ": " + rule);
+  }
+}
+
+std::vector<PointConfig> check_points(const TablePlan& plan) {
+  std::vector<PointConfig> out;
+  out.reserve(plan.grid.size());
+  for (std::size_t i = 0; i < plan.grid.size(); ++i) {
+    const auto x = plan.grid.point(i);
+    out.push_back(parse_point_config(plan, x, point_label(plan, "table point " + std::to_string(i), x)));
+  }
+  if (plan.settings.validate_between)
+    for (const auto& cell : plan.grid.cells()) {
+      const auto x = plan.grid.midpoint(cell);
+      (void)parse_point_config(plan, x, point_label(plan, "midpoint of the cell at point " + std::to_string(plan.grid.index(cell)), x));
+    }
+  return out;
+}
+
+table::PointProblem point_problem(const TablePlan& plan, const PointConfig& pc) {
+  const Config& c = pc.config;
+  table::PointProblem p;
+  p.mode = plan.settings.mode;
+  p.loop = c.loop;
+  p.disturbances = c.disturbances;
+  p.spec = c.spec;
+  p.resonance_omegas = c.resonance_frequencies();
+  if (c.design) p.design = c.closed_loop(*c.design).design();
+  p.tuning = pc.tuning;
+  p.robust_ranges = pc.robust.variation ? robust::with_variation(c.disturbances, *pc.robust.variation) : c.disturbances;
+  p.robust = pc.robust.options;
+  return p;
+}
+
+}  // namespace rgeso::io

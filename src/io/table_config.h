@@ -1,0 +1,73 @@
+// The `table` config section (docs/batch.md): its keys (table::TableSettings, declared
+// once), the axes resolved as JSON pointers on the config text, the grid's point
+// configs (the config with every axis key and every following key set) and the
+// config hash that ties point files, shards and merges to one config. Errors are
+// ConfigError naming the JSON pointer; an invalid point config names the point's
+// index and axis values.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "io/config.h"
+#include "io/robust_config.h"
+#include "io/table_settings.h"
+#include "table/grid.h"
+#include "table/point.h"
+#include "tuning/options.h"
+
+namespace rgeso::io {
+
+// A table to compute: the config as written, its hash, the settings and the grid.
+struct TablePlan {
+  json base;                           // the whole config as written (with its table section)
+  std::string hash;                    // config_hash(base)
+  table::TableSettings settings;
+  table::Grid grid{{{0.0}}};
+  std::vector<std::string> pointers;   // axis k's pointer (its table.csv column)
+  std::size_t disturbances = 0;        // N of the base config (the zeta columns; 0 for geso)
+};
+
+// 16 lower-case hex digits: FNV-1a (64 bit) of the config's canonical JSON text (keys
+// sorted, no whitespace), so reformatting a config keeps its hash and any change of a
+// value changes it.
+std::string config_hash(const json& config);
+
+// The n values of linspace/logspace [a, b, n] (pointer names the key for errors).
+std::vector<double> axis_values(const table::Axis& axis, const std::string& pointer);
+
+// Parses the config text and its table section: every axis has exactly one of values,
+// linspace, logspace with at least one value, strictly increasing; every axis and
+// follow pointer resolves to a number of the config, outside /table, and no key is set
+// twice. Does not check the point configs (check_points does).
+TablePlan plan_table(const std::string& config_text);
+TablePlan plan_table(const json& config);
+
+// The config of the point with axis values x: the config without its table section,
+// every axis key set to its value and every follow key to factor * value.
+json point_config_json(const TablePlan& plan, const std::vector<double>& x);
+
+// "point 3 (/disturbances/0/frequency = 190, /b0 = 22390)".
+std::string point_label(const TablePlan& plan, const std::string& what, const std::vector<double>& x);
+
+// The parsed config of point x with its tuning and robust sections. A config error is
+// rethrown at the same pointer with the label first, e.g. "/disturbances/0/min: table
+// point 3 (/disturbances/0/frequency = 250): must satisfy min <= frequency <= max".
+struct PointConfig {
+  Config config;
+  tuning::Options tuning;
+  RobustSettings robust;
+};
+PointConfig parse_point_config(const TablePlan& plan, const std::vector<double>& x, const std::string& label);
+
+// Every point config of the grid parsed up front (and, with validate_between, every
+// cell midpoint's), before any work: the first invalid one throws as above.
+std::vector<PointConfig> check_points(const TablePlan& plan);
+
+// What the library evaluates for a point: the table's mode, the config's structure,
+// spec and design (margins: analysed; tune: an extra start, the only warm start), the
+// tuning options and the robust family (the disturbances' min/max or robust.variation).
+table::PointProblem point_problem(const TablePlan& plan, const PointConfig& pc);
+
+}  // namespace rgeso::io

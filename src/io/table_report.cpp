@@ -1,0 +1,499 @@
+#include "io/table_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <sstream>
+
+#include "io/format.h"
+#include "io/report.h"
+#include "io/robust_report.h"
+#include "io/svg.h"
+#include "io/tuning_report.h"
+#include "tuning/realisation.h"
+
+namespace rgeso::io {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+json point_key(const TablePlan& plan, std::size_t index, const std::string& status) {
+  const auto x = plan.grid.point(index);
+  json axes = json::array();
+  for (std::size_t k = 0; k < x.size(); ++k) axes.push_back({{"pointer", plan.pointers[k]}, {"value", x[k]}});
+  return json{{"index", index}, {"axes", axes}, {"config_hash", plan.hash}, {"mode", table::to_string(plan.settings.mode)},
+              {"status", status}};
+}
+
+double num(const json& j, const json::json_pointer& p) {
+  return j.contains(p) && j.at(p).is_number() ? j.at(p).get<double>() : kNaN;
+}
+
+// The values of one point that the table lists (NaN when absent).
+struct Row {
+  std::string status = "error";
+  bool has_design = false;
+  double omega_o = kNaN;
+  std::vector<double> zeta_n, zeta_d;
+  double gm = kNaN, pm = kNaN, dm = kNaN, mm = kNaN;
+  std::string robust;  // verdict, "" when not checked
+};
+
+Row row_of(const json& r, std::size_t N) {
+  Row w;
+  w.status = r.at("point").at("status").get<std::string>();
+  w.zeta_n.assign(N, kNaN);
+  w.zeta_d.assign(N, kNaN);
+  if (r.contains("design")) {
+    w.has_design = true;
+    w.omega_o = num(r, "/design/omega_o"_json_pointer);
+    for (std::size_t i = 0; i < N; ++i) {
+      w.zeta_n[i] = num(r, json::json_pointer("/design/zeta_n/" + std::to_string(i)));
+      w.zeta_d[i] = num(r, json::json_pointer("/design/zeta_d/" + std::to_string(i)));
+    }
+    w.gm = num(r, "/margins/gain_margin_db"_json_pointer);
+    w.pm = num(r, "/margins/phase_margin_deg"_json_pointer);
+    w.dm = num(r, "/margins/delay_margin_s"_json_pointer);
+    w.mm = num(r, "/margins/modulus_margin"_json_pointer);
+  }
+  if (r.contains("robust")) w.robust = r["robust"].value("verdict", "");
+  return w;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string csv_or_empty(double x) { return std::isnan(x) ? "" : csv_number(x); }
+
+// Tuned quantities in table order: omega_o, zeta_n_1.., zeta_d_1..
+struct Quantity {
+  std::string name, unit;
+  double Row::*scalar = nullptr;
+  std::vector<double> Row::*list = nullptr;
+  std::size_t i = 0;
+  double of(const Row& r) const { return scalar ? r.*scalar : (r.*list)[i]; }
+};
+
+std::vector<Quantity> quantities(std::size_t N) {
+  std::vector<Quantity> q{{"omega_o", "rad/s", &Row::omega_o, nullptr, 0}};
+  for (std::size_t i = 0; i < N; ++i) q.push_back({"zeta_n_" + std::to_string(i + 1), "rad/s", nullptr, &Row::zeta_n, i});
+  for (std::size_t i = 0; i < N; ++i) q.push_back({"zeta_d_" + std::to_string(i + 1), "rad/s", nullptr, &Row::zeta_d, i});
+  return q;
+}
+
+std::string c_number(double x) {
+  if (std::isnan(x)) return "NAN";
+  char b[40];
+  for (int digits = 15; digits <= 17; ++digits) {  // the shortest text that reads back as x
+    std::snprintf(b, sizeof b, "%.*g", digits, x);
+    if (std::strtod(b, nullptr) == x) break;
+  }
+  return b;
+}
+
+std::string gain_table_h(const TablePlan& plan, const std::string& config_path, const std::vector<Row>& rows) {
+  const std::size_t N = plan.disturbances, P = rows.size(), d = plan.grid.dimensions();
+  std::ostringstream o;
+  o << "/* Gain table of rgeso-tune " << tool_json()["version"].get<std::string>() << " for " << config_path
+    << " (config hash " << plan.hash << ").\n"
+    << " *\n * Axes (breakpoints, strictly increasing; units of the config key):\n";
+  for (std::size_t k = 0; k < d; ++k)
+    o << " *   axis " << k << ": " << plan.pointers[k] << ", " << plan.grid.axes()[k].size()
+      << " breakpoints in rgeso_table_axis" << k << "\n";
+  o << " * Values, one per grid point (RGESO_TABLE_POINTS):\n"
+    << " *   rgeso_table_omega_o     observer bandwidth w_o, rad/s\n";
+  if (N)
+    o << " *   rgeso_table_zeta_n[][i] zeta_n of resonance i of (7), rad/s (not a damping ratio)\n"
+      << " *   rgeso_table_zeta_d[][i] zeta_d of resonance i of (7), rad/s\n";
+  o << " *   rgeso_table_ok          1 when the point met every requirement, 0 otherwise\n"
+    << " * Layout: row-major over the axes, the last axis fastest: the point with breakpoint\n"
+    << " *   numbers (j_0, ..., j_{d-1}) is element ((j_0 n_1 + j_1) n_2 + j_2) ... (n_k: breakpoints\n"
+    << " *   of axis k). A point without a design holds NAN.\n"
+    << " * Interpolation: multilinear between breakpoints inside the grid; outside it each\n"
+    << " *   coordinate is clamped to the nearest end breakpoint.\n */\n"
+    << "#ifndef RGESO_GAIN_TABLE_H\n#define RGESO_GAIN_TABLE_H\n\n#include <math.h>\n\n"
+    << "#define RGESO_TABLE_DIMENSIONS " << d << "\n#define RGESO_TABLE_POINTS " << P << "\n"
+    << "#define RGESO_TABLE_DISTURBANCES " << N << "\n";
+  for (std::size_t k = 0; k < d; ++k) o << "#define RGESO_TABLE_AXIS" << k << "_SIZE " << plan.grid.axes()[k].size() << "\n";
+  o << "\n";
+  auto list = [&](const std::vector<double>& v) {
+    std::string s;
+    for (std::size_t j = 0; j < v.size(); ++j) s += (j ? ", " : "") + c_number(v[j]);
+    return s;
+  };
+  for (std::size_t k = 0; k < d; ++k)
+    o << "static const double rgeso_table_axis" << k << "[" << plan.grid.axes()[k].size() << "] = {"
+      << list(plan.grid.axes()[k]) << "};\n";
+  std::vector<double> w(P);
+  for (std::size_t i = 0; i < P; ++i) w[i] = rows[i].omega_o;
+  o << "static const double rgeso_table_omega_o[" << P << "] = {" << list(w) << "};\n";
+  if (N) {
+    for (const char* which : {"zeta_n", "zeta_d"}) {
+      o << "static const double rgeso_table_" << which << "[" << P << "][" << N << "] = {\n";
+      for (std::size_t i = 0; i < P; ++i)
+        o << "  {" << list(std::string(which) == "zeta_n" ? rows[i].zeta_n : rows[i].zeta_d) << "}" << (i + 1 < P ? "," : "") << "\n";
+      o << "};\n";
+    }
+  }
+  o << "static const unsigned char rgeso_table_ok[" << P << "] = {";
+  for (std::size_t i = 0; i < P; ++i) o << (i ? ", " : "") << (rows[i].status == "ok" ? 1 : 0);
+  o << "};\n\n#endif /* RGESO_GAIN_TABLE_H */\n";
+  return o.str();
+}
+
+// One cell's validation at its midpoint.
+struct CellCheck {
+  std::size_t id = 0;                 // lower-corner point index
+  std::vector<std::size_t> corners;
+  std::vector<double> midpoint;
+  std::string status;                 // ok, unstable, spec_violated, corner_failed
+  std::vector<std::string> basin;     // quantities whose corner values jump basins
+  json report;
+};
+
+CellCheck check_cell(const TablePlan& plan, const std::vector<std::size_t>& cell, const std::vector<Row>& rows) {
+  CellCheck c;
+  c.id = plan.grid.index(cell);
+  c.corners = plan.grid.corners(cell);
+  c.midpoint = plan.grid.midpoint(cell);
+  const std::size_t N = plan.disturbances;
+  json mid = json::array();
+  for (std::size_t k = 0; k < c.midpoint.size(); ++k) mid.push_back({{"pointer", plan.pointers[k]}, {"value", c.midpoint[k]}});
+  c.report = json{{"cell", c.id}, {"corners", c.corners}, {"midpoint", mid}};
+  for (std::size_t i : c.corners)
+    if (!rows[i].has_design) {
+      c.status = "corner_failed";
+      c.report["status"] = c.status;
+      return c;
+    }
+  const auto qs = quantities(N);
+  for (std::size_t q = 1; q < qs.size(); ++q) {
+    std::vector<double> v;
+    for (std::size_t i : c.corners) v.push_back(qs[q].of(rows[i]));
+    if (table::basin_jump(v, plan.settings.basin_ratio)) c.basin.push_back(qs[q].name);
+  }
+  c.report["basin_jump"] = !c.basin.empty();
+  c.report["basin_quantities"] = c.basin;
+  if (!plan.settings.validate_between) {
+    c.status = "not_checked";
+    c.report["status"] = c.status;
+    return c;
+  }
+  // The design firmware would use at the midpoint: each quantity interpolated.
+  std::vector<double> interp(qs.size());
+  for (std::size_t q = 0; q < qs.size(); ++q) {
+    std::vector<double> v(rows.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) v[i] = qs[q].of(rows[i]);
+    // Points outside the cell do not enter the interpolation at its midpoint; NaN there
+    // would still poison the weighted sum only with weight 0, so zero them.
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      if (std::find(c.corners.begin(), c.corners.end(), i) == c.corners.end()) v[i] = 0.0;
+    interp[q] = plan.grid.interpolate(v, c.midpoint);
+  }
+  const PointConfig pc = parse_point_config(plan, c.midpoint, point_label(plan, "midpoint of the cell at point " + std::to_string(c.id), c.midpoint));
+  table::PointProblem p = point_problem(plan, pc);
+  p.mode = table::Mode::margins;
+  ObserverDesign d;
+  d.omega_o = interp[0];
+  for (std::size_t i = 0; i < N; ++i) d.resonances.push_back({p.resonance_omegas.at(i), interp[1 + i], interp[1 + N + i]});
+  p.design = d;
+  const table::PointResult r = table::evaluate_point(p);
+  c.status = r.status == table::PointStatus::ok ? "ok" : table::to_string(r.status);
+  const ClosedLoop& loop = *r.loop;
+  c.report["status"] = c.status;
+  c.report["design"] = design_json(loop);
+  c.report["closed_loop"] = {{"stable", r.analysis->poles.stable}, {"spectral_abscissa", r.analysis->poles.spectral_abscissa}};
+  json m = margins_json(r.analysis->margins);
+  m.erase("gain_crossings");
+  m.erase("phase_crossings");
+  m["modulus_margin"] = number_or_null(1.0 / r.analysis->sensitivity_peak.gain);
+  c.report["margins"] = m;
+  c.report["constraints"] = constraints_json(r.constraints);
+  c.report["spec_met"] = all_satisfied(r.constraints);
+  return c;
+}
+
+// The smallest value of margins.<key> over the checked cells ("abs": of |value|).
+json worst_over(const std::vector<CellCheck>& cells, const std::string& key, bool abs) {
+  json best = nullptr;
+  double bv = std::numeric_limits<double>::infinity();
+  for (const auto& c : cells) {
+    if (!c.report.contains("margins")) continue;
+    const json& v = c.report["margins"][key];
+    if (!v.is_number()) continue;
+    const double x = abs ? std::fabs(v.get<double>()) : v.get<double>();
+    if (x < bv) {
+      bv = x;
+      best = {{"value", v}, {"cell", c.id}};
+    }
+  }
+  return best;
+}
+
+json worst_constraint(const std::vector<CellCheck>& cells) {
+  json best = nullptr;
+  double bv = -std::numeric_limits<double>::infinity();
+  for (const auto& c : cells) {
+    if (!c.report.contains("constraints")) continue;
+    for (const json& k : c.report["constraints"]) {
+      const double v = k.value("violation", 0.0);
+      if (v > bv) {
+        bv = v;
+        best = k;
+        best["cell"] = c.id;
+      }
+    }
+  }
+  return best;
+}
+
+std::string plot_name(const std::string& q, std::size_t axis) { return "table_" + q + "_axis" + std::to_string(axis) + ".svg"; }
+
+// quantity q against axis k: one series per combination of the other axes' breakpoints.
+std::string quantity_plot(const TablePlan& plan, const Quantity& q, std::size_t k, const std::vector<Row>& rows) {
+  std::map<std::vector<std::size_t>, LineSeries> series;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    auto j = plan.grid.multi_index(i);
+    const std::size_t jk = j[k];
+    j[k] = 0;
+    LineSeries& s = series[j];
+    if (s.label.empty()) {
+      std::string label;
+      for (std::size_t a = 0; a < j.size(); ++a)
+        if (a != k) label += (label.empty() ? "" : ", ") + plan.pointers[a] + " = " + format_number(plan.grid.axes()[a][j[a]]);
+      s.label = label.empty() ? q.name : label;
+    }
+    s.x.push_back(plan.grid.axes()[k][jk]);
+    s.y.push_back(q.of(rows[i]));
+  }
+  std::vector<LineSeries> list;
+  for (auto& [key, s] : series) list.push_back(s);
+  PlotAxes ax;
+  ax.title = q.name + " against " + plan.pointers[k];
+  ax.xlabel = plan.pointers[k];
+  ax.ylabel = q.name + " (" + q.unit + ")";
+  return svg_lines(ax, list);
+}
+
+}  // namespace
+
+json point_report(const TablePlan& plan, std::size_t index, const std::string& config_path, const PointConfig& pc,
+                  const table::PointResult& r) {
+  const std::string command = table::to_string(plan.settings.mode);
+  json rep;
+  if (r.loop && r.analysis) {
+    rep = analysis_report(command, config_path, *r.loop, *r.analysis, r.constraints);
+    if (r.tuning) rep["realisation"] = realisation_json(rgeso_realisation(*r.loop));
+  } else {
+    rep = report_header(command, config_path);
+  }
+  if (r.tuning) rep["tuning"] = tuning_json(*r.tuning, pc.tuning);
+  if (r.robust) rep["robust"] = robust_json(*r.robust);
+  rep["point"] = point_key(plan, index, table::to_string(r.status));
+  return rep;
+}
+
+json point_error_report(const TablePlan& plan, std::size_t index, const std::string& config_path, const std::string& message) {
+  json rep = report_header(table::to_string(plan.settings.mode), config_path);
+  rep["point"] = point_key(plan, index, "error");
+  rep["point"]["error"] = message;
+  return rep;
+}
+
+bool is_point_of(const json& j, const TablePlan& plan, std::size_t index) {
+  if (!j.is_object() || !j.contains("point") || !j["point"].is_object()) return false;
+  const json& p = j["point"];
+  if (p.value("config_hash", "") != plan.hash || !p.contains("index") || !p["index"].is_number_unsigned() ||
+      p["index"].get<std::size_t>() != index || !p.contains("status") || !p["status"].is_string())
+    return false;
+  return p.value("axes", json()) == point_key(plan, index, "").at("axes");
+}
+
+json shard_manifest(const TablePlan& plan, const std::string& config_path, int k, int n) {
+  return json{{"tool", tool_json()},
+              {"config", config_path},
+              {"config_hash", plan.hash},
+              {"shard", {{"k", k}, {"n", n}}},
+              {"points", plan.grid.size()},
+              {"indices", table::shard_indices(plan.grid.size(), k, n)},
+              {"config_json", plan.base}};
+}
+
+TableOutputs table_outputs(const TablePlan& plan, const std::string& config_path, const std::vector<json>& points) {
+  TableOutputs t;
+  const std::size_t N = plan.disturbances, P = plan.grid.size(), d = plan.grid.dimensions();
+  std::vector<Row> rows;
+  for (std::size_t i = 0; i < P; ++i) {
+    rows.push_back(row_of(points.at(i), N));
+    const std::string& s = rows.back().status;
+    if (s == "error" || s == "failed") t.errors.push_back(i);
+    else if (s != "ok") t.not_ok.push_back(i);
+  }
+  const auto qs = quantities(N);
+
+  // table.csv
+  std::ostringstream csv;
+  csv << "index";
+  for (const auto& p : plan.pointers) csv << "," << csv_field(p);
+  csv << ",status";
+  for (const auto& q : qs) csv << "," << q.name;
+  csv << ",gain_margin_db,phase_margin_deg,delay_margin_s,modulus_margin,robust_verdict\n";
+  for (std::size_t i = 0; i < P; ++i) {
+    const Row& r = rows[i];
+    csv << i;
+    for (double x : plan.grid.point(i)) csv << "," << csv_number(x);
+    csv << "," << r.status;
+    for (const auto& q : qs) csv << "," << csv_or_empty(q.of(r));
+    csv << "," << csv_or_empty(r.gm) << "," << csv_or_empty(r.pm) << "," << csv_or_empty(r.dm) << "," << csv_or_empty(r.mm)
+        << "," << r.robust << "\n";
+  }
+  t.files["table.csv"] = csv.str();
+
+  // Cells.
+  std::vector<CellCheck> cells;
+  for (const auto& cell : plan.grid.cells()) {
+    cells.push_back(check_cell(plan, cell, rows));
+    const CellCheck& c = cells.back();
+    if (c.status != "ok" && c.status != "not_checked") t.cell_violations.push_back(c.id);
+    if (!c.basin.empty()) t.basin_jumps.push_back(c.id);
+  }
+
+  // table.json
+  json axes = json::array();
+  for (std::size_t k = 0; k < d; ++k) {
+    json f = json::array();
+    for (const auto& x : plan.settings.axes[k].follow) f.push_back({{"pointer", x.pointer}, {"factor", x.factor}});
+    axes.push_back({{"pointer", plan.pointers[k]}, {"values", plan.grid.axes()[k]}, {"follow", f}});
+  }
+  json pts = json::array();
+  for (std::size_t i = 0; i < P; ++i) {
+    const Row& r = rows[i];
+    json p = points[i]["point"];
+    p.erase("config_hash");
+    p.erase("mode");
+    if (r.has_design) {
+      p["design"] = {{"omega_o", number_or_null(r.omega_o)}, {"zeta_n", points[i]["design"]["zeta_n"]},
+                     {"zeta_d", points[i]["design"]["zeta_d"]}, {"observer_gains", points[i]["design"]["observer_gains"]},
+                     {"controller_gains", points[i]["design"]["controller_gains"]}};
+      p["margins"] = {{"gain_margin_db", number_or_null(r.gm)}, {"phase_margin_deg", number_or_null(r.pm)},
+                      {"delay_margin_s", number_or_null(r.dm)}, {"modulus_margin", number_or_null(r.mm)}};
+      p["spec_met"] = points[i].value("spec_met", true);
+    }
+    if (!r.robust.empty()) p["robust_verdict"] = r.robust;
+    pts.push_back(p);
+  }
+  json cj = json::array();
+  for (const auto& c : cells) cj.push_back(c.report);
+  json validation = {{"validate_between", plan.settings.validate_between},
+                     {"basin_ratio", plan.settings.basin_ratio},
+                     {"cells", cells.size()},
+                     {"violations", t.cell_violations},
+                     {"basin_jumps", t.basin_jumps},
+                     {"worst", {{"gain_margin_db", worst_over(cells, "gain_margin_db", true)},
+                                {"phase_margin_deg", worst_over(cells, "phase_margin_deg", false)},
+                                {"delay_margin_s", worst_over(cells, "delay_margin_s", false)},
+                                {"modulus_margin", worst_over(cells, "modulus_margin", false)},
+                                {"constraint", worst_constraint(cells)}}}};
+  t.summary = {{"config_hash", plan.hash},
+               {"mode", table::to_string(plan.settings.mode)},
+               {"points", P},
+               {"errors", t.errors},
+               {"not_ok", t.not_ok},
+               {"cell_violations", t.cell_violations},
+               {"basin_jumps", t.basin_jumps},
+               {"worst", validation["worst"]},
+               {"ok", t.ok()}};
+  json tj = {{"tool", tool_json()}, {"command", "table"}, {"config", config_path}, {"config_hash", plan.hash},
+             {"mode", table::to_string(plan.settings.mode)}, {"axes", axes}, {"points", pts}, {"validation", validation},
+             {"cells", cj}, {"ok", t.ok()}};
+  t.files["table.json"] = tj.dump(2) + "\n";
+  t.files["gain_table.h"] = gain_table_h(plan, config_path, rows);
+
+  // table.md and its plots.
+  std::ostringstream md;
+  const std::string name = plan.base.value("name", config_path);
+  md << "# " << name << ": gain table\n\n"
+     << "Config `" << config_path << "` (hash `" << plan.hash << "`), mode " << table::to_string(plan.settings.mode) << ", "
+     << P << " points over " << d << " axes (row-major, last axis fastest).\n\n"
+     << "| index";
+  for (const auto& p : plan.pointers) md << " | " << p;
+  md << " | status";
+  for (const auto& q : qs) md << " | " << q.name;
+  md << " | GM (dB) | PM (deg) | modulus margin | robust |\n|---";
+  for (std::size_t k = 0; k < d + qs.size() + 5; ++k) md << "|---";
+  md << "|\n";
+  for (std::size_t i = 0; i < P; ++i) {
+    const Row& r = rows[i];
+    md << "| " << i;
+    for (double x : plan.grid.point(i)) md << " | " << format_number(x);
+    md << " | " << (r.status == "ok" ? "ok" : "**" + r.status + "**");
+    for (const auto& q : qs) md << " | " << format_number(q.of(r), "%.5g");
+    md << " | " << format_number(r.gm, "%.2f") << " | " << format_number(r.pm, "%.2f") << " | " << format_number(r.mm, "%.3f")
+       << " | " << (r.robust.empty() ? "-" : r.robust) << " |\n";
+  }
+  md << "\n## Between breakpoints\n\n";
+  if (cells.empty()) {
+    md << "The grid has a single point: no cells.\n";
+  } else {
+    md << cells.size() << " cells; " << (plan.settings.validate_between ? "the multilinearly interpolated design analysed at each midpoint" : "midpoints not analysed (validate_between false)") << ".\n\n"
+       << "| cell | midpoint | status | GM (dB) | PM (deg) | modulus margin | basin jump |\n|---|---|---|---|---|---|---|\n";
+    for (const auto& c : cells) {
+      std::string mid;
+      for (std::size_t k = 0; k < d; ++k) mid += (k ? ", " : "") + format_number(c.midpoint[k]);
+      auto mg = [&](const char* key, const char* fmt) {
+        if (!c.report.contains("margins") || !c.report["margins"][key].is_number()) return std::string("-");
+        return format_number(c.report["margins"][key].get<double>(), fmt);
+      };
+      std::string basin;
+      for (const auto& b : c.basin) basin += (basin.empty() ? "" : ", ") + b;
+      md << "| " << c.id << " | " << mid << " | " << (c.status == "ok" ? "ok" : "**" + c.status + "**") << " | " << mg("gain_margin_db", "%.2f")
+         << " | " << mg("phase_margin_deg", "%.2f") << " | " << mg("modulus_margin", "%.3f") << " | " << (basin.empty() ? "" : "**" + basin + "**") << " |\n";
+    }
+    md << "\nCells are named by their lower corner's point index. A basin jump: some zeta over the cell's corners spans more than a factor "
+       << format_number(plan.settings.basin_ratio) << ".\n";
+  }
+  md << "\n## Plots\n\n";
+  for (const auto& q : qs)
+    for (std::size_t k = 0; k < d; ++k) {
+      const std::string f = plot_name(q.name, k);
+      t.files[f] = quantity_plot(plan, q, k, rows);
+      md << "![" << q.name << " against " << plan.pointers[k] << "](" << f << ")\n";
+    }
+  t.files["table.md"] = md.str();
+  return t;
+}
+
+std::string table_summary(const TableOutputs& t) {
+  std::ostringstream o;
+  const std::size_t P = t.summary.value("points", std::size_t{0});
+  o << "table: " << P << " points, " << P - t.errors.size() - t.not_ok.size() << " ok";
+  auto list = [&](const char* what, const std::vector<std::size_t>& v) {
+    if (v.empty()) return;
+    o << "; " << what << ":";
+    for (std::size_t i : v) o << " " << i;
+  };
+  list("failed", t.errors);
+  list("requirements missed at points", t.not_ok);
+  list("cells violating between breakpoints", t.cell_violations);
+  list("cells with a basin jump", t.basin_jumps);
+  o << "\n";
+  const json& w = t.summary["worst"];
+  auto worst = [&](const char* key, const char* label, const char* fmt) {
+    if (w[key].is_object() && w[key]["value"].is_number())
+      o << "  worst " << label << " between breakpoints: " << format_number(w[key]["value"].get<double>(), fmt) << " (cell "
+        << w[key]["cell"].get<std::size_t>() << ")\n";
+  };
+  worst("phase_margin_deg", "phase margin (deg)", "%.2f");
+  worst("gain_margin_db", "gain margin (dB)", "%.2f");
+  worst("modulus_margin", "modulus margin", "%.3f");
+  return o.str();
+}
+
+}  // namespace rgeso::io
