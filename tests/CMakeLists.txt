@@ -73,6 +73,15 @@ rgeso_add_test_program(estimation
     estimation/monte_carlo_test.cpp
     estimation/requirement_test.cpp)
 
+# table_tests also links io: the table's axes are resolved on the config's JSON there
+# (io/table_config.*), next to the grid of src/table.
+rgeso_add_test_program(table
+  LIBS
+    rgeso_io
+  SOURCES
+    table/grid_test.cpp
+    table/table_config_test.cpp)
+
 rgeso_add_test_program(io
   LIBS
     rgeso_io
@@ -94,6 +103,7 @@ rgeso_add_test_program(cli
     cli/margins_cli_test.cpp
     cli/robust_cli_test.cpp
     cli/summary_cli_test.cpp
+    cli/table_cli_test.cpp
     cli/tune_cli_test.cpp)
 add_dependencies(cli_tests rgeso-tune)
 
