@@ -46,8 +46,8 @@ int run_merge(const MergeArgs& a) {
     const io::json m = read_manifest(a.dirs[d]);
     if (m["config_hash"] != hash)
       throw BadTableDirectory("'" + a.dirs[d] + "' is a shard of another config (hash " + m["config_hash"].get<std::string>() +
-                                    ", config " + m["config"].dump() + ") than '" + a.dirs[0] + "' (hash " + hash +
-                                    ", config " + first["config"].dump() + "): shards of different configs");
+                              ", config " + m["config"].dump() + ") than '" + a.dirs[0] + "' (hash " + hash +
+                              ", config " + first["config"].dump() + "): shards of different configs");
   }
   const io::TablePlan plan = io::plan_table(first["config_json"]);
   if (plan.hash != hash) throw BadTableDirectory("'" + a.dirs[0] + "/shard.json': its config does not have its hash " + hash);

@@ -27,9 +27,9 @@
 #include "io/report.h"
 #include "io/table_config.h"
 #include "io/table_report.h"
-#include "table_points.h"
 #include "table/grid.h"
 #include "table/point.h"
+#include "table_points.h"
 
 namespace rgeso::app {
 
@@ -194,8 +194,9 @@ int run_table(const CommonOptions& o, const TableFlags& f) {
   const std::size_t resumed = mine.size() - todo.size();
 
   Progress progress(!o.quiet && ::isatty(STDERR_FILENO), todo.size(), resumed);
-  run_workers(todo, f.jobs,
-              [&](std::size_t i) { return compute_point(plan, configs, o.config_path, dir, i, f.jobs > 1); }, progress);
+  run_workers(
+      todo, f.jobs,
+      [&](std::size_t i) { return compute_point(plan, configs, o.config_path, dir, i, f.jobs > 1); }, progress);
   progress.finish();
 
   Outputs out;
@@ -219,8 +220,7 @@ int run_table(const CommonOptions& o, const TableFlags& f) {
     if (s == "error" || s == "failed") errors.push_back(i);
     else if (s != "ok") not_ok.push_back(i);
   }
-  out.report["shard"] = {{"k", k}, {"n", n}, {"config_hash", plan.hash}, {"points", mine.size()}, {"computed", todo.size()},
-                         {"resumed", resumed}, {"errors", errors}, {"not_ok", not_ok}};
+  out.report["shard"] = {{"k", k}, {"n", n}, {"config_hash", plan.hash}, {"points", mine.size()}, {"computed", todo.size()}, {"resumed", resumed}, {"errors", errors}, {"not_ok", not_ok}};
   say(o, "table shard " + std::to_string(k) + "/" + std::to_string(n) + ": " + std::to_string(mine.size()) + " points (" +
              std::to_string(resumed) + " resumed), " + std::to_string(errors.size()) + " failed, " +
              std::to_string(not_ok.size()) + " missing requirements; join the shards with rgeso-tune merge\n");
@@ -254,7 +254,7 @@ std::vector<io::json> collect_table_points(const io::TablePlan& plan, const std:
       const std::size_t i = std::stoull(stem);
       if (i >= plan.grid.size())
         throw BadTableDirectory("'" + e.path().string() + "' is foreign: index " + stem + " is outside the table's " +
-                                      std::to_string(plan.grid.size()) + " points");
+                                std::to_string(plan.grid.size()) + " points");
       io::json j;
       try {
         j = io::json::parse(std::ifstream(e.path()));

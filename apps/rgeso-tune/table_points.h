@@ -2,8 +2,8 @@
 // table read back from its output directories.
 #pragma once
 
-#include <stdexcept>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 

@@ -21,12 +21,12 @@ namespace rgeso::io {
 
 // A table to compute: the config as written, its hash, the settings and the grid.
 struct TablePlan {
-  json base;                           // the whole config as written (with its table section)
-  std::string hash;                    // config_hash(base)
+  json base;         // the whole config as written (with its table section)
+  std::string hash;  // config_hash(base)
   table::TableSettings settings;
   table::Grid grid{{{0.0}}};
-  std::vector<std::string> pointers;   // axis k's pointer (its table.csv column)
-  std::size_t disturbances = 0;        // N of the base config (the zeta columns; 0 for geso)
+  std::vector<std::string> pointers;  // axis k's pointer (its table.csv column)
+  std::size_t disturbances = 0;       // N of the base config (the zeta columns; 0 for geso)
 };
 
 // 16 lower-case hex digits: FNV-1a (64 bit) of the config's canonical JSON text (keys

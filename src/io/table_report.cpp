@@ -24,8 +24,7 @@ json point_key(const TablePlan& plan, std::size_t index, const std::string& stat
   const auto x = plan.grid.point(index);
   json axes = json::array();
   for (std::size_t k = 0; k < x.size(); ++k) axes.push_back({{"pointer", plan.pointers[k]}, {"value", x[k]}});
-  return json{{"index", index}, {"axes", axes}, {"config_hash", plan.hash}, {"mode", table::to_string(plan.settings.mode)},
-              {"status", status}};
+  return json{{"index", index}, {"axes", axes}, {"config_hash", plan.hash}, {"mode", table::to_string(plan.settings.mode)}, {"status", status}};
 }
 
 double num(const json& j, const json::json_pointer& p) {
@@ -150,11 +149,11 @@ std::string gain_table_h(const TablePlan& plan, const std::string& config_path, 
 
 // One cell's validation at its midpoint.
 struct CellCheck {
-  std::size_t id = 0;                 // lower-corner point index
+  std::size_t id = 0;  // lower-corner point index
   std::vector<std::size_t> corners;
   std::vector<double> midpoint;
-  std::string status;                 // ok, unstable, spec_violated, corner_failed
-  std::vector<std::string> basin;     // quantities whose corner values jump basins
+  std::string status;              // ok, unstable, spec_violated, corner_failed
+  std::vector<std::string> basin;  // quantities whose corner values jump basins
   json report;
 };
 
@@ -220,12 +219,14 @@ CellCheck check_cell(const TablePlan& plan, const std::vector<std::size_t>& cell
   return c;
 }
 
-// The smallest value of margins.<key> over the checked cells ("abs": of |value|).
+// The smallest value of margins.<key> over the checked cells with a stable midpoint
+// ("abs": of |value|).
 json worst_over(const std::vector<CellCheck>& cells, const std::string& key, bool abs) {
   json best = nullptr;
   double bv = std::numeric_limits<double>::infinity();
   for (const auto& c : cells) {
-    if (!c.report.contains("margins")) continue;
+    // Margins of an unstable loop mean nothing: only stable midpoints count.
+    if (!c.report.contains("margins") || !c.report["closed_loop"]["stable"].get<bool>()) continue;
     const json& v = c.report["margins"][key];
     if (!v.is_number()) continue;
     const double x = abs ? std::fabs(v.get<double>()) : v.get<double>();
@@ -379,11 +380,8 @@ TableOutputs table_outputs(const TablePlan& plan, const std::string& config_path
     p.erase("config_hash");
     p.erase("mode");
     if (r.has_design) {
-      p["design"] = {{"omega_o", number_or_null(r.omega_o)}, {"zeta_n", points[i]["design"]["zeta_n"]},
-                     {"zeta_d", points[i]["design"]["zeta_d"]}, {"observer_gains", points[i]["design"]["observer_gains"]},
-                     {"controller_gains", points[i]["design"]["controller_gains"]}};
-      p["margins"] = {{"gain_margin_db", number_or_null(r.gm)}, {"phase_margin_deg", number_or_null(r.pm)},
-                      {"delay_margin_s", number_or_null(r.dm)}, {"modulus_margin", number_or_null(r.mm)}};
+      p["design"] = {{"omega_o", number_or_null(r.omega_o)}, {"zeta_n", points[i]["design"]["zeta_n"]}, {"zeta_d", points[i]["design"]["zeta_d"]}, {"observer_gains", points[i]["design"]["observer_gains"]}, {"controller_gains", points[i]["design"]["controller_gains"]}};
+      p["margins"] = {{"gain_margin_db", number_or_null(r.gm)}, {"phase_margin_deg", number_or_null(r.pm)}, {"delay_margin_s", number_or_null(r.dm)}, {"modulus_margin", number_or_null(r.mm)}};
       p["spec_met"] = points[i].value("spec_met", true);
     }
     if (!r.robust.empty()) p["robust_verdict"] = r.robust;
@@ -396,11 +394,7 @@ TableOutputs table_outputs(const TablePlan& plan, const std::string& config_path
                      {"cells", cells.size()},
                      {"violations", t.cell_violations},
                      {"basin_jumps", t.basin_jumps},
-                     {"worst", {{"gain_margin_db", worst_over(cells, "gain_margin_db", true)},
-                                {"phase_margin_deg", worst_over(cells, "phase_margin_deg", false)},
-                                {"delay_margin_s", worst_over(cells, "delay_margin_s", false)},
-                                {"modulus_margin", worst_over(cells, "modulus_margin", false)},
-                                {"constraint", worst_constraint(cells)}}}};
+                     {"worst", {{"gain_margin_db", worst_over(cells, "gain_margin_db", true)}, {"phase_margin_deg", worst_over(cells, "phase_margin_deg", false)}, {"delay_margin_s", worst_over(cells, "delay_margin_s", false)}, {"modulus_margin", worst_over(cells, "modulus_margin", false)}, {"constraint", worst_constraint(cells)}}}};
   t.summary = {{"config_hash", plan.hash},
                {"mode", table::to_string(plan.settings.mode)},
                {"points", P},
@@ -410,9 +404,7 @@ TableOutputs table_outputs(const TablePlan& plan, const std::string& config_path
                {"basin_jumps", t.basin_jumps},
                {"worst", validation["worst"]},
                {"ok", t.ok()}};
-  json tj = {{"tool", tool_json()}, {"command", "table"}, {"config", config_path}, {"config_hash", plan.hash},
-             {"mode", table::to_string(plan.settings.mode)}, {"axes", axes}, {"points", pts}, {"validation", validation},
-             {"cells", cj}, {"ok", t.ok()}};
+  json tj = {{"tool", tool_json()}, {"command", "table"}, {"config", config_path}, {"config_hash", plan.hash}, {"mode", table::to_string(plan.settings.mode)}, {"axes", axes}, {"points", pts}, {"validation", validation}, {"cells", cj}, {"ok", t.ok()}};
   t.files["table.json"] = tj.dump(2) + "\n";
   t.files["gain_table.h"] = gain_table_h(plan, config_path, rows);
 

@@ -36,11 +36,11 @@ struct Follow {
 
 // One axis: exactly one of values, linspace, logspace.
 struct Axis {
-  std::string pointer;                     // JSON pointer of a numeric key of the config
+  std::string pointer;                          // JSON pointer of a numeric key of the config
   std::optional<std::vector<double>> values;    // the breakpoints, strictly increasing
   std::optional<std::vector<double>> linspace;  // [a, b, n]: n evenly spaced values from a to b
   std::optional<std::vector<double>> logspace;  // [a, b, n]: n values from a to b evenly spaced in log
-  std::vector<Follow> follow;              // keys set from this axis' value
+  std::vector<Follow> follow;                   // keys set from this axis' value
 
   template <class Archive>
   void visit(Archive& a) {
@@ -49,8 +49,10 @@ struct Axis {
     a("values", values, "the breakpoints, strictly increasing (or linspace, logspace)", "", any_value());
     a("linspace", linspace, "[a, b, n]: n >= 1 evenly spaced values from a to b (a < b when n > 1)", "",
       any_value());
-    a("logspace", logspace, "[a, b, n]: n >= 1 values from a to b (0 < a < b when n > 1; the values, not exponents), "
-      "evenly spaced in log", "", any_value());
+    a("logspace", logspace,
+      "[a, b, n]: n >= 1 values from a to b (0 < a < b when n > 1; the values, not exponents), "
+      "evenly spaced in log",
+      "", any_value());
     a.list("follow", follow, "keys set to factor * the axis value at every point");
   }
 };

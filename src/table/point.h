@@ -25,9 +25,9 @@ struct PointProblem {
   Mode mode = Mode::tune;
   LoopStructure loop;
   std::vector<Disturbance> disturbances;
-  std::optional<Spec> spec;                // required for tune
-  std::vector<double> resonance_omegas;    // where the resonances of `design` sit
-  std::optional<ObserverDesign> design;    // margins: the design analysed; tune: an extra start
+  std::optional<Spec> spec;              // required for tune
+  std::vector<double> resonance_omegas;  // where the resonances of `design` sit
+  std::optional<ObserverDesign> design;  // margins: the design analysed; tune: an extra start
   tuning::Options tuning;
   std::vector<Disturbance> robust_ranges;  // the family of the robust check
   robust::RobustOptions robust;
@@ -47,8 +47,8 @@ std::string to_string(PointStatus s);
 
 struct PointResult {
   Mode mode = Mode::tune;
-  std::optional<tuning::Result> tuning;     // tune mode
-  std::optional<ClosedLoop> loop;           // the design's closed loop (absent when failed)
+  std::optional<tuning::Result> tuning;  // tune mode
+  std::optional<ClosedLoop> loop;        // the design's closed loop (absent when failed)
   std::optional<LoopAnalysis> analysis;
   std::vector<ConstraintValue> constraints;
   std::optional<robust::RobustResult> robust;  // tune mode, stable loop with resonances

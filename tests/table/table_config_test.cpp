@@ -41,10 +41,7 @@ std::pair<std::string, std::string> error_of(const json& config) {
 }
 
 TEST(TablePointers, ResolveAndSetAxisAndFollowKeys) {
-  const json c = vcm_with({{"axes", {{{"pointer", "/disturbances/1/frequency"}, {"values", {380, 420}},
-                                      {"follow", {{{"pointer", "/disturbances/1/min"}, {"factor", 0.95}},
-                                                  {{"pointer", "/disturbances/1/max"}, {"factor", 1.05}}}}},
-                                     {{"pointer", "/controller/gains/1"}, {"linspace", {4000, 5000, 3}}}}},
+  const json c = vcm_with({{"axes", {{{"pointer", "/disturbances/1/frequency"}, {"values", {380, 420}}, {"follow", {{{"pointer", "/disturbances/1/min"}, {"factor", 0.95}}, {{"pointer", "/disturbances/1/max"}, {"factor", 1.05}}}}}, {{"pointer", "/controller/gains/1"}, {"linspace", {4000, 5000, 3}}}}},
                            {"mode", "margins"}});
   const TablePlan plan = plan_table(c);
   ASSERT_EQ(plan.grid.size(), 6u);
@@ -76,8 +73,7 @@ TEST(TablePointers, BadPointersNameTheKey) {
     EXPECT_EQ(where, "/table/axes/0/pointer") << ptr << ": " << what;
   }
   // A key set twice (by an axis and a follow entry).
-  json t = {{"axes", {{{"pointer", "/b0"}, {"values", {1, 2}}},
-                      {{"pointer", "/plant/den/1"}, {"values", {1, 2}}, {"follow", {{{"pointer", "/b0"}}}}}}}};
+  json t = {{"axes", {{{"pointer", "/b0"}, {"values", {1, 2}}}, {{"pointer", "/plant/den/1"}, {"values", {1, 2}}, {"follow", {{{"pointer", "/b0"}}}}}}}};
   EXPECT_EQ(error_of(vcm_with(t)).first, "/table/axes/1/follow/0/pointer");
   EXPECT_EQ(error_of(vcm_with({{"axes", json::array()}})).first, "/table/axes");
   EXPECT_EQ(error_of(json::parse(slurp(std::string(RGESO_SOURCE_DIR) + "/configs/vcm_paper.json"))).first, "/table");
