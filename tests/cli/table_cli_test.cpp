@@ -123,8 +123,11 @@ TEST(TableCli, ResumeAfterAKilledRunRecomputesOnlyWhatIsMissingOrUntrusted) {
   const std::string cfg = margins_table("resume", 40, 5);  // 200 points of a few ms each
   const std::string full = temp_dir("resume_full"), dir = temp_dir("resume");
   ASSERT_LE(run_cli("table " + cfg + " -o " + full + " --quiet").code, 1);
-  // Killed (SIGKILL) part-way: only complete point files are left.
-  (void)std::system(("timeout -s KILL 0.5 '" + std::string(RGESO_CLI) + "' table " + cfg + " -o " + dir + " --quiet > /dev/null 2>&1").c_str());
+  // Killed (SIGKILL) part-way, once 20 point files exist: only complete files are left.
+  const std::string kill = "'" + std::string(RGESO_CLI) + "' table " + cfg + " -o " + dir + " --quiet > /dev/null 2>&1 & pid=$!; " +
+                           "for i in $(seq 1 2000); do [ $(ls " + dir + "/points 2>/dev/null | wc -l) -ge 20 ] && break; sleep 0.01; done; " +
+                           "kill -9 $pid 2> /dev/null; wait $pid 2> /dev/null; true";
+  (void)std::system(kill.c_str());
   std::size_t left = 0;
   if (fs::exists(dir + "/points"))
     for (const auto& e : fs::directory_iterator(dir + "/points")) left += e.path().filename().string()[0] != '.';
