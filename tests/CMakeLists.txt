@@ -89,6 +89,14 @@ rgeso_add_test_program(dob
     dob/dc_motor_test.cpp
     dob/design_test.cpp
     dob/robustness_test.cpp)
+# table_tests also links io: the table's axes are resolved on the config's JSON there
+# (io/table_config.*), next to the grid of src/table.
+rgeso_add_test_program(table
+  LIBS
+    rgeso_io
+  SOURCES
+    table/grid_test.cpp
+    table/table_config_test.cpp)
 
 rgeso_add_test_program(io
   LIBS
@@ -114,6 +122,7 @@ rgeso_add_test_program(cli
     cli/robust_cli_test.cpp
     cli/summary_cli_test.cpp
     cli/goals_cli_test.cpp
+    cli/table_cli_test.cpp
     cli/tune_cli_test.cpp)
 add_dependencies(cli_tests rgeso-tune)
 
@@ -144,6 +153,7 @@ if(RGESO_BUILD_BENCHMARKS)
   rgeso_add_benchmark(bench_bsf rgeso_bsf)
   rgeso_add_benchmark(bench_margins rgeso_observer)
   rgeso_add_benchmark(bench_robust rgeso_io)
+  rgeso_add_benchmark(bench_table rgeso_io)
   rgeso_add_benchmark(bench_tune rgeso_io)
   rgeso_add_benchmark(count_margins rgeso_io)
 endif()

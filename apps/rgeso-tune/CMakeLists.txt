@@ -6,8 +6,10 @@ add_executable(rgeso-tune
   cmd_compare.cpp
   cmd_dob.cpp
   cmd_margins.cpp
+  cmd_merge.cpp
   cmd_robust.cpp
   cmd_schema.cpp
+  cmd_table.cpp
   cmd_tune.cpp
   cmd_validate.cpp
   main.cpp)

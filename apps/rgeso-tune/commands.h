@@ -41,6 +41,8 @@ void add_common_options(CLI::App* sub, CommonOptions& o);
   X(anf)                  \
   X(dob)                  \
   X(bsf)                  \
+  X(table)                \
+  X(merge)                \
   X(schema)
 
 #define RGESO_DECLARE_COMMAND(name) Command name##_command();
