@@ -1,9 +1,10 @@
 # Dependency direction (docs/architecture.md): arrows point down only.
-#   io -> {tuning, robust} -> observer -> lti -> algebra;  estimation -> (Eigen only)
+#   io -> {tuning, robust, implementation} -> observer -> lti -> algebra;  estimation -> (Eigen only)
 add_subdirectory(algebra)
 add_subdirectory(lti)
 add_subdirectory(observer)
 add_subdirectory(robust)
 add_subdirectory(tuning)
+add_subdirectory(implementation)
 add_subdirectory(estimation)
 add_subdirectory(io)

@@ -65,6 +65,13 @@ rgeso_add_test_program(tuning
     tuning/realisation_test.cpp
     tuning/tune_test.cpp)
 
+rgeso_add_test_program(implementation
+  LIBS
+    rgeso_implementation
+  SOURCES
+    implementation/controller_test.cpp
+    implementation/sampled_data_test.cpp)
+
 rgeso_add_test_program(estimation
   LIBS
     rgeso_estimation

@@ -158,4 +158,44 @@ DiscreteTransferFunction tustin(const Polynomial& num, const Polynomial& den, do
   return out;
 }
 
+DiscreteStateSpace tustin(const StateSpace& sys, double sample_time, double prewarp_frequency) {
+  const double c = tustin_constant(sample_time, prewarp_frequency);
+  const Eigen::Index n = sys.A.rows();
+  DiscreteStateSpace d;
+  d.sample_time = sample_time;
+  if (n == 0) {
+    d.A = sys.A;
+    d.B = sys.B;
+    d.C = sys.C;
+    d.D = sys.D;
+    return d;
+  }
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(I - sys.A / c);
+  const double rcond = lu.rcond();
+  if (!(rcond > 1e-14))
+    throw NumericalError("Tustin map: I - A / c is singular (a pole at s = c = " + format_value(c) + ")");
+  const Eigen::MatrixXd M = lu.inverse();
+  d.A = M * (I + sys.A / c);
+  d.B = (2.0 / c) * M * sys.B;
+  d.C = sys.C * M;
+  d.D = sys.D + sys.C * M * sys.B / c;
+  return d;
+}
+
+std::vector<double> discrete_grid(const std::vector<FrequencyFeature>& features, double sample_time,
+                                  const GridOptions& opt) {
+  require_sample_time(sample_time);
+  const double nyquist = kPi / sample_time;
+  std::vector<FrequencyFeature> below;
+  for (const auto& f : features)
+    if (f.omega > 0.0 && f.omega < nyquist) below.push_back(f);
+  below.push_back({nyquist, 0.0});
+  std::vector<double> grid;
+  for (double w : make_grid(below, opt))
+    if (w < nyquist * (1.0 - kGridMergeTolerance)) grid.push_back(w);
+  grid.push_back(nyquist);
+  return grid;
+}
+
 }  // namespace rgeso

@@ -6,7 +6,10 @@
 
 #include <Eigen/Dense>
 
+#include <vector>
+
 #include "algebra/polynomial.h"
+#include "lti/frequency_response.h"
 #include "lti/state_space.h"
 
 namespace rgeso {
@@ -54,5 +57,18 @@ DiscreteTransferFunction tustin(const Polynomial& num, const Polynomial& den, do
 
 // The Tustin constant c of the map above (validates T and w_p).
 double tustin_constant(double sample_time, double prewarp_frequency = 0.0);
+
+
+// Tustin of a state space with the map s = c (z - 1) / (z + 1), c = tustin_constant(T,
+// w_p): with M = (I - A / c)^-1, A_d = M (I + A / c), B_d = (2 / c) M B, C_d = C M,
+// D_d = D + C M B / c, so that C_d (z I - A_d)^-1 B_d + D_d = G(c (z - 1) / (z + 1)).
+// Throws NumericalError when I - A / c is singular (a pole at s = c).
+DiscreteStateSpace tustin(const StateSpace& sys, double sample_time, double prewarp_frequency = 0.0);
+
+// The frequency grid of a discrete-time response, [w_lo, pi / T]: make_grid of the
+// features below the Nyquist frequency (features at or above it dropped), clipped at
+// pi / T, which is always the last point.
+std::vector<double> discrete_grid(const std::vector<FrequencyFeature>& features, double sample_time,
+                                  const GridOptions& opt = {});
 
 }  // namespace rgeso

@@ -97,6 +97,11 @@ std::vector<ConstraintValue> evaluate_constraints(const ClosedLoop& loop, const 
   return out;
 }
 
+ConstraintValue constraint_bound(ConstraintKind kind, int index, double frequency, double value, double limit,
+                                 bool in_db, bool at_least) {
+  return bound(kind, index, frequency, value, limit, in_db, at_least);
+}
+
 bool all_satisfied(const std::vector<ConstraintValue>& c) {
   for (const auto& x : c)
     if (!x.satisfied) return false;

@@ -110,4 +110,10 @@ std::vector<ConstraintValue> evaluate_constraints(const ClosedLoop& loop, const 
 
 bool all_satisfied(const std::vector<ConstraintValue>& c);
 
+// One constraint value <= limit (value >= limit with at_least), satisfied and active
+// within kConstraintToleranceDb (dB) or kConstraintToleranceRel relative, as
+// evaluate_constraints judges it (used to re-evaluate a gain on another response).
+ConstraintValue constraint_bound(ConstraintKind kind, int index, double frequency, double value, double limit,
+                                 bool in_db, bool at_least = false);
+
 }  // namespace rgeso

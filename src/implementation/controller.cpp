@@ -1,0 +1,288 @@
+#include "implementation/controller.h"
+
+#include <cmath>
+
+#include "algebra/errors.h"
+
+namespace rgeso::implementation {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// cos(w_d T), sin(w_d T) / w_d and 1 - cos(w_d T) for w_d^2 = w^2 - sigma^2 (cosh, sinh
+// when negative), without cancellation.
+struct Oscillation {
+  double cs = 1, sn = 0, one_minus_cs = 0;
+};
+Oscillation oscillation(double w, double sigma, double T) {
+  Oscillation o;
+  const double disc = (w - sigma) * (w + sigma);
+  if (disc > 0) {
+    const double wd = std::sqrt(disc), h = std::sin(0.5 * wd * T);
+    o.cs = std::cos(wd * T);
+    o.sn = std::sin(wd * T) / wd;
+    o.one_minus_cs = 2 * h * h;
+  } else if (disc < 0) {
+    const double wd = std::sqrt(-disc), h = std::sinh(0.5 * wd * T);
+    o.cs = std::cosh(wd * T);
+    o.sn = std::sinh(wd * T) / wd;
+    o.one_minus_cs = -2 * h * h;
+  } else {
+    o.sn = T;
+  }
+  return o;
+}
+
+void require_resonance(DiscretisationMethod method, double T, const Resonance& r) {
+  if (!(std::isfinite(T) && T > 0)) throw InvalidArgument("implementation.sampling_frequency_hz", "must be > 0");
+  if (!(r.omega > 0 && std::isfinite(r.omega)))
+    throw InvalidArgument("design.omega", "a resonance frequency must be finite and > 0, got " + format_value(r.omega));
+  if (method == DiscretisationMethod::tustin && !(r.omega * T < kPi))
+    throw InvalidArgument("implementation.sampling_frequency_hz",
+                          "the Nyquist frequency " + format_value(kPi / T) + " rad/s must be above the resonance at " +
+                              format_value(r.omega) + " rad/s");
+}
+
+// y-path numerator Y(s) split over the measured inputs y^(0..q-1): s^k y = y^(k).
+std::vector<Polynomial> split_channels(const Polynomial& Y, int q) {
+  std::vector<Polynomial> ch(static_cast<std::size_t>(q));
+  for (int k = 0; k <= Y.degree(); ++k) {
+    const int j = std::min(k, q - 1);
+    ch[static_cast<std::size_t>(j)] += Polynomial::monomial(k - j, Y[k]);
+  }
+  return ch;
+}
+
+// A row vector over z = [X; inputs].
+using Row = Eigen::RowVectorXd;
+
+}  // namespace
+
+std::string to_string(DiscretisationMethod m) { return m == DiscretisationMethod::tustin ? "tustin" : "zoh"; }
+std::string to_string(Precision p) { return p == Precision::double_precision ? "double" : "float"; }
+
+Section resonant_section(DiscretisationMethod method, double T, const Resonance& r) {
+  require_resonance(method, T, r);
+  const double w = r.omega, zn = r.zeta_n, zd = r.zeta_d;
+  Section s;
+  if (method == DiscretisationMethod::tustin) {
+    const double c = w / std::tan(0.5 * w * T), c2 = c * c, w2 = w * w;
+    const double den0 = c2 + zd * c + w2;
+    s.b0 = (c2 + zn * c + w2) / den0;
+    s.b1 = s.a1 = 2 * (w2 - c2) / den0;
+    s.b2 = (c2 - zn * c + w2) / den0;
+    s.a2 = (c2 - zd * c + w2) / den0;
+  } else {
+    const double sigma = 0.5 * zd, e = std::exp(-sigma * T);
+    const Oscillation o = oscillation(w, sigma, T);
+    const double g = e * o.sn;
+    s.a1 = -2 * e * o.cs;
+    s.a2 = e * e;
+    s.b0 = 1;
+    s.b1 = s.a1 + (zn - zd) * g;
+    s.b2 = s.a2 - (zn - zd) * g;
+  }
+  return s;
+}
+
+DeltaSection resonant_delta_section(DiscretisationMethod method, double T, const Resonance& r) {
+  require_resonance(method, T, r);
+  const double w = r.omega, zn = r.zeta_n, zd = r.zeta_d;
+  DeltaSection d;
+  if (method == DiscretisationMethod::tustin) {
+    const double c = w / std::tan(0.5 * w * T), w2 = w * w;
+    const double den0 = c * c + zd * c + w2;
+    d.g0 = (c * c + zn * c + w2) / den0;
+    d.d1 = (2 * zd * c + 4 * w2) / (den0 * T);
+    d.g1 = (2 * zn * c + 4 * w2) / (den0 * T);
+    d.d2 = d.g2 = 4 * w2 / (den0 * T * T);
+  } else {
+    const double sigma = 0.5 * zd, e = std::exp(-sigma * T), em1 = -std::expm1(-sigma * T);  // 1 - e
+    const Oscillation o = oscillation(w, sigma, T);
+    d.g0 = 1;
+    d.d1 = 2 * (em1 + e * o.one_minus_cs) / T;              // (2 + a1) / T, 1 - e cs = (1 - e) + e (1 - cs)
+    d.d2 = (em1 * em1 + 2 * e * o.one_minus_cs) / (T * T);  // (1 + a1 + a2) / T^2
+    d.g1 = d.d1 + (zn - zd) * e * o.sn / T;
+    d.g2 = d.d2;
+  }
+  return d;
+}
+
+DiscreteController discretise(const ClosedLoop& loop, double T, DiscretisationMethod method, int delay_samples) {
+  if (!(std::isfinite(T) && T > 0))
+    throw InvalidArgument("implementation.sampling_frequency_hz", "must be finite and > 0");
+  if (delay_samples < 0)
+    throw InvalidArgument("implementation.delay_samples", "must be >= 0, got " + std::to_string(delay_samples));
+  const LoopStructure& st = loop.structure();
+  DiscreteController c;
+  c.method = method;
+  c.sample_time = T;
+  c.delay_samples = delay_samples;
+  c.q = st.q;
+  c.b0 = st.b0;
+
+  // The GESO part of the same structure: Bd (its C_F numerator) and b0 s^m Pa.
+  LoopStructure gst = st;
+  gst.observer = ObserverType::geso;
+  ObserverDesign gds;
+  gds.omega_o = loop.design().omega_o;
+  const ClosedLoop geso(gst, gds);
+  const Polynomial Bd = geso.controller_numerator();
+  const Polynomial smPa = geso.controller_denominator() * (1.0 / st.b0);
+  const int a = st.n_o + st.m;
+  const Polynomial DL = Polynomial::from_roots(std::vector<cplx>(static_cast<std::size_t>(a), cplx(-gds.omega_o, 0.0)));
+
+  // Core numerators over D_L, inputs (y_0..y_{q-1}, u_a, rho); in the time unit T.
+  std::vector<Polynomial> u_num = split_channels(Bd * (-1.0 / st.b0), st.q);
+  u_num.push_back(DL - smPa);
+  u_num.push_back(smPa * (-1.0 / st.b0));
+  std::vector<Polynomial> e_num = split_channels(Polynomial::monomial(st.n, 1.0), st.q);
+  e_num.push_back(Polynomial::constant(-st.b0));
+  e_num.push_back(Polynomial::constant(-1.0));
+  const double tscale = 1.0 / T;  // p(s) = p(sigma / T)
+  const Polynomial DLt = DL.scaled(tscale);
+  for (auto* nums : {&u_num, &e_num})
+    for (std::size_t j = 0; j < nums->size(); ++j) {
+      if ((*nums)[j].degree() > a)
+        throw InvalidArgument("measured_derivatives",
+                              "the controller's path from y^(" + std::to_string(std::min<int>(static_cast<int>(j), st.q - 1)) +
+                                  ") is improper: not realisable from the measured derivatives");
+      Polynomial p = (*nums)[j].scaled(tscale);
+      (*nums)[j] = p;
+    }
+  // Derivative inputs in the time unit T: y^(k) = T^-k d^k y / d sigma^k; the channel of
+  // y^(k) multiplies y^(k) itself, so nothing changes (the scaling is in s only).
+  const StateSpace cu = observable_canonical(u_num, DLt), ce = observable_canonical(e_num, DLt);
+  StateSpace core;
+  const Eigen::Index na = cu.A.rows(), ni = static_cast<Eigen::Index>(u_num.size());
+  core.A = Eigen::MatrixXd::Zero(2 * na, 2 * na);
+  core.A.topLeftCorner(na, na) = cu.A;
+  core.A.bottomRightCorner(na, na) = ce.A;
+  core.B.resize(2 * na, ni);
+  core.B << cu.B, ce.B;
+  core.C = Eigen::MatrixXd::Zero(2, 2 * na);
+  core.C.block(0, 0, 1, na) = cu.C;
+  core.C.block(1, na, 1, na) = ce.C;
+  core.D.resize(2, ni);
+  core.D << cu.D, ce.D;
+  c.core = method == DiscretisationMethod::tustin ? tustin(core, 1.0) : zoh(core, 1.0);
+  c.core.sample_time = T;
+
+  // Reference path.
+  if (st.reference == ReferencePath::position) {
+    c.reference = {st.k[0] / st.b0};
+  } else {
+    Polynomial ref;
+    const Polynomial nabla({1.0 / T, -1.0 / T});
+    Polynomial pw = Polynomial::constant(1.0);
+    for (int i = 0; i < st.n; ++i, pw = pw * nabla) ref += pw * (st.k[static_cast<std::size_t>(i)] / st.b0);
+    c.reference.assign(static_cast<std::size_t>(st.n), 0.0);
+    for (int j = 0; j < st.n; ++j) c.reference[static_cast<std::size_t>(j)] = ref[j];
+  }
+
+  if (loop.has_resonance()) {
+    c.resonances = loop.design().resonances;
+    for (const Resonance& r : c.resonances) c.sections.push_back(resonant_section(method, T, r));
+  }
+  c.assembled = assemble(c);
+  return c;
+}
+
+DiscreteStateSpace assemble(const DiscreteController& c) {
+  const int q = c.q, K = c.delay_samples;
+  const Eigen::Index nc = c.core.A.rows();
+  const Eigen::Index ns = 2 * static_cast<Eigen::Index>(c.sections.size());
+  const Eigen::Index nr = static_cast<Eigen::Index>(c.reference.size()) - 1;
+  const Eigen::Index nx = nc + ns + nr + K, nin = 1 + q, nz = nx + nin;
+  const Eigen::Index oc = 0, os = nc, orr = nc + ns, ou = nc + ns + nr, oin = nx;
+  auto unit = [&](Eigen::Index i) {
+    Row r = Row::Zero(nz);
+    r(i) = 1.0;
+    return r;
+  };
+  const Eigen::MatrixXd& Cc = c.core.C;
+  const Eigen::MatrixXd& Dc = c.core.D;
+  const Eigen::Index iua = q, irho = q + 1;
+  // Parts of eta and u known before the loops are solved.
+  Row eta0 = Row::Zero(nz), u0 = Row::Zero(nz);
+  eta0.segment(oc, nc) = Cc.row(1);
+  u0.segment(oc, nc) = Cc.row(0);
+  for (int j = 0; j < q; ++j) {
+    eta0 += Dc(1, j) * unit(oin + 1 + j);
+    u0 += Dc(0, j) * unit(oin + 1 + j);
+  }
+  u0 += c.reference[0] * unit(oin);
+  for (Eigen::Index j = 1; j <= nr; ++j) u0 += c.reference[static_cast<std::size_t>(j)] * unit(orr + j - 1);
+  double d_eu = 0.0, d_uu = 0.0;  // couplings to u through u_a (K = 0 only)
+  if (K > 0) {
+    eta0 += Dc(1, iua) * unit(ou + K - 1);
+    u0 += Dc(0, iua) * unit(ou + K - 1);
+  } else {
+    d_eu = Dc(1, iua);
+    d_uu = Dc(0, iua);
+  }
+  // rho = rho0 + dR eta (the cascade with zero input, then its gain).
+  Row rho0 = Row::Zero(nz);
+  double dR = 0.0;
+  if (!c.sections.empty()) {
+    dR = 1.0;
+    for (std::size_t i = 0; i < c.sections.size(); ++i) {
+      rho0 = c.sections[i].b0 * rho0 + unit(os + 2 * static_cast<Eigen::Index>(i));
+      dR *= c.sections[i].b0;
+    }
+  }
+  const double d_er = Dc(1, irho), d_ur = Dc(0, irho);
+  // [1 - d_er dR, -d_eu; -d_ur dR, 1 - d_uu] [eta; u] = [eta0 + d_er rho0; u0 + d_ur rho0].
+  const double m11 = 1 - d_er * dR, m12 = -d_eu, m21 = -d_ur * dR, m22 = 1 - d_uu;
+  const double det = m11 * m22 - m12 * m21;
+  if (!(std::abs(det) > 1e-12 * (std::abs(m11 * m22) + std::abs(m12 * m21))))
+    throw NumericalError("discrete controller: the per-sample loop (u, eta, rho) is singular (det " + format_value(det) +
+                         ")");
+  const Row rhs1 = eta0 + d_er * rho0, rhs2 = u0 + d_ur * rho0;
+  const Row eta = (m22 * rhs1 - m12 * rhs2) / det;
+  const Row u = (m11 * rhs2 - m21 * rhs1) / det;
+  const Row rho = rho0 + dR * eta;
+  const Row ua = K > 0 ? unit(ou + K - 1) : u;
+
+  Eigen::MatrixXd next = Eigen::MatrixXd::Zero(nx, nz);
+  for (Eigen::Index i = 0; i < nc; ++i) {
+    Row r = Row::Zero(nz);
+    r.segment(oc, nc) = c.core.A.row(i);
+    for (int j = 0; j < q; ++j) r += c.core.B(i, j) * unit(oin + 1 + j);
+    r += c.core.B(i, iua) * ua + c.core.B(i, irho) * rho;
+    next.row(oc + i) = r;
+  }
+  Row e = eta;
+  for (std::size_t i = 0; i < c.sections.size(); ++i) {
+    const Section& s = c.sections[i];
+    const Eigen::Index k = os + 2 * static_cast<Eigen::Index>(i);
+    const Row out = s.b0 * e + unit(k);
+    next.row(k) = s.b1 * e - s.a1 * out + unit(k + 1);
+    next.row(k + 1) = s.b2 * e - s.a2 * out;
+    e = out;
+  }
+  for (Eigen::Index j = 0; j < nr; ++j) next.row(orr + j) = j == 0 ? unit(oin) : unit(orr + j - 1);
+  for (Eigen::Index j = 0; j < K; ++j) next.row(ou + j) = j == 0 ? u : unit(ou + j - 1);
+
+  DiscreteStateSpace d;
+  d.sample_time = c.sample_time;
+  d.A = next.leftCols(nx);
+  d.B = next.rightCols(nin);
+  d.C = u.leftCols(nx);
+  d.D = u.rightCols(nin);
+  return d;
+}
+
+Eigen::MatrixXd simulate(const DiscreteStateSpace& ss, const Eigen::MatrixXd& inputs) {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(ss.A.rows());
+  Eigen::MatrixXd out(inputs.rows(), ss.C.rows());
+  for (Eigen::Index k = 0; k < inputs.rows(); ++k) {
+    const Eigen::VectorXd in = inputs.row(k).transpose();
+    out.row(k) = (ss.C * x + ss.D * in).transpose();
+    x = ss.A * x + ss.B * in;
+  }
+  return out;
+}
+
+}  // namespace rgeso::implementation

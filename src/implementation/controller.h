@@ -1,0 +1,93 @@
+// The discrete-time RGESO controller (docs/implementation.md): the observer of Theorem 1
+// with its f_hat filter, the state feedback (19) and the reference path, at a sample time
+// T, as an interconnection of blocks that keeps every resonance in a section of its own.
+//
+// From the structure of docs/model.md (Bd, Pa of the GESO part, D_L = (s + w_o)^(n_o+m)),
+// with the observer driven by the applied input u_a (u delayed by K samples) and the
+// resonant term R = prod R_i in a loop of its own:
+//   u   = [K r - Bd y / D_L - s^m Pa rho / D_L] / b0 + (D_L - s^m Pa) u_a / D_L
+//   eta = (s^n y - b0 u_a - rho) / D_L,     rho = R eta
+// which gives u_a = u: b0 s^m Pa u = K (D_L + R) r - (Bd + R Bn) y, i.e. C_F of (50) and
+// C_R = K / (b0 (1 - W)). The y-paths are split over the measured derivatives
+// y, ..., y^(q-1) (s^k y = y^(k)); every block is proper.
+//
+// Discrete blocks:
+//   core: the D_L part, inputs (y, y', ..., y^(q-1), u_a, rho), outputs (u_core, eta),
+//         Tustin with c = 2 / T or zero-order hold of its state space (built in the time
+//         unit T, where its coefficients are O(w_o T));
+//   sections: R_i,d(z) = (b0 + b1 z^-1 + b2 z^-2) / (1 + a1 z^-1 + a2 z^-2), Tustin
+//         prewarped at w_i (so R_i,d(e^{j w_i T}) = R_i(j w_i) exactly: the notch of
+//         G_d^y and the peak of R stay at w_i) or the step-invariant (ZOH) map, in closed
+//         form (resonant_section);
+//   reference: k_1 r, or sum_i k_i nabla^(i-1) r with the backward difference
+//         nabla = (1 - z^-1) / T for `derivatives` (r is sampled; its derivatives are not
+//         inputs);
+//   delay: u_a[k] = u[k - K]; with K = 0 the loops u -> u_a and eta -> rho are solved
+//         per sample (a 2 x 2 linear system).
+#pragma once
+
+#include <vector>
+
+#include "implementation/options.h"
+#include "lti/discrete.h"
+#include "observer/loop.h"
+
+namespace rgeso::implementation {
+
+// y = b0 x + b1 x1 + b2 x2 - a1 y1 - a2 y2 (x1 = x[k-1], y1 = y[k-1], ...).
+struct Section {
+  double b0 = 1, b1 = 0, b2 = 0, a1 = 0, a2 = 0;
+};
+
+// The delta-operator form of a section, delta = (z - 1) / T:
+// R(z) = (g0 delta^2 + g1 delta + g2) / (delta^2 + d1 delta + d2), with d1 = (2 + a1) / T,
+// d2 = (1 + a1 + a2) / T^2 (and the numerator alike) computed in closed form, not by
+// subtracting numbers near 2 and 1: the coefficients keep their digits when w_i T is small.
+struct DeltaSection {
+  double g0 = 1, g1 = 0, g2 = 0, d1 = 0, d2 = 0;
+};
+
+// R_i(s) = (s^2 + zeta_n s + w^2) / (s^2 + zeta_d s + w^2) discretised at T, in closed form.
+//   tustin: c = w / tan(w T / 2), den0 = c^2 + zeta_d c + w^2,
+//           b0 = (c^2 + zeta_n c + w^2) / den0, b1 = a1 = 2 (w^2 - c^2) / den0,
+//           b2 = (c^2 - zeta_n c + w^2) / den0, a2 = (c^2 - zeta_d c + w^2) / den0;
+//   zoh:    R_i = 1 + (zeta_n - zeta_d) s / (s^2 + zeta_d s + w^2); with sigma = zeta_d / 2,
+//           e = exp(-sigma T), and cs, sn = cos(w_d T), sin(w_d T) / w_d (w_d^2 = w^2 - sigma^2;
+//           cosh, sinh for an overdamped factor; 1, T when critical): a1 = -2 e cs, a2 = e^2,
+//           g = e sn, b0 = 1, b1 = a1 + (zeta_n - zeta_d) g, b2 = a2 - (zeta_n - zeta_d) g.
+// Requires 0 < w < pi / T for tustin.
+Section resonant_section(DiscretisationMethod method, double sample_time, const Resonance& r);
+DeltaSection resonant_delta_section(DiscretisationMethod method, double sample_time, const Resonance& r);
+
+struct DiscreteController {
+  DiscretisationMethod method = DiscretisationMethod::tustin;
+  double sample_time = 0.0;
+  int delay_samples = 1;
+  int q = 1;                       // measured inputs y, ..., y^(q-1)
+  double b0 = 1.0;
+  std::vector<double> reference;   // u_r[k] = sum_j reference[j] r[k - j]
+  // Inputs (y, ..., y^(q-1), u_a, rho), outputs (u_core, eta).
+  DiscreteStateSpace core;
+  std::vector<Resonance> resonances;
+  std::vector<Section> sections;   // R_i,d, in the order of the resonances (rho = prod R_i,d eta)
+  // The whole controller: inputs (r, y, ..., y^(q-1)), output u at sample k; states
+  // (core, the sections' (s1, s2) in transposed direct form II, r[k-1..k-n+1] for the
+  // derivative reference, u[k-1..k-K] for the observer's u_a).
+  DiscreteStateSpace assembled;
+};
+
+// Throws InvalidArgument for a sample time that is not finite and > 0, a resonance at or
+// above the Nyquist frequency pi / T, a negative delay, or a structure whose y-paths are
+// not realisable from the measured derivatives; NumericalError when the per-sample
+// loops are singular.
+DiscreteController discretise(const ClosedLoop& loop, double sample_time, DiscretisationMethod method,
+                              int delay_samples);
+
+// The assembled state space of c (c's sections may have been retuned).
+DiscreteStateSpace assemble(const DiscreteController& c);
+
+// Response of a discrete state space from zero state to inputs (one row per sample, one
+// column per input): one row per sample, one column per output.
+Eigen::MatrixXd simulate(const DiscreteStateSpace& ss, const Eigen::MatrixXd& inputs);
+
+}  // namespace rgeso::implementation

@@ -1,0 +1,181 @@
+#include "implementation/sampled_data.h"
+
+#include <cmath>
+
+#include "algebra/errors.h"
+#include "algebra/linalg.h"
+
+namespace rgeso::implementation {
+
+namespace {
+
+double db(cplx g) { return 20.0 * std::log10(std::abs(g)); }
+
+using Row = Eigen::RowVectorXd;
+
+}  // namespace
+
+DiscreteStateSpace plant_zoh(const LoopStructure& st, double T) {
+  const double tscale = 1.0 / T;
+  const Polynomial den = st.plant_den.scaled(tscale);
+  StateSpace p;
+  for (int j = 0; j < st.q; ++j) {
+    const Polynomial num = st.plant_num.shifted_up(j).scaled(tscale);
+    if (num.degree() > den.degree())
+      throw InvalidArgument("measured_derivatives", "y^(" + std::to_string(j) + ") of the plant is improper");
+    const StateSpace cj = controllable_canonical(num, den);
+    if (j == 0) {
+      p.A = cj.A;
+      p.B = cj.B;
+      p.C.resize(st.q, cj.C.cols());
+      p.D.resize(st.q, 1);
+    }
+    // y^(j) in physical units: d/dt = T^-1 d/dsigma, and num was built in s = sigma / T.
+    p.C.row(j) = cj.C;
+    p.D.row(j) = cj.D;
+  }
+  DiscreteStateSpace d = zoh(p, 1.0);
+  d.sample_time = T;
+  return d;
+}
+
+std::vector<cplx> controller_response(const DiscreteController& c, cplx z) {
+  const int q = c.q;
+  const cplx zi = 1.0 / z;
+  cplx zk = 1.0;
+  for (int k = 0; k < c.delay_samples; ++k) zk *= zi;
+  cplx R = 0.0;
+  if (!c.sections.empty()) {
+    R = 1.0;
+    for (const Section& s : c.sections) R *= (s.b0 + zi * (s.b1 + zi * s.b2)) / (1.0 + zi * (s.a1 + zi * s.a2));
+  }
+  cplx F = 0.0, zj = 1.0;
+  for (double r : c.reference) {
+    F += r * zj;
+    zj *= zi;
+  }
+  auto G = [&](int out, int in) { return c.core.transfer(z, in, out); };
+  const cplx Gua_u = G(0, q), Grho_u = G(0, q + 1), Gua_e = G(1, q), Grho_e = G(1, q + 1);
+  // [1 - Grho_e R, -Gua_e z^-K; -Grho_u R, 1 - Gua_u z^-K] [eta; u] = [e_in; u_in].
+  const cplx m11 = 1.0 - Grho_e * R, m12 = -Gua_e * zk, m21 = -Grho_u * R, m22 = 1.0 - Gua_u * zk;
+  const cplx det = m11 * m22 - m12 * m21;
+  auto solve_u = [&](cplx e_in, cplx u_in) { return (m11 * u_in - m21 * e_in) / det; };
+  std::vector<cplx> out(static_cast<std::size_t>(q + 1));
+  out[0] = solve_u(0.0, F);
+  for (int j = 0; j < q; ++j) out[static_cast<std::size_t>(1 + j)] = solve_u(G(1, j), G(0, j));
+  return out;
+}
+
+SampledLoop sampled_loop(const DiscreteController& c, const LoopStructure& st) {
+  SampledLoop s;
+  s.controller = &c;
+  s.plant = plant_zoh(st, c.sample_time);
+  return s;
+}
+
+cplx SampledLoop::loop(double w) const {
+  const cplx z = std::polar(1.0, w * controller->sample_time);
+  const std::vector<cplx> C = controller_response(*controller, z);
+  cplx L = 0.0;
+  for (int j = 0; j < controller->q; ++j) L += C[static_cast<std::size_t>(1 + j)] * plant.transfer(z, 0, j);
+  return -L * std::pow(z, -controller->delay_samples);
+}
+
+cplx SampledLoop::sensitivity(double w) const { return 1.0 / (1.0 + loop(w)); }
+
+cplx SampledLoop::gdy(double w) const {
+  const cplx z = std::polar(1.0, w * controller->sample_time);
+  return plant.transfer(z, 0, 0) * sensitivity(w);
+}
+
+Eigen::MatrixXd SampledLoop::closed_loop_matrix() const {
+  const DiscreteStateSpace& k = controller->assembled;
+  const int q = controller->q, K = controller->delay_samples;
+  const Eigen::Index nx = k.A.rows(), np = plant.A.rows(), n = nx + np + K;
+  const Eigen::MatrixXd Ky = k.D.rightCols(q);  // 1 x q
+  // u = k.C X + Ky (Cp xp + Dp u_p), u_p = u[k-K] (K > 0) or u.
+  Row u = Row::Zero(n);
+  u.head(nx) = k.C;
+  u.segment(nx, np) = Ky * plant.C;
+  const double kd = (Ky * plant.D)(0, 0);
+  Row up = Row::Zero(n);
+  if (K > 0) {
+    u(nx + np + K - 1) += kd;
+    up(nx + np + K - 1) = 1.0;
+  } else {
+    if (!(std::abs(1.0 - kd) > 1e-12)) throw NumericalError("sampled-data loop without delay is singular (1 - K_y D_p = 0)");
+    u /= (1.0 - kd);
+    up = u;
+  }
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
+  // ym = Cp xp + Dp up
+  Eigen::MatrixXd ym = Eigen::MatrixXd::Zero(q, n);
+  ym.middleCols(nx, np) = plant.C;
+  ym += plant.D * up;
+  M.topRows(nx) = k.B.rightCols(q) * ym;
+  M.topLeftCorner(nx, nx) += k.A;
+  M.middleRows(nx, np) = plant.B * up;
+  M.block(nx, nx, np, np) += plant.A;
+  for (int j = 0; j < K; ++j) {
+    if (j == 0) M.row(nx + np) = u;
+    else M(nx + np + j, nx + np + j - 1) = 1.0;
+  }
+  return M;
+}
+
+SampledAnalysis analyse_sampled(const ClosedLoop& loop, const LoopAnalysis& cont, const DiscreteController& c,
+                                const Spec* spec, const std::vector<double>& freqs, const GridOptions& gopt) {
+  const double T = c.sample_time;
+  const SampledLoop sl = sampled_loop(c, loop.structure());
+  SampledAnalysis r;
+  const Eigen::MatrixXd M = sl.closed_loop_matrix();
+  // Eigenvalues of the delta-operator matrix (M - I) / T, z = 1 + T lambda: the poles
+  // crowd z = 1 when |p| T is small, and the observer's repeated pole (s + w_o)^(n_o+m)
+  // is a Jordan block whose computed eigenvalues spread like eps^(1/k) of the matrix's
+  // scale; in delta form that scale is |p|, not 1.
+  const Eigen::MatrixXd Md = (M - Eigen::MatrixXd::Identity(M.rows(), M.cols())) / T;
+  std::vector<FrequencyFeature> features = analysis_features(loop, cont.poles.poles);
+  ClosedLoopPoles& p = r.analysis.poles;
+  p.spectral_abscissa = -HUGE_VAL;
+  bool stable = true;
+  for (const cplx& lambda : eigenvalues_balanced(Md)) {
+    const cplx z = 1.0 + T * lambda;
+    r.poles.push_back(z);
+    // |z|^2 = 1 + x, x = T (2 Re lambda + T |lambda|^2), without forming 1 + ...
+    const double x = T * (2.0 * lambda.real() + T * std::norm(lambda));
+    if (x <= -1.0) continue;  // z = 0 (a delay): no equivalent s
+    const cplx s(0.5 * std::log1p(x) / T, std::atan2(T * lambda.imag(), 1.0 + T * lambda.real()) / T);
+    p.poles.push_back(s);
+    p.spectral_abscissa = std::max(p.spectral_abscissa, s.real());
+    if (!(s.real() < -PoleOptions{}.stability_tolerance * std::max(1.0, std::abs(s)))) stable = false;
+    if (std::abs(s) > 0) features.push_back({std::abs(s), std::abs(s.real())});
+  }
+  p.polynomial_roots = p.poles;
+  r.spectral_radius = std::exp(std::max(p.spectral_abscissa, -700.0) * T);
+  if (p.spectral_abscissa == -HUGE_VAL) r.spectral_radius = 0.0;
+  r.stable = stable;
+  p.stable = stable;
+  LoopAnalysis& a = r.analysis;
+  a.grid = discrete_grid(features, T, gopt);
+  const Response L = [&sl](double w) { return sl.loop(w); };
+  const Response Gd = [&sl](double w) { return sl.gdy(w); };
+  const Response S = [&sl](double w) { return sl.sensitivity(w); };
+  // No low-frequency extension: at w T -> 0 the discrete responses lose the digits of
+  // z - 1 (and the coefficients place the integrators at z = 1 only to rounding), so the
+  // grid starts where the continuous one does (its features two decades down), where
+  // the sampled loop equals the continuous one to O(w T) and the continuous analysis
+  // has already shown the loop in its low-frequency regime.
+  a.margins = compute_margins(L, sample_adaptive(L, a.grid, gopt));
+  a.gdy_peak = peak_gain(Gd, sample_adaptive(Gd, a.grid, gopt));
+  a.sensitivity_peak = peak_gain(S, sample_adaptive(S, a.grid, gopt));
+  if (spec) {
+    r.constraints = evaluate_constraints(loop, a, *spec, freqs);
+    for (ConstraintValue& cv : r.constraints)
+      if (cv.kind == ConstraintKind::attenuation || cv.kind == ConstraintKind::band_low ||
+          cv.kind == ConstraintKind::band_high)
+        cv = constraint_bound(cv.kind, cv.index, cv.frequency, db(sl.gdy(cv.frequency)), cv.limit, true);
+  }
+  return r;
+}
+
+}  // namespace rgeso::implementation

@@ -1,0 +1,57 @@
+// The sampled-data loop (docs/implementation.md): the plant discretised exactly by
+// zero-order hold, u[k] reaching it K = delay_samples later, the discrete controller in
+// the loop; margins with the loop broken at the plant input, closed-loop poles in z,
+// G_d^y up to the Nyquist frequency and the constraints of the spec in discrete time.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "implementation/controller.h"
+#include "observer/analysis.h"
+#include "observer/spec.h"
+
+namespace rgeso::implementation {
+
+// ZOH of Gp with outputs y, y', ..., y^(q-1) (s^j Np / Dp, built in the time unit T).
+// Throws InvalidArgument when a measured derivative of the plant is improper.
+DiscreteStateSpace plant_zoh(const LoopStructure& st, double sample_time);
+
+// The discrete controller's responses at z: u = C_r(z) r + sum_j C_j(z) y^(j), from the
+// blocks (core, sections, reference, the observer's delay z^-K), not the assembled state
+// space. Element 0 is C_r, element 1 + j is C_j.
+std::vector<cplx> controller_response(const DiscreteController& c, cplx z);
+
+struct SampledLoop {
+  const DiscreteController* controller = nullptr;
+  DiscreteStateSpace plant;
+  // L(z) = -z^-K sum_j C_j(z) P_j(z), broken at the plant input (negative feedback: L = C_F Gp
+  // in continuous time).
+  cplx loop(double w) const;
+  cplx gdy(double w) const;          // y / d for d added at the plant input: P_0 / (1 + L)
+  cplx sensitivity(double w) const;  // 1 / (1 + L)
+  // The closed loop (r = 0): states (controller, plant, plant-side delay u[k-1..k-K]).
+  Eigen::MatrixXd closed_loop_matrix() const;
+};
+
+SampledLoop sampled_loop(const DiscreteController& c, const LoopStructure& st);
+
+struct SampledAnalysis {
+  std::vector<cplx> poles;        // eigenvalues of the closed-loop matrix (z), from its delta form
+  double spectral_radius = 0.0;   // max |z|
+  bool stable = false;            // every pole: Re ln(z) / T < -1e-9 max(1, |ln(z) / T|) (as continuous poles)
+  // The analysis in the form the spec's constraint evaluation reads: poles as
+  // s = ln(z) / T (z = 0 left out), abscissa ln(spectral radius) / T, margins of L(z),
+  // ||G_d^y|| and ||S|| over [0, pi / T].
+  LoopAnalysis analysis;
+  std::vector<ConstraintValue> constraints;  // empty without a spec
+};
+
+// `continuous` is the analysis of `loop` (its features seed the grid). The constraints of
+// `spec` (when given) are evaluated by the spec's own evaluation on the discrete analysis,
+// with S_i and P_i re-evaluated on the discrete G_d^y at their frequencies.
+SampledAnalysis analyse_sampled(const ClosedLoop& loop, const LoopAnalysis& continuous, const DiscreteController& c,
+                                const Spec* spec = nullptr, const std::vector<double>& design_frequencies = {},
+                                const GridOptions& grid = {});
+
+}  // namespace rgeso::implementation
