@@ -99,6 +99,7 @@ rgeso_add_test_program(cli
     cli/all_configs_test.cpp
     cli/anf_cli_test.cpp
     cli/config_cli_test.cpp
+    cli/export_cli_test.cpp
     cli/margins_cli_test.cpp
     cli/robust_cli_test.cpp
     cli/summary_cli_test.cpp
@@ -129,6 +130,7 @@ if(RGESO_BUILD_BENCHMARKS)
     rgeso_executable_sanitizer_defaults(${name})
   endfunction()
   rgeso_add_benchmark(bench_anf rgeso_io)
+  rgeso_add_benchmark(bench_export rgeso_implementation)
   rgeso_add_benchmark(bench_margins rgeso_observer)
   rgeso_add_benchmark(bench_robust rgeso_io)
   rgeso_add_benchmark(bench_tune rgeso_io)

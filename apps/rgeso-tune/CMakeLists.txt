@@ -3,6 +3,7 @@ add_executable(rgeso-tune
   app.cpp
   cmd_anf.cpp
   cmd_compare.cpp
+  cmd_export.cpp
   cmd_margins.cpp
   cmd_robust.cpp
   cmd_schema.cpp

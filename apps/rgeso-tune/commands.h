@@ -39,6 +39,7 @@ void add_common_options(CLI::App* sub, CommonOptions& o);
   X(validate)             \
   X(robust_check)         \
   X(anf)                  \
+  X(export)               \
   X(schema)
 
 #define RGESO_DECLARE_COMMAND(name) Command name##_command();

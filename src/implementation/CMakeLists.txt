@@ -2,10 +2,14 @@
 # controller, the sampled-data loop and its analysis, the generated C code.
 rgeso_add_area(implementation
   SOURCES
+    codegen.cpp
     controller.cpp
+    export.cpp
     sampled_data.cpp
   HEADERS
+    codegen.h
     controller.h
+    export.h
     options.h
     sampled_data.h
   PUBLIC_LIBS

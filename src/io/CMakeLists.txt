@@ -7,6 +7,8 @@ rgeso_add_area(io
     config.cpp
     fields_json.cpp
     format.cpp
+    implementation_config.cpp
+    implementation_report.cpp
     json_reader.cpp
     plots.cpp
     report.cpp
@@ -21,6 +23,8 @@ rgeso_add_area(io
     config.h
     fields_json.h
     format.h
+    implementation_config.h
+    implementation_report.h
     json_reader.h
     plots.h
     report.h
@@ -34,5 +38,6 @@ rgeso_add_area(io
     rgeso_robust
     rgeso_tuning
     rgeso_estimation
+    rgeso_implementation
     nlohmann_json::nlohmann_json)
 target_compile_definitions(rgeso_io PRIVATE RGESO_VERSION_STRING="${PROJECT_VERSION}")

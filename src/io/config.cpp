@@ -4,6 +4,7 @@
 
 #include "algebra/errors.h"
 #include "io/anf_config.h"
+#include "io/implementation_config.h"
 #include "io/fields_json.h"
 #include "io/tuning_config.h"
 
@@ -138,6 +139,7 @@ Config parse_config(const std::string& text) {
   c.robust = f.robust;
   c.tuning = f.tuning;
   c.anf = f.anf;
+  c.implementation = f.implementation;
 
   // Rules the library enforces on the assembled structure.
   try {
@@ -157,6 +159,7 @@ json config_json(const Config& c) {
   if (!f.robust.is_null()) f.robust = robust_settings_json(parse_robust_settings(f.robust));
   if (!f.tuning.is_null()) f.tuning = tuning_options_json(parse_tuning_options(f.tuning));
   if (!f.anf.is_null()) f.anf = anf_options_json(parse_anf_options(f.anf, c.disturbances));
+  if (!f.implementation.is_null()) f.implementation = implementation_options_json(parse_implementation_options(f.implementation));
   return write_fields(f);
 }
 

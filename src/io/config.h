@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "estimation/monte_carlo.h"
+#include "implementation/options.h"
 #include "io/json_reader.h"
 #include "io/robust_config.h"
 #include "observer/loop.h"
@@ -79,7 +80,7 @@ struct ConfigForm {
   std::vector<Disturbance> disturbances;
   std::optional<Spec> spec;
   std::optional<DesignInput> design;
-  json robust, tuning, anf;
+  json robust, tuning, anf, implementation;
 
   template <class Archive>
   void visit(Archive& a) {
@@ -98,6 +99,8 @@ struct ConfigForm {
     a.template opaque<RobustSettings>("robust", robust, "robust-check options (docs/robust.md)");
     a.template opaque<tuning::Options>("tuning", tuning, "tuning options (docs/tuning.md)");
     a.template opaque<estimation::CampaignOptions>("anf", anf, "adaptive notch filter campaign (docs/anf.md)");
+    a.template opaque<implementation::ImplementationOptions>("implementation", implementation,
+                                                             "discrete controller export (docs/implementation.md)");
   }
 };
 
@@ -113,6 +116,7 @@ struct Config {
   json robust;
   json tuning;
   json anf;
+  json implementation;
 
   // Frequencies of the resonances and of S_i, P_i (spec.design_frequencies; nominal
   // without a spec).

@@ -1,6 +1,7 @@
 #include "io/fields_json.h"
 
 #include "estimation/anf.h"
+#include "implementation/options.h"
 #include "observer/loop.h"
 #include "observer/spec.h"
 #include "tuning/options.h"
@@ -43,6 +44,10 @@ RGESO_ENUM_VALUES(ObserverType, ObserverType::rgeso, ObserverType::geso)
 RGESO_ENUM_VALUES(StateFeedback, StateFeedback::measured, StateFeedback::observer)
 RGESO_ENUM_VALUES(ReferencePath, ReferencePath::derivatives, ReferencePath::position)
 RGESO_ENUM_VALUES(DesignFrequencies, DesignFrequencies::nominal, DesignFrequencies::max)
+using implementation::DiscretisationMethod;
+using implementation::Precision;
+RGESO_ENUM_VALUES(DiscretisationMethod, DiscretisationMethod::tustin, DiscretisationMethod::zoh)
+RGESO_ENUM_VALUES(Precision, Precision::double_precision, Precision::single_precision)
 #undef RGESO_ENUM_VALUES
 
 SchemaWriter::SchemaWriter(json& schema, std::vector<KeyRow>* rows, std::string prefix)

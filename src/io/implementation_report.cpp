@@ -1,0 +1,261 @@
+#include "io/implementation_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "io/format.h"
+#include "io/report.h"
+
+namespace rgeso::io {
+
+namespace {
+
+using implementation::DiscreteController;
+
+json matrix_json(const Eigen::MatrixXd& M) {
+  json a = json::array();
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    json r = json::array();
+    for (Eigen::Index j = 0; j < M.cols(); ++j) r.push_back(M(i, j));
+    a.push_back(r);
+  }
+  return a;
+}
+
+json sections_json(const DiscreteController& c) {
+  json a = json::array();
+  for (const auto& s : c.sections) a.push_back(json::array({s.b0, s.b1, s.b2, s.a1, s.a2}));
+  return a;
+}
+
+json delta_json(const DiscreteController& c) {
+  json a = json::array();
+  for (const auto& r : c.resonances) {
+    const auto d = implementation::resonant_delta_section(c.method, c.sample_time, r);
+    a.push_back(json::array({d.g0, d.g1, d.g2, d.d1, d.d2}));
+  }
+  return a;
+}
+
+json sampled_closed_loop_json(const implementation::SampledAnalysis& s) {
+  json poles = json::array();
+  for (const cplx& z : s.poles) poles.push_back(json::array({z.real(), z.imag()}));
+  return json{{"stable", s.stable},
+              {"spectral_radius", s.spectral_radius},
+              {"spectral_abscissa_equivalent", number_or_null(s.analysis.poles.spectral_abscissa)},
+              {"poles", poles}};
+}
+
+std::string fmt(const std::optional<double>& v, const char* f = "%.4g") { return v ? format_number(*v, f) : "-"; }
+
+std::string diff(const std::optional<double>& d, const std::optional<double>& c, const char* f = "%+.3g") {
+  return d && c ? format_number(*d - *c, f) : "-";
+}
+
+std::optional<double> db_of(const Peak& p) { return 20.0 * std::log10(p.gain); }
+
+}  // namespace
+
+std::vector<std::string> float_warnings(const ExportFindings& f) {
+  std::vector<std::string> w;
+  if (!f.rounded) return w;
+  for (const auto& s : f.shifts) {
+    const double rel = std::abs(s.centre_float - s.centre_double) / s.omega;
+    if (rel > 1e-4)
+      w.push_back("float coefficients move resonance " + std::to_string(s.index) + " (" + format_number(s.omega) +
+                  " rad/s): section centre " + format_number(s.centre_double, "%.8g") + " -> " +
+                  format_number(s.centre_float, "%.8g") + " rad/s (" + format_number(100 * rel, "%.3g") + " %)");
+  }
+  const Margins& a = f.sampled.analysis.margins;
+  const Margins& b = f.rounded->analysis.margins;
+  if (a.gain_margin_db.has_value() != b.gain_margin_db.has_value() ||
+      (a.gain_margin_db && std::abs(*a.gain_margin_db - *b.gain_margin_db) > 0.1))
+    w.push_back("float coefficients move the gain margin: " + fmt(a.gain_margin_db) + " -> " + fmt(b.gain_margin_db) + " dB");
+  if (a.phase_margin_deg.has_value() != b.phase_margin_deg.has_value() ||
+      (a.phase_margin_deg && std::abs(*a.phase_margin_deg - *b.phase_margin_deg) > 0.1))
+    w.push_back("float coefficients move the phase margin: " + fmt(a.phase_margin_deg) + " -> " + fmt(b.phase_margin_deg) +
+                " deg");
+  for (std::size_t i = 0; i < f.sampled.constraints.size() && i < f.rounded->constraints.size(); ++i) {
+    const ConstraintValue &x = f.sampled.constraints[i], &y = f.rounded->constraints[i];
+    if (x.in_db && std::abs(x.value - y.value) > 0.1)
+      w.push_back("float coefficients move " + to_string(x.kind) + (x.index >= 0 ? "[" + std::to_string(x.index) + "]" : "") +
+                  ": " + format_number(x.value, "%.5g") + " -> " + format_number(y.value, "%.5g") + " dB");
+  }
+  if (f.sampled.stable && !f.rounded->stable) w.push_back("float coefficients make the sampled-data loop unstable");
+  return w;
+}
+
+json implementation_json(const ExportFindings& f) {
+  const DiscreteController& c = *f.controller;
+  json j{{"sampling_frequency_hz", *f.options.sampling_frequency_hz},
+         {"method", implementation::to_string(f.options.method)},
+         {"delay_samples", f.options.delay_samples},
+         {"precision", implementation::to_string(f.options.precision)},
+         {"sample_time", c.sample_time},
+         {"sections", sections_json(c)},
+         {"delta_sections", delta_json(c)},
+         {"state_space",
+          {{"A", matrix_json(c.assembled.A)},
+           {"B", matrix_json(c.assembled.B)},
+           {"C", matrix_json(c.assembled.C)},
+           {"D", matrix_json(c.assembled.D)}}},
+         {"margins", margins_json(f.sampled.analysis.margins)},
+         {"gdy_peak_db", 20.0 * std::log10(f.sampled.analysis.gdy_peak.gain)},
+         {"gdy_peak_frequency", f.sampled.analysis.gdy_peak.frequency},
+         {"modulus_margin", 1.0 / f.sampled.analysis.sensitivity_peak.gain},
+         {"closed_loop", sampled_closed_loop_json(f.sampled)},
+         {"constraints", constraints_json(f.sampled.constraints)},
+         {"continuous",
+          {{"margins", margins_json(f.continuous->margins)},
+           {"gdy_peak_db", 20.0 * std::log10(f.continuous->gdy_peak.gain)},
+           {"modulus_margin", 1.0 / f.continuous->sensitivity_peak.gain},
+           {"closed_loop", closed_loop_json(f.continuous->poles)},
+           {"constraints", constraints_json(f.continuous_constraints)}}},
+         {"requirements_failed", f.degradation.failed},
+         {"warnings", f.warnings}};
+  j["continuous_rule_sampling_frequency_hz"] = number_or_null(f.continuous->margins.sampling_frequency_hz.value_or(NAN));
+  if (f.search) {
+    j["minimum_sampling_frequency_hz"] = f.search->found ? json(f.search->sampling_frequency_hz) : json(nullptr);
+    j["search"] = {{"found", f.search->found},
+                   {"lower_bound_hz", f.search->lower_bound_hz},
+                   {"highest_tried_hz", f.search->sampling_frequency_hz},
+                   {"evaluations", f.search->evaluations}};
+  }
+  if (f.rounded) {
+    json sh = json::array();
+    for (const auto& s : f.shifts)
+      sh.push_back({{"index", s.index}, {"omega", s.omega}, {"centre_double", s.centre_double}, {"centre_float", s.centre_float}});
+    j["rounded"] = {{"margins", margins_json(f.rounded->analysis.margins)},
+                    {"closed_loop", sampled_closed_loop_json(*f.rounded)},
+                    {"constraints", constraints_json(f.rounded->constraints)},
+                    {"requirements_failed", f.rounded_degradation.failed},
+                    {"section_centres", sh}};
+  }
+  return j;
+}
+
+std::string implementation_markdown(const ExportFindings& f) {
+  const Margins& mc = f.continuous->margins;
+  const Margins& md = f.sampled.analysis.margins;
+  std::ostringstream o;
+  o << "## Sampled-data loop\n\n"
+    << "f_s = " << format_number(*f.options.sampling_frequency_hz, "%.6g") << " Hz (T = "
+    << format_number(f.controller->sample_time, "%.6g") << " s), method `" << implementation::to_string(f.options.method)
+    << "`, computation delay " << f.options.delay_samples << " sample(s), precision `"
+    << implementation::to_string(f.options.precision) << "`.";
+  if (f.search && !f.search->found)
+    o << " **No f_s up to " << format_number(f.search->sampling_frequency_hz, "%.5g")
+      << " Hz meets the requirements** (search, " << f.search->evaluations
+      << " evaluations); the figures below are at that f_s. The continuous rule W_c/pi gives "
+      << fmt(mc.sampling_frequency_hz, "%.5g") << " Hz.";
+  if (f.search && f.search->found)
+    o << " Lowest f_s meeting the requirements (search, " << f.search->evaluations
+      << " evaluations): " << format_number(f.search->sampling_frequency_hz, "%.5g") << " Hz; the continuous rule W_c/pi gives "
+      << fmt(mc.sampling_frequency_hz, "%.5g") << " Hz; the Nyquist bound " << format_number(f.search->lower_bound_hz, "%.5g")
+      << " Hz.";
+  o << "\n\n| | continuous | sampled | change |\n|---|---|---|---|\n"
+    << "| gain margin (dB) | " << fmt(mc.gain_margin_db) << " | " << fmt(md.gain_margin_db) << " | "
+    << diff(md.gain_margin_db, mc.gain_margin_db) << " |\n"
+    << "| phase margin (deg) | " << fmt(mc.phase_margin_deg) << " | " << fmt(md.phase_margin_deg) << " | "
+    << diff(md.phase_margin_deg, mc.phase_margin_deg) << " |\n"
+    << "| crossover W_c (rad/s) | " << fmt(mc.crossover_frequency) << " | " << fmt(md.crossover_frequency) << " | "
+    << diff(md.crossover_frequency, mc.crossover_frequency) << " |\n"
+    << "| delay margin (ms) | " << fmt(mc.delay_margin_s ? std::optional<double>(1e3 * *mc.delay_margin_s) : std::nullopt)
+    << " | " << fmt(md.delay_margin_s ? std::optional<double>(1e3 * *md.delay_margin_s) : std::nullopt) << " | - |\n"
+    << "| ||G_d^y||_inf (dB) | " << fmt(db_of(f.continuous->gdy_peak)) << " | " << fmt(db_of(f.sampled.analysis.gdy_peak))
+    << " | " << diff(db_of(f.sampled.analysis.gdy_peak), db_of(f.continuous->gdy_peak)) << " |\n"
+    << "| stable | " << (f.continuous->poles.stable ? "yes" : "no") << " | " << (f.sampled.stable ? "yes" : "no")
+    << " (spectral radius " << format_number(f.sampled.spectral_radius, "%.9g") << ") | |\n";
+  for (std::size_t i = 0; i < f.sampled.constraints.size(); ++i) {
+    const ConstraintValue& d = f.sampled.constraints[i];
+    if (!d.in_db) continue;
+    const ConstraintValue* c = nullptr;
+    for (const auto& x : f.continuous_constraints)
+      if (x.kind == d.kind && x.index == d.index) c = &x;
+    o << "| " << to_string(d.kind) << (d.index >= 0 ? "[" + std::to_string(d.index) + "]" : "") << " (dB, limit "
+      << format_number(d.limit, "%.4g") << ") | " << (c ? format_number(c->value, "%.4g") : "-") << " | "
+      << format_number(d.value, "%.4g") << (d.satisfied ? "" : " **fails**") << " | "
+      << (c ? format_number(d.value - c->value, "%+.3g") : "-") << " |\n";
+  }
+  o << "\n";
+  if (f.degradation.ok())
+    o << "The sampled-data loop keeps every requirement the continuous loop meets.\n";
+  else {
+    o << "**The sampled-data loop fails what the continuous loop meets:**";
+    for (const auto& s : f.degradation.failed) o << " " << s;
+    o << ".\n";
+  }
+  if (!f.warnings.empty()) {
+    o << "\nWarnings:\n\n";
+    for (const auto& w : f.warnings) o << "- " << w << "\n";
+  }
+  o << "\nFiles: controller.h, controller.c (C99), controller.json, controller.m, test_vectors.csv.\n";
+  return o.str();
+}
+
+std::string implementation_summary(const ExportFindings& f) {
+  const Margins& md = f.sampled.analysis.margins;
+  std::ostringstream o;
+  o << "export: f_s " << format_number(*f.options.sampling_frequency_hz, "%.6g") << " Hz, "
+    << implementation::to_string(f.options.method) << ", delay " << f.options.delay_samples << ": "
+    << (f.sampled.stable ? "stable" : "UNSTABLE") << " (spectral radius " << format_number(f.sampled.spectral_radius, "%.9g")
+    << "), GM " << fmt(md.gain_margin_db) << " dB, PM " << fmt(md.phase_margin_deg) << " deg\n";
+  if (f.search && !f.search->found)
+    o << "no f_s up to " << format_number(f.search->sampling_frequency_hz, "%.5g") << " Hz meets the requirements\n";
+  if (f.search && f.search->found)
+    o << "lowest f_s meeting the requirements: " << format_number(f.search->sampling_frequency_hz, "%.5g")
+      << " Hz (continuous rule W_c/pi: " << fmt(f.continuous->margins.sampling_frequency_hz, "%.5g") << " Hz)\n";
+  for (const auto& s : f.degradation.failed) o << "fails (continuous meets it): " << s << "\n";
+  for (const auto& w : f.warnings) o << "warning: " << w << "\n";
+  return o.str();
+}
+
+json controller_json(const DiscreteController& c, implementation::Precision precision) {
+  json res = json::array();
+  for (std::size_t i = 0; i < c.sections.size(); ++i) {
+    const auto& s = c.sections[i];
+    const auto& r = c.resonances[i];
+    const auto d = implementation::resonant_delta_section(c.method, c.sample_time, r);
+    res.push_back({{"omega", r.omega},
+                   {"zeta_n", r.zeta_n},
+                   {"zeta_d", r.zeta_d},
+                   {"direct", json::array({s.b0, s.b1, s.b2, s.a1, s.a2})},
+                   {"delta", json::array({d.g0, d.g1, d.g2, d.d1, d.d2})}});
+  }
+  return json{{"sample_time", c.sample_time},
+              {"method", implementation::to_string(c.method)},
+              {"delay_samples", c.delay_samples},
+              {"precision", implementation::to_string(precision)},
+              {"measured_inputs", c.q},
+              {"b0", c.b0},
+              {"reference", c.reference},
+              {"core", {{"A", matrix_json(c.core.A)}, {"B", matrix_json(c.core.B)}, {"C", matrix_json(c.core.C)}, {"D", matrix_json(c.core.D)}}},
+              {"sections", res},
+              {"state_space",
+               {{"A", matrix_json(c.assembled.A)},
+                {"B", matrix_json(c.assembled.B)},
+                {"C", matrix_json(c.assembled.C)},
+                {"D", matrix_json(c.assembled.D)}}}};
+}
+
+std::string test_vectors_csv(const implementation::TestVectors& v, int q) {
+  std::ostringstream o;
+  o << "signal,k,r";
+  for (int j = 0; j < q; ++j) o << ",y" << j;
+  o << ",u\n";
+  char buf[64];
+  auto put = [&](double x) {
+    std::snprintf(buf, sizeof buf, ",%.17g", x);
+    o << buf;
+  };
+  for (std::size_t i = 0; i < v.signal.size(); ++i) {
+    o << v.signal[i] << "," << v.k[i];
+    for (Eigen::Index j = 0; j < v.inputs.cols(); ++j) put(v.inputs(static_cast<Eigen::Index>(i), j));
+    put(v.u(static_cast<Eigen::Index>(i)));
+    o << "\n";
+  }
+  return o.str();
+}
+
+}  // namespace rgeso::io

@@ -1,0 +1,50 @@
+// The export outputs (docs/implementation.md, docs/report.md): the report key
+// "implementation", the Markdown section with continuous and discrete figures side by
+// side, the stdout summary, controller.json and test_vectors.csv. Strings only; the
+// app writes the files. Units: Hz for sampling frequencies, rad/s, dB, degrees, seconds.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "implementation/export.h"
+#include "implementation/options.h"
+#include "io/json_reader.h"
+
+namespace rgeso::io {
+
+// Everything one export found.
+struct ExportFindings {
+  implementation::ImplementationOptions options;  // sampling_frequency_hz filled in
+  const LoopAnalysis* continuous = nullptr;
+  std::vector<ConstraintValue> continuous_constraints;
+  const implementation::DiscreteController* controller = nullptr;
+  implementation::SampledAnalysis sampled;
+  implementation::Degradation degradation;
+  std::optional<implementation::SearchResult> search;      // --fs auto
+  std::optional<implementation::SampledAnalysis> rounded;  // precision float: coefficients rounded
+  implementation::Degradation rounded_degradation;
+  std::vector<implementation::SectionShift> shifts;        // precision float
+  std::vector<std::string> warnings;
+};
+
+// Warnings where float coefficients move a resonance (centre by > 1e-4 relative) or a
+// margin (> 0.1 dB, 0.1 deg) or a constraint value (> 0.1 dB).
+std::vector<std::string> float_warnings(const ExportFindings& f);
+
+// The key "implementation" of report.json (contract keys plus continuous, degradation,
+// requirements_failed, delta_sections, rounded, warnings).
+json implementation_json(const ExportFindings& f);
+std::string implementation_markdown(const ExportFindings& f);
+std::string implementation_summary(const ExportFindings& f);
+
+// controller.json: sample time, method, delay, precision, the core state space, the
+// sections (direct and delta form, with their continuous factors), the reference taps
+// and the assembled state space.
+json controller_json(const implementation::DiscreteController& c, implementation::Precision precision);
+
+// test_vectors.csv: signal,k,r,y0..y{q-1},u (17 significant digits).
+std::string test_vectors_csv(const implementation::TestVectors& v, int q);
+
+}  // namespace rgeso::io
