@@ -68,6 +68,7 @@ SearchResult minimum_sampling_frequency(const ClosedLoop& loop, const LoopAnalys
   }
   r.found = true;
   r.sampling_frequency_hz = hi;
+  r.highest_failing_hz = hi == lo ? 0.0 : lo;
   return r;
 }
 

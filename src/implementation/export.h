@@ -38,6 +38,7 @@ double highest_required_frequency(const ClosedLoop& loop, const std::vector<Dist
 struct SearchResult {
   bool found = false;                  // false: nothing up to the top of the scan passes
   double sampling_frequency_hz = 0.0;  // lowest found (the top of the scan when not found)
+  double highest_failing_hz = 0.0;     // the failing end of the final bracket (0: the first f_s passed)
   double lower_bound_hz = 0.0;         // the Nyquist bound highest_required_frequency / pi
   int evaluations = 0;
 };

@@ -120,6 +120,7 @@ json implementation_json(const ExportFindings& f) {
     j["search"] = {{"found", f.search->found},
                    {"lower_bound_hz", f.search->lower_bound_hz},
                    {"highest_tried_hz", f.search->sampling_frequency_hz},
+                   {"highest_failing_hz", f.search->highest_failing_hz},
                    {"evaluations", f.search->evaluations}};
   }
   if (f.rounded) {

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <iostream>
 #include <sstream>
 
 #include "cli/cli_util.h"
@@ -130,6 +131,107 @@ TEST(ExportCli, SetFrequencyEqualsAFreshExport) {
       EXPECT_TRUE(Close(retuned[static_cast<std::size_t>(k)], sec["direct"][k].get<double>(), 1e-15, 1e-16)) << method << " " << k;
     EXPECT_TRUE(std::isnan(run_driver(exe, "retune 1 16000", dir)[0]));  // above pi f_s = 15708 rad/s: rejected
     EXPECT_TRUE(std::isnan(run_driver(exe, "retune 3 400", dir)[0]));    // no resonance 3
+  }
+}
+
+}  // namespace
+}  // namespace rgeso::test
+
+namespace rgeso::test {
+namespace {
+
+// Gp = 2 / ((s + 1)(s + 2)(s + 5)), n = 3, q = 1, full observer (n_o = 3), one
+// resonance (tests/implementation/loops.h has the same loop for the library tests).
+json third_order_config(const std::string& precision) {
+  return json::parse(R"({
+    "name": "n = 3, q = 1",
+    "plant": {"num": [2], "den": [1, 8, 17, 10]},
+    "b0": 2, "relative_order": 3, "measured_derivatives": 1,
+    "controller": {"bandwidth": 20, "state_feedback": "observer"},
+    "observer": {"type": "rgeso", "plant_states": 3, "disturbance_states": 1},
+    "disturbances": [{"frequency": 40}],
+    "design": {"omega_o": 150, "zeta_n": [8], "zeta_d": [0.4]},
+    "implementation": {"sampling_frequency_hz": 2000, "method": "tustin", "delay_samples": 1, "precision": ")" +
+                     precision + R"("}
+  })");
+}
+
+// The generated C of a q = 1, n = 3 loop, double and float. Float: the measured error of
+// the float build against the double vectors, relative to each signal's peak, stays below
+// 1e-5 (measured 3.4e-7, docs/implementation.md); double: 1e-12.
+TEST(ExportCli, ThirdOrderLoopDoubleAndFloat) {
+  for (const char* precision : {"double", "float"}) {
+    const std::string cfg = write_temp_config(std::string("n3_") + precision, third_order_config(precision).dump());
+    const std::string dir = temp_dir(std::string("export_n3_") + precision);
+    const CliResult r = run_cli("export " + cfg + " -o '" + dir + "' --quiet", dir + "/run");
+    ASSERT_LE(r.code, 1) << r.err;
+    const json im = read_json(dir + "/report.json")["implementation"];
+    EXPECT_EQ(im["precision"], precision);
+    EXPECT_EQ(im["state_space"]["B"][0].size(), 2u);  // r, y
+    if (std::string(precision) == "float") EXPECT_TRUE(im.contains("rounded"));
+    const std::string exe = compile(dir);
+    const Vectors v = read_vectors(dir + "/test_vectors.csv");
+    const double e = vector_error(v, run_driver(exe, "run '" + dir + "/test_vectors.csv'", dir));
+    std::cout << "[ MEASURED ] " << precision << " C build vs double vectors: " << e << "\n";
+    EXPECT_LT(e, std::string(precision) == "double" ? 1e-12 : 1e-5);
+  }
+}
+
+// --fs auto: the bracket the search ends on is honest (the lowest f_s found passes, the
+// failing end of the bracket fails), and the continuous rule W_c / pi is reported beside it.
+TEST(ExportCli, FsAutoBracket) {
+  const std::string dir = temp_dir("export_auto");
+  const CliResult r = run_cli("export " + source_path("configs/vcm_paper.json") + " --fs auto --delay-samples 0 -o '" + dir +
+                                  "' --quiet",
+                              dir + "/run");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json im = read_json(dir + "/report.json")["implementation"];
+  const double fmin = im["minimum_sampling_frequency_hz"].get<double>();
+  const double fail = im["search"]["highest_failing_hz"].get<double>();
+  EXPECT_TRUE(im["continuous_rule_sampling_frequency_hz"].is_number());
+  ASSERT_GT(fail, 0.0);
+  EXPECT_LT(fmin / fail, 1.0051);
+  auto code_at = [&](double fs) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.17g", fs);
+    return run_cli("export " + source_path("configs/vcm_paper.json") + " --fs " + buf + " --delay-samples 0 -o '" + dir +
+                       "/at' --quiet",
+                   dir + "/run_at")
+        .code;
+  };
+  EXPECT_EQ(code_at(fmin), 0);
+  EXPECT_EQ(code_at(fail), 1);
+}
+
+TEST(ExportCli, BadInputNamesTheKeyAndWritesNothing) {
+  struct Case {
+    std::string args;
+    std::string names;
+  };
+  const std::string vcm = source_path("configs/vcm_paper.json");
+  auto with = [&](const char* name, const char* ptr, json value) {
+    json j = read_json(vcm);
+    j[json::json_pointer(ptr)] = value;
+    return write_temp_config(name, j.dump());
+  };
+  const std::vector<Case> cases = {
+      {vcm + " --fs 0", "--fs"},
+      {vcm + " --fs -5", "--fs"},
+      {vcm + " --fs fast", "--fs"},
+      {vcm + " --fs 100", "--fs"},  // Nyquist 314 rad/s below the disturbances' 660 rad/s
+      {vcm + " --fs 5000 --method bilinear", "--method"},
+      {vcm + " --fs 5000 --delay-samples -1", "--delay-samples"},
+      {with("neg_delay", "/implementation", {{"delay_samples", -1}}) + " --fs 5000", "/implementation/delay_samples"},
+      {with("bad_method", "/implementation", {{"method", "bilinear"}}) + " --fs 5000", "/implementation/method"},
+      {with("zero_fs", "/implementation", {{"sampling_frequency_hz", 0}}), "/implementation/sampling_frequency_hz"},
+      {with("low_fs", "/implementation", {{"sampling_frequency_hz", 200}}), "/implementation/sampling_frequency_hz"},
+  };
+  for (const Case& c : cases) {
+    const std::string dir = temp_dir("export_bad");
+    const CliResult r = run_cli("export " + c.args + " -o '" + dir + "/out'", dir);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.names), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/out/report.json")) << c.args;
   }
 }
 

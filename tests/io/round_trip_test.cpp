@@ -228,11 +228,13 @@ TEST(DocsTables, MatchTheDeclarations) {
     std::vector<KeyRow> rows;
   };
   std::vector<Table> tables = {{"docs/config.md", "config", {}}, {"docs/tuning.md", "tuning", {}},
-                               {"docs/robust.md", "robust", {}}, {"docs/anf.md", "anf", {}}};
+                               {"docs/robust.md", "robust", {}}, {"docs/anf.md", "anf", {}},
+                               {"docs/implementation.md", "implementation", {}}};
   schema_of<ConfigForm>(&tables[0].rows);
   schema_of<tuning::Options>(&tables[1].rows);
   schema_of<RobustSettings>(&tables[2].rows);
   schema_of<estimation::CampaignOptions>(&tables[3].rows);
+  schema_of<implementation::ImplementationOptions>(&tables[4].rows);
   const bool update = std::getenv("RGESO_UPDATE_DOCS") != nullptr;
   for (const Table& t : tables) {
     const fs::path path = fs::path(RGESO_SOURCE_DIR) / t.doc;
