@@ -33,10 +33,13 @@ void BM_VcmMinimumSamplingFrequency(benchmark::State& state) {
   req.design_frequencies = {200, 400, 600};
   const std::vector<ConstraintValue> cc = evaluate_constraints(loop, cont, spec, req.design_frequencies);
   for (auto _ : state) {
-    SearchResult r = minimum_sampling_frequency(loop, cont, cc, test::vcm_disturbances(), DiscretisationMethod::tustin, 1, req);
+    // delay 0: found at 4928 Hz; delay 1: nothing passes, the whole scan to its top.
+    SearchResult r = minimum_sampling_frequency(loop, cont, cc, test::vcm_disturbances(), DiscretisationMethod::tustin,
+                                                static_cast<int>(state.range(0)), req);
     benchmark::DoNotOptimize(r);
   }
 }
-BENCHMARK(BM_VcmMinimumSamplingFrequency)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VcmMinimumSamplingFrequency)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+BENCHMARK_MAIN();
