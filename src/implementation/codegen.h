@@ -10,9 +10,9 @@
 namespace rgeso::implementation {
 
 struct GeneratedCode {
-  std::string header;   // controller.h
-  std::string source;   // controller.c
-  std::string octave;   // controller.m
+  std::string header;  // controller.h
+  std::string source;  // controller.c
+  std::string octave;  // controller.m
 };
 
 // The C code runs the block form of discretise(): the core state space, the sections in

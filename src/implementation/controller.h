@@ -63,13 +63,13 @@ struct DiscreteController {
   DiscretisationMethod method = DiscretisationMethod::tustin;
   double sample_time = 0.0;
   int delay_samples = 1;
-  int q = 1;                       // measured inputs y, ..., y^(q-1)
+  int q = 1;  // measured inputs y, ..., y^(q-1)
   double b0 = 1.0;
-  std::vector<double> reference;   // u_r[k] = sum_j reference[j] r[k - j]
+  std::vector<double> reference;  // u_r[k] = sum_j reference[j] r[k - j]
   // Inputs (y, ..., y^(q-1), u_a, rho), outputs (u_core, eta).
   DiscreteStateSpace core;
   std::vector<Resonance> resonances;
-  std::vector<Section> sections;   // R_i,d, in the order of the resonances (rho = prod R_i,d eta)
+  std::vector<Section> sections;  // R_i,d, in the order of the resonances (rho = prod R_i,d eta)
   // The whole controller: inputs (r, y, ..., y^(q-1)), output u at sample k; states
   // (core, the sections' (s1, s2) in transposed direct form II, r[k-1..k-n+1] for the
   // derivative reference, u[k-1..k-K] for the observer's u_a).

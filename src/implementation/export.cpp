@@ -103,7 +103,8 @@ TestVectors test_vectors(const DiscreteController& c, int n) {
     }
     const Eigen::MatrixXd out = simulate(c.assembled, in);
     for (int k = 0; k < n; ++k) {
-      v.signal.push_back(block == 0 ? "step" : block == 1 ? "chirp" : "multisine");
+      v.signal.push_back(block == 0 ? "step" : block == 1 ? "chirp"
+                                                          : "multisine");
       v.k.push_back(k);
       v.inputs.row(block * n + k) = in.row(k);
       v.u(block * n + k) = out(k, 0);

@@ -11,11 +11,13 @@ namespace rgeso::implementation {
 
 // tustin: s = c (1 - z^-1) / (1 + z^-1), c = 2 / T for the observer core, each resonant
 // factor prewarped at its own w_i; zoh: every block step-invariant (exact pole map).
-enum class DiscretisationMethod { tustin, zoh };
+enum class DiscretisationMethod { tustin,
+                                  zoh };
 std::string to_string(DiscretisationMethod m);
 
 // The floating-point type of the generated C code (the tool itself always runs double).
-enum class Precision { double_precision, single_precision };
+enum class Precision { double_precision,
+                       single_precision };
 std::string to_string(Precision p);  // "double", "float"
 
 struct ImplementationOptions {

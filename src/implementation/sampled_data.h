@@ -37,9 +37,9 @@ struct SampledLoop {
 SampledLoop sampled_loop(const DiscreteController& c, const LoopStructure& st);
 
 struct SampledAnalysis {
-  std::vector<cplx> poles;        // eigenvalues of the closed-loop matrix (z), from its delta form
-  double spectral_radius = 0.0;   // max |z|
-  bool stable = false;            // every pole: Re ln(z) / T < -1e-9 max(1, |ln(z) / T|) (as continuous poles)
+  std::vector<cplx> poles;       // eigenvalues of the closed-loop matrix (z), from its delta form
+  double spectral_radius = 0.0;  // max |z|
+  bool stable = false;           // every pole: Re ln(z) / T < -1e-9 max(1, |ln(z) / T|) (as continuous poles)
   // The analysis in the form the spec's constraint evaluation reads: poles as
   // s = ln(z) / T (z = 0 left out), abscissa ln(spectral radius) / T, margins of L(z),
   // ||G_d^y|| and ||S|| over [0, pi / T].

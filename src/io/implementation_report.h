@@ -25,7 +25,7 @@ struct ExportFindings {
   std::optional<implementation::SearchResult> search;      // --fs auto
   std::optional<implementation::SampledAnalysis> rounded;  // precision float: coefficients rounded
   implementation::Degradation rounded_degradation;
-  std::vector<implementation::SectionShift> shifts;        // precision float
+  std::vector<implementation::SectionShift> shifts;  // precision float
   std::vector<std::string> warnings;
 };
 

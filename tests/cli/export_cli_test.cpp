@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <map>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "cli/cli_util.h"
@@ -121,8 +121,8 @@ TEST(ExportCli, SetFrequencyEqualsAFreshExport) {
     const std::vector<double> retuned = run_driver(exe, "retune 1 437.5", dir);
     ASSERT_EQ(retuned.size(), 7u);
     const std::string cfg = write_temp_config("retuned", vcm_with([&](json& j) {
-                                                j["disturbances"][1] = {{"frequency", w_new}, {"min", 400}, {"max", 480}};
-                                              }).dump());
+                                                           j["disturbances"][1] = {{"frequency", w_new}, {"min", 400}, {"max", 480}};
+                                                         }).dump());
     const std::string fresh = temp_dir(std::string("export_fresh_") + method);
     ASSERT_LE(run_cli("export " + cfg + " --fs 5000 --method " + method + " -o '" + fresh + "' --quiet", fresh + "/run").code, 1);
     const json sec = read_json(fresh + "/controller.json")["sections"][1];
@@ -168,7 +168,9 @@ TEST(ExportCli, ThirdOrderLoopDoubleAndFloat) {
     const json im = read_json(dir + "/report.json")["implementation"];
     EXPECT_EQ(im["precision"], precision);
     EXPECT_EQ(im["state_space"]["B"][0].size(), 2u);  // r, y
-    if (std::string(precision) == "float") EXPECT_TRUE(im.contains("rounded"));
+    if (std::string(precision) == "float") {
+      EXPECT_TRUE(im.contains("rounded"));
+    }
     const std::string exe = compile(dir);
     const Vectors v = read_vectors(dir + "/test_vectors.csv");
     const double e = vector_error(v, run_driver(exe, "run '" + dir + "/test_vectors.csv'", dir));
@@ -229,8 +231,10 @@ TEST(ExportCli, BadInputNamesTheKeyAndWritesNothing) {
   for (const Case& c : cases) {
     const std::string dir = temp_dir("export_bad");
     const CliResult r = run_cli("export " + c.args + " -o '" + dir + "/out'", dir);
-    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
-    EXPECT_NE(r.err.find(c.names), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_EQ(r.code, 2) << c.args << "\n"
+                         << r.err;
+    EXPECT_NE(r.err.find(c.names), std::string::npos) << c.args << "\n"
+                                                      << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir + "/out/report.json")) << c.args;
   }
 }

@@ -37,6 +37,23 @@ TEST(PlantZoh, SecondOrderPlantAndItsDerivative) {
   }
 }
 
+// lti's Tustin of a state space (the core's discretisation) against its Tustin of a
+// transfer function (the bilinear substitution in polynomials), with and without
+// prewarping, on a third-order system with a direct term.
+TEST(LtiTustin, StateSpaceEqualsTransferFunction) {
+  const Polynomial num({3.0, -1.0, 0.5, 2.0}), den({50.0, 31.0, 8.0, 1.0});
+  const StateSpace ss = controllable_canonical(num, den);
+  for (double wp : {0.0, 40.0}) {
+    const double T = 0.01;
+    const DiscreteStateSpace d = tustin(ss, T, wp);
+    const DiscreteTransferFunction tf = tustin(num, den, T, wp);
+    // Near z = 1 the expanded polynomials in z^-1 lose digits (poles within w T of z = 1
+    // and coefficients of size ~8): 1e-9 relative.
+    for (double w : {0.1, 3.0, 40.0, 200.0, 310.0})
+      EXPECT_TRUE(Close(d.frequency_response(w), tf.frequency_response(w), 1e-9)) << w;
+  }
+}
+
 // L(z) = g z^-1 / (z - 1) (integrator b / s by ZOH, static gain, one sample of delay):
 // z (z - 1) = 2 j sin(theta / 2) e^{j 3 theta / 2}, so the phase crossing is at
 // theta = pi / 3 with |z (z - 1)| = 1 (GM = -20 log10 g) and the gain crossing at
