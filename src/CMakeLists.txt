@@ -1,7 +1,7 @@
 # Dependency direction (docs/architecture.md): arrows point down only.
 #   io -> comparison -> {tuning, robust, bsf}; io -> table -> {tuning, robust};
-#   tuning, robust -> observer -> lti -> algebra; bsf -> lti;  io -> dob -> lti;
-#   estimation -> (Eigen only)
+#   io -> implementation -> observer; tuning, robust -> observer -> lti -> algebra;
+#   bsf -> lti;  io -> dob -> lti;  estimation -> (Eigen only)
 add_subdirectory(algebra)
 add_subdirectory(lti)
 add_subdirectory(bsf)
@@ -10,6 +10,7 @@ add_subdirectory(observer)
 add_subdirectory(robust)
 add_subdirectory(tuning)
 add_subdirectory(table)
+add_subdirectory(implementation)
 add_subdirectory(estimation)
 add_subdirectory(comparison)
 add_subdirectory(io)

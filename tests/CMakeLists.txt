@@ -73,6 +73,13 @@ rgeso_add_test_program(tuning
     tuning/realisation_test.cpp
     tuning/tune_test.cpp)
 
+rgeso_add_test_program(implementation
+  LIBS
+    rgeso_implementation
+  SOURCES
+    implementation/controller_test.cpp
+    implementation/sampled_data_test.cpp)
+
 rgeso_add_test_program(estimation
   LIBS
     rgeso_estimation
@@ -118,6 +125,7 @@ rgeso_add_test_program(cli
     cli/bsf_cli_test.cpp
     cli/config_cli_test.cpp
     cli/dob_cli_test.cpp
+    cli/export_cli_test.cpp
     cli/margins_cli_test.cpp
     cli/robust_cli_test.cpp
     cli/summary_cli_test.cpp
@@ -151,6 +159,7 @@ if(RGESO_BUILD_BENCHMARKS)
   endfunction()
   rgeso_add_benchmark(bench_anf rgeso_io)
   rgeso_add_benchmark(bench_bsf rgeso_bsf)
+  rgeso_add_benchmark(bench_export rgeso_implementation)
   rgeso_add_benchmark(bench_margins rgeso_observer)
   rgeso_add_benchmark(bench_robust rgeso_io)
   rgeso_add_benchmark(bench_table rgeso_io)

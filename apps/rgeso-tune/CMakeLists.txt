@@ -5,6 +5,7 @@ add_executable(rgeso-tune
   cmd_bsf.cpp
   cmd_compare.cpp
   cmd_dob.cpp
+  cmd_export.cpp
   cmd_margins.cpp
   cmd_merge.cpp
   cmd_robust.cpp

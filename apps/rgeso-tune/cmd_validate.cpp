@@ -6,6 +6,7 @@
 #include "io/anf_config.h"
 #include "io/dob_config.h"
 #include "io/bsf_config.h"
+#include "io/implementation_config.h"
 #include "io/robust_config.h"
 #include "io/tuning_config.h"
 
@@ -27,6 +28,7 @@ int run_validate(const CommonOptions& o) {
   if (!cfg.anf.is_null()) (void)io::parse_anf_options(cfg.anf, cfg.disturbances);
   if (!cfg.tuning.is_null()) (void)io::parse_tuning_options(cfg.tuning);
   if (!cfg.bsf.is_null()) (void)io::design_of(io::bsf_setup(cfg));
+  if (!cfg.implementation.is_null()) (void)io::parse_implementation_options(cfg.implementation);
   say(o, "config OK: " + o.config_path + "\n");
   return kOk;
 }

@@ -43,6 +43,7 @@ void add_common_options(CLI::App* sub, CommonOptions& o);
   X(bsf)                  \
   X(table)                \
   X(merge)                \
+  X(export)               \
   X(schema)
 
 #define RGESO_DECLARE_COMMAND(name) Command name##_command();

@@ -11,6 +11,8 @@ rgeso_add_area(io
     dob_report.cpp
     fields_json.cpp
     format.cpp
+    implementation_config.cpp
+    implementation_report.cpp
     json_reader.cpp
     plots.cpp
     report.cpp
@@ -31,6 +33,8 @@ rgeso_add_area(io
     dob_report.h
     fields_json.h
     format.h
+    implementation_config.h
+    implementation_report.h
     json_reader.h
     plots.h
     report.h
@@ -51,5 +55,6 @@ rgeso_add_area(io
     rgeso_estimation
     rgeso_dob
     rgeso_table
+    rgeso_implementation
     nlohmann_json::nlohmann_json)
 target_compile_definitions(rgeso_io PRIVATE RGESO_VERSION_STRING="${PROJECT_VERSION}")

@@ -5,6 +5,7 @@
 #include "algebra/errors.h"
 #include "io/anf_config.h"
 #include "io/bsf_config.h"
+#include "io/implementation_config.h"
 #include "io/fields_json.h"
 #include "io/tuning_config.h"
 
@@ -165,6 +166,7 @@ Config parse_config(const std::string& text) {
   c.tuning = f.tuning;
   c.anf = f.anf;
   c.bsf = f.bsf;
+  c.implementation = f.implementation;
 
   // Rules the library enforces on the assembled structure.
   try {
@@ -185,6 +187,7 @@ json config_json(const Config& c) {
   if (!f.tuning.is_null()) f.tuning = tuning_options_json(parse_tuning_options(f.tuning));
   if (!f.anf.is_null()) f.anf = anf_options_json(parse_anf_options(f.anf, c.disturbances));
   if (!f.bsf.is_null()) f.bsf = bsf_options_json(bsf_setup(c).options);
+  if (!f.implementation.is_null()) f.implementation = implementation_options_json(parse_implementation_options(f.implementation));
   json out = write_fields(f);
   if (c.spec && c.spec->robust_ranges) out["spec"]["robust_variation"] = "ranges";
   return out;

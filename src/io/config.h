@@ -10,6 +10,7 @@
 
 #include "bsf/design.h"
 #include "estimation/monte_carlo.h"
+#include "implementation/options.h"
 #include "io/json_reader.h"
 #include "io/robust_config.h"
 #include "io/table_settings.h"
@@ -81,7 +82,7 @@ struct ConfigForm {
   std::vector<Disturbance> disturbances;
   std::optional<Spec> spec;
   std::optional<DesignInput> design;
-  json robust, tuning, anf, bsf, table;
+  json robust, tuning, anf, bsf, table, implementation;
 
   template <class Archive>
   void visit(Archive& a) {
@@ -102,6 +103,8 @@ struct ConfigForm {
     a.template opaque<estimation::CampaignOptions>("anf", anf, "adaptive notch filter campaign (docs/anf.md)");
     a.template opaque<bsf::Options>("bsf", bsf, "band-stop-filter design (docs/bsf.md)");
     a.template opaque<table::TableSettings>("table", table, "gain table over an operating grid (docs/batch.md)");
+    a.template opaque<implementation::ImplementationOptions>("implementation", implementation,
+                                                             "discrete controller export (docs/implementation.md)");
   }
 };
 
@@ -118,6 +121,7 @@ struct Config {
   json tuning;
   json anf;
   json bsf;
+  json implementation;
 
   // Frequencies of the resonances and of S_i, P_i (spec.design_frequencies; nominal
   // without a spec).

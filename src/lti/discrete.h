@@ -6,7 +6,10 @@
 
 #include <Eigen/Dense>
 
+#include <vector>
+
 #include "algebra/polynomial.h"
+#include "lti/frequency_response.h"
 #include "lti/state_space.h"
 
 namespace rgeso {
@@ -64,5 +67,17 @@ DiscreteStateSpace realisation(const DiscreteTransferFunction& g);
 // The roots in z of p(z^-1) (ascending powers of z^-1): the roots of z^n p(1/z), n = deg p;
 // a root at x = z^-1 = 0 of p has no finite z and is not returned.
 std::vector<cplx> z_roots(const Polynomial& p);
+
+// Tustin of a state space with the map s = c (z - 1) / (z + 1), c = tustin_constant(T,
+// w_p): with M = (I - A / c)^-1, A_d = M (I + A / c), B_d = (2 / c) M B, C_d = C M,
+// D_d = D + C M B / c, so that C_d (z I - A_d)^-1 B_d + D_d = G(c (z - 1) / (z + 1)).
+// Throws NumericalError when I - A / c is singular (a pole at s = c).
+DiscreteStateSpace tustin(const StateSpace& sys, double sample_time, double prewarp_frequency = 0.0);
+
+// The frequency grid of a discrete-time response, [w_lo, pi / T]: make_grid of the
+// features below the Nyquist frequency (features at or above it dropped), clipped at
+// pi / T, which is always the last point.
+std::vector<double> discrete_grid(const std::vector<FrequencyFeature>& features, double sample_time,
+                                  const GridOptions& opt = {});
 
 }  // namespace rgeso

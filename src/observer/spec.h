@@ -158,4 +158,10 @@ ConstraintValue robust_constraint(bool certified, double critical_frequency);
 // crossing for phase/gain/delay), each with the frequency where it binds.
 std::vector<ConstraintValue> margin_constraints(const LoopAnalysis& analysis, const Spec& spec);
 
+// One constraint value <= limit (value >= limit with at_least), satisfied and active
+// within kConstraintToleranceDb (dB) or kConstraintToleranceRel relative, as
+// evaluate_constraints judges it (used to re-evaluate a gain on another response).
+ConstraintValue constraint_bound(ConstraintKind kind, int index, double frequency, double value, double limit,
+                                 bool in_db, bool at_least = false);
+
 }  // namespace rgeso

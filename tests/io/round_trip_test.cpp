@@ -248,7 +248,7 @@ TEST(DocsTables, MatchTheDeclarations) {
   std::vector<Table> tables = {{"docs/config.md", "config", {}}, {"docs/tuning.md", "tuning", {}},
                                {"docs/robust.md", "robust", {}}, {"docs/anf.md", "anf", {}},
                                {"docs/dob.md", "dob", {}}, {"docs/bsf.md", "bsf", {}},
-                               {"docs/batch.md", "table", {}}};
+                               {"docs/batch.md", "table", {}}, {"docs/implementation.md", "implementation", {}}};
   schema_of<ConfigForm>(&tables[0].rows);
   schema_of<tuning::Options>(&tables[1].rows);
   schema_of<RobustSettings>(&tables[2].rows);
@@ -256,6 +256,7 @@ TEST(DocsTables, MatchTheDeclarations) {
   schema_of<DobConfigForm>(&tables[4].rows);
   schema_of<bsf::Options>(&tables[5].rows);
   schema_of<table::TableSettings>(&tables[6].rows);
+  schema_of<implementation::ImplementationOptions>(&tables[7].rows);
   const bool update = std::getenv("RGESO_UPDATE_DOCS") != nullptr;
   for (const Table& t : tables) {
     const fs::path path = fs::path(RGESO_SOURCE_DIR) / t.doc;

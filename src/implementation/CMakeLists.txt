@@ -1,0 +1,16 @@
+# The discrete-time controller (docs/implementation.md): discretisation of the whole
+# controller, the sampled-data loop and its analysis, the generated C code.
+rgeso_add_area(implementation
+  SOURCES
+    codegen.cpp
+    controller.cpp
+    export.cpp
+    sampled_data.cpp
+  HEADERS
+    codegen.h
+    controller.h
+    export.h
+    options.h
+    sampled_data.h
+  PUBLIC_LIBS
+    rgeso_observer)
