@@ -40,6 +40,7 @@ rgeso_add_test_program(observer
   SOURCES
     observer/independent_margins_test.cpp
     observer/loop_test.cpp
+    observer/scale_test.cpp
     observer/vcm_tables_test.cpp
     observer/warnings_test.cpp)
 

@@ -1,6 +1,7 @@
 #include "algebra/linalg.h"
 
 #include <cmath>
+#include <limits>
 
 #include "algebra/errors.h"
 
@@ -48,6 +49,31 @@ std::vector<std::complex<double>> eigenvalues_balanced(const Eigen::MatrixXd& a)
   const auto& ev = es.eigenvalues();
   out.reserve(static_cast<std::size_t>(ev.size()));
   for (Eigen::Index i = 0; i < ev.size(); ++i) out.push_back(ev(i));
+  return out;
+}
+
+CheckedEigenvalues eigenvalues_with_bounds(const Eigen::MatrixXd& a) {
+  CheckedEigenvalues out;
+  const Eigen::Index n = a.rows();
+  if (n == 0) return out;
+  if (!a.allFinite()) throw NumericalError("eigenvalues: matrix has non-finite entries");
+  const Eigen::MatrixXd b = balance(a);
+  Eigen::EigenSolver<Eigen::MatrixXd> es(b, /*computeEigenvectors=*/true);
+  if (es.info() != Eigen::Success) throw NumericalError("eigenvalues: QR iteration did not converge");
+  const Eigen::MatrixXcd v = es.eigenvectors();
+  const Eigen::VectorXcd lambda = es.eigenvalues();
+  const Eigen::MatrixXcd bc = b.cast<std::complex<double>>();
+  const double floor = static_cast<double>(n) * std::numeric_limits<double>::epsilon() * b.norm();
+  Eigen::PartialPivLU<Eigen::MatrixXcd> lu(v);
+  const Eigen::MatrixXcd w = lu.inverse();  // rows: left eigenvectors y_i^H with y_i^H v_i = 1
+  const bool invertible = w.allFinite() && (w * v - Eigen::MatrixXcd::Identity(n, n)).norm() < 1e-6;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    out.values.push_back(lambda(i));
+    const double vn = v.col(i).norm();
+    const double beta = (bc * v.col(i) - lambda(i) * v.col(i)).norm() / vn;
+    const double kappa = invertible ? w.row(i).norm() * vn : INFINITY;
+    out.error_bound.push_back(std::isfinite(kappa) ? kappa * std::max(beta, floor) : INFINITY);
+  }
   return out;
 }
 

@@ -58,46 +58,77 @@ ScaledStateSpace closed_loop_state_space(const ClosedLoop& loop) {
 ClosedLoopPoles closed_loop_poles(const ClosedLoop& loop, const PoleOptions& opt) {
   ClosedLoopPoles r;
   const ScaledStateSpace cl = closed_loop_state_space(loop);
-  for (const cplx& e : eigenvalues_balanced(cl.ss.A)) r.poles.push_back(e * cl.alpha);
-  std::vector<Polynomial::RootCluster> clusters = loop.characteristic_polynomial().root_clusters();
-  std::size_t nroots = 0;
-  for (const auto& c : clusters) nroots += static_cast<std::size_t>(c.multiplicity);
-  if (nroots != r.poles.size())
-    throw NumericalError("closed-loop poles: state space has " + std::to_string(r.poles.size()) +
-                         " poles but the characteristic polynomial has degree " + std::to_string(nroots));
-  std::sort(r.poles.begin(), r.poles.end(), [](const cplx& a, const cplx& b) {
+  const CheckedEigenvalues ev = eigenvalues_with_bounds(cl.ss.A);
+  std::vector<std::size_t> order(ev.values.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    const cplx a = ev.values[x], b = ev.values[y];
     return a.real() != b.real() ? a.real() > b.real() : a.imag() > b.imag();
   });
-  // Each root of multiplicity k takes its k nearest unused eigenvalues (highest
-  // multiplicity first); the eigenvalues of a k-fold pole scatter by ~eps^(1/k) around
-  // it, but their mean does not, so the mean is what is compared.
-  std::stable_sort(clusters.begin(), clusters.end(),
-                   [](const auto& x, const auto& y) { return x.multiplicity > y.multiplicity; });
-  std::vector<bool> used(r.poles.size(), false);
-  r.polynomial_roots.resize(r.poles.size());
-  for (const auto& c : clusters) {
-    cplx mean(0.0);
-    for (int k = 0; k < c.multiplicity; ++k) {
-      std::size_t best = 0;
-      double bd = INFINITY;
-      for (std::size_t j = 0; j < r.poles.size(); ++j) {
-        if (used[j]) continue;
-        const double d = std::abs(r.poles[j] - c.value);
-        if (d < bd) {
-          bd = d;
-          best = j;
-        }
-      }
-      used[best] = true;
-      r.polynomial_roots[best] = c.value;
-      mean += r.poles[best];
-    }
-    mean /= static_cast<double>(c.multiplicity);
-    r.cross_check_discrepancy = std::max(r.cross_check_discrepancy, std::abs(mean - c.value) / std::max(1.0, std::abs(c.value)));
+  // Relative certified accuracy of each pole: its condition-number bound, or (better
+  // for repeated poles, whose bound is infinite) the agreement of the eigenvalues with
+  // the polished roots of the characteristic polynomial.
+  std::vector<double> bound;
+  for (std::size_t i : order) {
+    const cplx p = ev.values[i] * cl.alpha;
+    r.poles.push_back(p);
+    bound.push_back(ev.error_bound[i] * cl.alpha / std::max(1.0, std::abs(p)));
   }
-  if (!(r.cross_check_discrepancy <= opt.cross_check_tolerance))
-    throw NumericalError("closed-loop poles: state-space eigenvalues and characteristic-polynomial roots disagree (relative " +
-                         std::to_string(r.cross_check_discrepancy) + ")");
+  r.polynomial_roots = r.poles;
+  std::vector<double> agreement(r.poles.size(), INFINITY);
+  std::vector<Polynomial::RootCluster> clusters;
+  try {
+    clusters = loop.characteristic_polynomial().root_clusters();
+  } catch (const NumericalError&) {
+    clusters.clear();  // no polynomial roots: the condition bounds alone decide
+  }
+  std::size_t nroots = 0;
+  for (const auto& c : clusters) nroots += static_cast<std::size_t>(c.multiplicity);
+  if (nroots == r.poles.size()) {
+    // Each root of multiplicity k takes its k nearest unused eigenvalues (highest
+    // multiplicity first); the eigenvalues of a k-fold pole scatter by ~eps^(1/k) around
+    // it, but their mean does not, so the mean is what is compared.
+    std::stable_sort(clusters.begin(), clusters.end(),
+                     [](const auto& x, const auto& y) { return x.multiplicity > y.multiplicity; });
+    std::vector<bool> used(r.poles.size(), false);
+    for (const auto& c : clusters) {
+      cplx mean(0.0);
+      std::vector<std::size_t> taken;
+      for (int k = 0; k < c.multiplicity; ++k) {
+        std::size_t best = 0;
+        double bd = INFINITY;
+        for (std::size_t j = 0; j < r.poles.size(); ++j) {
+          if (used[j]) continue;
+          const double d = std::abs(r.poles[j] - c.value);
+          if (d < bd) {
+            bd = d;
+            best = j;
+          }
+        }
+        used[best] = true;
+        taken.push_back(best);
+        mean += r.poles[best];
+      }
+      mean /= static_cast<double>(c.multiplicity);
+      const double d = std::abs(mean - c.value) / std::max(1.0, std::abs(c.value));
+      for (std::size_t j : taken) {
+        agreement[j] = d;
+        // The polished root where it agrees better than the eigenvalue is certified
+        // (a repeated pole is then one value, not a scattered pair).
+        if (d <= bound[j] || d <= opt.cross_check_tolerance) r.polynomial_roots[j] = c.value;
+      }
+    }
+  }
+  r.cross_check_discrepancy = 0.0;
+  for (std::size_t j = 0; j < r.poles.size(); ++j) {
+    const double certified = std::min(bound[j], agreement[j]);
+    r.cross_check_discrepancy = std::max(r.cross_check_discrepancy, certified);
+    if (!(certified <= opt.cross_check_tolerance))
+      throw NumericalError("closed-loop poles: the pole " + format_value(r.poles[j].real()) + (r.poles[j].imag() < 0 ? " - " : " + ") +
+                           format_value(std::abs(r.poles[j].imag())) + "j is not certified to the relative accuracy " +
+                           format_value(opt.cross_check_tolerance) + " (eigenvalue condition bound " + format_value(bound[j]) +
+                           ", disagreement with the characteristic-polynomial roots " + format_value(agreement[j]) + ")");
+  }
   r.spectral_abscissa = -INFINITY;
   r.stable = true;
   for (const cplx& p : r.poles) {

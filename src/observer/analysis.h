@@ -1,5 +1,6 @@
-// Closed-loop analysis of a ClosedLoop: poles (balanced state space, cross-checked
-// against the polished roots of the characteristic polynomial), frequency grids that
+// Closed-loop analysis of a ClosedLoop: poles (balanced state space, each certified by
+// its eigenvalue condition bound or by the polished roots of the characteristic
+// polynomial), frequency grids that
 // resolve every resonance, margins of L = C_F Gp and peaks of the closed-loop responses.
 #pragma once
 
@@ -23,19 +24,21 @@ ScaledStateSpace closed_loop_state_space(const ClosedLoop& loop);
 
 struct PoleOptions {
   double stability_tolerance = 1e-9;  // stable if Re p < -tol * max(1, |p|)
-  double cross_check_tolerance = 1e-6;  // max |p_ss - p_poly| / max(1, |p|) accepted
+  // Relative accuracy every pole must be certified to (and which robust coverage trusts):
+  // min(condition bound, |p_ss - p_poly|) / max(1, |p|).
+  double cross_check_tolerance = 1e-6;
 };
 
 struct ClosedLoopPoles {
   std::vector<cplx> poles;             // eigenvalues of the balanced state-space closed loop
-  std::vector<cplx> polynomial_roots;  // polished roots of Gc, matched to `poles`
+  std::vector<cplx> polynomial_roots;  // polished roots of Gc matched to `poles` where they agree; else the pole
   double spectral_abscissa = 0.0;      // max Re p
-  double cross_check_discrepancy = 0.0;  // max relative distance between the two sets
+  double cross_check_discrepancy = 0.0;  // max over poles of the certified relative accuracy
   bool stable = false;
 };
 
-// Throws NumericalError when the eigen solver fails or the two pole sets disagree by
-// more than the cross-check tolerance.
+// Throws NumericalError when the eigen solver fails or a pole is certified neither by its
+// condition bound nor by the polynomial roots to the cross-check tolerance.
 ClosedLoopPoles closed_loop_poles(const ClosedLoop& loop, const PoleOptions& opt = {});
 
 // Every feature of the loop's pieces plus the closed-loop poles (natural frequencies, and
