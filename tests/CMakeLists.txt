@@ -92,11 +92,15 @@ rgeso_add_test_program(cli
     cli/all_configs_test.cpp
     cli/anf_cli_test.cpp
     cli/config_cli_test.cpp
+    cli/hostile_input_cli_test.cpp
     cli/margins_cli_test.cpp
+    cli/output_dir_cli_test.cpp
     cli/robust_cli_test.cpp
     cli/summary_cli_test.cpp
     cli/tune_cli_test.cpp)
 add_dependencies(cli_tests rgeso-tune)
+# output_dir_cli_test compares the manifest's tool version with the project version.
+target_compile_definitions(cli_tests PRIVATE RGESO_VERSION_STRING="${PROJECT_VERSION}")
 
 # The installed package: install into a temporary prefix, then configure, build and run
 # the consumer project tests/consumer/ against it.

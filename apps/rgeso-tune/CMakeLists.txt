@@ -8,7 +8,8 @@ add_executable(rgeso-tune
   cmd_schema.cpp
   cmd_tune.cpp
   cmd_validate.cpp
-  main.cpp)
+  main.cpp
+  output_dir.cpp)
 target_compile_definitions(rgeso-tune PRIVATE RGESO_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rgeso-tune PRIVATE rgeso_io CLI11::CLI11 Threads::Threads rgeso_warnings)
 rgeso_executable_sanitizer_defaults(rgeso-tune)

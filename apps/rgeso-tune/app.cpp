@@ -12,17 +12,43 @@
 #include "io/report.h"
 #include "robust/robust_check.h"
 #include "io/fields_json.h"
+#include "output_dir.h"
 
 namespace rgeso::app {
 
 namespace fs = std::filesystem;
 
+namespace {
+std::string g_config_sha256;  // of the text load_config read last ("" before)
+bool g_emitted = false;       // emit() or mark_failed() replaced the output directory
+std::function<void(const io::Config&)> g_requirements;  // of the running command
+}  // namespace
+
+void set_config_requirements(std::function<void(const io::Config&)> requirements) {
+  g_requirements = std::move(requirements);
+}
+
 io::Config load_config(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw io::ConfigError("", "cannot read config file '" + path + "': a directory");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  // A regular file larger than the limit is rejected unread (a pipe has no size: its
+  // text is read up to one byte past the limit).
+  if (!ec && size > io::kMaxConfigBytes)
+    throw io::ConfigError("", "the config file '" + path + "' has " + std::to_string(size) +
+                                  " bytes, more than the limit of " + std::to_string(io::kMaxConfigBytes) + " (8 MiB)");
   std::ifstream f(path, std::ios::binary);
   if (!f) throw io::ConfigError("", "cannot read config file '" + path + "'");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return io::parse_config(ss.str());
+  std::string text;
+  char buf[65536];
+  while (f.read(buf, sizeof buf) || f.gcount() > 0) {
+    text.append(buf, static_cast<std::size_t>(f.gcount()));
+    if (text.size() > io::kMaxConfigBytes) break;  // parse_config names the limit
+  }
+  g_config_sha256 = sha256_hex(text);
+  io::Config cfg = io::parse_config(text);
+  if (g_requirements) g_requirements(cfg);
+  return cfg;
 }
 
 std::string default_output_dir(const std::string& config_path) {
@@ -56,47 +82,78 @@ void say(const CommonOptions& o, const std::string& text) {
   (o.json ? std::cerr : std::cout) << text << std::flush;
 }
 
-static void write_atomic(const fs::path& target, const std::string& contents) {
-  const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error("cannot write '" + tmp.string() + "'");
-    f << contents;
-    f.flush();
-    if (!f) throw std::runtime_error("failed writing '" + tmp.string() + "'");
-  }
-  fs::rename(tmp, target);
+std::string output_dir(const CommonOptions& o) {
+  return o.output_dir.empty() ? default_output_dir(o.config_path) : o.output_dir;
+}
+
+// The manifest's keys other than "files" (replace_directory adds them).
+static io::json manifest(const CommonOptions& o, const std::string& command, const std::string& status) {
+  io::json m;
+  m["tool"] = io::tool_json();
+  m["command"] = command;
+  m["status"] = status;
+  m["config"] = o.config_path;
+  m["config_sha256"] = g_config_sha256.empty() ? io::json(nullptr) : io::json(g_config_sha256);
+  return m;
 }
 
 void emit(const CommonOptions& o, const Outputs& out) {
-  const fs::path dir = o.output_dir.empty() ? fs::path(default_output_dir(o.config_path)) : fs::path(o.output_dir);
-  fs::create_directories(dir);
+  const std::string dir = output_dir(o);
   const std::string report = out.report.dump(2) + "\n";
-  // Extra files first, report.json last: a report.json on disk means the run completed.
-  for (const auto& [name, text] : out.files) write_atomic(dir / name, text);
-  if (!out.markdown.empty()) write_atomic(dir / "report.md", out.markdown);
-  write_atomic(dir / "report.json", report);
+  std::map<std::string, std::string> files = out.files;
+  if (!out.markdown.empty()) files["report.md"] = out.markdown;
+  files["report.json"] = report;
+  replace_directory(dir, files, manifest(o, out.report.value("command", std::string()), "complete"));
+  g_emitted = true;
   if (o.json) std::cout << report << std::flush;
-  else say(o, "report: " + (dir / "report.json").string() + "\n");
+  else say(o, "report: " + (fs::path(dir) / "report.json").string() + "\n");
 }
+
+void check_output_dir(const CommonOptions& o) { check_replaceable(output_dir(o)); }
+
+void mark_failed(const CommonOptions& o, const std::string& command, int code, const std::string& message) {
+  if (g_emitted) return;
+  const std::string dir = output_dir(o);
+  if (!is_replaceable_output(dir)) return;  // absent (nothing to make stale) or not ours
+  io::json m = manifest(o, command, "failed");
+  m["exit_code"] = code;
+  m["error"] = message;
+  try {
+    replace_directory(dir, {{"FAILED", "rgeso-tune " + command + " failed (exit " + std::to_string(code) + "): " + message + "\n"}}, m);
+    g_emitted = true;
+  } catch (const std::exception& e) {
+    std::cerr << "rgeso-tune: could not mark " << dir << " as failed: " << io::escape_control(e.what()) << "\n";
+  }
+}
+
+namespace {
+std::string g_last_error;  // the message of the last failure guarded() reported
+}  // namespace
+
+// Prints "rgeso-tune: <message>" on stderr as one line (control characters escaped).
+static int fail(int code, const std::string& message) {
+  g_last_error = io::escape_control(message);
+  std::cerr << "rgeso-tune: " << g_last_error << "\n";
+  return code;
+}
+
+const std::string& last_error() { return g_last_error; }
 
 int guarded(const std::function<int()>& body, const io::Origins& flags) {
   try {
     return body();
   } catch (const io::ConfigError& e) {
-    std::cerr << "rgeso-tune: config error at " << e.what() << "\n";
-    return kBadInput;
+    return fail(kBadInput, "config error at " + io::display_pointer(e.pointer()) + ": " + e.rule());
   } catch (const InvalidArgument& e) {
     const std::string where = io::field_location(e.field(), flags);
-    if (where.rfind("--", 0) == 0) std::cerr << "rgeso-tune: invalid option " << where << ": " << e.rule() << "\n";
-    else std::cerr << "rgeso-tune: invalid input at " << where << ": " << e.rule() << "\n";
-    return kBadInput;
+    if (where.rfind("--", 0) == 0) return fail(kBadInput, "invalid option " + where + ": " + e.rule());
+    return fail(kBadInput, "invalid input at " + io::display_pointer(where) + ": " + e.rule());
+  } catch (const UsageError& e) {
+    return fail(kBadInput, e.what());
   } catch (const NumericalError& e) {
-    std::cerr << "rgeso-tune: numerical failure: " << e.what() << "\n";
-    return kInternal;
+    return fail(kInternal, std::string("numerical failure: ") + e.what());
   } catch (const std::exception& e) {
-    std::cerr << "rgeso-tune: internal error: " << e.what() << "\n";
-    return kInternal;
+    return fail(kInternal, std::string("internal error: ") + e.what());
   }
 }
 

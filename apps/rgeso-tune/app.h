@@ -38,9 +38,14 @@ struct Outputs {
   std::map<std::string, std::string> files;   // other files (name -> contents), e.g. bode_gdy.svg
 };
 
-// Reads and parses the config; throws io::ConfigError for an unreadable file as for a
-// bad one (exit 2).
+// Reads and parses the config, then checks the running command's requirements (see
+// set_config_requirements); throws io::ConfigError for an unreadable file as for a bad
+// one (exit 2).
 io::Config load_config(const std::string& path);
+
+// The requirements load_config() checks after parsing (main() sets the running
+// command's; commands.h, Command::requirements). Empty: none.
+void set_config_requirements(std::function<void(const io::Config&)> requirements);
 
 std::string default_output_dir(const std::string& config_path);
 
@@ -53,15 +58,32 @@ std::string report_title(const io::Config& cfg, const CommonOptions& o, const st
 // Human-readable text: stdout without --json, stderr with it; nothing with --quiet.
 void say(const CommonOptions& o, const std::string& text);
 
-// Writes report.json, report.md and the files into the output dir, each through a
-// temporary file renamed into place, then prints the JSON when --json.
+// The output directory: -o, else default_output_dir.
+std::string output_dir(const CommonOptions& o);
+
+// Makes the output dir hold exactly report.json, report.md, the files and the manifest
+// files.json, written as a whole (output_dir.h: a temporary directory beside it, one
+// swap), then prints the JSON when --json. Call once per run, when the command is done.
 void emit(const CommonOptions& o, const Outputs& out);
+
+// UsageError (exit 2) when the output dir holds files rgeso-tune did not write; main()
+// checks it before a command that writes outputs runs.
+void check_output_dir(const CommonOptions& o);
+
+// After a run of `command` that failed (exit 2 or 3) without emit(): when the output dir
+// holds an earlier output, replaces it by FAILED (one line: command, exit code, message)
+// and a files.json with status "failed", so no stale report survives. An absent output
+// dir stays absent. Nothing when emit() ran.
+void mark_failed(const CommonOptions& o, const std::string& command, int code, const std::string& message);
 
 // Runs a command body and maps exceptions to exit codes with a
 // one-line message on stderr (ConfigError / InvalidArgument -> 2, NumericalError -> 3,
 // anything else -> 3). An InvalidArgument's field is named by io::field_location: the
 // flag in `flags` that set it, else its JSON pointer.
 int guarded(const std::function<int()>& body, const io::Origins& flags = {});
+
+// The message (without the "rgeso-tune: " prefix) of the last failure guarded() printed.
+const std::string& last_error();
 
 // The analysis outputs of `margins`, `tune` and `compare`: the analysis report keys, a
 // report.md titled report_title(cfg, o, what) and the Bode plots of the loop.

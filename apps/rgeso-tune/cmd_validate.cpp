@@ -1,28 +1,79 @@
-// `rgeso-tune validate CONFIG`: parse the config and every optional section (robust,
-// anf, tuning) with the parser of the command that reads it; write nothing. Exit 0 for
-// a valid config, 2 otherwise.
+// `rgeso-tune validate CONFIG`: the validation every command runs (parse_config, which
+// checks every section present), then each command's own requirements
+// (Command::requirements), the same functions the commands run before computing. Prints
+// which commands the config is valid for (with --json as a JSON object); writes no
+// file. Exit 0 when the config is valid (for at least the commands it names), 2 when
+// parse_config rejects it.
+#include <iostream>
+
 #include "app.h"
 #include "commands.h"
-#include "io/anf_config.h"
-#include "io/robust_config.h"
-#include "io/tuning_config.h"
+#include "io/format.h"
+#include "io/json_reader.h"
 
 namespace rgeso::app {
 
 namespace {
 
+void needs_spec(const io::Config& cfg, const std::string& command, const std::string& why) {
+  if (!cfg.spec) throw io::ConfigError("/spec", command + " needs a spec (" + why + ")");
+}
+
 int run_validate(const CommonOptions& o) {
   const io::Config cfg = load_config(o.config_path);
-  // The sections owned by other commands are checked by their own parsers.
-  if (!cfg.robust.is_null()) (void)io::parse_robust_settings(cfg.robust);
-  if (!cfg.anf.is_null()) (void)io::parse_anf_options(cfg.anf, cfg.disturbances);
-  if (!cfg.tuning.is_null()) (void)io::parse_tuning_options(cfg.tuning);
-  say(o, "config OK: " + o.config_path + "\n");
+  io::json commands = io::json::object();
+  std::string valid, invalid;
+  for (const Command& c : registered_commands()) {
+    if (!c.takes_config || c.name == "validate") continue;
+    io::json entry{{"valid", true}};
+    try {
+      if (c.requirements) c.requirements(cfg);
+    } catch (const io::ConfigError& e) {
+      entry = {{"valid", false}, {"pointer", e.pointer()}, {"error", e.rule()}};
+    } catch (const InvalidArgument& e) {
+      entry = {{"valid", false}, {"pointer", io::field_location(e.field())}, {"error", e.rule()}};
+    }
+    if (entry["valid"].get<bool>()) {
+      valid += (valid.empty() ? "" : ", ") + c.name;
+    } else {
+      invalid += "  " + c.name + ": " + io::display_pointer(entry["pointer"].get<std::string>()) + ": " +
+                 io::escape_control(entry["error"].get<std::string>()) + "\n";
+    }
+    commands[c.name] = entry;
+  }
+  if (o.json) std::cout << io::json{{"config", o.config_path}, {"valid", true}, {"commands", commands}}.dump(2) << "\n";
+  say(o, "config OK: " + o.config_path + "\nvalid for: " + (valid.empty() ? "no command" : valid) + "\n" +
+             (invalid.empty() ? "" : "not valid for:\n" + invalid));
   return kOk;
 }
 
 }  // namespace
 
-Command validate_command() { return simple_command("validate", "check the config only", &run_validate); }
+std::function<void(const io::Config&)> builtin_requirements(const std::string& name) {
+  if (name == "tune") return [](const io::Config& c) { needs_spec(c, "tune", "the constraints of (52)"); };
+  if (name == "compare")
+    return [](const io::Config& c) {
+      needs_spec(c, "compare", "S_i of (66)");
+      if (c.loop.observer != ObserverType::rgeso)
+        throw io::ConfigError("/observer/type", "compare needs an rgeso observer (the GESOs are built from it)");
+    };
+  if (name == "margins") return [](const io::Config& c) { (void)c.closed_loop_of_design(); };
+  if (name == "robust-check")
+    return [](const io::Config& c) {
+      const ClosedLoop loop = c.closed_loop_of_design();
+      const std::size_t N = loop.has_resonance() ? loop.design().resonances.size() : 0;
+      if (c.disturbances.size() != N)
+        throw io::ConfigError("/disturbances", "robust-check: the family needs one range per resonance of the loop (" +
+                                                   std::to_string(N) + "), got " + std::to_string(c.disturbances.size()) +
+                                                   (N == 0 ? " (a geso loop has no resonance: give no disturbances)" : ""));
+    };
+  return {};
+}
+
+Command validate_command() {
+  Command c = simple_command("validate", "check the config, and say which commands it is valid for", &run_validate);
+  c.writes_outputs = false;
+  return c;
+}
 
 }  // namespace rgeso::app

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "app.h"
 
@@ -24,7 +25,22 @@ struct Command {
   // nothing outlives the parse in a static.
   std::function<Body(CLI::App& sub, const CommonOptions& common)> setup;
   bool takes_config = true;  // false: no config positional and no output options (schema)
+  // false: the command never calls emit() (validate): main() neither checks its output
+  // directory nor marks it FAILED when the command fails.
+  bool writes_outputs = true;
+  // What the command needs of a parsed config beyond parse_config's rules (which check
+  // every section present for every command): e.g. a design, a spec. Throws ConfigError
+  // (exit 2). load_config() runs it for the running command before any computation, and
+  // `validate` runs it for every command to say which the config is valid for. Empty:
+  // the rules of the built-in commands of that name (builtin_requirements), else none.
+  std::function<void(const io::Config&)> requirements = nullptr;
 };
+
+// The requirements of the built-in commands (cmd_validate.cpp); empty for other names.
+std::function<void(const io::Config&)> builtin_requirements(const std::string& name);
+
+// Every registered command (RGESO_COMMANDS), with requirements filled in.
+const std::vector<Command>& registered_commands();
 
 // A command with only the common options.
 Command simple_command(std::string name, std::string help, int (*run)(const CommonOptions&));

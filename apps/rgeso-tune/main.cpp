@@ -7,6 +7,7 @@
 
 #include "app.h"
 #include "commands.h"
+#include "output_dir.h"
 
 namespace rgeso::app {
 
@@ -22,30 +23,41 @@ Command simple_command(std::string name, std::string help, int (*run)(const Comm
           [run](CLI::App&, const CommonOptions& common) -> Body { return [run, &common] { return run(common); }; }};
 }
 
-namespace {
-
-std::vector<Command> all_commands() {
+const std::vector<Command>& registered_commands() {
+  static const std::vector<Command> commands = [] {
 #define RGESO_LIST_COMMAND(name) name##_command(),
-  return {RGESO_COMMANDS(RGESO_LIST_COMMAND)};
+    std::vector<Command> c{RGESO_COMMANDS(RGESO_LIST_COMMAND)};
 #undef RGESO_LIST_COMMAND
+    for (Command& x : c)
+      if (!x.requirements) x.requirements = builtin_requirements(x.name);
+    return c;
+  }();
+  return commands;
 }
-
-}  // namespace
 
 }  // namespace rgeso::app
 
 int main(int argc, char** argv) {
   using namespace rgeso::app;
+  install_signal_handling();  // before any thread starts: SIGINT/SIGTERM exit 130/143
   CLI::App app{"rgeso-tune: design and tuning of RGESO-based rejection of narrow-band disturbances", "rgeso-tune"};
   app.set_version_flag("--version", std::string("rgeso-tune ") + RGESO_VERSION);
   app.require_subcommand(1);
   CommonOptions common;
   int rc = kOk;
-  for (const Command& c : all_commands()) {
+  for (const Command& c : registered_commands()) {
     CLI::App* sub = app.add_subcommand(c.name, c.help);
     if (c.takes_config) add_common_options(sub, common);
     Body body = c.setup(*sub, common);
-    sub->callback([&rc, body] { rc = guarded(body); });
+    const bool writes = c.takes_config && c.writes_outputs;
+    sub->callback([&rc, &common, body, writes, name = c.name, req = c.requirements] {
+      rc = guarded([&] {
+        set_config_requirements(req);
+        if (writes) check_output_dir(common);
+        return body();
+      });
+      if (writes && (rc == kBadInput || rc == kInternal)) mark_failed(common, name, rc, last_error());
+    });
   }
 
   // `rgeso-tune CONFIG.json` is `rgeso-tune tune CONFIG.json`: a first argument that is

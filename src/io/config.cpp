@@ -1,6 +1,7 @@
 #include "io/config.h"
 
 #include <cmath>
+#include <tuple>
 
 #include "algebra/errors.h"
 #include "io/anf_config.h"
@@ -14,6 +15,108 @@ namespace {
 Polynomial read_poly(const std::vector<double>& c, const std::string& ptr) {
   if (c[0] == 0.0) throw ConfigError(child_pointer(ptr, std::size_t{0}), "leading coefficient must be non-zero");
   return Polynomial::from_descending(c);
+}
+
+using R = SupportedRanges;
+
+// "must be in [lo, hi] unit (the supported range of what, docs/config.md), got x".
+void check_range(double x, double lo, double hi, const std::string& ptr, const char* what, const char* unit = "") {
+  if (x >= lo && x <= hi) return;
+  throw ConfigError(ptr, std::string("must be in [") + format_value(lo) + ", " + format_value(hi) + "]" + unit +
+                             " (the supported range of " + what + ", docs/config.md), got " + format_value(x));
+}
+
+void check_magnitude(double x, double hi, const std::string& ptr, const char* what) {
+  if (std::abs(x) <= hi) return;
+  throw ConfigError(ptr, "must have a magnitude of at most " + format_value(hi) + " (the supported range of " + what +
+                             ", docs/config.md), got " + format_value(x));
+}
+
+void check_list(const std::vector<double>& v, const std::string& ptr, double lo, double hi, const char* what,
+                const char* unit) {
+  for (std::size_t i = 0; i < v.size(); ++i) check_range(v[i], lo, hi, child_pointer(ptr, i), what, unit);
+}
+
+// The supported ranges, on the config as written, before anything is computed from it.
+void check_supported_ranges(const ConfigForm& f) {
+  const int order = static_cast<int>(f.plant.den.size()) - 1;
+  if (order > R::plant_order_max)
+    throw ConfigError("/plant/den", "has " + std::to_string(f.plant.den.size()) + " coefficients: plant order " +
+                                        std::to_string(order) + " exceeds the supported maximum of " +
+                                        std::to_string(R::plant_order_max) + " (docs/config.md)");
+  for (const auto& [v, key] : {std::pair{&f.plant.num, "/plant/num"}, {&f.plant.den, "/plant/den"}})
+    for (std::size_t i = 0; i < v->size(); ++i)
+      check_magnitude((*v)[i], R::coefficient_max, child_pointer(key, i), "plant coefficients");
+  if (f.b0 != 0.0) {
+    check_magnitude(f.b0, R::coefficient_max, "/b0", "b0");
+    if (std::abs(f.b0) < 1.0 / R::coefficient_max)
+      throw ConfigError("/b0", "must have a magnitude of at least " + format_value(1.0 / R::coefficient_max) +
+                                   " (the supported range of b0, docs/config.md), got " + format_value(f.b0));
+  }
+  if (f.controller.gains)
+    for (std::size_t i = 0; i < f.controller.gains->size(); ++i)
+      check_magnitude((*f.controller.gains)[i], R::gain_max, child_pointer("/controller/gains", i), "controller gains");
+  if (f.controller.bandwidth)
+    check_range(*f.controller.bandwidth, R::frequency_min, R::frequency_max, "/controller/bandwidth", "frequencies", " rad/s");
+  if (f.controller.damping)
+    check_range(*f.controller.damping, 0.0, R::damping_max, "/controller/damping", "the damping");
+  if (f.disturbances.size() > static_cast<std::size_t>(R::disturbances_max))
+    throw ConfigError("/disturbances", "has " + std::to_string(f.disturbances.size()) +
+                                           " entries, more than the supported maximum of " +
+                                           std::to_string(R::disturbances_max) + " (docs/config.md)");
+  for (std::size_t i = 0; i < f.disturbances.size(); ++i) {
+    const Disturbance& d = f.disturbances[i];
+    const std::string p = child_pointer("/disturbances", i);
+    check_range(d.frequency, R::frequency_min, R::frequency_max, p + "/frequency", "frequencies", " rad/s");
+    if (d.min != 0.0) check_range(d.min, R::frequency_min, R::frequency_max, p + "/min", "frequencies", " rad/s");
+    if (d.max != 0.0) check_range(d.max, R::frequency_min, R::frequency_max, p + "/max", "frequencies", " rad/s");
+  }
+  if (f.spec) {
+    check_range(f.spec->omega_min, R::frequency_min, R::frequency_max, "/spec/omega_min", "frequencies", " rad/s");
+    check_range(f.spec->zeta_min, R::zeta_min, R::zeta_max, "/spec/zeta_min", "zeta", " rad/s");
+    check_range(f.spec->zeta_max, R::zeta_min, R::zeta_max, "/spec/zeta_max", "zeta", " rad/s");
+  }
+  if (f.design) {
+    check_range(f.design->omega_o, R::frequency_min, R::frequency_max, "/design/omega_o", "frequencies", " rad/s");
+    check_list(f.design->zeta_n, "/design/zeta_n", R::zeta_min, R::zeta_max, "zeta", " rad/s");
+    check_list(f.design->zeta_d, "/design/zeta_d", R::zeta_min, R::zeta_max, "zeta", " rad/s");
+  }
+}
+
+// The roots of the plant: poles and zeros within the frequencies the numerics support
+// (s = 0 aside: integrators and differentiators are fine), and no pole on the imaginary
+// axis away from s = 0 (s^2 + w^2 in den makes the loop's frequency response infinite at
+// w: the margins would need a Nyquist indentation there).
+void check_plant_roots(const Polynomial& num, const Polynomial& den) {
+  for (const auto& [p, ptr, what] : {std::tuple{&num, "/plant/num", "zero"}, {&den, "/plant/den", "pole"}}) {
+    // Roots at s = 0 are the trailing zero coefficients: divided out exactly first.
+    const std::vector<double>& c = p->coefficients();
+    std::size_t zeros = 0;
+    while (zeros + 1 < c.size() && c[zeros] == 0.0) ++zeros;
+    const Polynomial rest(std::vector<double>(c.begin() + static_cast<std::ptrdiff_t>(zeros), c.end()));
+    for (const cplx& r : rest.roots()) {
+      const double a = std::abs(r);
+      if (a >= R::root_min && a <= R::root_max) continue;
+      throw ConfigError(ptr, std::string("has a ") + what + " at s = " + format_value(r.real()) + (r.imag() < 0 ? " - " : " + ") +
+                                 format_value(std::abs(r.imag())) + "j, of magnitude " + format_value(a) +
+                                 " rad/s: the supported magnitudes of the plant's poles and zeros are 0 and [" +
+                                 format_value(R::root_min) + ", " + format_value(R::root_max) + "] rad/s (docs/config.md)");
+    }
+  }
+  for (const cplx& r : den.roots()) {
+    const double w = std::abs(r.imag());
+    if (!(w > 0.0) || std::abs(r.real()) > 1e-9 * std::abs(r)) continue;
+    double scale = 0.0, wk = 1.0;
+    for (double c : den.coefficients()) {
+      scale += std::abs(c) * wk;
+      wk *= w;
+    }
+    if (std::abs(den.at_jw(w)) > 1e-10 * scale) continue;  // only near the axis, not on it
+    throw ConfigError("/plant/den", "has roots on the imaginary axis at s = +-j" + format_value(w) +
+                                        " rad/s (an undamped mode): the loop's frequency response is infinite there, so "
+                                        "margins and peaks are not defined; rgeso-tune supports plants whose poles off "
+                                        "s = 0 have a non-zero real part (give the mode some damping)");
+  }
 }
 
 // plant, b0, relative_order, measured_derivatives.
@@ -127,8 +230,10 @@ Config parse_config(const std::string& text) {
   c.form.visit(reader);
   reader.finish();
   const ConfigForm& f = c.form;
+  check_supported_ranges(f);
   c.name = f.name;
   build_plant(f, c.loop);
+  check_plant_roots(c.loop.plant_num, c.loop.plant_den);
   build_controller(f.controller, c.loop);
   build_observer(f.observer, c.loop);
   c.disturbances = build_disturbances(f);
@@ -138,6 +243,12 @@ Config parse_config(const std::string& text) {
   c.robust = f.robust;
   c.tuning = f.tuning;
   c.anf = f.anf;
+  // Every section present is validated, whichever command runs: a config is valid or
+  // not as a whole (docs/config.md), never valid for one command only because that
+  // command ignores a broken section.
+  if (!c.robust.is_null()) (void)parse_robust_settings(c.robust);
+  if (!c.anf.is_null()) (void)parse_anf_options(c.anf, c.disturbances);
+  if (!c.tuning.is_null()) (void)parse_tuning_options(c.tuning);
 
   // Rules the library enforces on the assembled structure.
   try {

@@ -124,6 +124,24 @@ struct Config {
   ClosedLoop closed_loop(const DesignInput& d, const std::vector<double>& resonance_omegas) const;
 };
 
+// The ranges the numerics support (docs/config.md, "Supported ranges"), enforced by
+// parse_config before any computation; a value outside is bad input (exit 2) naming the
+// key and the range. They are necessary, not sufficient: a loop inside them can still be
+// too ill-conditioned, which the analysis reports as a numerical failure (exit 3).
+struct SupportedRanges {
+  static constexpr double frequency_min = 1e-3;  // rad/s: disturbances, omega_o, bandwidth, omega_min
+  static constexpr double frequency_max = 1e7;
+  static constexpr double zeta_min = 1e-6;       // rad/s: design.zeta_n, zeta_d, spec.zeta_min, zeta_max
+  static constexpr double zeta_max = 1e7;
+  static constexpr double coefficient_max = 1e40;  // |plant.num|, |plant.den|, |b0| (and |b0| >= 1e-40)
+  static constexpr double gain_max = 1e60;         // |controller.gains|
+  static constexpr double damping_max = 1e3;       // controller.damping
+  static constexpr double root_min = 1e-6;         // rad/s: |plant poles and zeros| (or 0)
+  static constexpr double root_max = 1e8;
+  static constexpr int plant_order_max = 8;        // degree of plant.den
+  static constexpr int disturbances_max = 11;      // N
+};
+
 // Parses and validates the config text.
 Config parse_config(const std::string& text);
 

@@ -1,6 +1,8 @@
 #include "io/json_reader.h"
 
 #include <cmath>
+#include <algorithm>
+#include <cstdio>
 
 namespace rgeso::io {
 
@@ -18,14 +20,122 @@ std::string escape_token(const std::string& key) {
 std::string type_name(const json& j) { return j.type_name(); }
 }  // namespace
 
+namespace {
+
+// The limits of kMaxNestingDepth and kMaxContainerSize, checked by a SAX pass over the
+// text (nlohmann's parser keeps its own stack off the call stack): nothing is built, and
+// the pass stops at the first container that breaks a limit. Syntax errors end the pass
+// quietly; the strict DOM pass after it reports them.
+class LimitsChecker {
+ public:
+  using number_integer_t = json::number_integer_t;
+  using number_unsigned_t = json::number_unsigned_t;
+  using number_float_t = json::number_float_t;
+  using string_t = json::string_t;
+  using binary_t = json::binary_t;
+
+  bool null() { return value(); }
+  bool boolean(bool) { return value(); }
+  bool number_integer(number_integer_t) { return value(); }
+  bool number_unsigned(number_unsigned_t) { return value(); }
+  bool number_float(number_float_t, const string_t&) { return value(); }
+  bool string(string_t&) { return value(); }
+  bool binary(binary_t&) { return value(); }
+  bool start_object(std::size_t) { return open(false); }
+  bool start_array(std::size_t) { return open(true); }
+  bool key(string_t& k) {
+    Frame& f = stack_.back();
+    f.key = k;
+    if (++f.count > kMaxContainerSize)
+      throw ConfigError(pointer(stack_.size()), "an object has more than " + std::to_string(kMaxContainerSize) +
+                                                    " keys (the limit of a config)");
+    return true;
+  }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) { return false; }
+
+ private:
+  struct Frame {
+    bool array = false;
+    std::size_t count = 0;  // entries so far (array) or keys so far (object)
+    std::string key;        // the object's current key
+  };
+  // The pointer of the current element of frames [0, levels).
+  std::string pointer(std::size_t levels) const {
+    std::string p;
+    for (std::size_t i = 0; i < levels; ++i) {
+      const Frame& f = stack_[i];
+      p = f.array ? child_pointer(p, f.count - 1) : child_pointer(p, f.key);
+    }
+    return p;
+  }
+  bool element() {
+    if (stack_.empty() || !stack_.back().array) return true;
+    if (++stack_.back().count > kMaxContainerSize)
+      throw ConfigError(pointer(stack_.size()), "an array has more than " + std::to_string(kMaxContainerSize) +
+                                                        " entries (the limit of a config)");
+    return true;
+  }
+  bool value() { return element(); }
+  bool open(bool array) {
+    element();
+    if (stack_.size() >= kMaxNestingDepth)
+      throw ConfigError(pointer(1), "arrays and objects nested deeper than " + std::to_string(kMaxNestingDepth) +
+                                        " levels (the limit of a config)");
+    stack_.push_back(Frame{array, 0, {}});
+    return true;
+  }
+  bool close() {
+    stack_.pop_back();
+    return true;
+  }
+  std::vector<Frame> stack_;
+};
+
+}  // namespace
+
+std::string escape_control(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (c == '\t') out += "\\t";
+    else if (c < 0x20 || c == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
+std::string display_pointer(const std::string& pointer) {
+  if (pointer.empty()) return "/";
+  std::string doubled;
+  for (char c : pointer) doubled += c == '\\' ? std::string("\\\\") : std::string(1, c);
+  return escape_control(doubled);
+}
+
 std::string child_pointer(const std::string& parent, const std::string& key) { return parent + "/" + escape_token(key); }
 std::string child_pointer(const std::string& parent, std::size_t index) { return parent + "/" + std::to_string(index); }
 
 json parse_json_strict(const std::string& text) {
+  if (text.size() > kMaxConfigBytes)
+    throw ConfigError("", "the config has " + std::to_string(text.size()) + " bytes, more than the limit of " +
+                              std::to_string(kMaxConfigBytes) + " (8 MiB)");
   bool blank = true;
   for (char c : text)
     if (!std::isspace(static_cast<unsigned char>(c))) blank = false;
   if (blank) throw ConfigError("", "the config is empty (expected a JSON object)");
+  {
+    LimitsChecker limits;
+    (void)json::sax_parse(text, &limits, json::input_format_t::json, /*strict=*/true, /*ignore_comments=*/false);
+  }
   // Track the path during parsing to name duplicate keys and overflowing numbers.
   struct Frame {
     bool array = false;

@@ -16,16 +16,39 @@ using json = nlohmann::json;
 class ConfigError : public std::runtime_error {
  public:
   ConfigError(std::string pointer, const std::string& message)
-      : std::runtime_error((pointer.empty() ? std::string("/") : pointer) + ": " + message), pointer_(std::move(pointer)) {}
+      : std::runtime_error((pointer.empty() ? std::string("/") : pointer) + ": " + message),
+        pointer_(std::move(pointer)),
+        rule_(message) {}
+  // The RFC 6901 pointer of the offending key ("" = the whole document).
   const std::string& pointer() const { return pointer_; }
+  // The rule it breaks (what() is "pointer: rule").
+  const std::string& rule() const { return rule_; }
 
  private:
   std::string pointer_;
+  std::string rule_;
 };
 
+// Limits on a config's text, checked before any JSON value is built (docs/config.md).
+// A config is a few kilobytes; these only stop hostile or broken input early.
+inline constexpr std::size_t kMaxConfigBytes = 8u << 20;    // 8 MiB
+inline constexpr std::size_t kMaxNestingDepth = 64;         // arrays and objects
+inline constexpr std::size_t kMaxContainerSize = 100000;    // entries of one array or object
+
 // Parses text as JSON; rejects syntax errors, an empty document, duplicate keys and
-// numbers that overflow a double, naming where.
+// numbers that overflow a double, naming where. Text longer than kMaxConfigBytes,
+// nesting deeper than kMaxNestingDepth and an array or object with more than
+// kMaxContainerSize entries are rejected before the document is built, in time linear
+// in the text up to the offending byte and in constant memory per level.
 json parse_json_strict(const std::string& text);
+
+// The text of a message as one line: control characters (U+0000..U+001F, U+007F) shown as
+// JSON escapes (\n, \r, \t, \u0001); everything else, UTF-8 included, unchanged.
+std::string escape_control(const std::string& text);
+
+// A JSON pointer as shown in a message: escape_control, with a backslash doubled first so
+// that the escapes are unambiguous ("" is shown as "/", the whole document).
+std::string display_pointer(const std::string& pointer);
 
 std::string child_pointer(const std::string& parent, const std::string& key);
 std::string child_pointer(const std::string& parent, std::size_t index);

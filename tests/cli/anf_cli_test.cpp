@@ -86,15 +86,15 @@ TEST(AnfCli, ExitCodeIsZeroWhenEverySupervisedRunConvergesAndOneOtherwise) {
   c["anf"]["tracking"]["enabled"] = false;
   c["anf"]["trace"]["enabled"] = false;
   const fs::path ok_dir = rgeso::test::scratch("ok");
-  const rgeso::test::CliResult ok = rgeso::test::run_cli("anf '" + write_config(c, ok_dir).string() + "' --quiet -o '" + ok_dir.string() + "'", ok_dir);
+  const rgeso::test::CliResult ok = rgeso::test::run_cli("anf '" + write_config(c, ok_dir).string() + "' --quiet -o '" + (ok_dir / "out").string() + "'", ok_dir);
   EXPECT_EQ(ok.code, 0) << ok.err;
   // The same with an unreachable tolerance: no run converges -> exit 1, report still written.
   c["anf"]["tolerance"] = 1e-12;
   const fs::path bad_dir = rgeso::test::scratch("requirement");
   const rgeso::test::CliResult bad =
-      rgeso::test::run_cli("anf '" + write_config(c, bad_dir).string() + "' --quiet -o '" + bad_dir.string() + "'", bad_dir);
+      rgeso::test::run_cli("anf '" + write_config(c, bad_dir).string() + "' --quiet -o '" + (bad_dir / "out").string() + "'", bad_dir);
   EXPECT_EQ(bad.code, 1) << bad.err;
-  const json report = json::parse(rgeso::test::slurp(bad_dir / "report.json"));
+  const json report = json::parse(rgeso::test::slurp(bad_dir / "out" / "report.json"));
   EXPECT_FALSE(report.at("anf").at("requirement").at("satisfied").get<bool>());
 }
 

@@ -157,5 +157,156 @@ TEST(Config, BandwidthGainsAre47) {
   expect_error_json(j, "/controller", "either gains or bandwidth");
 }
 
+// ---- hostile or careless input (issue 16): the limits of the config text (size,
+// nesting, entries per container), the supported ranges of the numerics, and messages
+// that stay on one line with the pointer escaped.
+
+// The error parse_config throws for `text` (a failure when it accepts it).
+ConfigError error_of(const std::string& text) {
+  try {
+    parse_config(text);
+  } catch (const ConfigError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "accepted";
+  return ConfigError("", "accepted");
+}
+
+std::string with_robust(const std::string& value) {
+  json j = json::parse(vcm_text());
+  j.erase("robust");
+  std::string t = j.dump();
+  t.insert(t.size() - 1, ",\"robust\":" + value);
+  return t;
+}
+
+TEST(ConfigLimits, DeepNestingIsRejectedAtTheLimit) {
+  // 200 000 nested arrays overflowed the stack of the recursive DOM build before.
+  const ConfigError e = error_of(with_robust(std::string(200000, '[') + std::string(200000, ']')));
+  EXPECT_EQ(e.pointer(), "/robust");
+  EXPECT_NE(e.rule().find("nested deeper than 64"), std::string::npos) << e.what();
+  // The limit is exact: 64 levels in all (the root object is the first) parse.
+  EXPECT_NO_THROW(parse_json_strict(with_robust(std::string(63, '[') + std::string(63, ']'))));
+  const ConfigError over = error_of(with_robust(std::string(64, '[') + std::string(64, ']')));
+  EXPECT_NE(over.rule().find("nested deeper than 64"), std::string::npos) << over.what();
+}
+
+TEST(ConfigLimits, FiveMillionUnclosedBracketsFailAtTheLimit) {
+  // The pass stops at the 65th bracket: the error names the top-level array, and the
+  // rest of the text is never read (the time is that of the copy of the text).
+  const ConfigError e = error_of(std::string(5000000, '['));
+  EXPECT_EQ(e.pointer(), "/0");
+  EXPECT_NE(e.rule().find("nested deeper than 64"), std::string::npos) << e.what();
+}
+
+TEST(ConfigLimits, LongArraysAndObjectsAreRejected) {
+  std::string a = "[";
+  for (int i = 0; i < 1000000; ++i) a += i ? ",1" : "1";
+  a += "]";
+  ConfigError e = error_of(with_robust(a));
+  EXPECT_EQ(e.pointer(), "/robust/100000");  // the first entry past the limit
+  EXPECT_NE(e.rule().find("more than 100000 entries"), std::string::npos) << e.what();
+  std::string o = "{";
+  for (int i = 0; i < 100001; ++i) o += (i ? ",\"k" : "\"k") + std::to_string(i) + "\":1";
+  o += "}";
+  e = error_of(with_robust(o));
+  EXPECT_EQ(e.pointer(), "/robust/k100000");
+  EXPECT_NE(e.rule().find("more than 100000 keys"), std::string::npos) << e.what();
+}
+
+TEST(ConfigLimits, HugeTextIsRejectedBeforeParsing) {
+  std::string t = vcm_text();
+  t.insert(t.size() - 2, std::string(50u << 20, ' '));  // 50 MB of blanks: valid JSON
+  const ConfigError e = error_of(t);
+  EXPECT_EQ(e.pointer(), "");
+  EXPECT_NE(e.rule().find("more than the limit of 8388608"), std::string::npos) << e.what();
+}
+
+TEST(ConfigMessages, ControlCharactersAndPointerEscapes) {
+  // An unknown key "\u00f1\r\nx": the pointer keeps the key's bytes (RFC 6901 escapes
+  // only ~ and /); display_pointer shows it on one line.
+  std::string t = vcm_text();
+  t.insert(t.find('{') + 1, "\"\\u00f1\\r\\nx\": 1, \"a/b~c\": 2,");
+  ConfigError e = error_of(t);
+  const std::string key = "\xc3\xb1\r\nx";
+  const std::string& p = e.pointer();
+  EXPECT_TRUE(p == "/" + key || p == "/a~1b~0c") << e.what();
+  EXPECT_EQ(display_pointer("/" + key), "/\xc3\xb1\\r\\nx");
+  EXPECT_EQ(display_pointer("/a~1b~0c"), "/a~1b~0c");
+  EXPECT_EQ(display_pointer("/a\\b\x01"), "/a\\\\b\\u0001");  // a backslash doubled: unambiguous
+  EXPECT_EQ(display_pointer(""), "/");
+  EXPECT_EQ(escape_control("a\tb\x7f"), "a\\tb\\u007f");
+  const std::string shown = display_pointer(p) + ": " + escape_control(e.rule());
+  EXPECT_EQ(shown.find_first_of("\r\n"), std::string::npos) << shown;
+}
+
+// The config with `pointer` set to `value` (through the DOM: the rest as shipped).
+std::string with(const std::string& pointer, const json& value) {
+  json j = json::parse(vcm_text());
+  j[json::json_pointer(pointer)] = value;
+  return j.dump();
+}
+
+TEST(ConfigRanges, AbsurdMagnitudesNameTheKeyAndTheRange) {
+  struct Case {
+    const char* pointer;
+    json value;
+    const char* ptr;
+    const char* rule;
+  } cases[] = {
+      {"/b0", 1e300, "/b0", "must have a magnitude of at most 1e+40 (the supported range of b0"},
+      {"/b0", 1e-300, "/b0", "must have a magnitude of at least 1e-40"},
+      {"/design/omega_o", 1e100, "/design/omega_o", "must be in [0.001, 10000000] rad/s (the supported range of frequencies"},
+      {"/design/omega_o", 1e-4, "/design/omega_o", "got 0.0001"},
+      {"/design/zeta_n/1", 1e9, "/design/zeta_n/1", "the supported range of zeta"},
+      {"/disturbances/2/max", 2e7, "/disturbances/2/max", "the supported range of frequencies"},
+      {"/controller/gains/0", -1e61, "/controller/gains/0", "at most 1e+60"},
+      {"/plant/num/0", 1e41, "/plant/num/0", "the supported range of plant coefficients"},
+  };
+  for (const Case& c : cases) {
+    const ConfigError e = error_of(with(c.pointer, c.value));
+    EXPECT_EQ(e.pointer(), c.ptr) << c.pointer;
+    EXPECT_NE(e.rule().find(c.rule), std::string::npos) << c.pointer << ": " << e.what();
+  }
+  // The ends of the ranges are accepted (the shipped design, moved to them).
+  EXPECT_NO_THROW(parse_config(with("/design/omega_o", 1e7)));
+  EXPECT_NO_THROW(parse_config(with("/design/zeta_n/0", 1e-6)));
+}
+
+TEST(ConfigRanges, PlantOrderAndNumberOfDisturbances) {
+  json den = json::array({1});
+  for (int i = 0; i < 999; ++i) den.push_back(1);
+  ConfigError e = error_of(with("/plant/den", den));  // 1 000 coefficients: order 999
+  EXPECT_EQ(e.pointer(), "/plant/den");
+  EXPECT_NE(e.rule().find("plant order 999 exceeds the supported maximum of 8"), std::string::npos) << e.what();
+  for (int i = 0; i < 199000; ++i) den.push_back(1);  // 200 000: the text's limit comes first
+  e = error_of(with("/plant/den", den));
+  EXPECT_EQ(e.pointer(), "/plant/den/100000");
+  json d = json::parse(vcm_text());
+  json many = json::array();
+  for (int k = 1; k <= 12; ++k) many.push_back({{"frequency", 200.0 * k}});
+  d["disturbances"] = many;
+  e = error_of(d.dump());
+  EXPECT_EQ(e.pointer(), "/disturbances");
+  EXPECT_NE(e.rule().find("more than the supported maximum of 11"), std::string::npos) << e.what();
+}
+
+TEST(ConfigRanges, PolesOnTheImaginaryAxisAreRefusedWithTheReason) {
+  // (s^2 + 200^2)(s + 1): an undamped mode exactly at the first disturbance frequency.
+  ConfigError e = error_of(with("/plant/den", json::array({1, 1, 40000, 40000})));
+  EXPECT_EQ(e.pointer(), "/plant/den");
+  EXPECT_NE(e.rule().find("roots on the imaginary axis at s = +-j200 rad/s"), std::string::npos) << e.what();
+  // Poles far outside the supported frequencies: -1.3e10 and -6.5e-9 rad/s.
+  e = error_of(with("/plant/den", json::array({1, 1.315e10, 84.9})));
+  EXPECT_EQ(e.pointer(), "/plant/den");
+  EXPECT_NE(e.rule().find("the supported magnitudes of the plant's poles and zeros are 0 and [1e-06, 100000000]"),
+            std::string::npos) << e.what();
+  e = error_of(with("/plant/num", json::array({1, 1e9})));  // a zero at -1e9
+  EXPECT_EQ(e.pointer(), "/plant/num");
+  // A light damping (zeta = 1e-4) is a plant like any other; an integrator is supported.
+  EXPECT_NO_THROW(parse_config(with("/plant/den", json::array({1, 0.04, 40000}))));
+  EXPECT_NO_THROW(parse_config(with("/plant/den", json::array({1, 131.5, 0}))));
+}
+
 }  // namespace
 }  // namespace rgeso::io
