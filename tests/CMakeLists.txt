@@ -79,6 +79,7 @@ rgeso_add_test_program(io
     rgeso_io
   SOURCES
     io/config_test.cpp
+    io/mutation_test.cpp
     io/report_test.cpp
     io/round_trip_test.cpp
     io/svg_test.cpp)
@@ -114,6 +115,12 @@ add_test(NAME install.consumer
                  -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/install_and_build.cmake)
 set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 600)
+
+# The libFuzzer target of the config loader (clang only; tests/fuzz/CMakeLists.txt).
+option(RGESO_FUZZ "Build the libFuzzer target tests/fuzz/config_fuzzer (clang)" OFF)
+if(RGESO_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(RGESO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
