@@ -48,6 +48,7 @@ rgeso_add_test_program(observer
   SOURCES
     observer/independent_margins_test.cpp
     observer/loop_test.cpp
+    observer/scale_test.cpp
     observer/vcm_tables_test.cpp
     observer/warnings_test.cpp)
 
@@ -110,6 +111,7 @@ rgeso_add_test_program(io
     rgeso_io
   SOURCES
     io/config_test.cpp
+    io/mutation_test.cpp
     io/report_test.cpp
     io/round_trip_test.cpp
     io/svg_test.cpp)
@@ -126,13 +128,17 @@ rgeso_add_test_program(cli
     cli/config_cli_test.cpp
     cli/dob_cli_test.cpp
     cli/export_cli_test.cpp
+    cli/hostile_input_cli_test.cpp
     cli/margins_cli_test.cpp
+    cli/output_dir_cli_test.cpp
     cli/robust_cli_test.cpp
     cli/summary_cli_test.cpp
     cli/goals_cli_test.cpp
     cli/table_cli_test.cpp
     cli/tune_cli_test.cpp)
 add_dependencies(cli_tests rgeso-tune)
+# output_dir_cli_test compares the manifest's tool version with the project version.
+target_compile_definitions(cli_tests PRIVATE RGESO_VERSION_STRING="${PROJECT_VERSION}")
 
 # The installed package: install into a temporary prefix, then configure, build and run
 # the consumer project tests/consumer/ against it.
@@ -146,6 +152,12 @@ add_test(NAME install.consumer
                  -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/install_and_build.cmake)
 set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 600)
+
+# The libFuzzer target of the config loader (clang only; tests/fuzz/CMakeLists.txt).
+option(RGESO_FUZZ "Build the libFuzzer target tests/fuzz/config_fuzzer (clang)" OFF)
+if(RGESO_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(RGESO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
