@@ -52,6 +52,7 @@ rgeso_add_test_program(robust
     robust/scaling_test.cpp
     robust/value_set_plot_test.cpp
     robust/value_set_test.cpp
+    robust/robust_budget_test.cpp
     robust/vcm_robust_test.cpp)
 
 rgeso_add_test_program(tuning
@@ -61,7 +62,10 @@ rgeso_add_test_program(tuning
     tuning/compare_test.cpp
     tuning/constraint_kind_test.cpp
     tuning/geso_tune_test.cpp
+    tuning/global_phase_test.cpp
     tuning/realisation_test.cpp
+    tuning/tradeoff_test.cpp
+    tuning/tune_budget_test.cpp
     tuning/tune_test.cpp)
 
 rgeso_add_test_program(estimation
@@ -94,6 +98,7 @@ rgeso_add_test_program(cli
     cli/margins_cli_test.cpp
     cli/robust_cli_test.cpp
     cli/summary_cli_test.cpp
+    cli/tradeoff_cli_test.cpp
     cli/tune_cli_test.cpp)
 add_dependencies(cli_tests rgeso-tune)
 

@@ -6,6 +6,7 @@ add_executable(rgeso-tune
   cmd_margins.cpp
   cmd_robust.cpp
   cmd_schema.cpp
+  cmd_tradeoff.cpp
   cmd_tune.cpp
   cmd_validate.cpp
   main.cpp)

@@ -2,6 +2,7 @@
 // robust check of the result (docs/tuning.md). Exit 0 only for a re-checked optimal
 // design that is stable and robustly stable; 1 for an infeasible spec or a design that
 // is not robust; 3 when the solvers failed (no design is reported then).
+#include <chrono>
 #include <cstdio>
 #include <unistd.h>
 
@@ -41,16 +42,28 @@ int report_tuning_failure(const CommonOptions& o, const std::string& command, co
   out.markdown = "# " + report_title(cfg, o, command) + "\n\n" + io::tuning_markdown(r);
   say(o, io::tuning_summary(r));
   emit(o, out);
-  return kInternal;
+  // No design because the time budget ended first is an unmet requirement, not a failure.
+  return r.status == tuning::Status::budget_ended ? kRequirement : kInternal;
 }
 
 namespace {
 
+// Share of tuning.max_seconds the tuner may spend when the robust check of its result
+// follows; the check gets what is left (at least the rest), so the budget bounds the
+// whole command.
+constexpr double kTunerShare = 0.8;
+
 int run_tune(const CommonOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
   const io::Config cfg = load_config(o.config_path);
   tuning::Options opt = io::parse_tuning_options(cfg.tuning);
-  const io::RobustSettings rs = io::parse_robust_settings(cfg.robust);
+  io::RobustSettings rs = io::parse_robust_settings(cfg.robust);
+  const double budget = opt.max_seconds;
+  if (cfg.loop.observer == ObserverType::rgeso) opt.max_seconds = kTunerShare * budget;
   const tuning::Result r = tune_config(o, cfg, opt);
+  opt.max_seconds = budget;  // the report shows the configured budget
+  rs.options.deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                 std::chrono::duration<double>(budget));
   if (!r.has_design) return report_tuning_failure(o, "tune", cfg, r, opt);
   const ClosedLoop loop(cfg.loop, r.design);
   const LoopAnalysis& a = *r.analysis;
@@ -67,7 +80,9 @@ int run_tune(const CommonOptions& o) {
   }
   say(o, io::tuning_summary(r) + io::analysis_summary(loop, a, r.constraints));
   emit(o, out);
-  const bool ok = r.status == tuning::Status::optimal && a.poles.stable && all_satisfied(r.constraints) && robust_ok;
+  // budget_ended with a verified design that meets every requirement is still a pass.
+  const bool ok = (r.status == tuning::Status::optimal || r.status == tuning::Status::budget_ended) && a.poles.stable &&
+                  all_satisfied(r.constraints) && robust_ok;
   return ok ? kOk : kRequirement;
 }
 

@@ -5,6 +5,7 @@
 #include "commands.h"
 #include "io/anf_config.h"
 #include "io/robust_config.h"
+#include "io/tradeoff_config.h"
 #include "io/tuning_config.h"
 
 namespace rgeso::app {
@@ -17,6 +18,7 @@ int run_validate(const CommonOptions& o) {
   if (!cfg.robust.is_null()) (void)io::parse_robust_settings(cfg.robust);
   if (!cfg.anf.is_null()) (void)io::parse_anf_options(cfg.anf, cfg.disturbances);
   if (!cfg.tuning.is_null()) (void)io::parse_tuning_options(cfg.tuning);
+  if (!cfg.tradeoff.is_null()) (void)io::parse_tradeoff_settings(cfg.tradeoff);
   say(o, "config OK: " + o.config_path + "\n");
   return kOk;
 }

@@ -34,6 +34,7 @@ void add_common_options(CLI::App* sub, CommonOptions& o);
 
 #define RGESO_COMMANDS(X) \
   X(tune)                 \
+  X(tradeoff)             \
   X(compare)              \
   X(margins)              \
   X(validate)             \

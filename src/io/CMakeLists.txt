@@ -13,6 +13,8 @@ rgeso_add_area(io
     robust_config.cpp
     robust_report.cpp
     svg.cpp
+    tradeoff_config.cpp
+    tradeoff_report.cpp
     tuning_config.cpp
     tuning_report.cpp
   HEADERS
@@ -27,6 +29,8 @@ rgeso_add_area(io
     robust_config.h
     robust_report.h
     svg.h
+    tradeoff_config.h
+    tradeoff_report.h
     tuning_config.h
     tuning_report.h
   PUBLIC_LIBS

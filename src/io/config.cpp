@@ -138,6 +138,7 @@ Config parse_config(const std::string& text) {
   c.robust = f.robust;
   c.tuning = f.tuning;
   c.anf = f.anf;
+  c.tradeoff = f.tradeoff;
 
   // Rules the library enforces on the assembled structure.
   try {
@@ -157,6 +158,7 @@ json config_json(const Config& c) {
   if (!f.robust.is_null()) f.robust = robust_settings_json(parse_robust_settings(f.robust));
   if (!f.tuning.is_null()) f.tuning = tuning_options_json(parse_tuning_options(f.tuning));
   if (!f.anf.is_null()) f.anf = anf_options_json(parse_anf_options(f.anf, c.disturbances));
+  if (!f.tradeoff.is_null()) f.tradeoff = tradeoff_settings_json(parse_tradeoff_settings(f.tradeoff));
   return write_fields(f);
 }
 

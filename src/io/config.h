@@ -11,6 +11,7 @@
 #include "estimation/monte_carlo.h"
 #include "io/json_reader.h"
 #include "io/robust_config.h"
+#include "io/tradeoff_config.h"
 #include "observer/loop.h"
 #include "observer/spec.h"
 #include "tuning/options.h"
@@ -79,7 +80,7 @@ struct ConfigForm {
   std::vector<Disturbance> disturbances;
   std::optional<Spec> spec;
   std::optional<DesignInput> design;
-  json robust, tuning, anf;
+  json robust, tuning, anf, tradeoff;
 
   template <class Archive>
   void visit(Archive& a) {
@@ -98,6 +99,7 @@ struct ConfigForm {
     a.template opaque<RobustSettings>("robust", robust, "robust-check options (docs/robust.md)");
     a.template opaque<tuning::Options>("tuning", tuning, "tuning options (docs/tuning.md)");
     a.template opaque<estimation::CampaignOptions>("anf", anf, "adaptive notch filter campaign (docs/anf.md)");
+    a.template opaque<TradeoffSettings>("tradeoff", tradeoff, "trade-off sweep of one spec goal (docs/tuning.md)");
   }
 };
 
@@ -113,6 +115,7 @@ struct Config {
   json robust;
   json tuning;
   json anf;
+  json tradeoff;
 
   // Frequencies of the resonances and of S_i, P_i (spec.design_frequencies; nominal
   // without a spec).

@@ -175,6 +175,34 @@ std::string anf_trace_svg(const estimation::Trace& t) {
   return svg_lines(ax, series);
 }
 
+std::string tradeoff_svg(const tuning::TradeoffResult& r, const std::string& unit) {
+  LineSeries curve{"optimal omega_o", {}, {}, false};
+  LineSeries feasible{"feasible point", {}, {}, true};
+  LineSeries infeasible{"infeasible limit (on the floor)", {}, {}, true};
+  double floor = INFINITY;
+  for (const auto& p : r.points)
+    if (p.feasible) {
+      curve.x.push_back(p.limit);
+      curve.y.push_back(p.design.omega_o);
+      floor = std::min(floor, p.design.omega_o);
+    }
+  feasible.x = curve.x;
+  feasible.y = curve.y;
+  if (!std::isfinite(floor)) floor = 0.0;
+  for (const auto& p : r.points)
+    if (!p.feasible) {
+      infeasible.x.push_back(p.limit);
+      infeasible.y.push_back(floor);
+    }
+  PlotAxes ax;
+  ax.title = "Optimal omega_o against spec." + r.goal;
+  ax.xlabel = r.goal + (unit.empty() ? "" : " (" + unit + ")");
+  ax.ylabel = "omega_o (rad/s)";
+  std::vector<LineSeries> series{curve, feasible};
+  if (!infeasible.x.empty()) series.push_back(infeasible);
+  return svg_lines(ax, series);
+}
+
 Files anf_trace_plots(const estimation::CampaignResult& result) {
   Files f;
   for (const auto& t : result.traces) f["anf_trace_" + estimation::to_string(t.method) + ".svg"] = anf_trace_svg(t);

@@ -13,6 +13,7 @@
 #include "io/svg.h"
 #include "robust/robust_check.h"
 #include "tuning/compare.h"
+#include "tuning/tradeoff.h"
 
 namespace rgeso::io {
 
@@ -38,6 +39,11 @@ Files comparison_plots(const tuning::CompareResult& c, const Config& cfg);
 // hulls within 3 % of the critical frequency.
 std::string value_set_svg(const std::vector<robust::ValueSetSample>& samples, double critical_frequency,
                           const std::string& title);
+
+// tradeoff.svg: the optimal w_o against the goal's limit (the feasible points joined in
+// sweep order, each marked), and every infeasible limit marked on the floor of the plot
+// (at the lowest feasible w_o, or 0 when none is feasible).
+std::string tradeoff_svg(const tuning::TradeoffResult& r, const std::string& unit);
 
 // The estimates and true frequencies of one traced run against time.
 std::string anf_trace_svg(const estimation::Trace& trace);

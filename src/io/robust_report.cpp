@@ -71,6 +71,7 @@ json robust_json(const RobustResult& r) {
   } else {
     j["counter_example"] = nullptr;
   }
+  j["budget_ended"] = r.budget_ended;
   j["seconds"] = r.seconds;
   return j;
 }

@@ -83,6 +83,10 @@ class Tree {
         gap(p, k, GapCause::test_budget);
         continue;
       }
+      if (expired(opt_.deadline)) {
+        gap(p, k, GapCause::time_budget);
+        continue;
+      }
       ++p.tests;
       // A tree that runs long is deep in trouble (depth first): look for an unstable
       // member around the piece at hand.

@@ -33,6 +33,7 @@ std::string to_string(GapCause c) {
     case GapCause::split_budget: return "split_budget";
     case GapCause::box_depth: return "box_depth";
     case GapCause::unstable_member: return "unstable_member";
+    case GapCause::time_budget: return "time_budget";
     case GapCause::resolution: break;
   }
   return "resolution";
@@ -206,7 +207,9 @@ std::vector<Gap> search_targets(std::vector<Gap> gaps) {
     for (std::size_t i = 0; i < g.box.size(); ++i) vol *= (g.box.hi[i] - g.box.lo[i]) / g.box.hi[i];
     return vol;
   };
-  auto budget = [](const Gap& g) { return g.cause == GapCause::test_budget || g.cause == GapCause::split_budget; };
+  auto budget = [](const Gap& g) {
+    return g.cause == GapCause::test_budget || g.cause == GapCause::split_budget || g.cause == GapCause::time_budget;
+  };
   std::stable_sort(gaps.begin(), gaps.end(), [&](const Gap& x, const Gap& y) {
     if (budget(x) != budget(y)) return !budget(x);
     return volume(x) < volume(y);
@@ -238,6 +241,7 @@ std::string cause_text(GapCause c, const RobustOptions& opt) {
                                      : "the box-split budget (max_box_splits " + std::to_string(opt.max_box_splits) + ") ran out";
     case GapCause::box_depth: return "boxes reached max_box_depth " + std::to_string(opt.max_box_depth);
     case GapCause::unstable_member: return "an unstable member was found there first";
+    case GapCause::time_budget: return "the time budget ended before it was examined";
     case GapCause::resolution: break;
   }
   return "intervals reached the resolution min_interval_rel " + format_value(opt.min_interval_rel);
@@ -258,6 +262,7 @@ void decide(RobustResult& r, const RobustOptions& opt) {
   } else if (!r.coverage.certified) {
     r.verdict = Verdict::inconclusive;
     std::ostringstream o;
+    if (r.budget_ended) o << "the time budget ended before the cover was complete: ";
     o << "zero exclusion could not be certified on " << r.coverage.uncovered.size() << " frequency band(s)";
     if (!r.coverage.uncovered.empty()) {
       const UncoveredBand& b = r.coverage.uncovered.front();
@@ -347,9 +352,29 @@ VariationResult bracketed_variation(const ClosedLoop& loop, const std::vector<Di
 
 }  // namespace
 
-RobustResult check_family(const ClosedLoop& loop, const std::vector<Disturbance>& disturbances, const RobustOptions& opt) {
+std::optional<std::chrono::steady_clock::time_point> check_deadline(const RobustOptions& opt,
+                                                                    std::chrono::steady_clock::time_point t0) {
+  std::optional<std::chrono::steady_clock::time_point> d = opt.deadline;
+  if (opt.max_seconds > 0.0) {
+    const auto end = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double>(opt.max_seconds));
+    if (!d || end < *d) d = end;
+  }
+  return d;
+}
+
+bool expired(const std::optional<std::chrono::steady_clock::time_point>& deadline) {
+  return deadline && std::chrono::steady_clock::now() >= *deadline;
+}
+
+RobustResult check_family(const ClosedLoop& loop, const std::vector<Disturbance>& disturbances,
+                          const RobustOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
-  opt.validate();
+  options.validate();
+  // One wall-clock end for every part of the check (cover, searches, certified variation).
+  RobustOptions opt = options;
+  opt.deadline = check_deadline(options, t0);
+  opt.max_seconds = 0.0;
   check_ranges(loop, disturbances);
   RobustResult r;
   r.ranges = disturbances;
@@ -390,13 +415,13 @@ RobustResult check_family(const ClosedLoop& loop, const std::vector<Disturbance>
       in_cover = c.members_evaluated;
       if (c.witness) (void)mem.check_one(*c.witness, "search");
       const Abscissa by_members = [&](const std::vector<double>& w) { return mem.check_one(w, "search"); };
-      if (opt.witness_search && !r.coverage.certified && !mem.counter_example()) {
+      if (opt.witness_search && !r.coverage.certified && !mem.counter_example() && !expired(opt.deadline)) {
         for (const Gap& g : search_targets(c.gaps)) {
-          if (mem.counter_example()) break;
+          if (mem.counter_example() || expired(opt.deadline)) break;
           (void)search_unstable(loop, g.box, 0.5 * (g.a + g.b), g.box.centre(), by_members);
         }
         // Then over the whole box from the least stable member met so far.
-        if (!mem.counter_example()) {
+        if (!mem.counter_example() && !expired(opt.deadline)) {
           const std::vector<double> start = mem.least_stable();
           (void)search_unstable(loop, box, r.coverage.low_end, start, by_members);
         }
@@ -405,12 +430,19 @@ RobustResult check_family(const ClosedLoop& loop, const std::vector<Disturbance>
   }
   r.members_checked = mem.size() + in_cover;
   r.counter_example = mem.counter_example();
+  r.budget_ended = std::find(r.coverage.gap_causes.begin(), r.coverage.gap_causes.end(), GapCause::time_budget) !=
+                   r.coverage.gap_causes.end();
   decide(r, opt);
   r.worst_case = worst_case(r, mem, ev, box);
   if (opt.certify_variation && box.size() > 0) {
     const VariationResult cv = bracketed_variation(loop, disturbances, r, opt);
     r.certified_variation = cv.value;
     r.certified_variation_probes = cv.probes;
+    if (cv.budget_ended) {
+      r.budget_ended = true;
+      r.reason += "; the time budget ended during the certified variation (a certified lower bound, coarser than "
+                  "variation_resolution)";
+    }
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
@@ -430,16 +462,27 @@ VariationResult certified_variation(const ClosedLoop& loop, const std::vector<do
   std::vector<Disturbance> base;
   for (double w : nominal) base.push_back({w, w, w});
   VariationResult out;
+  // Every probe shares the caller's wall-clock end; a probe the budget cut short is no
+  // answer at its F, and the bisection stops with the last certified F.
+  probe.deadline = check_deadline(opt, std::chrono::steady_clock::now());
+  probe.max_seconds = 0.0;
   auto certified = [&](double F) {
     ++out.probes;
     try {
-      return check_family(loop, with_variation(base, F), probe).verdict == Verdict::robustly_stable;
+      const RobustResult pr = check_family(loop, with_variation(base, F), probe);
+      if (pr.budget_ended) out.budget_ended = true;
+      return pr.verdict == Verdict::robustly_stable;
     } catch (const NumericalError&) {
       return false;  // a member whose poles cannot be trusted: not certified at this F
     }
   };
   double lo = std::max(0.0, known_good);
   double hi = known_bad >= 0.0 ? std::min(known_bad, opt.variation_max) : opt.variation_max;
+  if (expired(probe.deadline)) {
+    out.budget_ended = true;
+    out.value = std::min(lo, hi);
+    return out;
+  }
   if (known_bad < 0.0 && certified(hi)) {
     out.value = hi;
     return out;
@@ -448,9 +491,11 @@ VariationResult certified_variation(const ClosedLoop& loop, const std::vector<do
     out.value = hi;
     return out;
   }
-  while (hi - lo > opt.variation_resolution) {
+  while (hi - lo > opt.variation_resolution && !out.budget_ended) {
     const double mid = 0.5 * (lo + hi);
-    (certified(mid) ? lo : hi) = mid;
+    const bool ok = certified(mid);
+    if (out.budget_ended && !ok) break;  // cut short: no verdict at mid
+    (ok ? lo : hi) = mid;
   }
   out.value = lo;
   return out;

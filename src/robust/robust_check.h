@@ -11,6 +11,7 @@
 // (dimensionless); a pole is stable as in observer/analysis.h.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -42,6 +43,10 @@ struct RobustOptions {
   PoleOptions poles;                 // stability tolerance and cross-check of every pole computation
   int jobs = 0;                      // threads (0 = the cores present); results do not depend on it
   bool witness_search = true;        // search the uncovered bands for an unstable member (local search)
+  double max_seconds = 0.0;          // wall-time budget of one check, certified variation included (s); 0 = none
+  // A wall-clock end set by the caller (e.g. `tune`, whose tuning.max_seconds bounds the
+  // whole command); the earlier of it and max_seconds applies. Not a config key.
+  std::optional<std::chrono::steady_clock::time_point> deadline;
 
   // The config keys (section `robust`; min_interval_rel and poles are not keys).
   template <class Archive>
@@ -60,6 +65,9 @@ struct RobustOptions {
     a("seed", seed, "seed of the random members", "", at_least(0));
     a("error_safety", error_safety, "multiplier on the rounding-error estimate that sets the hull tolerance", "",
       at_least(1));
+    a("max_seconds", max_seconds,
+      "wall-time budget of one check, certified variation included; when it ends the verdict is inconclusive", "s",
+      at_least(0).note("0 = no budget"));
   }
 
   // The declared rules (visit), min_interval_rel and poles; throws
@@ -84,6 +92,7 @@ enum class GapCause {
   box_depth,       // max_box_depth bisections of one box along every resonance that could help
   resolution,      // the interval is narrower than min_interval_rel times its frequency
   unstable_member, // not examined: the search found an unstable member nearby first
+  time_budget,     // not examined: the wall-time budget (max_seconds or the caller's deadline) ended
 };
 std::string to_string(GapCause c);
 
@@ -141,8 +150,16 @@ struct RobustResult {
   std::optional<WorstCaseMember> worst_case;  // none for a family without resonances
   std::optional<double> certified_variation;  // largest certified F (when requested)
   int certified_variation_probes = 0;
+  bool budget_ended = false;          // the wall-time budget ended before the check (or the variation) was complete
   double seconds = 0.0;
 };
+
+// The wall-clock end of a check started at t0: the earlier of opt.deadline and
+// t0 + opt.max_seconds (max_seconds > 0); none when neither is set.
+std::optional<std::chrono::steady_clock::time_point> check_deadline(const RobustOptions& opt,
+                                                                    std::chrono::steady_clock::time_point t0);
+// True when `deadline` is set and has passed.
+bool expired(const std::optional<std::chrono::steady_clock::time_point>& deadline);
 
 // The box of `disturbances` with every range replaced by f_i (1 -+ F), 0 <= F < 1.
 std::vector<Disturbance> with_variation(const std::vector<Disturbance>& disturbances, double F);
@@ -159,6 +176,7 @@ RobustResult check_family(const ClosedLoop& loop, const std::vector<Disturbance>
 struct VariationResult {
   double value = 0.0;
   int probes = 0;
+  bool budget_ended = false;  // the wall-time budget ended before the bisection did (value: the last certified F)
 };
 VariationResult certified_variation(const ClosedLoop& loop, const std::vector<double>& nominal, const RobustOptions& opt,
                                     double known_good = 0.0, double known_bad = -1.0);

@@ -9,6 +9,7 @@ rgeso_add_area(tuning
     options.cpp
     problem.cpp
     realisation.cpp
+    tradeoff.cpp
     tune.cpp
   HEADERS
     compare.h
@@ -17,6 +18,7 @@ rgeso_add_area(tuning
     options.h
     problem.h
     realisation.h
+    tradeoff.h
     tune.h
   PUBLIC_LIBS
     rgeso_observer

@@ -46,7 +46,8 @@ struct GlobalResult {
   std::string status;         // its name
   int evaluations = 0;
   double seconds = 0.0;
-  std::vector<Candidate> candidates;  // best merits first, pairwise >= start_separation apart
+  std::vector<Candidate> candidates;  // the structured starts, then the best merits, pairwise >= start_separation apart
+  int structured = 0;         // how many of the candidates (the first) are structured starts (role families)
   int polished = 0;           // SLSQP polishes run
   std::vector<int> polish_codes;  // nlopt::result of each
 };

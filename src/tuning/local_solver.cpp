@@ -230,7 +230,13 @@ class Tnlp : public Ipopt::TNLP {
   bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj_value, Number, Number, Number, Number,
                              Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
+    if (std::chrono::steady_clock::now() >= deadline_) return false;  // wall-time budget (max_cpu_time is CPU time)
     return feas_ || !(iter >= fp_.abandon_after && obj_value > fp_.abandon_above);
+  }
+  // The wall-clock end of this solve: Ipopt stops (User_Requested_Stop) at the next iteration after it.
+  void set_wall_budget(double seconds) {
+    deadline_ = std::chrono::steady_clock::now() +
+                std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
   }
 
   int evaluations() const { return evaluations_; }
@@ -262,6 +268,7 @@ class Tnlp : public Ipopt::TNLP {
   Index ns_ = 0, nx_ = 0;
   bool have_ = false;
   int evaluations_ = 0;
+  std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
 };
 
 // Collects everything Ipopt prints into a string (derivative checker output).
@@ -315,6 +322,7 @@ LocalResult run(const FiniteProblem& fp, const std::vector<double>& x0, const Op
   std::vector<double> xs = x0;
   for (std::size_t i = 0; i < xs.size(); ++i) xs[i] = std::min(std::max(xs[i], fp.lower[i]), fp.upper[i]);
   Ipopt::SmartPtr<Tnlp> nlp = new Tnlp(fp, xs, slacks);
+  nlp->set_wall_budget(std::max(1e-3, max_seconds));
   s = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
   r.code = static_cast<int>(s);
   r.status = status_name(s);

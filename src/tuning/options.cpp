@@ -9,6 +9,7 @@ std::string to_string(Status s) {
     case Status::optimal: return "optimal";
     case Status::infeasible: return "infeasible";
     case Status::failed: return "failed";
+    case Status::budget_ended: return "budget_ended";
   }
   return "failed";
 }

@@ -29,6 +29,7 @@ enum class Status {
   optimal,     // a local optimum of (52) that the independent re-check confirms
   infeasible,  // no start reached a design meeting (52): the least-violating one is reported
   failed,      // every local solve failed (Ipopt/NLopt codes in the attempts); no design
+  budget_ended,  // tuning.max_seconds ended first: the best verified design so far (else the least-violating one, else none)
 };
 std::string to_string(Status s);
 
@@ -53,6 +54,8 @@ struct Options {
   double penalty_per_db = 1.0;         // merit = ln w_o + penalty_per_db * sum of violations (dB)
   double omega_o_max = 0.0;            // upper end of the w_o box (rad/s); 0: 100 x max(omega_min, w_i), 1e4 x for a geso
   int global_points_per_decade = 16;   // density of the H-inf frequency set (merit, SLSQP, Ipopt's fixed set)
+  int role_starts = 3;                 // structured starts (role families of the resonances), each a local solve before the random search's (0: none)
+  int role_evaluations = 3000;         // merit evaluations of the structured starts (all role assignments when they fit)
   // Local phase (Ipopt) and exchange method.
   int max_iterations = 100;            // Ipopt iterations per solve
   int persist_solves = 4;              // second pass (no start gave a verdict): re-solves from the last iterate after max_iterations
@@ -85,6 +88,10 @@ struct Options {
       at_least(0).note("0 = automatic"));
     a("global_points_per_decade", global_points_per_decade,
       "density of the H-inf frequency set (merit, SLSQP, Ipopt's fixed set)", "", in(2, 1000));
+    a("role_starts", role_starts,
+      "structured starts (one role family per resonance, deterministic), each a local solve before the random search's starts", "",
+      in(0, 1000).note("0 = none"));
+    a("role_evaluations", role_evaluations, "merit evaluations of the structured starts", "", in(0, 1e7));
     a("max_iterations", max_iterations, "Ipopt iterations per solve", "", in(1, 1e5));
     a("persist_solves", persist_solves,
       "second pass (no start gave a verdict): re-solves from the last iterate after max_iterations", "", in(0, 1000));

@@ -430,6 +430,27 @@ std::string outcome_message(const Result& res, bool unconverged) {
   return m.str();
 }
 
+// When tuning.max_seconds ended before the search did: status budget_ended, and the
+// message says what the design is (the best verified so far, or the least-violating
+// one, or none), followed by the outcome the search had reached.
+void mark_budget_ended(Result& res, const Options& opt) {
+  res.budget_ended = true;
+  const std::string reached = res.message;
+  std::ostringstream m;
+  m << "budget_ended: the time budget (tuning.max_seconds) ended after " << fmt(opt.max_seconds) << " s and "
+    << res.attempts.size() << " local solve(s); ";
+  if (res.status == Status::optimal)
+    m << "best verified design so far (omega_o = " << fmt(res.design.omega_o)
+      << " rad/s, every constraint re-checked), not proven the lowest";
+  else if (res.status == Status::infeasible)
+    m << "no verified design yet; the least-violating design so far is reported";
+  else
+    m << "no design yet";
+  m << " (search so far: " << reached << ")";
+  res.status = Status::budget_ended;
+  res.message = m.str();
+}
+
 }  // namespace
 
 std::vector<GainPeak> gdy_peaks_above(const ClosedLoop& loop, double threshold_db) {
@@ -493,9 +514,11 @@ Result tune(const LoopStructure& structure, const std::vector<Disturbance>& dist
   }
   role_moves(cx, res);
   res.starts_tried = static_cast<int>(res.attempts.size());
+  const bool budget_ended = out_of_time(cx);
 
   const bool unconverged = choose_design(res, structure, spec, omegas);
   res.message = outcome_message(res, unconverged);
+  if (budget_ended) mark_budget_ended(res, options);
   res.seconds = seconds_since(t0);
   return res;
 }

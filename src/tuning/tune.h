@@ -57,6 +57,7 @@ struct Result {
   double seconds = 0.0;
   int starts_tried = 0;
   double omega_o_max = 0.0;     // upper end of the w_o box used (rad/s)
+  bool budget_ended = false;    // tuning.max_seconds ended before the search did (status budget_ended)
 };
 
 // Solves (52) for `structure` (which must be an rgeso or geso loop; a geso loop has

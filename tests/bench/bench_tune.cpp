@@ -4,6 +4,9 @@
 // start, and `compare` (GESO bandwidths from (66) and five analyses).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "vcm_fixture.h"
 
 #include "tuning/compare.h"
@@ -75,6 +78,27 @@ void BM_TuneVcmFromTable4(benchmark::State& state) {
   report(state, r);
 }
 BENCHMARK(BM_TuneVcmFromTable4)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// The seed test (docs/tuning.md, "Seed independence"): the full VCM spec tuned with
+// tuning.seed = 1..10; `agree` counts the seeds whose w_o is within 0.1 % of the lowest,
+// `lowest` is that w_o, `cpu_s_per_seed` the mean CPU time of a tune. Not run by ctest
+// (ten tunes); `tuning_tests` has the same check opt-in (RGESO_SEED_TEST=1).
+void BM_TuneVcmSeeds(benchmark::State& state) {
+  std::vector<double> wo;
+  for (auto _ : state) {
+    wo.clear();
+    for (unsigned seed = 1; seed <= 10; ++seed) {
+      tuning::Options o;
+      o.seed = seed;
+      const tuning::Result r = tuning::tune(vcm_structure(), vcm_disturbances(), vcm_spec(true), std::nullopt, o);
+      wo.push_back(r.status == tuning::Status::optimal ? r.design.omega_o : INFINITY);
+    }
+  }
+  const double lowest = *std::min_element(wo.begin(), wo.end());
+  state.counters["lowest"] = lowest;
+  state.counters["agree"] = static_cast<double>(std::count_if(wo.begin(), wo.end(), [&](double w) { return w <= lowest * 1.001; }));
+}
+BENCHMARK(BM_TuneVcmSeeds)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_CompareTable4(benchmark::State& state) {
   const ClosedLoop loop = test::vcm_loop();
