@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "io/json_reader.h"
 
@@ -16,5 +17,9 @@ json number_or_null(double x);
 
 // CSV numbers: full precision ("%.10g"), non-finite as nan / inf / -inf.
 std::string csv_number(double x);
+
+// The three finite numbers of "A:B:C" (command-line ranges such as --sweep, --values);
+// throws InvalidArgument(field, rule) for anything else (rule: the expected form).
+std::vector<double> colon_triple(const std::string& text, const std::string& field, const std::string& rule);
 
 }  // namespace rgeso::io

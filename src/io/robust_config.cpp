@@ -5,6 +5,7 @@
 
 #include "algebra/errors.h"
 #include "io/fields_json.h"
+#include "io/format.h"
 
 namespace rgeso::io {
 
@@ -40,23 +41,7 @@ json robust_settings_json(const RobustSettings& s) { return write_fields(s); }
 std::vector<double> parse_sweep(const std::string& text) {
   const std::string option = "robust.sweep";
   const std::string rule = "expected F1:F2:STEP with 0 <= F1 <= F2 < 1 and STEP > 0, got '" + text + "'";
-  std::vector<double> part;
-  std::size_t start = 0;
-  for (int i = 0; i < 3; ++i) {
-    const std::size_t colon = text.find(':', start);
-    if ((i < 2) != (colon != std::string::npos)) throw InvalidArgument(option, rule);
-    const std::string tok = text.substr(start, i < 2 ? colon - start : std::string::npos);
-    std::size_t used = 0;
-    double x = 0.0;
-    try {
-      x = std::stod(tok, &used);
-    } catch (const std::exception&) {
-      throw InvalidArgument(option, rule);
-    }
-    if (used != tok.size() || !std::isfinite(x)) throw InvalidArgument(option, rule);
-    part.push_back(x);
-    start = colon + 1;
-  }
+  const std::vector<double> part = colon_triple(text, option, rule);
   const double from = part[0], to = part[1], step = part[2];
   if (!(from >= 0.0 && to >= from && to < 1.0 && step > 0.0)) throw InvalidArgument(option, rule);
   if ((to - from) / step > 1000) throw InvalidArgument(option, "more than 1000 sweep points in '" + text + "'");
