@@ -54,7 +54,7 @@ struct Options {
   double penalty_per_db = 1.0;         // merit = ln w_o + penalty_per_db * sum of violations (dB)
   double omega_o_max = 0.0;            // upper end of the w_o box (rad/s); 0: 100 x max(omega_min, w_i), 1e4 x for a geso
   int global_points_per_decade = 16;   // density of the H-inf frequency set (merit, SLSQP, Ipopt's fixed set)
-  int role_starts = 3;                 // structured starts (role families of the resonances), each a local solve before the random search's (0: none)
+  int role_starts = 0;                 // structured starts (role families of the resonances), each a local solve before the random search's (0: none)
   int role_evaluations = 3000;         // merit evaluations of the structured starts (all role assignments when they fit)
   // Local phase (Ipopt) and exchange method.
   int max_iterations = 100;            // Ipopt iterations per solve
