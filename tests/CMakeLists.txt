@@ -61,6 +61,7 @@ rgeso_add_test_program(robust
     robust/scaling_test.cpp
     robust/value_set_plot_test.cpp
     robust/value_set_test.cpp
+    robust/robust_budget_test.cpp
     robust/vcm_robust_test.cpp)
 
 rgeso_add_test_program(tuning
@@ -71,7 +72,10 @@ rgeso_add_test_program(tuning
     tuning/constraint_kind_test.cpp
     tuning/geso_tune_test.cpp
     tuning/goals_test.cpp
+    tuning/global_phase_test.cpp
     tuning/realisation_test.cpp
+    tuning/tradeoff_test.cpp
+    tuning/tune_budget_test.cpp
     tuning/tune_test.cpp)
 
 rgeso_add_test_program(implementation
@@ -135,6 +139,7 @@ rgeso_add_test_program(cli
     cli/summary_cli_test.cpp
     cli/goals_cli_test.cpp
     cli/table_cli_test.cpp
+    cli/tradeoff_cli_test.cpp
     cli/tune_cli_test.cpp)
 add_dependencies(cli_tests rgeso-tune)
 # output_dir_cli_test compares the manifest's tool version with the project version.

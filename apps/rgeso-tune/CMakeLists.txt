@@ -11,6 +11,7 @@ add_executable(rgeso-tune
   cmd_robust.cpp
   cmd_schema.cpp
   cmd_table.cpp
+  cmd_tradeoff.cpp
   cmd_tune.cpp
   cmd_validate.cpp
   main.cpp

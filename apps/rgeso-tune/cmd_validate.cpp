@@ -14,6 +14,7 @@
 #include "io/format.h"
 #include "io/implementation_config.h"
 #include "io/json_reader.h"
+#include "io/tradeoff_config.h"
 
 namespace rgeso::app {
 

@@ -21,6 +21,8 @@ rgeso_add_area(io
     svg.cpp
     table_config.cpp
     table_report.cpp
+    tradeoff_config.cpp
+    tradeoff_report.cpp
     tuning_config.cpp
     tuning_report.cpp
   HEADERS
@@ -44,6 +46,8 @@ rgeso_add_area(io
     table_config.h
     table_report.h
     table_settings.h
+    tradeoff_config.h
+    tradeoff_report.h
     tuning_config.h
     tuning_report.h
   PUBLIC_LIBS

@@ -279,6 +279,8 @@ Config parse_config(const std::string& text) {
   if (!c.anf.is_null()) (void)parse_anf_options(c.anf, c.disturbances);
   if (!c.tuning.is_null()) (void)parse_tuning_options(c.tuning);
   if (!c.implementation.is_null()) (void)parse_implementation_options(c.implementation);
+  c.tradeoff = f.tradeoff;
+  if (!c.tradeoff.is_null()) (void)parse_tradeoff_settings(c.tradeoff);
 
   // Rules the library enforces on the assembled structure.
   try {
@@ -301,6 +303,7 @@ json config_json(const Config& c) {
   if (!f.anf.is_null()) f.anf = anf_options_json(parse_anf_options(f.anf, c.disturbances));
   if (!f.bsf.is_null()) f.bsf = bsf_options_json(bsf_setup(c).options);
   if (!f.implementation.is_null()) f.implementation = implementation_options_json(parse_implementation_options(f.implementation));
+  if (!f.tradeoff.is_null()) f.tradeoff = tradeoff_settings_json(parse_tradeoff_settings(f.tradeoff));
   json out = write_fields(f);
   if (c.spec && c.spec->robust_ranges) out["spec"]["robust_variation"] = "ranges";
   return out;

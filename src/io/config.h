@@ -14,6 +14,7 @@
 #include "io/json_reader.h"
 #include "io/robust_config.h"
 #include "io/table_settings.h"
+#include "io/tradeoff_config.h"
 #include "observer/loop.h"
 #include "observer/spec.h"
 #include "tuning/options.h"
@@ -82,7 +83,7 @@ struct ConfigForm {
   std::vector<Disturbance> disturbances;
   std::optional<Spec> spec;
   std::optional<DesignInput> design;
-  json robust, tuning, anf, bsf, table, implementation;
+  json robust, tuning, anf, bsf, table, implementation, tradeoff;
 
   template <class Archive>
   void visit(Archive& a) {
@@ -105,6 +106,7 @@ struct ConfigForm {
     a.template opaque<table::TableSettings>("table", table, "gain table over an operating grid (docs/batch.md)");
     a.template opaque<implementation::ImplementationOptions>("implementation", implementation,
                                                              "discrete controller export (docs/implementation.md)");
+    a.template opaque<TradeoffSettings>("tradeoff", tradeoff, "trade-off sweep of one spec goal (docs/tuning.md)");
   }
 };
 
@@ -122,6 +124,7 @@ struct Config {
   json anf;
   json bsf;
   json implementation;
+  json tradeoff;
 
   // Frequencies of the resonances and of S_i, P_i (spec.design_frequencies; nominal
   // without a spec).

@@ -75,6 +75,7 @@ struct Result {
   int robust_rounds = 0;        // certificates computed (1 = the first design was certified)
   int robust_members = 0;       // critical members added as constraints
   std::optional<Certificate> certificate;  // of `design`
+  bool budget_ended = false;    // tuning.max_seconds ended before the search did (status budget_ended)
 };
 
 // Solves (52) for `structure` (which must be an rgeso or geso loop; a geso loop has
