@@ -24,6 +24,7 @@
 
 #include "app.h"
 #include "commands.h"
+#include "output_dir.h"
 #include "io/report.h"
 #include "io/table_config.h"
 #include "io/table_report.h"
@@ -201,6 +202,14 @@ int run_table(const CommonOptions& o, const TableFlags& f) {
 
   Outputs out;
   out.report = report_header(o, "table");
+  // The point reports go into the new output set with the table files, so the swap
+  // keeps them (and --resume finds them in the next run).
+  for (std::size_t i : mine) {
+    std::ifstream in(point_path(dir, i), std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    out.files[std::string(kPointsDirectory) + "/" + std::to_string(i) + ".json"] = text.str();
+  }
   out.files["shard.json"] = io::shard_manifest(plan, o.config_path, k, n).dump(2) + "\n";
   if (n == 1) {
     const io::TableOutputs t = io::table_outputs(plan, o.config_path, collect_table_points(plan, {dir.string()}));

@@ -147,8 +147,11 @@ std::string why_not_replaceable(const fs::path& d) {
   if (!fs::is_directory(st)) return "exists and is not a directory";
   bool any = false, report = false, other = false;
   for (const auto& e : fs::directory_iterator(d, ec)) {
-    any = true;
     const std::string f = e.path().filename().string();
+    // The point reports a `table` run writes as it goes (kept for --resume after a
+    // killed run; docs/batch.md): rgeso-tune's own, so they do not block a re-run.
+    if (f == kPointsDirectory && e.is_directory(ec) && !e.is_symlink(ec)) continue;
+    any = true;
     if (f == "files.json") return "";
     if (f == "report.json") report = true;
     if (!e.is_regular_file(ec) || e.is_symlink(ec)) other = true;
@@ -197,9 +200,15 @@ void replace_directory(const std::string& dir, const std::map<std::string, std::
   check_replaceable(dir);
   fs::create_directories(parent);
   manifest["files"] = nlohmann::json::array();
+  bool points = false;
   for (const auto& [f, text] : files) {
-    if (f.empty() || f[0] == '.' || f.find('/') != std::string::npos || f == "files.json")
+    // A plain name, or points/<plain name> (a table's point reports).
+    const std::string prefix = std::string(kPointsDirectory) + "/";
+    const bool in_points = f.rfind(prefix, 0) == 0;
+    const std::string base = in_points ? f.substr(prefix.size()) : f;
+    if (base.empty() || base[0] == '.' || base.find('/') != std::string::npos || f == "files.json")
       throw std::logic_error("output file name '" + f + "' is not a plain name");
+    points = points || in_points;
     manifest["files"].push_back(f);
   }
 
@@ -210,6 +219,7 @@ void replace_directory(const std::string& dir, const std::map<std::string, std::
   if (::mkdir(tmp.c_str(), 0777) != 0) fail_io("cannot create", tmp);
   g_temporary = tmp;
   try {
+    if (points && ::mkdir((tmp / kPointsDirectory).c_str(), 0777) != 0) fail_io("cannot create", tmp / kPointsDirectory);
     for (const auto& [f, text] : files) write_file(tmp / f, text);
     write_file(tmp / "files.json", manifest.dump(2) + "\n");  // last: the set is complete
     sync_directory(tmp);

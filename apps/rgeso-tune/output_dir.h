@@ -25,15 +25,20 @@ class UsageError : public std::runtime_error {
 // and starts the thread that handles them. Call first in main().
 void install_signal_handling();
 
+// The subdirectory of a `table` output that holds the point reports (points/<i>.json).
+inline constexpr const char* kPointsDirectory = "points";
+
 // Throws UsageError unless `dir` may be replaced by an output set: it does not exist, is
 // an empty directory, holds a files.json (an earlier run's output), or holds a
-// report.json and regular files only (the output of a version before files.json).
+// report.json and regular files only (the output of a version before files.json). A
+// points/ subdirectory (a table run's point reports, kept for --resume) is rgeso-tune's.
 void check_replaceable(const std::string& dir);
 
 // Whether `dir` exists and check_replaceable accepts it.
 bool is_replaceable_output(const std::string& dir);
 
-// Makes `dir` hold exactly `files` (name -> contents; plain names, no '/') and the
+// Makes `dir` hold exactly `files` (name -> contents; plain names, or points/<plain name>
+// for a table's point reports) and the
 // manifest files.json: `manifest` with "files" (the sorted names) added, written last.
 // On any failure, or a signal before the swap, `dir` keeps its previous contents.
 void replace_directory(const std::string& dir, const std::map<std::string, std::string>& files,

@@ -78,7 +78,7 @@ TEST(ExportCli, VcmFilesAndGeneratedCodeReproduceTheVectors) {
   for (const char* method : {"tustin", "zoh"}) {
     const std::string dir = temp_dir(std::string("export_vcm_") + method);
     const CliResult r = run_cli("export " + source_path("configs/vcm_paper.json") + " --fs 5000 --method " + method + " -o '" + dir + "' --quiet",
-                                dir + "/run");
+                                dir + "_run");
     ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
     for (const char* f : {"controller.h", "controller.c", "controller.json", "controller.m", "test_vectors.csv", "report.json",
                           "report.md"})
@@ -113,7 +113,7 @@ TEST(ExportCli, SetFrequencyEqualsAFreshExport) {
   for (const char* method : {"tustin", "zoh"}) {
     const std::string dir = temp_dir(std::string("export_retune_") + method);
     ASSERT_LE(run_cli("export " + source_path("configs/vcm_paper.json") + " --fs 5000 --method " + method + " -o '" + dir + "' --quiet",
-                      dir + "/run")
+                      dir + "_run")
                   .code,
               1);
     const std::string exe = compile(dir);
@@ -124,7 +124,7 @@ TEST(ExportCli, SetFrequencyEqualsAFreshExport) {
                                                            j["disturbances"][1] = {{"frequency", w_new}, {"min", 400}, {"max", 480}};
                                                          }).dump());
     const std::string fresh = temp_dir(std::string("export_fresh_") + method);
-    ASSERT_LE(run_cli("export " + cfg + " --fs 5000 --method " + method + " -o '" + fresh + "' --quiet", fresh + "/run").code, 1);
+    ASSERT_LE(run_cli("export " + cfg + " --fs 5000 --method " + method + " -o '" + fresh + "' --quiet", fresh + "_run").code, 1);
     const json sec = read_json(fresh + "/controller.json")["sections"][1];
     EXPECT_EQ(sec["omega"], w_new);
     for (int k = 0; k < 5; ++k)  // the same closed form in C and C++ (libm's tan, exp, sin): 4 ulp
@@ -163,7 +163,7 @@ TEST(ExportCli, ThirdOrderLoopDoubleAndFloat) {
   for (const char* precision : {"double", "float"}) {
     const std::string cfg = write_temp_config(std::string("n3_") + precision, third_order_config(precision).dump());
     const std::string dir = temp_dir(std::string("export_n3_") + precision);
-    const CliResult r = run_cli("export " + cfg + " -o '" + dir + "' --quiet", dir + "/run");
+    const CliResult r = run_cli("export " + cfg + " -o '" + dir + "' --quiet", dir + "_run");
     ASSERT_LE(r.code, 1) << r.err;
     const json im = read_json(dir + "/report.json")["implementation"];
     EXPECT_EQ(im["precision"], precision);
@@ -185,7 +185,7 @@ TEST(ExportCli, FsAutoBracket) {
   const std::string dir = temp_dir("export_auto");
   const CliResult r = run_cli("export " + source_path("configs/vcm_paper.json") + " --fs auto --delay-samples 0 -o '" + dir +
                                   "' --quiet",
-                              dir + "/run");
+                              dir + "_run");
   ASSERT_EQ(r.code, 0) << r.err;
   const json im = read_json(dir + "/report.json")["implementation"];
   const double fmin = im["minimum_sampling_frequency_hz"].get<double>();
