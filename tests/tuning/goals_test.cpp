@@ -262,7 +262,7 @@ TEST(Goals, InfeasibleGoalIsNamedInTheMessage) {
   opt.global_evaluations = 300;
   opt.starts = 1;
   opt.role_moves = 0;
-  opt.max_seconds = 20;
+  opt.max_seconds = 600;  // the verdict, not the budget, is under test (a sanitizer build is 10x slower)
   const Result r = tune(test::vcm_structure(), test::vcm_disturbances(), sp, std::nullopt, opt);
   EXPECT_EQ(r.status, Status::infeasible) << r.message;
   EXPECT_NE(r.message.find("disk_margin"), std::string::npos) << r.message;
