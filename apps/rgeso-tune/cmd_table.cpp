@@ -52,7 +52,7 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-std::string point_path(const fs::path& dir, std::size_t i) { return (dir / "points" / (std::to_string(i) + ".json")).string(); }
+std::string point_path(const fs::path& dir, std::size_t i) { return (dir / kPointsDirectory / (std::to_string(i) + ".json")).string(); }
 
 // The point report in `path` when it is a complete report of point i of this plan.
 bool trusted_point(const std::string& path, const io::TablePlan& plan, std::size_t i) {
@@ -187,7 +187,7 @@ int run_table(const CommonOptions& o, const TableFlags& f) {
   const std::vector<io::PointConfig> configs = io::check_points(plan);
 
   const fs::path dir = o.output_dir.empty() ? fs::path(default_output_dir(o.config_path)) : fs::path(o.output_dir);
-  fs::create_directories(dir / "points");
+  fs::create_directories(dir / kPointsDirectory);
   const std::vector<std::size_t> mine = table::shard_indices(plan.grid.size(), k, n);
   std::vector<std::size_t> todo;
   for (std::size_t i : mine)
@@ -206,9 +206,9 @@ int run_table(const CommonOptions& o, const TableFlags& f) {
   // keeps them (and --resume finds them in the next run).
   for (std::size_t i : mine) {
     std::ifstream in(point_path(dir, i), std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    out.files[std::string(kPointsDirectory) + "/" + std::to_string(i) + ".json"] = text.str();
+    std::ostringstream point_text;
+    point_text << in.rdbuf();
+    out.files[std::string(kPointsDirectory) + "/" + std::to_string(i) + ".json"] = point_text.str();
   }
   out.files["shard.json"] = io::shard_manifest(plan, o.config_path, k, n).dump(2) + "\n";
   if (n == 1) {
@@ -252,7 +252,7 @@ std::vector<io::json> collect_table_points(const io::TablePlan& plan, const std:
   std::vector<io::json> points(plan.grid.size());
   std::vector<std::string> owner(plan.grid.size());
   for (const std::string& d : dirs) {
-    const fs::path pd = fs::path(d) / "points";
+    const fs::path pd = fs::path(d) / kPointsDirectory;
     if (!fs::is_directory(pd)) throw BadTableDirectory("'" + d + "' holds no points/ directory (not a table output)");
     for (const auto& e : fs::directory_iterator(pd)) {
       const std::string name = e.path().filename().string();
