@@ -9,7 +9,9 @@
 #include "algebra/errors.h"
 #include "app.h"
 #include "commands.h"
+#include "implementation/anf_export.h"
 #include "implementation/codegen.h"
+#include "io/anf_config.h"
 #include "implementation/export.h"
 #include "io/fields_json.h"
 #include "io/implementation_config.h"
@@ -48,6 +50,14 @@ int run_export(const CommonOptions& o, const ExportCli& cli) {
   if (method_flag) opt.method = *method_flag;
   if (cli.delay) opt.delay_samples = *cli.delay;
   opt.validate();
+  // The anf section (the ANF exported beside the controller): checked now, read again at
+  // the controller's sample time below.
+  auto anf_at = [&](double T) {
+    io::json a = cfg.anf;
+    a["sample_time"] = T;
+    return anf_export(io::parse_anf_options(a, cfg.disturbances));
+  };
+  if (!cfg.anf.is_null()) (void)io::parse_anf_options(cfg.anf, cfg.disturbances);
 
   const ClosedLoop loop = cfg.closed_loop_of_design();
   const LoopAnalysis cont = analyse(loop);
@@ -86,8 +96,15 @@ int run_export(const CommonOptions& o, const ExportCli& cli) {
     f.shifts = float_section_shifts(c);
   }
   f.warnings = io::float_warnings(f);
+  f.section_form = resolve_section_form(c, opt.precision, opt.section_form);
+  if (!cfg.anf.is_null()) f.anf = anf_at(c.sample_time);
+  if (f.anf && opt.precision == Precision::single_precision && f.anf->method != estimation::Method::cascaded_rpe)
+    f.warnings.push_back("the direct ANF (" + estimation::to_string(f.anf->method) +
+                         ") in float is not reliable: measured on the VCM's ANF test signal at 5 kHz, its float run leaves "
+                         "the double estimates (rlm: NaN); keep precision double for it or use cascaded_rpe "
+                         "(docs/implementation.md)");
 
-  const GeneratedCode code = generate_code(c, opt.precision);
+  const GeneratedCode code = generate_code(c, opt.precision, f.section_form);
   Outputs out;
   out.report = report_header(o, "export");
   out.report["design"] = io::design_json(loop);
@@ -96,8 +113,15 @@ int run_export(const CommonOptions& o, const ExportCli& cli) {
   out.files["controller.h"] = code.header;
   out.files["controller.c"] = code.source;
   out.files["controller.m"] = code.octave;
-  out.files["controller.json"] = io::controller_json(c, opt.precision).dump(2) + "\n";
+  out.files["controller.json"] = io::controller_json(c, opt.precision, f.section_form).dump(2) + "\n";
   out.files["test_vectors.csv"] = io::test_vectors_csv(test_vectors(c), c.q);
+  if (f.anf) {
+    const GeneratedAnf anf = generate_anf_code(*f.anf, opt.precision);
+    out.files["anf.h"] = anf.header;
+    out.files["anf.c"] = anf.source;
+    out.files["anf.json"] = io::anf_json(*f.anf, opt.precision).dump(2) + "\n";
+    out.files["anf_vectors.csv"] = io::anf_vectors_csv(anf_vectors(*f.anf));
+  }
   say(o, io::implementation_summary(f));
   emit(o, out);
   const bool ok = f.degradation.ok() && (!f.rounded || f.rounded_degradation.ok()) && (!f.search || f.search->found);

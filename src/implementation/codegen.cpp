@@ -1,5 +1,6 @@
 #include "implementation/codegen.h"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -7,13 +8,7 @@ namespace rgeso::implementation {
 
 namespace {
 
-std::string num(double v, bool single) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  std::string s = buf;
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
-  return single ? s + "f" : s;
-}
+std::string num(double v, bool single) { return c_number(v, single); }
 
 std::string matrix_init(const Eigen::MatrixXd& M, Eigen::Index rows, Eigen::Index cols, bool single) {
   std::ostringstream o;
@@ -36,6 +31,8 @@ std::string vector_init(const std::vector<double>& v, std::size_t size, bool sin
   return o.str();
 }
 
+std::vector<double> as_vector(const Eigen::RowVectorXd& r) { return std::vector<double>(r.data(), r.data() + r.size()); }
+
 std::string octave_matrix(const Eigen::MatrixXd& M) {
   std::ostringstream o;
   o << "[";
@@ -53,12 +50,31 @@ double rounded(double v) { return static_cast<double>(static_cast<float>(v)); }
 
 }  // namespace
 
+std::string c_number(double v, bool single) {
+  if (std::isinf(v)) return v > 0 ? "HUGE_VAL" : "(-HUGE_VAL)";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  std::string s = buf;
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return single ? s + "f" : s;
+}
+
+SectionForm resolve_section_form(const DiscreteController& c, Precision precision, SectionForm form) {
+  if (form != SectionForm::automatic) return form;
+  const double limit = precision == Precision::single_precision ? kDeltaThresholdFloat : kDeltaThresholdDouble;
+  for (const Resonance& r : c.resonances)
+    if (r.omega * c.sample_time < limit) return SectionForm::delta;
+  return SectionForm::direct;
+}
+
 DiscreteController rounded_to_float(const DiscreteController& c) {
   DiscreteController r = c;
   r.core.A = rounded(c.core.A);
   r.core.B = rounded(c.core.B);
   r.core.C = rounded(c.core.C);
   r.core.D = rounded(c.core.D);
+  r.core_f_hat_C = rounded(Eigen::MatrixXd(c.core_f_hat_C));
+  r.core_f_hat_D = rounded(Eigen::MatrixXd(c.core_f_hat_D));
   for (double& v : r.reference) v = rounded(v);
   for (Section& s : r.sections) {
     s.b0 = rounded(s.b0);
@@ -71,8 +87,12 @@ DiscreteController rounded_to_float(const DiscreteController& c) {
   return r;
 }
 
-GeneratedCode generate_code(const DiscreteController& c, Precision precision, const std::string& P) {
+GeneratedCode generate_code(const DiscreteController& c, Precision precision, SectionForm form, const std::string& P) {
   const bool single = precision == Precision::single_precision;
+  const bool delta = resolve_section_form(c, precision, form) == SectionForm::delta;
+  const std::string G0 = delta ? "g0" : "b0";
+  std::vector<DeltaSection> ds;
+  for (const Resonance& r : c.resonances) ds.push_back(resonant_delta_section(c.method, c.sample_time, r));
   const std::string U = [&] {
     std::string u;
     for (char ch : P) u += static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
@@ -91,7 +111,12 @@ GeneratedCode generate_code(const DiscreteController& c, Precision precision, co
                                                                                             " * Each sample: u = "
       << P << "controller_step(&ctx, r, y) with y[0..Q-1] = y, y', ..., y^(Q-1)\n"
               " * sampled at k; u is applied K samples later; the observer uses that applied u\n"
-              " * (its own delay line). Section i: y = b0 x + b1 x1 + b2 x2 - a1 y1 - a2 y2. */\n"
+              " * (its own delay line). f_hat = "
+      << P << "controller_f_hat(&ctx) after the step: the observer's disturbance estimate\n"
+              " * at k, the signal the ANF consumes.\n"
+      << (delta ? " * Section i, delta form (delta = (z - 1) / T): out = g0 x + s1, s1 += T (-d1 s1 + s2 + e1 x),\n"
+                  " * s2 += T (-d2 s1 + e2 x). */\n"
+                : " * Section i, direct form: y = b0 x + b1 x1 + b2 x2 - a1 y1 - a2 y2. */\n")
       << "#ifndef " << U << "CONTROLLER_H\n#define " << U << "CONTROLLER_H\n\n"
       << "typedef " << (single ? "float" : "double") << " " << P << "real;\n\n"
       << "#define " << U << "Q " << q << "            /* measured inputs y, ..., y^(Q-1) */\n"
@@ -99,8 +124,9 @@ GeneratedCode generate_code(const DiscreteController& c, Precision precision, co
       << "#define " << U << "SECTIONS " << N << "     /* one per resonance */\n"
       << "#define " << U << "REFERENCE_TAPS " << nref << "\n"
       << "#define " << U << "DELAY " << K << "\n"
-      << "#define " << U << "SAMPLE_TIME " << num(c.sample_time, false) << "\n\n"
-      << "typedef struct {\n  " << P << "real b0, b1, b2, a1, a2;\n"
+      << "#define " << U << "SAMPLE_TIME " << num(c.sample_time, false) << "\n"
+      << "#define " << U << "SECTION_FORM_DELTA " << (delta ? 1 : 0) << "\n\n"
+      << "typedef struct {\n  " << P << "real " << (delta ? "g0, d1, d2, e1, e2" : "b0, b1, b2, a1, a2") << ";\n"
       << "  double omega, zeta_n, zeta_d; /* rad/s: the continuous factor (s^2 + zeta_n s + omega^2) / (s^2 + zeta_d s + omega^2) */\n"
       << "} " << P << "section;\n\n"
       << "typedef struct {\n"
@@ -108,6 +134,8 @@ GeneratedCode generate_code(const DiscreteController& c, Precision precision, co
       << "  " << P << "real A[" << std::max<Eigen::Index>(nc, 1) << "][" << std::max<Eigen::Index>(nc, 1) << "], B["
       << std::max<Eigen::Index>(nc, 1) << "][" << q + 2 << "], C[2][" << std::max<Eigen::Index>(nc, 1) << "], D[2][" << q + 2
       << "];\n"
+      << "  " << P << "real Cf[" << std::max<Eigen::Index>(nc, 1) << "], Df[" << q + 2
+      << "]; /* f_hat = rho + Cf x + Df w */\n"
       << "  " << P << "real reference[" << std::max<std::size_t>(nref, 1) << "]; /* u_r = sum_j reference[j] r[k-j] */\n"
       << "  " << P << "section section[" << std::max<std::size_t>(N, 1) << "];\n"
       << "  " << P << "real dR, m11, m12, m21, m22, det; /* the per-sample loop (from D and the sections' b0) */\n"
@@ -116,6 +144,7 @@ GeneratedCode generate_code(const DiscreteController& c, Precision precision, co
       << "  " << P << "real s1[" << std::max<std::size_t>(N, 1) << "], s2[" << std::max<std::size_t>(N, 1) << "];\n"
       << "  " << P << "real r_past[" << std::max<std::size_t>(nref, 2) - 1 << "];  /* r[k-1], ... */\n"
       << "  " << P << "real u_past[" << std::max(K, 1) << "];  /* u[k-1], ..., u[k-K] */\n"
+      << "  " << P << "real f_hat;  /* the observer's f_hat at the last step */\n"
       << "} " << P << "controller;\n\n"
       << "/* Coefficients of the export, zero state. */\n"
       << "void " << P << "controller_init(" << P << "controller* ctx);\n"
@@ -127,7 +156,12 @@ GeneratedCode generate_code(const DiscreteController& c, Precision precision, co
       << "/* Moves resonance i to omega (rad/s) keeping zeta_n, zeta_d: section i and the loop\n"
       << " * coefficients recomputed in closed form; the state is kept. Returns 0, or -1 when i\n"
       << " * or omega is out of range (0 < omega < pi / T), leaving ctx unchanged. */\n"
-      << "int " << P << "controller_set_frequency(" << P << "controller* ctx, int i, double omega);\n\n"
+      << "int " << P << "controller_set_frequency(" << P << "controller* ctx, int i, double omega);\n"
+      << "/* The observer's disturbance estimate f_hat[k] of the last step (the ANF's input). */\n"
+      << P << "real " << P << "controller_f_hat(const " << P << "controller* ctx);\n"
+      << "/* Section i alone: one sample x in, its output out, its state in ctx advanced (the\n"
+      << " * step runs the sections through the same code; for checks of a section on its own). */\n"
+      << P << "real " << P << "controller_section_step(" << P << "controller* ctx, int i, " << P << "real x);\n\n"
       << "#endif\n";
     g.header = h.str();
   }
@@ -142,6 +176,10 @@ GeneratedCode generate_code(const DiscreteController& c, Precision precision, co
       << "] = " << matrix_init(c.core.B, nc, q + 2, single) << ";\n"
       << "static const " << R << " k_C[2][" << std::max<Eigen::Index>(nc, 1) << "] = " << matrix_init(c.core.C, 2, nc, single) << ";\n"
       << "static const " << R << " k_D[2][" << q + 2 << "] = " << matrix_init(c.core.D, 2, q + 2, single) << ";\n"
+      << "static const " << R << " k_Cf[" << std::max<Eigen::Index>(nc, 1)
+      << "] = " << vector_init(as_vector(c.core_f_hat_C), static_cast<std::size_t>(nc), single) << ";\n"
+      << "static const " << R << " k_Df[" << q + 2 << "] = " << vector_init(as_vector(c.core_f_hat_D), static_cast<std::size_t>(q + 2), single)
+      << ";\n"
       << "static const " << R << " k_reference[" << std::max<std::size_t>(nref, 1) << "] = " << vector_init(c.reference, nref, single)
       << ";\n"
       << "static const " << P << "section k_section[" << std::max<std::size_t>(N, 1) << "] = {";
@@ -149,14 +187,28 @@ GeneratedCode generate_code(const DiscreteController& c, Precision precision, co
     for (std::size_t i = 0; i < N; ++i) {
       const Section& x = c.sections[i];
       const Resonance& r = c.resonances[i];
-      s << (i ? ",\n    " : "") << "{" << num(x.b0, single) << ", " << num(x.b1, single) << ", " << num(x.b2, single) << ", "
-        << num(x.a1, single) << ", " << num(x.a2, single) << ", " << num(r.omega, false) << ", " << num(r.zeta_n, false) << ", "
-        << num(r.zeta_d, false) << "}";
+      const DeltaSection& d = ds[i];
+      s << (i ? ",\n    " : "") << "{";
+      if (delta)
+        s << num(d.g0, single) << ", " << num(d.d1, single) << ", " << num(d.d2, single) << ", " << num(d.e1, single) << ", "
+          << num(d.e2, single);
+      else
+        s << num(x.b0, single) << ", " << num(x.b1, single) << ", " << num(x.b2, single) << ", " << num(x.a1, single) << ", "
+          << num(x.a2, single);
+      s << ", " << num(r.omega, false) << ", " << num(r.zeta_n, false) << ", " << num(r.zeta_d, false) << "}";
     }
     s << "};\n\n";
+    s << "/* One sample of a section: returns its output, advances its state. */\n"
+      << "static " << R << " section_update(const " << P << "section* s, " << R << "* s1p, " << R << "* s2p, " << R << " e) {\n"
+      << (delta ? "  const " + R + " s1 = *s1p, out = s->g0 * e + s1;\n" +
+                      "  *s1p = s1 + (" + R + ")" + U + "SAMPLE_TIME * (*s2p - s->d1 * s1 + s->e1 * e);\n" +
+                      "  *s2p += (" + R + ")" + U + "SAMPLE_TIME * (s->e2 * e - s->d2 * s1);\n"
+                : "  const " + R + " out = s->b0 * e + *s1p;\n  *s1p = s->b1 * e - s->a1 * out + *s2p;\n"
+                  "  *s2p = s->b2 * e - s->a2 * out;\n")
+      << "  return out;\n}\n\n";
     s << "static void loop_coefficients(" << P << "controller* c) {\n"
       << "  int i;\n  " << R << " dR = " << (N ? "1" : "0") << ";\n"
-      << "  for (i = 0; i < " << U << "SECTIONS; ++i) dR *= c->section[i].b0;\n"
+      << "  for (i = 0; i < " << U << "SECTIONS; ++i) dR *= c->section[i]." << G0 << ";\n"
       << "  c->dR = dR;\n"
       << "  c->m11 = 1 - c->D[1][" << U << "Q + 1] * dR;\n"
       << "  c->m12 = " << (K == 0 ? "-c->D[1][" + U + "Q]" : std::string("0")) << ";\n"
@@ -165,14 +217,15 @@ GeneratedCode generate_code(const DiscreteController& c, Precision precision, co
       << "  c->det = c->m11 * c->m22 - c->m12 * c->m21;\n}\n\n";
     s << "void " << P << "controller_reset(" << P << "controller* ctx) {\n"
       << "  memset(ctx->x, 0, sizeof ctx->x);\n  memset(ctx->s1, 0, sizeof ctx->s1);\n  memset(ctx->s2, 0, sizeof ctx->s2);\n"
-      << "  memset(ctx->r_past, 0, sizeof ctx->r_past);\n  memset(ctx->u_past, 0, sizeof ctx->u_past);\n}\n\n";
+      << "  memset(ctx->r_past, 0, sizeof ctx->r_past);\n  memset(ctx->u_past, 0, sizeof ctx->u_past);\n  ctx->f_hat = 0;\n}\n\n";
     s << "void " << P << "controller_init(" << P << "controller* ctx) {\n"
       << "  memcpy(ctx->A, k_A, sizeof k_A);\n  memcpy(ctx->B, k_B, sizeof k_B);\n  memcpy(ctx->C, k_C, sizeof k_C);\n"
-      << "  memcpy(ctx->D, k_D, sizeof k_D);\n  memcpy(ctx->reference, k_reference, sizeof k_reference);\n"
+      << "  memcpy(ctx->D, k_D, sizeof k_D);\n  memcpy(ctx->Cf, k_Cf, sizeof k_Cf);\n  memcpy(ctx->Df, k_Df, sizeof k_Df);\n"
+      << "  memcpy(ctx->reference, k_reference, sizeof k_reference);\n"
       << "  memcpy(ctx->section, k_section, sizeof k_section);\n  loop_coefficients(ctx);\n  " << P
       << "controller_reset(ctx);\n}\n\n";
     s << R << " " << P << "controller_step(" << P << "controller* c, " << R << " r, const " << R << " y[" << U << "Q]) {\n"
-      << "  int i, j;\n  " << R << " eta0 = 0, u0 = 0, rho0 = 0, ua = 0, rhs1, rhs2, eta, u, rho, e, out;\n"
+      << "  int i, j;\n  " << R << " eta0 = 0, u0 = 0, rho0 = 0, ua = 0, rhs1, rhs2, eta, u, rho, e, out, fn = 0;\n"
       << "  " << R << " w[" << U << "Q + 2], xn[" << std::max<Eigen::Index>(nc, 1) << "];\n"
       << "  for (i = 0; i < " << U << "CORE_STATES; ++i) {\n    eta0 += c->C[1][i] * c->x[i];\n    u0 += c->C[0][i] * c->x[i];\n  }\n"
       << "  for (j = 0; j < " << U << "Q; ++j) {\n    eta0 += c->D[1][j] * y[j];\n    u0 += c->D[0][j] * y[j];\n  }\n"
@@ -180,20 +233,21 @@ GeneratedCode generate_code(const DiscreteController& c, Precision precision, co
       << "  for (j = 1; j < " << U << "REFERENCE_TAPS; ++j) u0 += c->reference[j] * c->r_past[j - 1];\n";
     if (K > 0)
       s << "  ua = c->u_past[" << U << "DELAY - 1];\n  eta0 += c->D[1][" << U << "Q] * ua;\n  u0 += c->D[0][" << U << "Q] * ua;\n";
-    s << "  for (i = 0; i < " << U << "SECTIONS; ++i) rho0 = c->section[i].b0 * rho0 + c->s1[i];\n"
+    s << "  for (i = 0; i < " << U << "SECTIONS; ++i) rho0 = c->section[i]." << G0 << " * rho0 + c->s1[i];\n"
       << "  rhs1 = eta0 + c->D[1][" << U << "Q + 1] * rho0;\n  rhs2 = u0 + c->D[0][" << U << "Q + 1] * rho0;\n"
       << "  eta = (c->m22 * rhs1 - c->m12 * rhs2) / c->det;\n  u = (c->m11 * rhs2 - c->m21 * rhs1) / c->det;\n"
       << "  rho = rho0 + c->dR * eta;\n";
     if (K == 0) s << "  ua = u;\n";
     s << "  for (j = 0; j < " << U << "Q; ++j) w[j] = y[j];\n  w[" << U << "Q] = ua;\n  w[" << U << "Q + 1] = rho;\n"
+      << "  for (i = 0; i < " << U << "CORE_STATES; ++i) fn += c->Cf[i] * c->x[i];\n"
+      << "  for (j = 0; j < " << U << "Q + 2; ++j) fn += c->Df[j] * w[j];\n  c->f_hat = rho + fn;\n"
       << "  for (i = 0; i < " << U << "CORE_STATES; ++i) {\n    xn[i] = 0;\n"
       << "    for (j = 0; j < " << U << "CORE_STATES; ++j) xn[i] += c->A[i][j] * c->x[j];\n"
       << "    for (j = 0; j < " << U << "Q + 2; ++j) xn[i] += c->B[i][j] * w[j];\n  }\n"
       << "  for (i = 0; i < " << U << "CORE_STATES; ++i) c->x[i] = xn[i];\n"
       << "  e = eta;\n  for (i = 0; i < " << U << "SECTIONS; ++i) {\n"
-      << "    const " << P << "section* s = &c->section[i];\n"
-      << "    out = s->b0 * e + c->s1[i];\n    c->s1[i] = s->b1 * e - s->a1 * out + c->s2[i];\n"
-      << "    c->s2[i] = s->b2 * e - s->a2 * out;\n    e = out;\n  }\n"
+      << "    out = section_update(&c->section[i], &c->s1[i], &c->s2[i], e);\n"
+      << "    e = out;\n  }\n"
       << "  for (j = " << U << "REFERENCE_TAPS - 2; j > 0; --j) c->r_past[j] = c->r_past[j - 1];\n"
       << "  if (" << U << "REFERENCE_TAPS > 1) c->r_past[0] = r;\n"
       << "  for (j = " << U << "DELAY - 1; j > 0; --j) c->u_past[j] = c->u_past[j - 1];\n"
@@ -205,7 +259,27 @@ GeneratedCode generate_code(const DiscreteController& c, Precision precision, co
       << "  " << P << "section* s;\n  double zn, zd;\n"
       << "  if (i < 0 || i >= " << U << "SECTIONS || !(w > 0) || !(w * T < " << num(kPi, false) << ")) return -1;\n"
       << "  s = &c->section[i];\n  zn = s->zeta_n;\n  zd = s->zeta_d;\n";
-    if (c.method == DiscretisationMethod::tustin) {
+    if (delta && c.method == DiscretisationMethod::tustin) {
+      // resonant_delta_section's closed forms.
+      s << "  {\n    const double cc = w / tan(0.5 * w * T), w2 = w * w, den0 = cc * cc + zd * cc + w2, h = sin(0.5 * w * T),\n"
+        << "                 cmw = w2 * cos(w * T) / (h * h);\n"
+        << "    s->g0 = (" << R << ")((cc * cc + zn * cc + w2) / den0);\n"
+        << "    s->d1 = (" << R << ")((2 * zd * cc + 4 * w2) / (den0 * T));\n"
+        << "    s->d2 = (" << R << ")(4 * w2 / (den0 * T * T));\n"
+        << "    s->e1 = (" << R << ")(2 * (zn - zd) * cc * cmw / (den0 * den0 * T));\n"
+        << "    s->e2 = (" << R << ")(-4 * w2 * (zn - zd) * cc / (den0 * den0 * T * T));\n  }\n";
+    } else if (delta) {
+      s << "  {\n    const double sigma = 0.5 * zd, e = exp(-sigma * T), em1 = -expm1(-sigma * T), disc = (w - sigma) * (w + sigma);\n"
+        << "    double sn = T, omc = 0, h;\n"
+        << "    if (disc > 0) {\n      const double wd = sqrt(disc);\n      h = sin(0.5 * wd * T);\n      sn = sin(wd * T) / wd;\n"
+        << "      omc = 2 * h * h;\n"
+        << "    } else if (disc < 0) {\n      const double wd = sqrt(-disc);\n      h = sinh(0.5 * wd * T);\n"
+        << "      sn = sinh(wd * T) / wd;\n      omc = -2 * h * h;\n    }\n"
+        << "    s->g0 = 1;\n"
+        << "    s->d1 = (" << R << ")(2 * (em1 + e * omc) / T);\n"
+        << "    s->d2 = (" << R << ")((em1 * em1 + 2 * e * omc) / (T * T));\n"
+        << "    s->e1 = (" << R << ")((zn - zd) * e * sn / T);\n    s->e2 = 0;\n  }\n";
+    } else if (c.method == DiscretisationMethod::tustin) {
       s << "  {\n    const double cc = w / tan(0.5 * w * T), c2 = cc * cc, w2 = w * w, den0 = c2 + zd * cc + w2;\n"
         << "    s->b0 = (" << R << ")((c2 + zn * cc + w2) / den0);\n"
         << "    s->b1 = s->a1 = (" << R << ")(2 * (w2 - c2) / den0);\n"
@@ -220,7 +294,10 @@ GeneratedCode generate_code(const DiscreteController& c, Precision precision, co
         << "    s->a1 = (" << R << ")(-2 * e * cs);\n    s->a2 = (" << R << ")(e * e);\n    s->b0 = 1;\n"
         << "    s->b1 = (" << R << ")(-2 * e * cs + (zn - zd) * g);\n    s->b2 = (" << R << ")(e * e - (zn - zd) * g);\n  }\n";
     }
-    s << "  s->omega = w;\n  loop_coefficients(c);\n  return 0;\n}\n";
+    s << "  s->omega = w;\n  loop_coefficients(c);\n  return 0;\n}\n\n";
+    s << R << " " << P << "controller_f_hat(const " << P << "controller* c) { return c->f_hat; }\n\n";
+    s << R << " " << P << "controller_section_step(" << P << "controller* c, int i, " << R << " x) {\n"
+      << "  return section_update(&c->section[i], &c->s1[i], &c->s2[i], x);\n}\n";
     g.source = s.str();
   }
   {

@@ -57,10 +57,53 @@ std::vector<Polynomial> split_channels(const Polynomial& Y, int q) {
 // A row vector over z = [X; inputs].
 using Row = Eigen::RowVectorXd;
 
+struct ObserverRow {
+  Row C, D;
+};
+
+// The output row (C, D) on the states of b = observable_canonical(nums, den) whose
+// transfer from input j is extra * nums[j] / den: the direct term from the leading
+// coefficients, C from the first n Markov parameters C A^k B_j of every input (one
+// least-squares system, exactly consistent since every transfer of the block shares its
+// states; a residual above 1e-9 of the parameters' size is a NumericalError).
+ObserverRow output_on_states(const StateSpace& b, const std::vector<Polynomial>& nums, const Polynomial& extra,
+                             const Polynomial& den) {
+  const int n = den.degree();
+  const Eigen::Index ni = static_cast<Eigen::Index>(nums.size());
+  ObserverRow r{Row::Zero(n), Row::Zero(ni)};
+  Eigen::MatrixXd M(n, n * ni);
+  Eigen::RowVectorXd h(n * ni);
+  for (Eigen::Index j = 0; j < ni; ++j) {
+    Polynomial p = nums[static_cast<std::size_t>(j)] * extra;
+    if (p.degree() > n) throw NumericalError("discrete controller: the f_hat output is improper");
+    r.D(j) = p[n] / den[n];
+    p += den * (-r.D(j));
+    std::vector<double> hk(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k) {  // p / den = sum_k h_k s^(-k-1)
+      double x = p[n - 1 - k];
+      for (int i = 1; i <= k; ++i) x -= den[n - i] * hk[static_cast<std::size_t>(k - i)];
+      hk[static_cast<std::size_t>(k)] = x / den[n];
+    }
+    Eigen::VectorXd v = b.B.col(j);
+    for (int k = 0; k < n; ++k, v = b.A * v) {
+      M.col(j * n + k) = v;
+      h(j * n + k) = hk[static_cast<std::size_t>(k)];
+    }
+  }
+  r.C = M.transpose().colPivHouseholderQr().solve(h.transpose()).transpose();
+  const double scale = std::max(h.cwiseAbs().maxCoeff(), 1e-300);
+  if (!((r.C * M - h).cwiseAbs().maxCoeff() <= 1e-9 * scale))
+    throw NumericalError("discrete controller: the f_hat output is not a combination of the observer's states");
+  return r;
+}
+
 }  // namespace
 
 std::string to_string(DiscretisationMethod m) { return m == DiscretisationMethod::tustin ? "tustin" : "zoh"; }
 std::string to_string(Precision p) { return p == Precision::double_precision ? "double" : "float"; }
+std::string to_string(SectionForm f) {
+  return f == SectionForm::direct ? "direct" : f == SectionForm::delta ? "delta" : "auto";
+}
 
 Section resonant_section(DiscretisationMethod method, double T, const Resonance& r) {
   require_resonance(method, T, r);
@@ -97,14 +140,21 @@ DeltaSection resonant_delta_section(DiscretisationMethod method, double T, const
     d.d1 = (2 * zd * c + 4 * w2) / (den0 * T);
     d.g1 = (2 * zn * c + 4 * w2) / (den0 * T);
     d.d2 = d.g2 = 4 * w2 / (den0 * T * T);
+    // g1 - g0 d1 = 2 (zn - zd) c (c^2 - w^2) / (den0^2 T), c^2 - w^2 = w^2 cos(w T) / sin^2(w T / 2);
+    // g2 - g0 d2 = (1 - g0) d2 = -4 w^2 (zn - zd) c / (den0^2 T^2).
+    const double h = std::sin(0.5 * w * T), cmw = w2 * std::cos(w * T) / (h * h);
+    d.e1 = 2 * (zn - zd) * c * cmw / (den0 * den0 * T);
+    d.e2 = -4 * w2 * (zn - zd) * c / (den0 * den0 * T * T);
   } else {
     const double sigma = 0.5 * zd, e = std::exp(-sigma * T), em1 = -std::expm1(-sigma * T);  // 1 - e
     const Oscillation o = oscillation(w, sigma, T);
     d.g0 = 1;
     d.d1 = 2 * (em1 + e * o.one_minus_cs) / T;              // (2 + a1) / T, 1 - e cs = (1 - e) + e (1 - cs)
     d.d2 = (em1 * em1 + 2 * e * o.one_minus_cs) / (T * T);  // (1 + a1 + a2) / T^2
-    d.g1 = d.d1 + (zn - zd) * e * o.sn / T;
+    d.e1 = (zn - zd) * e * o.sn / T;
+    d.g1 = d.d1 + d.e1;
     d.g2 = d.d2;
+    d.e2 = 0;
   }
   return d;
 }
@@ -154,6 +204,10 @@ DiscreteController discretise(const ClosedLoop& loop, double T, DiscretisationMe
   // Derivative inputs in the time unit T: y^(k) = T^-k d^k y / d sigma^k; the channel of
   // y^(k) multiplies y^(k) itself, so nothing changes (the scaling is in s only).
   const StateSpace cu = observable_canonical(u_num, DLt), ce = observable_canonical(e_num, DLt);
+  // fn = N_L eta on the states of the eta block (N_L: the terms of D_L below s^m).
+  Polynomial NL;
+  for (int k = 0; k < st.m; ++k) NL += Polynomial::monomial(k, DL[k]);
+  const ObserverRow fn = output_on_states(ce, e_num, NL.scaled(tscale), DLt);
   StateSpace core;
   const Eigen::Index na = cu.A.rows(), ni = static_cast<Eigen::Index>(u_num.size());
   core.A = Eigen::MatrixXd::Zero(2 * na, 2 * na);
@@ -166,8 +220,20 @@ DiscreteController discretise(const ClosedLoop& loop, double T, DiscretisationMe
   core.C.block(1, na, 1, na) = ce.C;
   core.D.resize(2, ni);
   core.D << cu.D, ce.D;
-  c.core = method == DiscretisationMethod::tustin ? tustin(core, 1.0) : zoh(core, 1.0);
+  // The f_hat row is discretised with the core (Tustin and ZOH map each output row alone).
+  StateSpace core3 = core;
+  core3.C.conservativeResize(3, Eigen::NoChange);
+  core3.C.row(2).setZero();
+  core3.C.block(2, na, 1, na) = fn.C;
+  core3.D.conservativeResize(3, Eigen::NoChange);
+  core3.D.row(2) = fn.D;
+  const DiscreteStateSpace d3 = method == DiscretisationMethod::tustin ? tustin(core3, 1.0) : zoh(core3, 1.0);
+  c.core = d3;
+  c.core.C = d3.C.topRows(2);
+  c.core.D = d3.D.topRows(2);
   c.core.sample_time = T;
+  c.core_f_hat_C = d3.C.row(2);
+  c.core_f_hat_D = d3.D.row(2);
 
   // Reference path.
   if (st.reference == ReferencePath::position) {
@@ -189,7 +255,9 @@ DiscreteController discretise(const ClosedLoop& loop, double T, DiscretisationMe
   return c;
 }
 
-DiscreteStateSpace assemble(const DiscreteController& c) {
+namespace {
+// Both outputs: row 0 u, row 1 f_hat.
+DiscreteStateSpace assemble_outputs(const DiscreteController& c) {
   const int q = c.q, K = c.delay_samples;
   const Eigen::Index nc = c.core.A.rows();
   const Eigen::Index ns = 2 * static_cast<Eigen::Index>(c.sections.size());
@@ -265,14 +333,34 @@ DiscreteStateSpace assemble(const DiscreteController& c) {
   for (Eigen::Index j = 0; j < nr; ++j) next.row(orr + j) = j == 0 ? unit(oin) : unit(orr + j - 1);
   for (Eigen::Index j = 0; j < K; ++j) next.row(ou + j) = j == 0 ? u : unit(ou + j - 1);
 
+  // f_hat = rho + fn, fn the core's third output.
+  Row f_hat = rho;
+  if (c.core_f_hat_C.size() == nc && c.core_f_hat_D.size() == q + 2) {
+    f_hat.segment(oc, nc) += c.core_f_hat_C;
+    for (int j = 0; j < q; ++j) f_hat += c.core_f_hat_D(j) * unit(oin + 1 + j);
+    f_hat += c.core_f_hat_D(iua) * ua + c.core_f_hat_D(irho) * rho;
+  }
+
   DiscreteStateSpace d;
   d.sample_time = c.sample_time;
   d.A = next.leftCols(nx);
   d.B = next.rightCols(nin);
-  d.C = u.leftCols(nx);
-  d.D = u.rightCols(nin);
+  d.C.resize(2, nx);
+  d.C << u.leftCols(nx), f_hat.leftCols(nx);
+  d.D.resize(2, nin);
+  d.D << u.rightCols(nin), f_hat.rightCols(nin);
   return d;
 }
+
+DiscreteStateSpace output_row(DiscreteStateSpace d, Eigen::Index row) {
+  d.C = Eigen::MatrixXd(d.C.row(row));
+  d.D = Eigen::MatrixXd(d.D.row(row));
+  return d;
+}
+}  // namespace
+
+DiscreteStateSpace assemble(const DiscreteController& c) { return output_row(assemble_outputs(c), 0); }
+DiscreteStateSpace assemble_f_hat(const DiscreteController& c) { return output_row(assemble_outputs(c), 1); }
 
 Eigen::MatrixXd simulate(const DiscreteStateSpace& ss, const Eigen::MatrixXd& inputs) {
   Eigen::VectorXd x = Eigen::VectorXd::Zero(ss.A.rows());

@@ -43,8 +43,12 @@ struct Section {
 // R(z) = (g0 delta^2 + g1 delta + g2) / (delta^2 + d1 delta + d2), with d1 = (2 + a1) / T,
 // d2 = (1 + a1 + a2) / T^2 (and the numerator alike) computed in closed form, not by
 // subtracting numbers near 2 and 1: the coefficients keep their digits when w_i T is small.
+// e1 = g1 - g0 d1 and e2 = g2 - g0 d2 (the strictly proper part (e1 delta + e2) /
+// (delta^2 + d1 delta + d2) = R - g0), also in closed form: the generated C's delta form
+// runs out = g0 x + s1, s1 += T (-d1 s1 + s2 + e1 x), s2 += T (-d2 s1 + e2 x).
 struct DeltaSection {
   double g0 = 1, g1 = 0, g2 = 0, d1 = 0, d2 = 0;
+  double e1 = 0, e2 = 0;
 };
 
 // R_i(s) = (s^2 + zeta_n s + w^2) / (s^2 + zeta_d s + w^2) discretised at T, in closed form.
@@ -70,6 +74,11 @@ struct DiscreteController {
   DiscreteStateSpace core;
   std::vector<Resonance> resonances;
   std::vector<Section> sections;  // R_i,d, in the order of the resonances (rho = prod R_i,d eta)
+  // The observer's disturbance estimate (13)-(14), what the ANF consumes:
+  // f_hat = rho + N_L (s^n y - b0 u_a - rho) / D_L = Q (s^n y - b0 u_a). The second term is
+  // a third output of the core, fn = core_f_hat_C x_core + core_f_hat_D w (w the core's
+  // inputs), on the core's own states; f_hat[k] = rho[k] + fn[k].
+  Eigen::RowVectorXd core_f_hat_C, core_f_hat_D;
   // The whole controller: inputs (r, y, ..., y^(q-1)), output u at sample k; states
   // (core, the sections' (s1, s2) in transposed direct form II, r[k-1..k-n+1] for the
   // derivative reference, u[k-1..k-K] for the observer's u_a).
@@ -85,6 +94,9 @@ DiscreteController discretise(const ClosedLoop& loop, double sample_time, Discre
 
 // The assembled state space of c (c's sections may have been retuned).
 DiscreteStateSpace assemble(const DiscreteController& c);
+// The same states and inputs with the output f_hat[k] (docs/implementation.md): A, B as
+// assemble(c), C, D the row of f_hat.
+DiscreteStateSpace assemble_f_hat(const DiscreteController& c);
 
 // Response of a discrete state space from zero state to inputs (one row per sample, one
 // column per input): one row per sample, one column per output.

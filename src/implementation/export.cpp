@@ -78,6 +78,8 @@ TestVectors test_vectors(const DiscreteController& c, int n) {
   TestVectors v;
   v.inputs = Eigen::MatrixXd::Zero(3 * n, 1 + q);
   v.u.resize(3 * n);
+  v.f_hat.resize(3 * n);
+  const DiscreteStateSpace fh = assemble_f_hat(c);
   std::vector<double> freqs;
   for (const Resonance& r : c.resonances) freqs.push_back(r.omega);
   for (double f : {0.05, 0.2, 0.6}) freqs.push_back(f * kPi / T);
@@ -101,13 +103,14 @@ TestVectors test_vectors(const DiscreteController& c, int n) {
         }
       }
     }
-    const Eigen::MatrixXd out = simulate(c.assembled, in);
+    const Eigen::MatrixXd out = simulate(c.assembled, in), fout = simulate(fh, in);
     for (int k = 0; k < n; ++k) {
       v.signal.push_back(block == 0 ? "step" : block == 1 ? "chirp"
                                                           : "multisine");
       v.k.push_back(k);
       v.inputs.row(block * n + k) = in.row(k);
       v.u(block * n + k) = out(k, 0);
+      v.f_hat(block * n + k) = fout(k, 0);
     }
   }
   return v;

@@ -60,6 +60,7 @@ struct TestVectors {
   std::vector<int> k;
   Eigen::MatrixXd inputs;  // r, y, ..., y^(q-1)
   Eigen::VectorXd u;
+  Eigen::VectorXd f_hat;  // the observer's f_hat (assemble_f_hat) on the same inputs
 };
 TestVectors test_vectors(const DiscreteController& c, int samples = 1000);
 

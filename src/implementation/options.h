@@ -20,11 +20,27 @@ enum class Precision { double_precision,
                        single_precision };
 std::string to_string(Precision p);  // "double", "float"
 
+// The form of the resonant sections in the generated C (docs/implementation.md, "Which
+// form when w_i T is small"): direct (transposed direct form II, b/a coefficients),
+// delta (the delta-operator realisation), automatic ("auto": delta when some section has
+// w_i T below the threshold of the precision, kDeltaThreshold*).
+enum class SectionForm { direct,
+                         delta,
+                         automatic };
+std::string to_string(SectionForm f);  // "direct", "delta", "auto"
+
+// w_i T below which `auto` takes the delta form: the direct form keeps the pole in
+// 1 + a1 + a2 ~ (w_i T)^2, losing 2 log10(1 / (w_i T)) digits: 4 of float's 7 at 1e-2,
+// 8 of double's 16 at 1e-4.
+constexpr double kDeltaThresholdFloat = 1e-2;
+constexpr double kDeltaThresholdDouble = 1e-4;
+
 struct ImplementationOptions {
   std::optional<double> sampling_frequency_hz;  // absent: the lowest that meets the goals (search)
   DiscretisationMethod method = DiscretisationMethod::tustin;
   int delay_samples = 1;  // computation delay K: u computed from samples k reaches the plant at k + K
   Precision precision = Precision::double_precision;
+  SectionForm section_form = SectionForm::automatic;
 
   template <class Archive>
   void visit(Archive& a) {
@@ -35,6 +51,9 @@ struct ImplementationOptions {
     a("delay_samples", delay_samples, "computation delay K in samples (u reaches the plant K samples later)", "",
       in(0, 100).note("an integer from 0 to 100"));
     a("precision", precision, "floating-point type of the generated C code");
+    a("section_form", section_form,
+      "resonant sections in the C code: direct form, delta operator, or auto (delta when some w_i T < 1e-2 in float, "
+      "< 1e-4 in double)");
   }
 
   // The declared rules; throws InvalidArgument("implementation.<key>", rule).

@@ -48,6 +48,8 @@ using implementation::DiscretisationMethod;
 using implementation::Precision;
 RGESO_ENUM_VALUES(DiscretisationMethod, DiscretisationMethod::tustin, DiscretisationMethod::zoh)
 RGESO_ENUM_VALUES(Precision, Precision::double_precision, Precision::single_precision)
+RGESO_ENUM_VALUES(implementation::SectionForm, implementation::SectionForm::direct, implementation::SectionForm::delta,
+                  implementation::SectionForm::automatic)
 #undef RGESO_ENUM_VALUES
 
 SchemaWriter::SchemaWriter(json& schema, std::vector<KeyRow>* rows, std::string prefix)

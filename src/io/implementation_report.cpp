@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "estimation/prefilter.h"
 #include "io/format.h"
 #include "io/report.h"
 
@@ -92,6 +93,7 @@ json implementation_json(const ExportFindings& f) {
          {"method", implementation::to_string(f.options.method)},
          {"delay_samples", f.options.delay_samples},
          {"precision", implementation::to_string(f.options.precision)},
+         {"section_form", implementation::to_string(f.section_form)},
          {"sample_time", c.sample_time},
          {"sections", sections_json(c)},
          {"delta_sections", delta_json(c)},
@@ -133,6 +135,12 @@ json implementation_json(const ExportFindings& f) {
                     {"requirements_failed", f.rounded_degradation.failed},
                     {"section_centres", sh}};
   }
+  if (f.anf)
+    j["anf"] = {{"method", estimation::to_string(f.anf->method)},
+                {"supervision", f.anf->options.supervision},
+                {"notches", f.anf->omega_initial.size()},
+                {"sample_time", f.anf->options.sample_time},
+                {"files", {"anf.h", "anf.c", "anf.json", "anf_vectors.csv"}}};
   return j;
 }
 
@@ -212,8 +220,9 @@ std::string implementation_summary(const ExportFindings& f) {
   return o.str();
 }
 
-json controller_json(const DiscreteController& c, implementation::Precision precision) {
+json controller_json(const DiscreteController& c, implementation::Precision precision, implementation::SectionForm form) {
   json res = json::array();
+  const auto f_hat = implementation::assemble_f_hat(c);
   for (std::size_t i = 0; i < c.sections.size(); ++i) {
     const auto& s = c.sections[i];
     const auto& r = c.resonances[i];
@@ -222,17 +231,24 @@ json controller_json(const DiscreteController& c, implementation::Precision prec
                    {"zeta_n", r.zeta_n},
                    {"zeta_d", r.zeta_d},
                    {"direct", json::array({s.b0, s.b1, s.b2, s.a1, s.a2})},
-                   {"delta", json::array({d.g0, d.g1, d.g2, d.d1, d.d2})}});
+                   {"delta", json::array({d.g0, d.g1, d.g2, d.d1, d.d2})},
+                   {"delta_realisation", json::array({d.g0, d.d1, d.d2, d.e1, d.e2})}});
   }
   return json{{"sample_time", c.sample_time},
               {"method", implementation::to_string(c.method)},
               {"delay_samples", c.delay_samples},
               {"precision", implementation::to_string(precision)},
+              {"section_form", implementation::to_string(form)},
               {"measured_inputs", c.q},
               {"b0", c.b0},
               {"reference", c.reference},
               {"core", {{"A", matrix_json(c.core.A)}, {"B", matrix_json(c.core.B)}, {"C", matrix_json(c.core.C)}, {"D", matrix_json(c.core.D)}}},
               {"sections", res},
+              {"f_hat",
+               {{"core_C", matrix_json(Eigen::MatrixXd(c.core_f_hat_C))},
+                {"core_D", matrix_json(Eigen::MatrixXd(c.core_f_hat_D))},
+                {"C", matrix_json(f_hat.C)},
+                {"D", matrix_json(f_hat.D)}}},
               {"state_space",
                {{"A", matrix_json(c.assembled.A)},
                 {"B", matrix_json(c.assembled.B)},
@@ -244,7 +260,7 @@ std::string test_vectors_csv(const implementation::TestVectors& v, int q) {
   std::ostringstream o;
   o << "signal,k,r";
   for (int j = 0; j < q; ++j) o << ",y" << j;
-  o << ",u\n";
+  o << ",f_hat,u\n";
   char buf[64];
   auto put = [&](double x) {
     std::snprintf(buf, sizeof buf, ",%.17g", x);
@@ -253,7 +269,72 @@ std::string test_vectors_csv(const implementation::TestVectors& v, int q) {
   for (std::size_t i = 0; i < v.signal.size(); ++i) {
     o << v.signal[i] << "," << v.k[i];
     for (Eigen::Index j = 0; j < v.inputs.cols(); ++j) put(v.inputs(static_cast<Eigen::Index>(i), j));
+    put(v.f_hat(static_cast<Eigen::Index>(i)));
     put(v.u(static_cast<Eigen::Index>(i)));
+    o << "\n";
+  }
+  return o.str();
+}
+
+json anf_json(const implementation::AnfExport& a, implementation::Precision precision) {
+  const double T = a.options.sample_time;
+  auto times = [&](const std::vector<double>& v) {
+    std::vector<double> o;
+    for (double x : v) o.push_back(x * T);
+    return o;
+  };
+  json pf = {{"enabled", a.options.prefilter.enabled}};
+  if (a.options.prefilter.enabled) {
+    const auto hp = estimation::butterworth_highpass(a.options.prefilter.low, T);
+    const auto lp = estimation::butterworth_lowpass(a.options.prefilter.high, T);
+    pf["low"] = a.options.prefilter.low;
+    pf["high"] = a.options.prefilter.high;
+    pf["highpass"] = {{"b", hp.b}, {"a", hp.a}};
+    pf["lowpass"] = {{"b", lp.b}, {"a", lp.a}};
+  }
+  json j = {{"method", estimation::to_string(a.method)},
+            {"supervision", a.options.supervision},
+            {"sample_time", T},
+            {"precision", implementation::to_string(precision)},
+            {"notches", a.omega_initial.size()},
+            {"input", "the controller's f_hat (controller_f_hat after controller_step)"},
+            {"omega_initial", a.omega_initial},
+            {"theta_initial", times(a.omega_initial)},
+            {"omega_min", a.bounds.omega_min},
+            {"omega_max", a.bounds.omega_max},
+            {"theta_min", times(a.bounds.omega_min)},
+            {"theta_max", times(a.bounds.omega_max)},
+            {"forgetting_factor", {{"lambda_0", a.options.lambda_0}, {"lambda_r", a.options.lambda_r}, {"lambda_inf", a.options.lambda_inf}}},
+            {"pole_radius", {{"gamma_0", a.options.gamma_0}, {"gamma_r", a.options.gamma_r}, {"gamma_inf", a.options.gamma_inf}}},
+            {"p_0", a.options.p_0},
+            {"prefilter", pf}};
+  if (a.method == estimation::Method::rlm)
+    j["levenberg_marquardt"] = {{"delta_0", a.options.delta_0},
+                                {"epsilon", a.options.epsilon},
+                                {"kappa", a.options.kappa},
+                                {"delta_max", number_or_null(std::isinf(a.options.delta_max) ? NAN : a.options.delta_max)}};
+  if (a.method == estimation::Method::cascaded_rpe)
+    j["cascaded_gradient"] = estimation::to_string(a.options.cascaded_gradient);
+  return j;
+}
+
+std::string anf_vectors_csv(const implementation::AnfVectors& v) {
+  const std::size_t n = v.estimates.empty() ? 0 : v.estimates[0].size();
+  std::ostringstream o;
+  o << "k,v";
+  for (std::size_t i = 0; i < n; ++i) o << ",omega" << i;
+  for (std::size_t i = 0; i < n; ++i) o << ",true" << i;
+  o << "\n";
+  char buf[64];
+  auto put = [&](double x) {
+    std::snprintf(buf, sizeof buf, ",%.17g", x);
+    o << buf;
+  };
+  for (std::size_t k = 0; k < v.v.size(); ++k) {
+    o << k;
+    put(v.v[k]);
+    for (double w : v.estimates[k]) put(w);
+    for (double w : v.truth[k]) put(w);
     o << "\n";
   }
   return o.str();

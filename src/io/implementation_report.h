@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "implementation/anf_export.h"
 #include "implementation/export.h"
 #include "implementation/options.h"
 #include "io/json_reader.h"
@@ -27,6 +28,8 @@ struct ExportFindings {
   implementation::Degradation rounded_degradation;
   std::vector<implementation::SectionShift> shifts;  // precision float
   std::vector<std::string> warnings;
+  implementation::SectionForm section_form = implementation::SectionForm::direct;  // resolved (auto decided)
+  std::optional<implementation::AnfExport> anf;  // the config has an `anf` section: anf.h/.c/.json written
 };
 
 // Warnings where float coefficients move a resonance (centre by > 1e-4 relative) or a
@@ -42,9 +45,18 @@ std::string implementation_summary(const ExportFindings& f);
 // controller.json: sample time, method, delay, precision, the core state space, the
 // sections (direct and delta form, with their continuous factors), the reference taps
 // and the assembled state space.
-json controller_json(const implementation::DiscreteController& c, implementation::Precision precision);
+// The generated C's section form and the f_hat output rows (core and assembled) too.
+json controller_json(const implementation::DiscreteController& c, implementation::Precision precision,
+                     implementation::SectionForm form);
 
-// test_vectors.csv: signal,k,r,y0..y{q-1},u (17 significant digits).
+// anf.json: the exported estimator (method, supervision, sample time, initial estimates,
+// bounds in rad/s and rad/sample, the adaptation parameters, the prefilter's sections).
+json anf_json(const implementation::AnfExport& a, implementation::Precision precision);
+
+// anf_vectors.csv: k,v,omega0..omega{N-1},true0..true{N-1} (17 significant digits).
+std::string anf_vectors_csv(const implementation::AnfVectors& v);
+
+// test_vectors.csv: signal,k,r,y0..y{q-1},f_hat,u (17 significant digits).
 std::string test_vectors_csv(const implementation::TestVectors& v, int q);
 
 }  // namespace rgeso::io

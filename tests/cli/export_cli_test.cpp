@@ -23,7 +23,7 @@ using nlohmann::json;
 
 struct Vectors {
   std::vector<std::string> signal;
-  std::vector<double> u;
+  std::vector<double> u, f_hat;
 };
 
 Vectors read_vectors(const std::string& path) {
@@ -33,16 +33,19 @@ Vectors read_vectors(const std::string& path) {
   Vectors v;
   while (std::getline(f, line)) {
     v.signal.push_back(line.substr(0, line.find(',')));
-    v.u.push_back(std::stod(line.substr(line.rfind(',') + 1)));
+    const std::size_t last = line.rfind(','), before = line.rfind(',', last - 1);
+    v.u.push_back(std::stod(line.substr(last + 1)));
+    v.f_hat.push_back(std::stod(line.substr(before + 1, last - before - 1)));
   }
   return v;
 }
 
-// Compiles DIR/controller.c with the driver; returns the driver's path.
-std::string compile(const std::string& dir) {
-  const std::string exe = dir + "/driver";
+// Compiles DIR/<source> with tests/cli/<driver>; returns the driver's path.
+std::string compile(const std::string& dir, const std::string& driver = "export_driver.c",
+                    const std::string& source = "controller.c") {
+  const std::string exe = dir + "/" + driver + ".exe";
   const std::string cmd = "cc -std=c99 -O2 -Wall -Wextra -pedantic -Werror -I'" + dir + "' '" +
-                          source_path("tests/cli/export_driver.c") + "' '" + dir + "/controller.c' -lm -o '" + exe +
+                          source_path("tests/cli/" + driver) + "' '" + dir + "/" + source + "' -lm -o '" + exe +
                           "' > '" + dir + "/cc.txt' 2>&1";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << slurp(dir + "/cc.txt");
   return exe;
@@ -58,13 +61,27 @@ std::vector<double> run_driver(const std::string& exe, const std::string& args, 
   return v;
 }
 
-// Largest |u_C - u_tool| relative to the peak |u_tool| of its signal.
-double vector_error(const Vectors& v, const std::vector<double>& c) {
+// The driver's "run" output: u and f_hat per row.
+struct DriverRun {
+  std::vector<double> u, f_hat;
+};
+DriverRun run_vectors(const std::string& exe, const std::string& dir) {
+  const std::vector<double> out = run_driver(exe, "run '" + dir + "/test_vectors.csv'", dir);
+  DriverRun r;
+  for (std::size_t i = 0; i + 1 < out.size(); i += 2) {
+    r.u.push_back(out[i]);
+    r.f_hat.push_back(out[i + 1]);
+  }
+  return r;
+}
+
+// Largest |x_C - x_tool| relative to the peak |x_tool| of its signal (x = u or f_hat).
+double vector_error(const Vectors& v, const std::vector<double>& c, bool f_hat = false) {
+  const std::vector<double>& x = f_hat ? v.f_hat : v.u;
   std::map<std::string, double> peak;
-  for (std::size_t i = 0; i < v.u.size(); ++i) peak[v.signal[i]] = std::max(peak[v.signal[i]], std::abs(v.u[i]));
+  for (std::size_t i = 0; i < x.size(); ++i) peak[v.signal[i]] = std::max(peak[v.signal[i]], std::abs(x[i]));
   double e = 0.0;
-  for (std::size_t i = 0; i < v.u.size() && i < c.size(); ++i)
-    e = std::max(e, std::abs(c[i] - v.u[i]) / peak[v.signal[i]]);
+  for (std::size_t i = 0; i < x.size() && i < c.size(); ++i) e = std::max(e, std::abs(c[i] - x[i]) / peak[v.signal[i]]);
   return e;
 }
 
@@ -99,11 +116,12 @@ TEST(ExportCli, VcmFilesAndGeneratedCodeReproduceTheVectors) {
     const std::string exe = compile(dir);
     const Vectors v = read_vectors(dir + "/test_vectors.csv");
     ASSERT_EQ(v.u.size(), 3000u);
-    const std::vector<double> c = run_driver(exe, "run '" + dir + "/test_vectors.csv'", dir);
-    ASSERT_EQ(c.size(), v.u.size());
+    const DriverRun c = run_vectors(exe, dir);
+    ASSERT_EQ(c.u.size(), v.u.size());
     // The C code runs the blocks, the tool the assembled state space: the same
-    // arithmetic in another order, 1e-12 of each signal's peak.
-    EXPECT_LT(vector_error(v, c), 1e-12) << method;
+    // arithmetic in another order, 1e-12 of each signal's peak; f_hat (the ANF's input) too.
+    EXPECT_LT(vector_error(v, c.u), 1e-12) << method;
+    EXPECT_LT(vector_error(v, c.f_hat, true), 1e-12) << method;
   }
 }
 
@@ -173,7 +191,7 @@ TEST(ExportCli, ThirdOrderLoopDoubleAndFloat) {
     }
     const std::string exe = compile(dir);
     const Vectors v = read_vectors(dir + "/test_vectors.csv");
-    const double e = vector_error(v, run_driver(exe, "run '" + dir + "/test_vectors.csv'", dir));
+    const double e = vector_error(v, run_vectors(exe, dir).u);
     std::cout << "[ MEASURED ] " << precision << " C build vs double vectors: " << e << "\n";
     EXPECT_LT(e, std::string(precision) == "double" ? 1e-12 : 1e-5);
   }
@@ -236,6 +254,206 @@ TEST(ExportCli, BadInputNamesTheKeyAndWritesNothing) {
     EXPECT_NE(r.err.find(c.names), std::string::npos) << c.args << "\n"
                                                       << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir + "/out/report.json")) << c.args;
+  }
+}
+
+}  // namespace
+}  // namespace rgeso::test
+
+namespace rgeso::test {
+namespace {
+
+// anf_vectors.csv: k,v,omega0..,true0..: the C++ estimates and the truth per row.
+struct AnfRows {
+  std::vector<std::vector<double>> estimates, truth;
+};
+AnfRows read_anf_vectors(const std::string& path, std::size_t n) {
+  std::ifstream f(path);
+  std::string line;
+  std::getline(f, line);
+  AnfRows r;
+  while (std::getline(f, line)) {
+    std::stringstream ss(line);
+    std::string tok;
+    std::vector<double> x;
+    while (std::getline(ss, tok, ',')) x.push_back(std::stod(tok));
+    r.estimates.emplace_back(x.begin() + 2, x.begin() + 2 + static_cast<long>(n));
+    r.truth.emplace_back(x.begin() + 2 + static_cast<long>(n), x.end());
+  }
+  return r;
+}
+
+json vcm_with_anf(const json& anf, const std::string& precision) {
+  return vcm_with([&](json& j) {
+    j["anf"] = anf;
+    j["implementation"] = {{"precision", precision}, {"delay_samples", 0}};
+  });
+}
+
+// The generated ANF (anf.c) run on anf_vectors.csv reproduces the C++ estimator of
+// src/estimation (the tool's own run, anf_vectors.csv) sample for sample. The C code
+// does the C++ code's operations in the same order in double, so the recursion (nonlinear:
+// a difference could grow) stays within 1e-12 relative; measured: 0 (bit-identical).
+// Each estimator of the config's choice: RLM with supervision, SGN without, the
+// cascaded RPE with the prefilter.
+TEST(ExportCli, AnfReproducesTheEstimatorSampleForSample) {
+  const std::vector<json> anfs = {
+      json{{"methods", {"rlm"}}, {"supervision", {false, true}}},
+      json{{"methods", {"sgn"}}, {"supervision", false}},
+      json{{"methods", {"cascaded_rpe"}}, {"supervision", true}, {"prefilter", {{"enabled", true}}}},
+  };
+  for (const json& anf : anfs) {
+    const std::string name = anf["methods"][0].get<std::string>();
+    const std::string cfg = write_temp_config("anf_" + name, vcm_with_anf(anf, "double").dump());
+    const std::string dir = temp_dir("export_anf_" + name);
+    const CliResult r = run_cli("export " + cfg + " --fs 5000 -o '" + dir + "' --quiet", dir + "_run");
+    ASSERT_LE(r.code, 1) << r.err;
+    const json aj = read_json(dir + "/anf.json");
+    EXPECT_EQ(aj["method"], name);
+    EXPECT_EQ(aj["sample_time"], 1.0 / 5000);
+    EXPECT_EQ(aj["supervision"], name != "sgn");
+    const std::size_t n = aj["notches"].get<std::size_t>();
+    ASSERT_EQ(n, 3u);
+    EXPECT_EQ(read_json(dir + "/report.json")["implementation"]["anf"]["method"], name);
+    const AnfRows cpp = read_anf_vectors(dir + "/anf_vectors.csv", n);
+    const std::vector<double> c = run_driver(compile(dir, "anf_driver.c", "anf.c"), "'" + dir + "/anf_vectors.csv'", dir);
+    ASSERT_EQ(c.size(), cpp.estimates.size() * n);
+    double worst = 0.0;
+    for (std::size_t k = 0; k < cpp.estimates.size(); ++k)
+      for (std::size_t i = 0; i < n; ++i)
+        worst = std::max(worst, std::abs(c[k * n + i] - cpp.estimates[k][i]) / cpp.estimates[k][i]);
+    std::cout << "[ MEASURED ] " << name << " ANF C vs C++: " << worst << "\n";
+    EXPECT_LE(worst, 1e-12) << name;
+    // The truth of the vectors: the nominal frequencies, then the step into the upper half.
+    EXPECT_EQ(cpp.truth.front(), (std::vector<double>{200, 400, 600}));
+    EXPECT_EQ(cpp.truth.back(), (std::vector<double>{210, 420, 630}));
+  }
+}
+
+// precision float: the ANF in float against the double C++ run. The recursions differ
+// from the first rounding on, so the bound is on the estimates, not the bits. The
+// cascaded RPE stays within 1e-3 of each estimate (measured in docs/implementation.md);
+// the direct RLM does not (its float run ends in NaN on this signal), which the export
+// states as a warning.
+TEST(ExportCli, AnfFloatStaysNearTheDoubleEstimator) {
+  {
+    const json anf = {{"methods", {"rlm"}}, {"supervision", true}};
+    const std::string dir = temp_dir("export_anf_float_rlm");
+    const CliResult r = run_cli("export " + write_temp_config("anf_float_rlm", vcm_with_anf(anf, "float").dump()) +
+                                    " --fs 5000 -o '" + dir + "' --quiet",
+                                dir + "_run");
+    ASSERT_LE(r.code, 1);
+    const json w = read_json(dir + "/report.json")["implementation"]["warnings"];
+    EXPECT_TRUE(std::any_of(w.begin(), w.end(), [](const json& x) { return x.get<std::string>().find("ANF") != std::string::npos; }))
+        << w.dump();
+  }
+  const json anf = {{"methods", {"cascaded_rpe"}}, {"supervision", true}};
+  const std::string cfg = write_temp_config("anf_float", vcm_with_anf(anf, "float").dump());
+  const std::string dir = temp_dir("export_anf_float");
+  ASSERT_LE(run_cli("export " + cfg + " --fs 5000 -o '" + dir + "' --quiet", dir + "_run").code, 1);
+  const AnfRows cpp = read_anf_vectors(dir + "/anf_vectors.csv", 3);
+  const std::vector<double> c = run_driver(compile(dir, "anf_driver.c", "anf.c"), "'" + dir + "/anf_vectors.csv'", dir);
+  ASSERT_EQ(c.size(), cpp.estimates.size() * 3);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < cpp.estimates.size(); ++k)
+    for (std::size_t i = 0; i < 3; ++i) worst = std::max(worst, std::abs(c[k * 3 + i] - cpp.estimates[k][i]) / cpp.estimates[k][i]);
+  std::cout << "[ MEASURED ] cascaded_rpe ANF float C vs double C++: " << worst << "\n";
+  EXPECT_LT(worst, 1e-3);
+}
+
+// The delta form (implementation.section_form "delta") runs the same controller: the
+// VCM at 20 kHz reproduces the (direct-form) vectors within 1e-9 of each signal's peak
+// (the two realisations round differently; measured in docs/implementation.md), and
+// set_frequency gives the delta coefficients of a fresh export.
+TEST(ExportCli, DeltaFormReproducesTheVectorsAndRetunes) {
+  for (const char* method : {"tustin", "zoh"}) {
+    auto vcm_delta = [&](double w1) {
+      return vcm_with([&](json& j) {
+        j["implementation"] = {{"section_form", "delta"}, {"delay_samples", 0}, {"method", method}};
+        if (w1 > 0) j["disturbances"][1] = {{"frequency", w1}, {"min", 400}, {"max", 480}};
+      });
+    };
+    const std::string dir = temp_dir(std::string("export_delta_") + method);
+    ASSERT_LE(run_cli("export " + write_temp_config("delta", vcm_delta(0).dump()) + " --fs 20000 -o '" + dir + "' --quiet",
+                      dir + "_run")
+                  .code,
+              1);
+    EXPECT_EQ(read_json(dir + "/controller.json")["section_form"], "delta");
+    EXPECT_NE(slurp(dir + "/controller.h").find("SECTION_FORM_DELTA 1"), std::string::npos);
+    const std::string exe = compile(dir);
+    const Vectors v = read_vectors(dir + "/test_vectors.csv");
+    const DriverRun c = run_vectors(exe, dir);
+    const double e = vector_error(v, c.u), ef = vector_error(v, c.f_hat, true);
+    std::cout << "[ MEASURED ] delta form (" << method << ") vs direct-form vectors: u " << e << ", f_hat " << ef << "\n";
+    EXPECT_LT(e, 1e-9) << method;
+    EXPECT_LT(ef, 1e-9) << method;
+    const std::vector<double> retuned = run_driver(exe, "retune 1 437.5", dir);
+    ASSERT_EQ(retuned.size(), 7u);
+    const std::string fresh = temp_dir(std::string("export_delta_fresh_") + method);
+    ASSERT_LE(run_cli("export " + write_temp_config("delta_fresh", vcm_delta(437.5).dump()) + " --fs 20000 -o '" + fresh +
+                          "' --quiet",
+                      fresh + "_run")
+                  .code,
+              1);
+    const json sec = read_json(fresh + "/controller.json")["sections"][1];
+    for (int k = 0; k < 5; ++k)
+      EXPECT_TRUE(Close(retuned[static_cast<std::size_t>(k)], sec["delta_realisation"][k].get<double>(), 1e-14, 1e-300))
+          << method << " " << k;
+  }
+}
+
+// Small w_i T in float: 20 kHz, a resonance at 50 rad/s (w T = 2.5e-3). The float
+// direct form keeps the section's pole in the last digits of a1, a2; the delta form keeps
+// them in d1, d2. Against the double build, the float response of the section to a sine
+// at w_i (controller_section_step, 40000 samples) is measurably closer in the delta form
+// (the ratio of the errors asserted >= 100; measured in docs/implementation.md). "auto"
+// picks the delta form here (w T < 1e-2 in float). (The whole controller's u is no
+// witness here: its float error, 1e-5, comes from the observer core, the same in both.)
+TEST(ExportCli, DeltaFormIsCloserInFloatAtSmallOmegaT) {
+  auto cfg_with = [&](const char* precision, const char* form) {
+    json j = third_order_config(precision);
+    j["disturbances"] = json::array({{{"frequency", 50}}});
+    j["design"] = {{"omega_o", 150}, {"zeta_n", {8}}, {"zeta_d", {0.4}}};
+    j["implementation"] = {{"sampling_frequency_hz", 20000}, {"delay_samples", 1}, {"precision", precision},
+                           {"section_form", form}};
+    return write_temp_config(std::string("small_wT_") + precision + form, j.dump());
+  };
+  auto response = [&](const char* precision, const char* form) {
+    const std::string dir = temp_dir(std::string("export_small_wT_") + precision + form);
+    EXPECT_LE(run_cli("export " + cfg_with(precision, form) + " -o '" + dir + "' --quiet", dir + "_run").code, 1);
+    EXPECT_EQ(read_json(dir + "/report.json")["implementation"]["section_form"],
+              std::string(form) == "auto" ? std::string(std::string(precision) == "float" ? "delta" : "direct") : form);
+    return run_driver(compile(dir), "section 0 50 40000", dir);
+  };
+  const std::vector<double> ref = response("double", "direct");
+  auto error = [&](const std::vector<double>& x) {
+    double e = 0.0, peak = 0.0;
+    for (std::size_t k = 0; k < ref.size() && k < x.size(); ++k) {
+      e = std::max(e, std::abs(x[k] - ref[k]));
+      peak = std::max(peak, std::abs(ref[k]));
+    }
+    return e / peak;
+  };
+  const double direct = error(response("float", "direct")), delta = error(response("float", "auto"));
+  std::cout << "[ MEASURED ] float at w T = 2.5e-3: direct " << direct << ", delta " << delta << ", ratio " << direct / delta
+            << "\n";
+  EXPECT_GE(direct / delta, 100.0);
+  EXPECT_EQ(response("double", "auto").size(), ref.size());  // double: auto keeps the direct form (w T > 1e-4)
+}
+
+TEST(ExportCli, BadSectionFormAndAnfNameTheKey) {
+  const std::vector<std::pair<json, std::string>> cases = {
+      {vcm_with([](json& j) { j["implementation"] = {{"section_form", "coupled"}}; }), "/implementation/section_form"},
+      {vcm_with([](json& j) { j["implementation"] = {{"section_form", 1}}; }), "/implementation/section_form"},
+      {vcm_with([](json& j) { j["anf"] = {{"methods", {"lms"}}}; }), "/anf/methods"},
+      {vcm_with([](json& j) { j["anf"] = {{"lambda_0", 2}}; }), "/anf/lambda_0"},
+  };
+  for (const auto& [cfg, names] : cases) {
+    const std::string dir = temp_dir("export_bad_form");
+    const CliResult r = run_cli("export " + write_temp_config("bad_form", cfg.dump()) + " --fs 5000 -o '" + dir + "/out'", dir);
+    EXPECT_EQ(r.code, 2) << names << "\n" << r.err;
+    EXPECT_NE(r.err.find(names), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/out/report.json")) << names;
   }
 }
 

@@ -150,6 +150,43 @@ TEST(DiscreteController, TendsToTheContinuousControllerAsTGoesToZero) {
     }
 }
 
+// The f_hat output (what the ANF consumes) is the observer's estimate (13)-(14):
+// f_hat = Q (s^n y - b0 u) with u = -C_F y, so as T -> 0 the discrete transfer from the
+// measured inputs, sum_j F_j(z) (j w)^j, tends to Q(j w) ((j w)^n + b0 C_F(j w)).
+TEST(DiscreteController, FHatTendsToTheObserverEstimate) {
+  for (const Case& c : cases())
+    for (Method m : {Method::tustin, Method::zoh}) {
+      const double fs = 2e6;
+      const DiscreteController d = discretise(c.loop, 1.0 / fs, m, 0);
+      const DiscreteStateSpace fh = assemble_f_hat(d);
+      EXPECT_EQ(fh.A, d.assembled.A);
+      const int n = c.loop.structure().n;
+      for (double w : {3.0, 50.0, 300.0, 2000.0}) {
+        const cplx z = std::polar(1.0, w / fs), s(0.0, w);
+        cplx sum = 0.0, jw = 1.0;
+        for (int j = 0; j < d.q; ++j, jw *= s) sum += fh.transfer(z, 1 + j) * jw;
+        const cplx expected = c.loop.q_filter(w) * (std::pow(s, n) + c.loop.structure().b0 * c.loop.controller(w));
+        const double tol = m == Method::tustin ? 1e-5 : 5e-3;
+        EXPECT_TRUE(Close(sum, expected, tol)) << c.name << " " << to_string(m) << " w " << w;
+      }
+    }
+}
+
+// The delta realisation's e1, e2 (closed forms) are g1 - g0 d1 and g2 - g0 d2, computed
+// here by the subtraction in long double at moderate w T, where it keeps its digits.
+TEST(ResonantSection, DeltaRealisationIsTheStrictlyProperPart) {
+  for (Method m : {Method::tustin, Method::zoh})
+    for (double T : {1e-3, 2e-4, 5e-5})
+      for (const Resonance& r : {Resonance{200.0, 1e6, 2.21}, Resonance{400.0, 33.85, 0.23}, Resonance{50.0, 3.0, 80.0}}) {
+        const DeltaSection d = resonant_delta_section(m, T, r);
+        const long double e1 = static_cast<long double>(d.g1) - static_cast<long double>(d.g0) * d.d1;
+        const long double e2 = static_cast<long double>(d.g2) - static_cast<long double>(d.g0) * d.d2;
+        const double scale1 = std::abs(d.g1) + std::abs(d.g0 * d.d1), scale2 = std::abs(d.g2) + std::abs(d.g0 * d.d2);
+        EXPECT_NEAR(d.e1, static_cast<double>(e1), 1e-13 * scale1) << to_string(m) << " " << T << " " << r.omega;
+        EXPECT_NEAR(d.e2, static_cast<double>(e2), 1e-13 * scale2) << to_string(m) << " " << T << " " << r.omega;
+      }
+}
+
 TEST(DiscreteController, BadInputNamesTheKey) {
   const ClosedLoop loop = test::vcm_loop();
   auto field = [&](double T, int K, Method m = Method::tustin) {
