@@ -1,6 +1,7 @@
 // `rgeso-tune export CONFIG [--fs HZ|auto] [--method tustin|zoh] [--delay-samples K]`
 // (docs/implementation.md): the discrete controller at f_s, its sampled-data analysis
-// beside the continuous one, controller.h/.c/.json/.m and test_vectors.csv. Exit 0 when
+// beside the continuous one, controller.h/.c/.json/.m and test_vectors.csv, and with an
+// `anf` section the ANF in C (anf.h/.c/.json, anf_vectors.csv). Exit 0 when
 // the sampled-data loop (and, with precision float, the loop with rounded coefficients)
 // keeps every requirement the continuous one meets; 1 otherwise; 2 for bad input.
 #include <memory>

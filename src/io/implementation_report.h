@@ -37,7 +37,7 @@ struct ExportFindings {
 std::vector<std::string> float_warnings(const ExportFindings& f);
 
 // The key "implementation" of report.json (contract keys plus continuous, degradation,
-// requirements_failed, delta_sections, rounded, warnings).
+// requirements_failed, delta_sections, rounded, section_form, anf, warnings).
 json implementation_json(const ExportFindings& f);
 std::string implementation_markdown(const ExportFindings& f);
 std::string implementation_summary(const ExportFindings& f);
