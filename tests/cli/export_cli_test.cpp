@@ -328,6 +328,25 @@ TEST(ExportCli, AnfReproducesTheEstimatorSampleForSample) {
     EXPECT_EQ(cpp.truth.front(), (std::vector<double>{200, 400, 600}));
     EXPECT_EQ(cpp.truth.back(), (std::vector<double>{210, 420, 630}));
   }
+  // One notch (N = 1) on the n = 3, q = 1 loop at 2 kHz: the direct and the cascaded ANF.
+  for (const char* method : {"rlm", "cascaded_rpe"}) {
+    json j = third_order_config("double");
+    j["disturbances"] = json::array({{{"frequency", 40}, {"min", 30}, {"max", 50}}});
+    j["anf"] = {{"methods", {method}}, {"supervision", true}};
+    const std::string dir = temp_dir(std::string("export_anf_n1_") + method);
+    ASSERT_LE(run_cli("export " + write_temp_config(std::string("anf_n1_") + method, j.dump()) + " -o '" + dir + "' --quiet",
+                      dir + "_run")
+                  .code,
+              1);
+    EXPECT_EQ(read_json(dir + "/anf.json")["sample_time"], 1.0 / 2000);
+    const AnfRows cpp = read_anf_vectors(dir + "/anf_vectors.csv", 1);
+    EXPECT_EQ(cpp.truth.back(), std::vector<double>{45});
+    const std::vector<double> c = run_driver(compile(dir, "anf_driver.c", "anf.c"), "'" + dir + "/anf_vectors.csv'", dir);
+    ASSERT_EQ(c.size(), cpp.estimates.size());
+    double worst = 0.0;
+    for (std::size_t k = 0; k < c.size(); ++k) worst = std::max(worst, std::abs(c[k] - cpp.estimates[k][0]) / cpp.estimates[k][0]);
+    EXPECT_LE(worst, 1e-12) << method;
+  }
 }
 
 // precision float: the ANF in float against the double C++ run. The recursions differ
