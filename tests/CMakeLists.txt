@@ -82,6 +82,7 @@ rgeso_add_test_program(implementation
   LIBS
     rgeso_implementation
   SOURCES
+    implementation/anf_export_test.cpp
     implementation/controller_test.cpp
     implementation/sampled_data_test.cpp)
 
