@@ -101,6 +101,11 @@ rgeso_add_test_program(dob
     dob/dc_motor_test.cpp
     dob/design_test.cpp
     dob/robustness_test.cpp)
+rgeso_add_test_program(comparison
+  LIBS
+    rgeso_comparison
+  SOURCES
+    comparison/dob_row_test.cpp)
 # table_tests also links io: the table's axes are resolved on the config's JSON there
 # (io/table_config.*), next to the grid of src/table.
 rgeso_add_test_program(table
@@ -129,6 +134,7 @@ rgeso_add_test_program(cli
     cli/all_configs_test.cpp
     cli/anf_cli_test.cpp
     cli/bsf_cli_test.cpp
+    cli/compare_dob_cli_test.cpp
     cli/config_cli_test.cpp
     cli/dob_cli_test.cpp
     cli/export_cli_test.cpp

@@ -3,9 +3,9 @@
 // the noise figures of G_n^u (Fig. 8), the G_r^y bandwidth (Fig. 7) and one SVG per
 // response overlaying all five (Fig. 6: G_d^y). Exit 0 when every loop is stable and the
 // RGESO meets its spec; 1 otherwise; 3 when the tuner failed.
-// With --methods rgeso,geso,bsf (docs/compare.md) the report key `comparison` is instead
-// one method-neutral row per design (src/comparison), with both disturbance responses
-// of every method and their overlay plots.
+// With --methods rgeso,geso,bsf,dob (docs/compare.md) the report key `comparison` is
+// instead one method-neutral row per design (src/comparison), with both disturbance
+// responses of every method and their overlay plots.
 #include <algorithm>
 #include <memory>
 #include <optional>
@@ -14,6 +14,7 @@
 #include "commands.h"
 #include "comparison/comparison.h"
 #include "io/bsf_config.h"
+#include "io/dob_config.h"
 #include "io/plots.h"
 #include "io/report.h"
 #include "io/tuning_config.h"
@@ -70,6 +71,12 @@ int run_compare(const CommonOptions& o, const std::optional<std::string>& method
       ctx.bsf_plant = s.plant;
       ctx.bsf_options = s.options;
     }
+    if (std::find(names.begin(), names.end(), "dob") != names.end()) {
+      const io::CompareDobSetup s = io::compare_dob_setup(cfg);
+      io::check_compare_dob(s, cfg);  // no low-order DOB for this plant: exit 2 at /dob
+      ctx.dob_plant = s.plant;
+      ctx.dob_options = s.options;
+    }
     const std::vector<comparison::Row> rows = comparison::compare(ctx, names);
     const std::vector<double> g = comparison::band_fractions(ctx);
     const LoopAnalysis a = analyse(rgeso);
@@ -111,7 +118,7 @@ Command compare_command() {
   auto setup = [](CLI::App& sub, const CommonOptions& common) -> Body {
     auto methods = std::make_shared<std::optional<std::string>>();
     sub.add_option("--methods", *methods,
-                   "methods side by side, comma-separated: rgeso, geso, bsf (default: GESO_1..4 against the RGESO)");
+                   "methods side by side, comma-separated: rgeso, geso, bsf, dob (default: GESO_1..4 against the RGESO)");
     return [methods, &common]() -> int {
       return guarded([&] { return run_compare(common, *methods); }, {{"methods", "--methods"}});
     };

@@ -1,10 +1,12 @@
-// `rgeso-tune schema`: prints the JSON Schema (draft 2020-12) of the config, generated
-// from the same declarations as the reader (docs/config.md), for editors to validate
-// configs as users type.
+// `rgeso-tune schema`: prints the JSON Schema (draft 2020-12) of the configs, generated
+// from the same declarations as the readers (docs/config.md): oneOf an RGESO config and a
+// dob config (plant.state_space, docs/dob.md), for editors to validate configs as users
+// type.
 #include <iostream>
 
 #include "app.h"
 #include "commands.h"
+#include "io/dob_config.h"
 
 namespace rgeso::app {
 
@@ -12,7 +14,7 @@ Command schema_command() {
   Command c{"schema", "print the JSON Schema of the config",
             [](CLI::App&, const CommonOptions&) -> Body {
               return [] {
-                std::cout << io::config_schema().dump(2) << "\n";
+                std::cout << io::every_config_schema().dump(2) << "\n";
                 return static_cast<int>(kOk);
               };
             }};

@@ -3,8 +3,8 @@
 // (Command::requirements), the same functions the commands run before computing. Prints
 // which commands the config is valid for (with --json as a JSON object); writes no
 // file. Exit 0 when the config is valid (for at least the commands it names), 2 when
-// parse_config rejects it. A config of `rgeso-tune dob` (a top-level `dob` key,
-// docs/dob.md) is checked by the dob parser and is valid for `dob` only.
+// parse_config rejects it. A config of `rgeso-tune dob` (a top-level `dob` key and no
+// `b0`, docs/dob.md) is checked by the dob parser and is valid for `dob` only.
 #include <iostream>
 
 #include "app.h"
@@ -83,7 +83,8 @@ std::function<void(const io::Config&)> builtin_requirements(const std::string& n
     };
   if (name == "dob")
     return [](const io::Config&) {
-      throw io::ConfigError("/dob", "dob needs a config with plant.state_space and a dob section (docs/dob.md)");
+      throw io::ConfigError("/dob", "dob needs a config with plant.state_space, a dob section and no b0 (docs/dob.md); "
+                                    "the dob section of an RGESO config is compare --methods dob's (docs/compare.md)");
     };
   if (name == "bsf") return [](const io::Config& c) { (void)io::design_of(io::bsf_setup(c)); };
   if (name == "export")

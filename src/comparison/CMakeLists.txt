@@ -1,4 +1,4 @@
-# The method-neutral comparison of `compare --methods` (above tuning and bsf).
+# The method-neutral comparison of `compare --methods` (above tuning, bsf and dob).
 rgeso_add_area(comparison
   SOURCES
     comparison.cpp
@@ -6,4 +6,5 @@ rgeso_add_area(comparison
     comparison.h
   PUBLIC_LIBS
     rgeso_tuning
-    rgeso_bsf)
+    rgeso_bsf
+    rgeso_dob)

@@ -6,6 +6,7 @@
 
 #include "algebra/errors.h"
 #include "bsf/analysis.h"
+#include "dob/loop_analysis.h"
 #include "observer/analysis.h"
 #include "tuning/compare.h"
 
@@ -120,6 +121,41 @@ std::vector<Row> bsf_rows(const Context& c) {
   return {r};
 }
 
+std::vector<Row> dob_rows(const Context& c) {
+  if (!c.dob_plant || !c.dob_options) throw InvalidArgument("methods", "dob needs a dob section in the config");
+  const dob::DobOptions& o = *c.dob_options;
+  if (!o.controller)
+    throw InvalidArgument("dob.controller", "required by the dob method (the nominal control (37) closes the loop)");
+  const dob::DobDesign d = dob::design_dob(*c.dob_plant, o);
+  const auto a = std::make_shared<dob::DobLoopAnalysis>(dob::analyse_dob_loop(d, *o.controller));
+  Row r;
+  r.method = "DOB";
+  r.family = "dob";
+  r.time_domain = "continuous";
+  r.output_response = "S = 1 / (1 + L), L at the plant input (u = u_r - d_hat)";
+  r.input_response = "G_d^y (d at the plant input through F)";
+  r.output = [a](double w) { return 1.0 / (1.0 + a->loop(w)); };
+  r.input = [a](double w) { return a->gdy(w); };
+  double wmax = 0.0;
+  for (const auto& x : c.disturbances) wmax = std::max(wmax, x.max);
+  for (double w : o.omega) wmax = std::max(wmax, w);
+  r.top_frequency = 100.0 * wmax;
+  std::vector<double> grid;
+  for (const Sample& s : a->gdy_samples) grid.push_back(s.w);
+  fill_frequency_figures(r, c, grid);
+  // S -> 1 at infinity: L is strictly proper (the plant is).
+  r.modulus_margin = 1.0 / peak_gain(r.output, sample_adaptive(r.output, grid), 1.0).gain;
+  r.gain_margin_db = a->margins.gain_margin_db;
+  r.phase_margin_deg = a->margins.phase_margin_deg;
+  r.delay_margin_s = a->margins.delay_margin_s;
+  r.controller_order = a->controller_order;
+  r.redesign =
+      "the model (5)-(7) recomputed for the new w_i (closed form, p x p); (13)-(17) and the gains of (37) do not "
+      "depend on w_i: no solve";
+  r.stable = a->stable;
+  return {r};
+}
+
 }  // namespace
 
 std::vector<double> band_fractions(const Context& c) {
@@ -134,7 +170,8 @@ std::vector<double> band_fractions(const Context& c) {
 }
 
 const std::vector<Method>& methods() {
-  static const std::vector<Method> m = {{"rgeso", rgeso_rows}, {"geso", geso_rows}, {"bsf", bsf_rows}};
+  static const std::vector<Method> m = {{"rgeso", rgeso_rows}, {"geso", geso_rows}, {"bsf", bsf_rows},
+                                             {"dob", dob_rows}};
   return m;
 }
 

@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "bsf/design.h"
+#include "dob/options.h"
+#include "dob/plant.h"
 #include "lti/frequency_response.h"
 #include "observer/loop.h"
 #include "observer/spec.h"
@@ -28,11 +30,13 @@ struct Context {
   Spec spec;                                    // attenuation_db (GESO bandwidths (66)), band_fraction
   std::optional<bsf::DiscretePlant> bsf_plant;  // the BSF design's plant and options
   std::optional<bsf::Options> bsf_options;
+  std::optional<dob::Plant> dob_plant;  // the DOB's plant (y and its measured derivatives) and options
+  std::optional<dob::DobOptions> dob_options;  // with controller (the nominal control (37))
 };
 
 struct Row {
-  std::string method;                                 // RGESO, GESO_1..4, BSF
-  std::string family;                                 // the methods() entry that made it: rgeso, geso, bsf
+  std::string method;                                 // RGESO, GESO_1..4, BSF, DOB
+  std::string family;                                 // the methods() entry that made it: rgeso, geso, bsf, dob
   std::string time_domain;                            // "continuous" or "discrete"
   std::string output_response, input_response;        // what the two responses are, by name
   std::vector<double> output_db, input_db;            // at each w_i
@@ -54,7 +58,8 @@ struct Method {
   std::function<std::vector<Row>(const Context&)> rows;
 };
 
-// rgeso, geso (GESO_1..4 of (62) with bandwidths from (66)), bsf.
+// rgeso, geso (GESO_1..4 of (62) with bandwidths from (66)), bsf, dob (Kim and Son's
+// low-order DOB (15) with the nominal control (37): dob::analyse_dob_loop).
 const std::vector<Method>& methods();
 
 // The band half-widths gamma_i: spec.band_fraction, else the disturbance's range
@@ -62,7 +67,9 @@ const std::vector<Method>& methods();
 std::vector<double> band_fractions(const Context& c);
 
 // The rows of the named methods, in the order given. InvalidArgument("methods") for an
-// unknown name, "bsf" without a bsf section.
+// unknown name, "bsf" without a bsf section, "dob" without a dob plant and options (with a
+// controller); the DOB design's own InvalidArgument (at dob, dob.controller...) when no
+// low-order DOB of this form exists.
 std::vector<Row> compare(const Context& c, const std::vector<std::string>& names);
 
 }  // namespace rgeso::comparison

@@ -194,6 +194,15 @@ DobDesign design_dob(const Plant& plant, const DobOptions& o) {
     d.residual_17a = size_a > 0.0 ? norm(r17a) / size_a : 0.0;
     const double size_b = norm(Vt * F) + norm(d.Q) * norm(C * F);
     d.residual_17b = size_b > 0.0 ? norm(G * F) / size_b : 0.0;
+    // The solution taken must satisfy (17) itself: the family's residual is measured on
+    // equilibrated rows, where a (17b) that fails by O(|V^T F|) can hide below the
+    // rounding of the much larger V^T A columns (relative degree above the measured
+    // derivatives: C F = 0 and V^T F != 0).
+    constexpr double kResidualLimit = 1e-6;
+    if (d.residual_17a > kResidualLimit || d.residual_17b > kResidualLimit)
+      throw InvalidArgument("dob", "(17a) and (17b) have no common solution (relative residuals " +
+                                       format_value(d.residual_17a) + ", " + format_value(d.residual_17b) +
+                                       "): no low-order DOB of this form exists for this plant");
     if (!hurwitz_roots(d.R_eigenvalues))
       throw InvalidArgument("dob.R", "the R of (17) nearest to " + format_value(d.R_target) +
                                          " I is not Hurwitz (eigenvalues " + roots_text(d.R_eigenvalues) +

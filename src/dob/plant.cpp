@@ -85,6 +85,31 @@ Plant make_plant(const StateSpaceForm& f, const std::string& field, double rank_
   return p;
 }
 
+Plant controllable_form(const Polynomial& num, const Polynomial& den, int q, const std::string& field) {
+  const int N = den.degree(), r = den.degree() - num.degree();
+  if (N < 1 || r < 1) throw InvalidArgument(field, "the plant must be strictly proper (deg num < deg den)");
+  if (q < 1 || q > r)
+    throw InvalidArgument(field, "must satisfy 1 <= q <= " + std::to_string(r) +
+                                     " (the relative degree of num/den): y^(q-1) = c A^(q-1) x holds only below it, got " +
+                                     std::to_string(q));
+  const double lead = den.coefficients().back();
+  Plant p;
+  p.A = Matrix::Zero(N, N);
+  for (int i = 0; i + 1 < N; ++i) p.A(i, i + 1) = 1.0;
+  for (int j = 0; j < N; ++j) p.A(N - 1, j) = -den.coefficients()[static_cast<std::size_t>(j)] / lead;
+  p.B = Matrix::Zero(N, 1);
+  p.B(N - 1, 0) = 1.0;
+  p.F = p.B.col(0);
+  Eigen::RowVectorXd c = Eigen::RowVectorXd::Zero(N);
+  for (int j = 0; j <= num.degree(); ++j) c(j) = num.coefficients()[static_cast<std::size_t>(j)] / lead;
+  p.C = Matrix(q, N);
+  for (int i = 0; i < q; ++i) {
+    p.C.row(i) = c;
+    c = c * p.A;
+  }
+  return p;
+}
+
 StateSpaceForm plant_form(const Plant& p) {
   auto rows = [](const Matrix& M) {
     std::vector<std::vector<double>> r(static_cast<std::size_t>(M.rows()));

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "algebra/fields.h"
+#include "algebra/polynomial.h"
 
 namespace rgeso::dob {
 
@@ -48,6 +49,15 @@ struct Plant {
 // (plant.state_space.A.2: the third row of A).
 Plant make_plant(const StateSpaceForm& form, const std::string& field = "plant.state_space",
                  double rank_tolerance = 1e-9);
+
+// The plant num/den (ascending coefficients, deg num < deg den) in controllable
+// canonical form with the disturbance at the input and y, y', ..., y^(q-1) measured:
+// den made monic, x = [z, z', ..., z^(N-1)] with den(s) z = u + d, so A is the companion
+// matrix of den, B = F = e_N, and C has the rows c, c A, ..., c A^(q-1) with c the
+// coefficients of num (y = c x). Row i is y^(i) exactly while c A^(i-1) B = 0, i.e. for
+// i < r = deg den - deg num; InvalidArgument at `field` when q > r (a measured
+// derivative would contain u) or q < 1.
+Plant controllable_form(const Polynomial& num, const Polynomial& den, int q, const std::string& field);
 
 // The form of a plant (make_plant's inverse).
 StateSpaceForm plant_form(const Plant& p);

@@ -6,6 +6,7 @@
 #include "algebra/errors.h"
 #include "io/anf_config.h"
 #include "io/bsf_config.h"
+#include "io/dob_config.h"
 #include "io/implementation_config.h"
 #include "io/fields_json.h"
 #include "io/tuning_config.h"
@@ -281,6 +282,7 @@ Config parse_config(const std::string& text) {
   if (!c.implementation.is_null()) (void)parse_implementation_options(c.implementation);
   c.tradeoff = f.tradeoff;
   if (!c.tradeoff.is_null()) (void)parse_tradeoff_settings(c.tradeoff);
+  c.dob = f.dob;
 
   // Rules the library enforces on the assembled structure.
   try {
@@ -291,6 +293,7 @@ Config parse_config(const std::string& text) {
     throw_config_error(e);
   }
   if (!c.bsf.is_null()) (void)bsf_setup(c);  // the bsf section's options and plant rules
+  if (!c.dob.is_null()) (void)compare_dob_setup(c);  // the dob section's options and the derived plant
   return c;
 }
 
@@ -304,6 +307,7 @@ json config_json(const Config& c) {
   if (!f.bsf.is_null()) f.bsf = bsf_options_json(bsf_setup(c).options);
   if (!f.implementation.is_null()) f.implementation = implementation_options_json(parse_implementation_options(f.implementation));
   if (!f.tradeoff.is_null()) f.tradeoff = tradeoff_settings_json(parse_tradeoff_settings(f.tradeoff));
+  if (!f.dob.is_null()) f.dob = write_fields(compare_dob_setup(c).options);
   json out = write_fields(f);
   if (c.spec && c.spec->robust_ranges) out["spec"]["robust_variation"] = "ranges";
   return out;
@@ -319,6 +323,13 @@ json config_schema() {
     json fraction = rv;
     fraction.erase("description");
     rv = json{{"description", desc}, {"oneOf", json::array({fraction, json{{"type", "string"}, {"enum", json::array({"ranges"})}}})}};
+  }
+  // dob: the section of compare --methods dob, with its controller and without the dob
+  // command's simulation (compare_dob_setup).
+  json& d = s["properties"]["dob"];
+  if (d.contains("properties")) {
+    d["properties"].erase("simulation");
+    d["required"] = json::array({"tau", "controller"});
   }
   s["$schema"] = "https://json-schema.org/draft/2020-12/schema";
   s["title"] = "rgeso-tune config";

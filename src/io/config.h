@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bsf/design.h"
+#include "dob/options.h"
 #include "estimation/monte_carlo.h"
 #include "implementation/options.h"
 #include "io/json_reader.h"
@@ -83,7 +84,7 @@ struct ConfigForm {
   std::vector<Disturbance> disturbances;
   std::optional<Spec> spec;
   std::optional<DesignInput> design;
-  json robust, tuning, anf, bsf, table, implementation, tradeoff;
+  json robust, tuning, anf, bsf, table, implementation, tradeoff, dob;
 
   template <class Archive>
   void visit(Archive& a) {
@@ -107,6 +108,7 @@ struct ConfigForm {
     a.template opaque<implementation::ImplementationOptions>("implementation", implementation,
                                                              "discrete controller export (docs/implementation.md)");
     a.template opaque<TradeoffSettings>("tradeoff", tradeoff, "trade-off sweep of one spec goal (docs/tuning.md)");
+    a.template opaque<dob::DobOptions>("dob", dob, "low-order DOB beside the RGESO (compare --methods dob, docs/compare.md)");
   }
 };
 
@@ -125,6 +127,7 @@ struct Config {
   json bsf;
   json implementation;
   json tradeoff;
+  json dob;  // compare --methods dob (io/dob_config.h: compare_dob_setup)
 
   // Frequencies of the resonances and of S_i, P_i (spec.design_frequencies; nominal
   // without a spec).

@@ -1,11 +1,12 @@
 #include "io/dob_config.h"
 
 #include "algebra/errors.h"
+#include "dob/controllers.h"
 #include "io/fields_json.h"
 
 namespace rgeso::io {
 
-bool is_dob_config(const json& doc) { return doc.is_object() && doc.contains("dob"); }
+bool is_dob_config(const json& doc) { return doc.is_object() && doc.contains("dob") && !doc.contains("b0"); }
 
 DobConfig parse_dob_config(const std::string& text) { return parse_dob_config(parse_json_strict(text)); }
 
@@ -33,6 +34,50 @@ json dob_config_schema() {
   s["$schema"] = "https://json-schema.org/draft/2020-12/schema";
   s["title"] = "rgeso-tune dob config";
   return s;
+}
+
+json every_config_schema() {
+  json a = config_schema(), b = dob_config_schema();
+  for (json* s : {&a, &b}) s->erase("$schema");
+  return json{{"$schema", "https://json-schema.org/draft/2020-12/schema"},
+              {"title", "rgeso-tune config (an RGESO config, or a dob config with plant.state_space)"},
+              {"oneOf", json::array({a, b})}};
+}
+
+CompareDobSetup compare_dob_setup(const Config& c) {
+  if (c.dob.is_null()) throw ConfigError("/dob", "compare --methods dob needs a dob section (docs/compare.md)");
+  CompareDobSetup s;
+  read_fields(c.dob, "/dob", s.options);
+  if (s.options.simulation)
+    throw ConfigError("/dob/simulation",
+                      "not used in an RGESO config: the simulation is the dob command's, in a config with "
+                      "plant.state_space (docs/dob.md)");
+  if (!s.options.controller)
+    throw ConfigError("/dob/controller",
+                      "required in an RGESO config: compare --methods dob closes the DOB's loop with the nominal "
+                      "control (37) (docs/compare.md)");
+  if (!c.dob.contains("omega"))
+    for (const Disturbance& d : c.disturbances) s.options.omega.push_back(d.frequency);
+  try {
+    s.options.validate();
+    s.plant = dob::controllable_form(c.loop.plant_num, c.loop.plant_den, c.loop.q, "measured_derivatives");
+  } catch (const InvalidArgument& e) {
+    throw_config_error(e);
+  }
+  return s;
+}
+
+void check_compare_dob(const CompareDobSetup& s, const Config& c) {
+  try {
+    const dob::DobDesign d = dob::design_dob(s.plant, s.options);
+    (void)dob::prop_observer(d);
+    (void)dob::nominal_gains(d.plant, *s.options.controller, d.rank_tolerance);
+  } catch (const InvalidArgument& e) {
+    if (e.field() != "dob") throw_config_error(e);
+    throw ConfigError("/dob", e.rule() + " (the DOB's plant: the controllable form of plant.num / plant.den, n = " +
+                                  std::to_string(s.plant.n()) + ", with y, ..., y^(q-1) measured, q = " +
+                                  "measured_derivatives = " + std::to_string(c.loop.q) + "; docs/compare.md)");
+  }
 }
 
 }  // namespace rgeso::io

@@ -1,13 +1,16 @@
 // The config of `rgeso-tune dob` (docs/dob.md): `name` (optional), `description`,
 // `plant.state_space` {A, B, C, F} and the section `dob` (dob::DobOptions), read through
-// their visit() lists. A config with a top-level "dob" key is a dob config (it has no
-// transfer-function plant, b0 or observer of the RGESO configs).
+// their visit() lists. A config with a top-level "dob" key and no "b0" is a dob config
+// (it has no transfer-function plant, b0 or observer of the RGESO configs); a `dob`
+// section in an RGESO config (with b0) is the DOB of `compare --methods dob`, on the
+// state-space form of the config's transfer-function plant (compare_dob_setup).
 #pragma once
 
 #include <string>
 
 #include "dob/options.h"
 #include "dob/plant.h"
+#include "io/config.h"
 #include "io/json_reader.h"
 
 namespace rgeso::io {
@@ -40,7 +43,8 @@ struct DobConfig {
   dob::DobOptions options;
 };
 
-// Whether the parsed document is a dob config (an object with the key "dob").
+// Whether the parsed document is a dob config (an object with the key "dob" and without
+// "b0").
 bool is_dob_config(const json& doc);
 
 // Parses and validates; ConfigError at the JSON pointer (/plant/state_space/A/2,
@@ -54,5 +58,27 @@ json dob_config_json(const DobConfig& c);
 
 // The JSON Schema (draft 2020-12) of a dob config, from the same declarations.
 json dob_config_schema();
+
+// What `rgeso-tune schema` prints: oneOf the config schema (config_schema()) and the dob
+// config schema, each with its title (a document matches at most one: a dob config has
+// no b0, an RGESO config requires it).
+json every_config_schema();
+
+// The DOB of `compare --methods dob` in an RGESO config (docs/compare.md): the options of
+// the `dob` section (dob.omega absent: the disturbances' frequencies, one harmonic per
+// disturbance; dob.controller required; dob.simulation not allowed, it is the dob
+// command's) and the plant dob::controllable_form(plant.num, plant.den, q) with
+// q = measured_derivatives (y, ..., y^(q-1) measured, the disturbance at the input).
+// ConfigError at /dob without a dob section, at /dob/... or /measured_derivatives.
+struct CompareDobSetup {
+  dob::Plant plant;
+  dob::DobOptions options;
+};
+CompareDobSetup compare_dob_setup(const Config& c);
+
+// Builds the design of `s` and its nominal control (what the dob row needs), so that a
+// plant without a low-order DOB of this form is bad input named at /dob before any row
+// is computed; ConfigError with the design's rule and the plant's dimensions.
+void check_compare_dob(const CompareDobSetup& s, const Config& c);
 
 }  // namespace rgeso::io

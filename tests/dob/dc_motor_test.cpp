@@ -169,11 +169,44 @@ TEST(DcMotor, SimulationOfTheRealMotor) {
   EXPECT_GT(pio.peak_error, 3.0 * prop.peak_error);
   EXPECT_GT(pio.rms_velocity_error, 3.0 * prop.rms_velocity_error);
   // The FM-Obs. gain of controllers.h (one output combination, docs/dob.md) does not
-  // keep the real motor stable: reported as unstable, with no numbers.
-  if (!fm.stable) {
-    EXPECT_TRUE(std::isnan(fm.peak_error));
-    EXPECT_TRUE(fm.t.empty());
-  }
+  // keep the real motor stable (a finding, test FmObsOnTheRealMotor): reported as
+  // unstable, with no numbers.
+  EXPECT_FALSE(fm.stable);
+  EXPECT_TRUE(std::isnan(fm.peak_error));
+  EXPECT_TRUE(fm.t.empty());
+}
+
+// The finding of docs/dob.md: FM-Obs. (43) with every observer pole at -1000 and the
+// gain of controllers.h closed around the real motor of Table 1 has closed-loop poles in
+// the right half plane, while Prop. and PIO stay stable on the same motor. The
+// closed-loop eigenvalues are checked against
+// the closed-loop matrix at the rightmost pole (p I - A_cl singular, by the SVD) so the
+// instability is the loop's, not an artefact of one eigenvalue routine.
+TEST(DcMotor, FmObsOnTheRealMotor) {
+  const dob::DobDesign d = motor_design();
+  const dob::Plant real = motor_physical(table1_real());
+  const dob::NominalGains g = dob::nominal_gains(d.plant, motor_controller());
+  const dob::ObserverController fm = dob::fm_observer(d.plant, d.model.omega, -1000.0, "fm");
+  const dob::DobLoopAnalysis a = dob::analyse_observer_loop(d.plant, &real, g, fm, d.model.omega);
+  EXPECT_FALSE(a.stable);
+  int unstable = 0;
+  cplx worst;
+  for (const cplx& p : a.poles)
+    if (p.real() > 0) {
+      ++unstable;
+      if (p.real() > worst.real()) worst = p;
+    }
+  std::printf("FM-Obs. on the real motor: %d poles in Re s > 0, rightmost %.6g %+.6gj\n", unstable, worst.real(),
+              std::abs(worst.imag()));
+  ASSERT_GT(unstable, 0);
+  EXPECT_TRUE(Close(a.spectral_abscissa, worst.real(), 1e-12));
+  // The same pole from the state-space closed loop: det(p I - A_cl) = 0, relative.
+  const dob::ControlledLoop c = dob::controlled_loop(real, g, fm);
+  const Eigen::MatrixXcd M = worst * Eigen::MatrixXcd::Identity(c.A.rows(), c.A.cols()) - c.A.cast<cplx>();
+  const Eigen::JacobiSVD<Eigen::MatrixXcd> svd(M);
+  EXPECT_LT(svd.singularValues().tail(1)(0), 1e-9 * svd.singularValues()(0));
+  for (const dob::ObserverController& o : {dob::prop_observer(d), dob::pio_observer(d.plant, -1000.0, "pio")})
+    EXPECT_TRUE(dob::analyse_observer_loop(d.plant, &real, g, o, d.model.omega).stable) << dob::to_string(o.method);
 }
 
 TEST(DcMotor, SimulationOfTheNominalMotor) {
