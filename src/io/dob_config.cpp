@@ -41,17 +41,18 @@ json every_config_schema() {
   for (json* s : {&a, &b}) s->erase("$schema");
   return json{{"$schema", "https://json-schema.org/draft/2020-12/schema"},
               {"title", "rgeso-tune config (an RGESO config, or a dob config with plant.state_space)"},
+              {"type", "object"},
               {"oneOf", json::array({a, b})}};
 }
 
 CompareDobSetup compare_dob_setup(const Config& c) {
   if (c.dob.is_null()) throw ConfigError("/dob", "compare --methods dob needs a dob section (docs/compare.md)");
   CompareDobSetup s;
-  read_fields(c.dob, "/dob", s.options);
-  if (s.options.simulation)
+  if (c.dob.is_object() && c.dob.contains("simulation"))
     throw ConfigError("/dob/simulation",
                       "not used in an RGESO config: the simulation is the dob command's, in a config with "
                       "plant.state_space (docs/dob.md)");
+  read_fields(c.dob, "/dob", s.options);
   if (!s.options.controller)
     throw ConfigError("/dob/controller",
                       "required in an RGESO config: compare --methods dob closes the DOB's loop with the nominal "

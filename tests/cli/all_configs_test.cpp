@@ -23,7 +23,7 @@ TEST(AllConfigs, EachShippedConfigRunsAndReports) {
     std::ifstream f(entry.path());
     const json cfg = json::parse(f);
     const std::string command =
-        cfg.contains("dob") ? "dob" : cfg.contains("anf") ? "anf" : (cfg.contains("design") ? "margins" : "tune");
+        cfg.contains("dob") && !cfg.contains("b0") ? "dob" : cfg.contains("anf") ? "anf" : (cfg.contains("design") ? "margins" : "tune");
     const std::string out = temp_dir("all_" + entry.path().stem().string());
     const CliResult v = run_cli("validate " + entry.path().string() + " --quiet");
     EXPECT_EQ(v.code, 0) << entry.path() << ": " << v.err;

@@ -17,9 +17,10 @@ TEST(ConfigCli, SchemaIsPrintedAsJson) {
   const json s = json::parse(r.out);  // stdout is the schema and nothing else
   EXPECT_EQ(s.at("$schema"), "https://json-schema.org/draft/2020-12/schema");
   EXPECT_EQ(s.at("type"), "object");
+  const json& c = s.at("oneOf").at(0);  // the RGESO config; [1] is the dob config (docs/config.md)
   for (const char* k : {"plant", "controller", "observer", "disturbances", "spec", "design", "robust", "tuning", "anf"})
-    EXPECT_TRUE(s.at("properties").contains(k)) << k;
-  EXPECT_EQ(s["properties"]["anf"]["properties"]["methods"]["items"]["enum"], json::array({"rlm", "sgn", "cascaded_rpe"}));
+    EXPECT_TRUE(c.at("properties").contains(k)) << k;
+  EXPECT_EQ(c["properties"]["anf"]["properties"]["methods"]["items"]["enum"], json::array({"rlm", "sgn", "cascaded_rpe"}));
 }
 
 TEST(ConfigCli, FlagValuesAreNamedByTheFlag) {
