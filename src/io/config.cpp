@@ -58,6 +58,39 @@ void check_supported_ranges(const ConfigForm& f) {
   if (f.controller.gains)
     for (std::size_t i = 0; i < f.controller.gains->size(); ++i)
       check_magnitude((*f.controller.gains)[i], R::gain_max, child_pointer("/controller/gains", i), "controller gains");
+  if (f.controller.gains && !f.controller.gains->empty()) {
+    // The poles of (19)'s law, s^n + k_n s^(n-1) + ... + k_1: as fast at most as the
+    // fastest supported frequency (a bandwidth of (47) is bound the same way).
+    std::vector<double> c = *f.controller.gains;  // ascending: k_1, ..., k_n, 1
+    c.push_back(1.0);
+    std::vector<cplx> poles;
+    try {
+      poles = Polynomial(c).roots();
+    } catch (const NumericalError&) {
+      throw ConfigError("/controller/gains", "the poles of s^n + k_n s^(n-1) + ... + k_1 cannot be computed: the gains are "
+                                             "outside the supported range (controller poles of magnitude at most " +
+                                                 format_value(R::frequency_max) + " rad/s, docs/config.md)");
+    }
+    for (const cplx& r : poles)
+      if (!(std::abs(r) <= R::frequency_max))
+        throw ConfigError("/controller/gains", "put a pole of s^n + k_n s^(n-1) + ... + k_1 at s = " + format_value(r.real()) +
+                                                   (r.imag() < 0 ? " - " : " + ") + format_value(std::abs(r.imag())) +
+                                                   "j, of magnitude " + format_value(std::abs(r)) +
+                                                   " rad/s: the supported magnitudes of the controller's poles are at most " +
+                                                   format_value(R::frequency_max) + " rad/s (docs/config.md)");
+  }
+  const std::vector<double>& num = f.plant.num;
+  const std::vector<double>& den = f.plant.den;
+  if (f.b0 != 0.0 && !num.empty() && !den.empty() && num[0] != 0.0 && den[0] != 0.0 &&
+      den.size() == num.size() + static_cast<std::size_t>(f.relative_order)) {
+    // The plant's gain at high frequency, what b0 models (y^(n) = b0 u + ...).
+    const double ratio = num[0] / den[0] / f.b0;
+    if (!(std::abs(ratio) >= 1.0 / R::b0_mismatch_max && std::abs(ratio) <= R::b0_mismatch_max))
+      throw ConfigError("/b0", "is " + format_value(f.b0) + " against the plant's high-frequency gain num[0] / den[0] = " +
+                                   format_value(num[0] / den[0]) + " (ratio " + format_value(ratio) +
+                                   "): the supported ratio has a magnitude in [" + format_value(1.0 / R::b0_mismatch_max) +
+                                   ", " + format_value(R::b0_mismatch_max) + "] (docs/config.md)");
+  }
   if (f.controller.bandwidth)
     check_range(*f.controller.bandwidth, R::frequency_min, R::frequency_max, "/controller/bandwidth", "frequencies", " rad/s");
   if (f.controller.damping)

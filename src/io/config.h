@@ -148,6 +148,11 @@ struct SupportedRanges {
   static constexpr double coefficient_max = 1e40;  // |plant.num|, |plant.den|, |b0| (and |b0| >= 1e-40)
   static constexpr double gain_max = 1e60;         // |controller.gains|
   static constexpr double damping_max = 1e3;       // controller.damping
+  // |controller poles| (roots of s^n + k_n s^(n-1) + ... + k_1 from controller.gains) <= frequency_max.
+  // b0 against the plant: |num[0] / den[0] / b0| in [1 / b0_mismatch_max, b0_mismatch_max]
+  // when the plant's relative degree is relative_order (its gain at high frequency is then
+  // num[0] / den[0], what b0 models).
+  static constexpr double b0_mismatch_max = 1e6;
   static constexpr double root_min = 1e-6;         // rad/s: |plant poles and zeros| (or 0)
   static constexpr double root_max = 1e8;
   static constexpr int plant_order_max = 8;        // degree of plant.den

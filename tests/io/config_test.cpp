@@ -262,6 +262,13 @@ TEST(ConfigRanges, AbsurdMagnitudesNameTheKeyAndTheRange) {
       {"/disturbances/2/max", 2e7, "/disturbances/2/max", "the supported range of frequencies"},
       {"/controller/gains/0", -1e61, "/controller/gains/0", "at most 1e+60"},
       {"/plant/num/0", 1e41, "/plant/num/0", "the supported range of plant coefficients"},
+      // Found by tests/io/mutation_test.cpp as uncertified closed-loop poles (exit 3): a
+      // b0 10^8 times below the VCM's num[0] / den[0] = 22390, and k_1 = -9.2e18 (poles
+      // +-3.0e9 of s^2 + 4478 s + k_1).
+      {"/b0", 22390e-8, "/b0", "the supported ratio has a magnitude in [1e-06, 1000000]"},
+      {"/b0", -22390e6 * 1.5, "/b0", "(ratio -6.6666666666"},
+      {"/controller/gains/0", -9.2e18, "/controller/gains",
+       "rad/s: the supported magnitudes of the controller's poles are at most 10000000 rad/s"},
   };
   for (const Case& c : cases) {
     const ConfigError e = error_of(with(c.pointer, c.value));
@@ -271,6 +278,9 @@ TEST(ConfigRanges, AbsurdMagnitudesNameTheKeyAndTheRange) {
   // The ends of the ranges are accepted (the shipped design, moved to them).
   EXPECT_NO_THROW(parse_config(with("/design/omega_o", 1e7)));
   EXPECT_NO_THROW(parse_config(with("/design/zeta_n/0", 1e-6)));
+  EXPECT_NO_THROW(parse_config(with("/b0", 22390 / 9.9e5)));  // ratio 9.9e5
+  EXPECT_NO_THROW(parse_config(with("/b0", -22390 * 0.99e6)));  // ratio -1.01e-6
+  EXPECT_NO_THROW(parse_config(with("/controller/gains", json::array({9e12, 1e7}))));  // poles -1e6, -9e6
 }
 
 TEST(ConfigRanges, PlantOrderAndNumberOfDisturbances) {
