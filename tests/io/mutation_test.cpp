@@ -150,7 +150,7 @@ TEST(Mutation, MutatedConfigsAreAnswersOrBadInput) {
     configs.push_back(e.path());
   std::sort(configs.begin(), configs.end());
   ASSERT_GE(configs.size(), 13u);
-  int counts[5] = {0, 0, 0, 0, 0}, failures = 0, uncertified = 0;
+  int counts[5] = {0, 0, 0, 0, 0}, failures = 0;
   for (const fs::path& p : configs) {
     const std::string text = slurp(p);
     json base;
@@ -164,14 +164,10 @@ TEST(Mutation, MutatedConfigsAreAnswersOrBadInput) {
       std::string message;
       const int code = run_pipeline(m, message);
       ++counts[code];
-      // Exit 3 is accepted only as the one numerical verdict the analysis may honestly
-      // give on a valid but badly conditioned loop: a closed-loop pole that cannot be
-      // certified to the reported accuracy (counted and printed; docs/margins.md). Any
-      // other exit-3 message, an internal error or a crash fails the test.
-      const bool uncertified_pole = code == 3 && message.rfind("closed-loop poles: the pole ", 0) == 0 &&
-                                    message.find("is not certified") != std::string::npos;
-      if (uncertified_pole) ++uncertified;
-      const bool bad = (code > 2 && !uncertified_pole) || message.find_first_of("\r\n") != std::string::npos ||
+      // Exit class 0/1/2 only: an exit 3 here is a value the supported ranges let through
+      // that the numerics cannot take (the uncertified closed-loop poles this test once
+      // found led to the ranges of the controller poles and of b0 against the plant).
+      const bool bad = code > 2 || message.find_first_of("\r\n") != std::string::npos ||
                        message.rfind("BAD POINTER", 0) == 0;
       if (bad && ++failures <= 10)
         ADD_FAILURE() << p.filename() << " mutation " << i << ": exit class " << code << ": " << message
@@ -179,7 +175,7 @@ TEST(Mutation, MutatedConfigsAreAnswersOrBadInput) {
     }
   }
   std::cout << "[ MUTATION ] exit 0: " << counts[0] << ", 1: " << counts[1] << ", 2: " << counts[2]
-            << ", 3: " << counts[3] << " (uncertified poles: " << uncertified << "), internal: " << counts[4] << "\n";
+            << ", 3: " << counts[3] << ", internal: " << counts[4] << "\n";
   EXPECT_EQ(failures, 0);
   EXPECT_GT(counts[0] + counts[1], 0);  // some mutations still run: the test reaches the analysis
 }
