@@ -4,7 +4,9 @@
 #         -DRGESO_SANITIZE="address;undefined" -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link \
 #         -DRGESO_BUILD_BENCHMARKS=OFF
 #   cmake --build build-fuzz -j2 --target config_fuzzer
-# (.ci/run runs it for 60 s on a copy of configs/ and tests/fuzz/corpus/).
+# The preset `fuzz` (CMakePresets.json) is the same configure line: cmake --preset fuzz &&
+# cmake --build --preset fuzz. .ci/run runs it for 60 s on a copy of configs/ and
+# tests/fuzz/corpus/.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "RGESO_FUZZ=ON needs clang (libFuzzer); CMAKE_CXX_COMPILER is ${CMAKE_CXX_COMPILER_ID}")
 endif()
