@@ -85,6 +85,12 @@ rgeso_add_test_program(implementation
     implementation/controller_test.cpp
     implementation/sampled_data_test.cpp)
 
+rgeso_add_test_program(simulation
+  LIBS
+    rgeso_simulation
+  SOURCES
+    simulation/simulation_test.cpp)
+
 rgeso_add_test_program(estimation
   LIBS
     rgeso_estimation
