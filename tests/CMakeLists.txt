@@ -142,6 +142,7 @@ rgeso_add_test_program(cli
     cli/margins_cli_test.cpp
     cli/output_dir_cli_test.cpp
     cli/robust_cli_test.cpp
+    cli/simulate_cli_test.cpp
     cli/summary_cli_test.cpp
     cli/goals_cli_test.cpp
     cli/table_cli_test.cpp

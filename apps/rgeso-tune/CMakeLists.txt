@@ -10,6 +10,7 @@ add_executable(rgeso-tune
   cmd_merge.cpp
   cmd_robust.cpp
   cmd_schema.cpp
+  cmd_simulate.cpp
   cmd_table.cpp
   cmd_tradeoff.cpp
   cmd_tune.cpp

@@ -14,6 +14,7 @@
 #include "io/format.h"
 #include "io/implementation_config.h"
 #include "io/json_reader.h"
+#include "io/simulation_config.h"
 #include "io/tradeoff_config.h"
 
 namespace rgeso::app {
@@ -91,6 +92,7 @@ std::function<void(const io::Config&)> builtin_requirements(const std::string& n
       (void)c.closed_loop_of_design();
       if (!c.implementation.is_null()) (void)io::parse_implementation_options(c.implementation);
     };
+  if (name == "simulate") return [](const io::Config& c) { (void)io::simulation_setup(c); };
   if (name == "table")
     return [](const io::Config& c) {
       if (c.form.table.is_null()) throw io::ConfigError("/table", "table needs a table section (docs/batch.md)");

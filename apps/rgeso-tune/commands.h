@@ -61,6 +61,7 @@ void add_common_options(CLI::App* sub, CommonOptions& o);
   X(table)                \
   X(merge)                \
   X(export)               \
+  X(simulate)             \
   X(schema)
 
 #define RGESO_DECLARE_COMMAND(name) Command name##_command();

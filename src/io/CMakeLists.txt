@@ -18,6 +18,8 @@ rgeso_add_area(io
     report.cpp
     robust_config.cpp
     robust_report.cpp
+    simulation_config.cpp
+    simulation_report.cpp
     svg.cpp
     table_config.cpp
     table_report.cpp
@@ -42,6 +44,8 @@ rgeso_add_area(io
     report.h
     robust_config.h
     robust_report.h
+    simulation_config.h
+    simulation_report.h
     svg.h
     table_config.h
     table_report.h
@@ -58,6 +62,7 @@ rgeso_add_area(io
     rgeso_tuning
     rgeso_estimation
     rgeso_dob
+    rgeso_simulation
     rgeso_table
     rgeso_implementation
     nlohmann_json::nlohmann_json)

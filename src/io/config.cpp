@@ -7,6 +7,7 @@
 #include "io/anf_config.h"
 #include "io/bsf_config.h"
 #include "io/implementation_config.h"
+#include "io/simulation_config.h"
 #include "io/fields_json.h"
 #include "io/tuning_config.h"
 
@@ -281,6 +282,8 @@ Config parse_config(const std::string& text) {
   if (!c.implementation.is_null()) (void)parse_implementation_options(c.implementation);
   c.tradeoff = f.tradeoff;
   if (!c.tradeoff.is_null()) (void)parse_tradeoff_settings(c.tradeoff);
+  c.simulation = f.simulation;
+  if (!c.simulation.is_null()) (void)parse_simulation_options(c.simulation);
 
   // Rules the library enforces on the assembled structure.
   try {
@@ -304,6 +307,7 @@ json config_json(const Config& c) {
   if (!f.bsf.is_null()) f.bsf = bsf_options_json(bsf_setup(c).options);
   if (!f.implementation.is_null()) f.implementation = implementation_options_json(parse_implementation_options(f.implementation));
   if (!f.tradeoff.is_null()) f.tradeoff = tradeoff_settings_json(parse_tradeoff_settings(f.tradeoff));
+  if (!f.simulation.is_null()) f.simulation = simulation_options_json(parse_simulation_options(f.simulation));
   json out = write_fields(f);
   if (c.spec && c.spec->robust_ranges) out["spec"]["robust_variation"] = "ranges";
   return out;

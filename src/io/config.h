@@ -17,6 +17,7 @@
 #include "io/tradeoff_config.h"
 #include "observer/loop.h"
 #include "observer/spec.h"
+#include "simulation/options.h"
 #include "tuning/options.h"
 
 namespace rgeso::io {
@@ -83,7 +84,7 @@ struct ConfigForm {
   std::vector<Disturbance> disturbances;
   std::optional<Spec> spec;
   std::optional<DesignInput> design;
-  json robust, tuning, anf, bsf, table, implementation, tradeoff;
+  json robust, tuning, anf, bsf, table, implementation, tradeoff, simulation;
 
   template <class Archive>
   void visit(Archive& a) {
@@ -107,6 +108,8 @@ struct ConfigForm {
     a.template opaque<implementation::ImplementationOptions>("implementation", implementation,
                                                              "discrete controller export (docs/implementation.md)");
     a.template opaque<TradeoffSettings>("tradeoff", tradeoff, "trade-off sweep of one spec goal (docs/tuning.md)");
+    a.template opaque<simulation::SimulationOptions>("simulation", simulation,
+                                                     "the adaptive loop in simulation (docs/implementation.md)");
   }
 };
 
@@ -125,6 +128,7 @@ struct Config {
   json bsf;
   json implementation;
   json tradeoff;
+  json simulation;
 
   // Frequencies of the resonances and of S_i, P_i (spec.design_frequencies; nominal
   // without a spec).

@@ -2,6 +2,7 @@
 
 #include "estimation/anf.h"
 #include "implementation/options.h"
+#include "simulation/options.h"
 #include "observer/loop.h"
 #include "observer/spec.h"
 #include "tuning/options.h"
@@ -47,6 +48,10 @@ RGESO_ENUM_VALUES(DesignFrequencies, DesignFrequencies::nominal, DesignFrequenci
 using implementation::DiscretisationMethod;
 using implementation::Precision;
 RGESO_ENUM_VALUES(DiscretisationMethod, DiscretisationMethod::tustin, DiscretisationMethod::zoh)
+using simulation::Interpolation;
+using simulation::PlantMode;
+RGESO_ENUM_VALUES(PlantMode, PlantMode::zoh, PlantMode::continuous)
+RGESO_ENUM_VALUES(Interpolation, Interpolation::step, Interpolation::linear)
 RGESO_ENUM_VALUES(Precision, Precision::double_precision, Precision::single_precision)
 #undef RGESO_ENUM_VALUES
 

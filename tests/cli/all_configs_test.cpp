@@ -1,5 +1,6 @@
 // Every config under configs/ runs through the CLI and its report is checked: the
-// command is chosen from the config's content (dob section -> dob, anf section -> anf, design -> margins,
+// command is chosen from the config's content (dob section -> dob, simulation section -> simulate,
+// anf section -> anf, design -> margins,
 // otherwise tune), the exit code must be a verdict (0 or 1, never 2 or 3), and the
 // report must carry the required keys of docs/report.md for that command.
 #include <gtest/gtest.h>
@@ -23,7 +24,10 @@ TEST(AllConfigs, EachShippedConfigRunsAndReports) {
     std::ifstream f(entry.path());
     const json cfg = json::parse(f);
     const std::string command =
-        cfg.contains("dob") ? "dob" : cfg.contains("anf") ? "anf" : (cfg.contains("design") ? "margins" : "tune");
+        cfg.contains("dob")          ? "dob"
+        : cfg.contains("simulation") ? "simulate"
+        : cfg.contains("anf")        ? "anf"
+                                     : (cfg.contains("design") ? "margins" : "tune");
     const std::string out = temp_dir("all_" + entry.path().stem().string());
     const CliResult v = run_cli("validate " + entry.path().string() + " --quiet");
     EXPECT_EQ(v.code, 0) << entry.path() << ": " << v.err;
@@ -34,8 +38,8 @@ TEST(AllConfigs, EachShippedConfigRunsAndReports) {
     EXPECT_EQ(rep["tool"]["name"], "rgeso-tune") << entry.path();
     EXPECT_EQ(rep["command"], command) << entry.path();
     EXPECT_EQ(rep["config"], entry.path().string()) << entry.path();
-    if (command == "anf" || command == "dob") {
-      EXPECT_TRUE(rep.contains(command)) << entry.path();
+    if (command == "anf" || command == "dob" || command == "simulate") {
+      EXPECT_TRUE(rep.contains(command == "simulate" ? "simulation" : command)) << entry.path();
     } else {
       for (const char* key : {"design", "closed_loop", "margins", "constraints"}) EXPECT_TRUE(rep.contains(key)) << entry.path() << " " << key;
       // Exit 0 exactly when every requirement holds.

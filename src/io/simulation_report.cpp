@@ -1,0 +1,226 @@
+#include "io/simulation_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "io/format.h"
+#include "io/svg.h"
+
+namespace rgeso::io {
+
+namespace {
+
+using simulation::Result;
+using simulation::Run;
+
+json optional_json(const std::optional<double>& v) { return v ? number_or_null(*v) : json(nullptr); }
+
+double max_abs(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+json run_json(const Run& run) {
+  json j{{"rms_residual", run.rms_residual},
+         {"attenuation_db", number_or_null(run.attenuation_db)},
+         {"max_abs_u", max_abs(run.u)},
+         {"set_frequency_calls", run.retunes},
+         {"final_frequencies", run.final_frequency}};
+  if (!run.settling_time.empty()) {
+    json ts = json::array();
+    for (const auto& t : run.settling_time) ts.push_back(optional_json(t));
+    j["settling_time_s"] = ts;
+  }
+  return j;
+}
+
+std::string fmt(double x, const char* f = "%.4g") { return format_number(x, f); }
+
+// At most `points` points of (t, v): per bucket its minimum and maximum in time order, so
+// a fast oscillation shows as its envelope instead of an alias.
+LineSeries envelope(const std::string& label, const std::vector<double>& t, const std::vector<double>& v,
+                    std::size_t points = 2000) {
+  LineSeries s{label, {}, {}};
+  const std::size_t n = v.size(), buckets = std::max<std::size_t>(1, points / 2);
+  const std::size_t per = std::max<std::size_t>(1, (n + buckets - 1) / buckets);
+  for (std::size_t a = 0; a < n; a += per) {
+    const std::size_t b = std::min(n, a + per);
+    std::size_t lo = a, hi = a;
+    for (std::size_t k = a; k < b; ++k) {
+      if (v[k] < v[lo]) lo = k;
+      if (v[k] > v[hi]) hi = k;
+    }
+    for (std::size_t k : {std::min(lo, hi), std::max(lo, hi)}) {
+      s.x.push_back(t[k]);
+      s.y.push_back(v[k]);
+      if (lo == hi) break;
+    }
+  }
+  return s;
+}
+
+std::string lines(const std::string& title, const std::string& ylabel, const std::vector<LineSeries>& series) {
+  PlotAxes ax;
+  ax.title = title;
+  ax.xlabel = "time (s)";
+  ax.ylabel = ylabel;
+  return svg_lines(ax, series);
+}
+
+}  // namespace
+
+std::size_t csv_stride(const Result& r) { return std::max<std::size_t>(1, (r.samples - 1 + kCsvRows - 2) / (kCsvRows - 1)); }
+
+json simulation_json(const SimulationSetup& s, const Result& r) {
+  const simulation::SimulationOptions& o = s.options;
+  json dist = json::array();
+  for (std::size_t i = 0; i < r.true_frequency.size(); ++i) {
+    json d{{"final_true_frequency", r.true_frequency[i].back()}, {"change_time_s", r.change_time[i]}};
+    if (r.adaptive) {
+      d["settling_time_s"] = optional_json(r.adaptive->settling_time[i]);
+      d["final_estimate"] = r.adaptive->final_frequency[i];
+    }
+    dist.push_back(d);
+  }
+  json j{{"sampling_frequency_hz", *s.implementation.sampling_frequency_hz},
+         {"method", implementation::to_string(s.implementation.method)},
+         {"delay_samples", s.implementation.delay_samples},
+         {"duration_s", o.duration_s},
+         {"samples", r.samples},
+         {"plant", simulation::to_string(o.plant)},
+         {"substeps", o.plant == simulation::PlantMode::continuous ? o.substeps : 1},
+         {"anf",
+          {{"enabled", o.anf},
+           {"method", estimation::to_string(o.anf_method)},
+           {"supervision", o.supervision},
+           {"sample_time", o.anf ? json(static_cast<double>(simulation::anf_decimation(s.anf, r.sample_time)) * r.sample_time)
+                                 : json(nullptr)}}},
+         {"settling_tolerance", o.settling_tolerance},
+         {"window", {{"start_s", r.window_start}, {"end_s", r.window_end}}},
+         {"rms_disturbance", r.rms_disturbance},
+         {"disturbances", dist},
+         {"adaptive", r.adaptive ? run_json(*r.adaptive) : json(nullptr)},
+         {"fixed", r.fixed ? run_json(*r.fixed) : json(nullptr)},
+         {"residual_ratio", optional_json(r.residual_ratio)},
+         {"residual_ratio_db", r.residual_ratio && *r.residual_ratio > 0 ? number_or_null(20 * std::log10(*r.residual_ratio))
+                                                                         : json(nullptr)},
+         {"settled_before_window", r.adaptive ? json(r.settled_before_window) : json(nullptr)}};
+  return j;
+}
+
+std::string simulation_markdown(const SimulationSetup& s, const Result& r) {
+  const simulation::SimulationOptions& o = s.options;
+  std::ostringstream m;
+  m << "## The adaptive loop in simulation\n\n"
+    << "f_s " << fmt(*s.implementation.sampling_frequency_hz) << " Hz (" << implementation::to_string(s.implementation.method)
+    << ", delay " << s.implementation.delay_samples << " sample(s)), " << r.samples << " samples over "
+    << fmt(o.duration_s) << " s, plant " << simulation::to_string(o.plant)
+    << (o.plant == simulation::PlantMode::continuous ? " (" + std::to_string(o.substeps) + " sub-steps)" : "") << ", ANF "
+    << (o.anf ? estimation::to_string(o.anf_method) : std::string("off")) << ".\n\n"
+    << "Attenuation: 20 log10(RMS residual / RMS d) over [" << fmt(r.window_start) << ", " << fmt(r.window_end)
+    << "] s, residual = y minus the fixed design's response to the reference alone; RMS d = "
+    << fmt(r.rms_disturbance) << ".\n\n"
+    << "| run | RMS residual | attenuation dB | max abs u | set_frequency calls |\n|---|---|---|---|---|\n";
+  auto row = [&](const char* name, const Run& run) {
+    m << "| " << name << " | " << fmt(run.rms_residual) << " | " << fmt(run.attenuation_db, "%.2f") << " | "
+      << fmt(max_abs(run.u)) << " | " << run.retunes << " |\n";
+  };
+  if (r.adaptive) row("adaptive (ANF)", *r.adaptive);
+  if (r.fixed) row("fixed design", *r.fixed);
+  if (r.residual_ratio)
+    m << "\nResidual ratio adaptive / fixed: " << fmt(*r.residual_ratio) << " ("
+      << fmt(20 * std::log10(*r.residual_ratio), "%.2f") << " dB).\n";
+  if (r.adaptive) {
+    m << "\nFrequency estimates (settling: from the last change of the true frequency until the frequency in use stays "
+         "within "
+      << fmt(100 * o.settling_tolerance) << " % of it):\n\n"
+      << "| disturbance | last change s | true at end rad/s | in use at end rad/s | settling time s |\n|---|---|---|---|---|\n";
+    for (std::size_t i = 0; i < r.true_frequency.size(); ++i)
+      m << "| " << i << " | " << fmt(r.change_time[i]) << " | " << fmt(r.true_frequency[i].back(), "%.6g") << " | "
+        << fmt(r.adaptive->final_frequency[i], "%.6g") << " | "
+        << (r.adaptive->settling_time[i] ? fmt(*r.adaptive->settling_time[i]) : std::string("not settled")) << " |\n";
+    m << "\nEvery estimate settled before the window: " << (r.settled_before_window ? "yes" : "no") << ".\n";
+  }
+  m << "\nFiles: simulation.csv (one row per " << csv_stride(r)
+    << " sample(s)), sim_output.svg, sim_input.svg, sim_frequencies.svg, sim_residual.svg, sim_disturbance.svg.\n";
+  return m.str();
+}
+
+std::string simulation_summary(const Result& r) {
+  std::ostringstream m;
+  m << "simulated " << r.samples << " samples";
+  if (r.adaptive) m << "; adaptive attenuation " << fmt(r.adaptive->attenuation_db, "%.2f") << " dB";
+  if (r.fixed) m << "; fixed design " << fmt(r.fixed->attenuation_db, "%.2f") << " dB";
+  if (r.residual_ratio) m << "; residual ratio " << fmt(*r.residual_ratio);
+  if (r.adaptive) {
+    m << "\nsettling times (s):";
+    for (const auto& t : r.adaptive->settling_time) m << " " << (t ? fmt(*t) : std::string("not settled"));
+  }
+  m << "\n";
+  return m.str();
+}
+
+std::string simulation_csv(const Result& r, std::size_t every) {
+  std::ostringstream o;
+  const std::size_t N = r.true_frequency.size();
+  o << "t,r,d";
+  for (std::size_t i = 0; i < N; ++i) o << ",w_true_" << i;
+  auto head = [&](const char* name, const Run& run) {
+    o << ",y_" << name << ",u_" << name << ",d_hat_" << name << ",residual_" << name;
+    for (std::size_t i = 0; i < run.frequency.size(); ++i) o << ",w_" << name << "_" << i;
+  };
+  if (r.adaptive) head("adaptive", *r.adaptive);
+  if (r.fixed) head("fixed", *r.fixed);
+  o << "\n";
+  auto cells = [&](const Run& run, std::size_t k) {
+    o << "," << csv_number(run.y[k]) << "," << csv_number(run.u[k]) << "," << csv_number(run.disturbance_estimate[k]) << ","
+      << csv_number(run.residual[k]);
+    for (const auto& w : run.frequency) o << "," << csv_number(w[k]);
+  };
+  for (std::size_t k = 0; k < r.samples; k += std::max<std::size_t>(1, every)) {
+    o << csv_number(r.t[k]) << "," << csv_number(r.r[k]) << "," << csv_number(r.disturbance[k]);
+    for (std::size_t i = 0; i < N; ++i) o << "," << csv_number(r.true_frequency[i][k]);
+    if (r.adaptive) cells(*r.adaptive, k);
+    if (r.fixed) cells(*r.fixed, k);
+    o << "\n";
+  }
+  return o.str();
+}
+
+std::map<std::string, std::string> simulation_plots(const Result& r) {
+  std::map<std::string, std::string> f;
+  std::vector<std::pair<std::string, const Run*>> runs;
+  if (r.adaptive) runs.push_back({"adaptive (ANF)", &*r.adaptive});
+  if (r.fixed) runs.push_back({"fixed design", &*r.fixed});
+  auto per_run = [&](const std::vector<double> Run::*field) {
+    std::vector<LineSeries> s;
+    for (const auto& [name, run] : runs) s.push_back(envelope(name, r.t, run->*field));
+    return s;
+  };
+  {
+    std::vector<LineSeries> s = per_run(&Run::y);
+    s.push_back(envelope("reference", r.t, r.r));
+    f["sim_output.svg"] = lines("Output y with and without frequency adaptation (Fig. 9)", "y", s);
+  }
+  f["sim_input.svg"] = lines("Control input u", "u", per_run(&Run::u));
+  f["sim_residual.svg"] =
+      lines("Residual disturbance effect y - y_r (y_r: the reference response)", "y - y_r", per_run(&Run::residual));
+  {
+    std::vector<LineSeries> s{envelope("d (true)", r.t, r.disturbance)};
+    for (const auto& [name, run] : runs) s.push_back(envelope("d_hat " + name, r.t, run->disturbance_estimate));
+    f["sim_disturbance.svg"] = lines("Disturbance and its estimate f_hat / b0 (Fig. 10)", "d (plant input)", s);
+  }
+  {
+    std::vector<LineSeries> s;
+    for (std::size_t i = 0; i < r.true_frequency.size(); ++i) {
+      s.push_back(envelope("w_" + std::to_string(i) + " true", r.t, r.true_frequency[i]));
+      if (r.adaptive) s.push_back(envelope("w_" + std::to_string(i) + " in use", r.t, r.adaptive->frequency[i]));
+    }
+    f["sim_frequencies.svg"] = lines("Frequencies: true and in use by the controller (Fig. 11)", "rad/s", s);
+  }
+  return f;
+}
+
+}  // namespace rgeso::io
