@@ -84,7 +84,8 @@ struct SimulationOptions {
     a.group("anf", "the frequency estimator in the loop (its parameters: the config's anf section)", [&](auto& g) {
       g("enabled", anf, "estimate the frequencies from the observer's disturbance estimate and retune");
       g("method", anf_method, "estimator");
-      g("supervision", supervision, "clamp every estimate into its disturbance's [min, max] (46)");
+      g("supervision", supervision,
+        "the ANF's supervision (46) inside [min, max]; the frequency applied to the controller is clamped to it always");
       g("retune_threshold", retune_threshold, "relative change of an estimate that calls set_frequency", "1",
         at_least(0));
     });

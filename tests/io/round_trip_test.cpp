@@ -15,6 +15,7 @@
 #include "io/fields_json.h"
 #include "io/robust_config.h"
 #include "io/tuning_config.h"
+#include "simulation/options.h"
 #include "schema_checker.h"
 
 namespace rgeso::io {
@@ -248,7 +249,8 @@ TEST(DocsTables, MatchTheDeclarations) {
   std::vector<Table> tables = {{"docs/config.md", "config", {}}, {"docs/tuning.md", "tuning", {}},
                                {"docs/robust.md", "robust", {}}, {"docs/anf.md", "anf", {}},
                                {"docs/dob.md", "dob", {}}, {"docs/bsf.md", "bsf", {}},
-                               {"docs/batch.md", "table", {}}, {"docs/implementation.md", "implementation", {}}};
+                               {"docs/batch.md", "table", {}}, {"docs/implementation.md", "implementation", {}},
+                               {"docs/config.md", "simulation", {}}};
   schema_of<ConfigForm>(&tables[0].rows);
   schema_of<tuning::Options>(&tables[1].rows);
   schema_of<RobustSettings>(&tables[2].rows);
@@ -257,6 +259,7 @@ TEST(DocsTables, MatchTheDeclarations) {
   schema_of<bsf::Options>(&tables[5].rows);
   schema_of<table::TableSettings>(&tables[6].rows);
   schema_of<implementation::ImplementationOptions>(&tables[7].rows);
+  schema_of<simulation::SimulationOptions>(&tables[8].rows);
   const bool update = std::getenv("RGESO_UPDATE_DOCS") != nullptr;
   for (const Table& t : tables) {
     const fs::path path = fs::path(RGESO_SOURCE_DIR) / t.doc;
