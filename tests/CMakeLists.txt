@@ -86,6 +86,12 @@ rgeso_add_test_program(implementation
     implementation/controller_test.cpp
     implementation/sampled_data_test.cpp)
 
+rgeso_add_test_program(simulation
+  LIBS
+    rgeso_simulation
+  SOURCES
+    simulation/simulation_test.cpp)
+
 rgeso_add_test_program(estimation
   LIBS
     rgeso_estimation
@@ -143,6 +149,7 @@ rgeso_add_test_program(cli
     cli/margins_cli_test.cpp
     cli/output_dir_cli_test.cpp
     cli/robust_cli_test.cpp
+    cli/simulate_cli_test.cpp
     cli/summary_cli_test.cpp
     cli/goals_cli_test.cpp
     cli/table_cli_test.cpp

@@ -8,6 +8,7 @@
 #include "io/bsf_config.h"
 #include "io/dob_config.h"
 #include "io/implementation_config.h"
+#include "io/simulation_config.h"
 #include "io/fields_json.h"
 #include "io/tuning_config.h"
 
@@ -316,6 +317,8 @@ Config parse_config(const std::string& text) {
   c.tradeoff = f.tradeoff;
   if (!c.tradeoff.is_null()) (void)parse_tradeoff_settings(c.tradeoff);
   c.dob = f.dob;
+  c.simulation = f.simulation;
+  if (!c.simulation.is_null()) (void)parse_simulation_options(c.simulation);
 
   // Rules the library enforces on the assembled structure.
   try {
@@ -341,6 +344,7 @@ json config_json(const Config& c) {
   if (!f.implementation.is_null()) f.implementation = implementation_options_json(parse_implementation_options(f.implementation));
   if (!f.tradeoff.is_null()) f.tradeoff = tradeoff_settings_json(parse_tradeoff_settings(f.tradeoff));
   if (!f.dob.is_null()) f.dob = write_fields(compare_dob_setup(c).options);
+  if (!f.simulation.is_null()) f.simulation = simulation_options_json(parse_simulation_options(f.simulation));
   json out = write_fields(f);
   if (c.spec && c.spec->robust_ranges) out["spec"]["robust_variation"] = "ranges";
   return out;

@@ -18,6 +18,7 @@
 #include "io/tradeoff_config.h"
 #include "observer/loop.h"
 #include "observer/spec.h"
+#include "simulation/options.h"
 #include "tuning/options.h"
 
 namespace rgeso::io {
@@ -84,7 +85,7 @@ struct ConfigForm {
   std::vector<Disturbance> disturbances;
   std::optional<Spec> spec;
   std::optional<DesignInput> design;
-  json robust, tuning, anf, bsf, table, implementation, tradeoff, dob;
+  json robust, tuning, anf, bsf, table, implementation, tradeoff, dob, simulation;
 
   template <class Archive>
   void visit(Archive& a) {
@@ -109,6 +110,8 @@ struct ConfigForm {
                                                              "discrete controller export (docs/implementation.md)");
     a.template opaque<TradeoffSettings>("tradeoff", tradeoff, "trade-off sweep of one spec goal (docs/tuning.md)");
     a.template opaque<dob::DobOptions>("dob", dob, "low-order DOB beside the RGESO (compare --methods dob, docs/compare.md)");
+    a.template opaque<simulation::SimulationOptions>("simulation", simulation,
+                                                     "the adaptive loop in simulation (docs/implementation.md)");
   }
 };
 
@@ -128,6 +131,7 @@ struct Config {
   json implementation;
   json tradeoff;
   json dob;  // compare --methods dob (io/dob_config.h: compare_dob_setup)
+  json simulation;
 
   // Frequencies of the resonances and of S_i, P_i (spec.design_frequencies; nominal
   // without a spec).
