@@ -72,6 +72,7 @@ rgeso_add_test_program(tuning
     tuning/constraint_kind_test.cpp
     tuning/geso_tune_test.cpp
     tuning/goals_test.cpp
+    tuning/goal_binding_test.cpp
     tuning/global_phase_test.cpp
     tuning/realisation_test.cpp
     tuning/tradeoff_test.cpp

@@ -55,7 +55,11 @@ ConstraintValue bound(ConstraintKind kind, int index, double freq, double value,
   c.value = value;
   c.limit = limit;
   c.in_db = in_db;
-  const double tol = in_db ? kConstraintToleranceDb : kConstraintToleranceRel * std::max(1.0, std::abs(limit));
+  // Relative to the limit with a floor of 1 in the limit's unit, except for the delay
+  // margin, whose limits (seconds) are far below 1: a floor would accept a delay margin
+  // 0.3 % short of a 0.35 ms goal.
+  const double scale = kind == ConstraintKind::delay_margin ? std::abs(limit) : std::max(1.0, std::abs(limit));
+  const double tol = in_db ? kConstraintToleranceDb : kConstraintToleranceRel * scale;
   c.violation = std::max(0.0, at_least ? limit - value : value - limit);
   c.satisfied = at_least ? value >= limit - tol : value <= limit + tol;
   c.active = std::abs(value - limit) <= tol;

@@ -222,10 +222,36 @@ std::vector<CrossingGoal> Problem::crossing_goals(const Margins& m) const {
 double Problem::point_gain_db(const ClosedLoop& loop, const GainPoint& p, double* grad, double* at) {
   double w = p.frequency;
   if (p.track > 0.0) {
+    const auto f = [&](double x) { return response_db(loop, p.kind, std::exp(x), nullptr); };
     const double c = std::log(p.frequency);
     double fmax = 0.0;
-    const double lw = brent_maximise([&](double x) { return response_db(loop, p.kind, std::exp(x), nullptr); },
-                                     c - p.track, c + p.track, &fmax, 1e-13);
+    double lw = brent_maximise(f, c - p.track, c + p.track, &fmax, 1e-13);
+    if (shapes_sensitivity(p.kind)) {
+      // |S| and |S - 1/2| peak at the crossover, which moves with w_o by far more than a
+      // bracket as x moves (docs/tuning.md, "Goals"): while the maximiser sits on an edge
+      // of its bracket the peak lies beyond it, so the bracket follows it (a window of
+      // the same width centred on that edge, up to kTrackReach in ln w). The value stays
+      // the local maximum the point started on, continuous in x.
+      constexpr double kTrackReach = 4.0;  // ln w (a factor 55 in frequency)
+      const double t = p.track, edge_tol = 1e-6 * t;
+      double lo = c - t, hi = c + t;
+      while (hi - c <= kTrackReach && c - lo <= kTrackReach) {
+        if (hi - lw <= edge_tol) {
+          lo = hi - t;
+          hi = hi + t;
+        } else if (lw - lo <= edge_tol) {
+          hi = lo + t;
+          lo = lo - t;
+        } else {
+          break;
+        }
+        double fn = 0.0;
+        const double ln = brent_maximise(f, lo, hi, &fn, 1e-13);
+        if (!(fn > fmax)) break;  // a flat or falling continuation: the edge was the maximum
+        lw = ln;
+        fmax = fn;
+      }
+    }
     w = std::exp(lw);
   }
   if (at) *at = w;

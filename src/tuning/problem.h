@@ -22,9 +22,10 @@ struct GainPoint {
   int index = -1;          // disturbance index, -1 for hinf
   double frequency = 0.0;  // rad/s
   double limit_db = 0.0;
-  // > 0: a tracked peak of the H-inf constraint: the gain is max over w in
-  // [frequency e^-track, frequency e^track] (Brent), its gradient that at the maximiser
-  // (envelope theorem), so the constraint follows the peak smoothly as x moves.
+  // > 0: a tracked peak: the gain is max over w in [frequency e^-track, frequency e^track]
+  // (Brent), its gradient that at the maximiser (envelope theorem), so the constraint
+  // follows the peak smoothly as x moves. For S and S - 1/2 the bracket also follows a
+  // maximiser that sits on its edge (up to 4 in ln w): their crossover peaks move with w_o.
   double track = 0.0;
 };
 
