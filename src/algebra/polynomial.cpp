@@ -238,6 +238,8 @@ std::vector<Polynomial::RootCluster> Polynomial::root_clusters() const {
       }
       ++ncomp;
     }
+    // Tighter links only split these groups: when none has two members, none will.
+    if (ncomp == static_cast<int>(std::count(done.begin(), done.end(), false))) break;
     for (int c = 0; c < ncomp; ++c) {
       std::vector<cplx> members;
       for (std::size_t i = 0; i < tr.size(); ++i)

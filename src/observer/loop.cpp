@@ -368,14 +368,14 @@ double ClosedLoop::log_gdy_derivatives(double w, std::vector<cplx>& grad, cplx* 
   const cplx dPa = dpa_(s);
   const cplx dCd = st_.b0 * t.sm * dPa * t.Dp + dBd * t.Np;
   grad[0] = dPa / t.Pa - dCd / den;
-  cplx dlogR(0.0);  // R'/R
+  cplx dlogR(0.0);  // R'/R, only for d log S / d ln w (two complex divisions per resonance)
   for (std::size_t i = 0; i < N; ++i) {
     const auto& r = ds_.resonances[i];
     const cplx rn_i = quadratic_factor(s, r.zeta_n, r.omega);
     const cplx rd_i = quadratic_factor(s, r.zeta_d, r.omega);
     grad[1 + i] = -(t.Cn * t.R * s / rn_i) / den;
     grad[1 + N + i] = (t.Cn * t.R * s / rd_i) / den;
-    dlogR += (2.0 * s + r.zeta_n) / rn_i - (2.0 * s + r.zeta_d) / rd_i;
+    if (dlogs_dlnw) dlogR += (2.0 * s + r.zeta_n) / rn_i - (2.0 * s + r.zeta_d) / rd_i;
   }
   if (!dlogs_dlnw) return value;
   // S = b0 s^m Pa Dp / (Cd + R Cn): d log S / ds from the factors, times s = d/d ln w.

@@ -62,15 +62,17 @@ std::vector<double> Problem::upper(double omega_o_max) const {
 
 double Problem::gain_db(const ClosedLoop& loop, double w, double* grad) {
   if (!grad) return kDbPerNeper * loop.log_abs_gdy(w);
-  std::vector<double> g;
-  const double v = kDbPerNeper * loop.log_abs_gdy(w, &g);
+  // The complex derivatives straight into a per-thread buffer (this runs a few hundred
+  // thousand times per tune; log_abs_gdy's gradient would allocate two vectors each time).
+  thread_local std::vector<cplx> g;
+  const double v = kDbPerNeper * loop.log_gdy_derivatives(w, g);
   // d/d ln v = v d/dv.
   const auto& d = loop.design();
   const std::size_t N = d.resonances.size();
-  grad[0] = kDbPerNeper * g[0] * d.omega_o;
-  for (std::size_t i = 0; i < N; ++i) {
-    grad[1 + i] = kDbPerNeper * g[1 + i] * d.resonances[i].zeta_n;
-    grad[1 + N + i] = kDbPerNeper * g[1 + N + i] * d.resonances[i].zeta_d;
+  grad[0] = kDbPerNeper * g[0].real() * d.omega_o;
+  for (std::size_t i = 0; i < N && 1 + N + i < g.size(); ++i) {
+    grad[1 + i] = kDbPerNeper * g[1 + i].real() * d.resonances[i].zeta_n;
+    grad[1 + N + i] = kDbPerNeper * g[1 + N + i].real() * d.resonances[i].zeta_d;
   }
   return v;
 }
@@ -100,7 +102,7 @@ double Problem::response_db(const ClosedLoop& loop, ConstraintKind kind, double 
   const double v = kDbPerNeper * std::log(std::abs(H));
   if (grad) {
     // d log S / dx = d log G_d^y / dx (G_d^y = Gp S); d log(S - 1/2) = S d log S / (S - 1/2).
-    std::vector<cplx> c;
+    thread_local std::vector<cplx> c;  // reused: no allocation per evaluation
     loop.log_gdy_derivatives(w, c);
     to_log_variables(loop.design(), c);
     const cplx f = kind == ConstraintKind::modulus_margin ? cplx(1.0) : S / H;

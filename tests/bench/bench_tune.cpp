@@ -6,9 +6,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 #include "vcm_fixture.h"
 
+#include "io/config.h"
 #include "io/tuning_config.h"
 #include "tuning/compare.h"
 #include "tuning/tune.h"
@@ -124,6 +128,31 @@ void BM_TuneVcmSeeds(benchmark::State& state) {
   state.counters["agree"] = static_cast<double>(std::count_if(wo.begin(), wo.end(), [&](double w) { return w <= lowest * 1.001; }));
 }
 BENCHMARK(BM_TuneVcmSeeds)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The tune of the shipped configs as `rgeso-tune tune` runs it (parse_config, its tuning
+// options, the robust goal's certifier with robust-check's default options), without the
+// report and plots: Arg 0 configs/vcm_tune.json, 1 vcm_tune_margins.json, 2
+// vcm_tune_robust.json (docs/performance.md, issue 10 targets 1 s, 2 s, 5 s for the
+// whole command).
+void BM_TuneShippedConfig(benchmark::State& state) {
+  static const char* const names[] = {"vcm_tune.json", "vcm_tune_margins.json", "vcm_tune_robust.json"};
+  std::ifstream f(std::string(RGESO_SOURCE_DIR) + "/configs/" + names[state.range(0)]);
+  std::stringstream text;
+  text << f.rdbuf();
+  const io::Config cfg = io::parse_config(text.str());
+  const Spec& sp = *cfg.spec;
+  const tuning::Options opt = io::parse_tuning_options(cfg.tuning);
+  const tuning::Certifier certify =
+      sp.has_robust_goal() ? io::robust_goal_certifier(io::robust_goal_box(sp, cfg.disturbances), {}) : tuning::Certifier{};
+  tuning::Result r;
+  for (auto _ : state) {
+    r = tuning::tune(cfg.loop, cfg.disturbances, sp, std::nullopt, opt, certify);
+    keep(r);
+  }
+  report(state, r);
+  state.counters["robust_rounds"] = r.robust_rounds;
+}
+BENCHMARK(BM_TuneShippedConfig)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_CompareTable4(benchmark::State& state) {
   const ClosedLoop loop = test::vcm_loop();
