@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <random>
+#include <set>
 
 #include "algebra/errors.h"
 
@@ -66,7 +68,6 @@ struct Context {
   int evaluations = 0;
   int run = 0;
   std::vector<int> run_of;         // run index of each visited point
-  std::vector<double> omegas;      // resonance frequencies (rad/s), for the role families
   std::chrono::steady_clock::time_point t0;  // start of the global phase (tuning.max_seconds)
 };
 
@@ -244,13 +245,13 @@ int search(Context& ctx, const std::vector<double>& lower, const std::vector<dou
 // ---- Structured starts: the role families of the resonances --------------------------
 //
 // Each resonance R_i = (s^2 + zeta_n s + w_i^2) / (s^2 + zeta_d s + w_i^2) plays one of
-// a few structural roles in the optima of (52): a broadband gain (zeta_n at zeta_max),
-// a notch-like element centred on its disturbance (zeta_n ~ w_i) or a narrow deep one
-// (zeta_n ~ 1e-3 w_i), each with a resonant peak k = zeta_n / zeta_d of about 30 dB, 60 dB
-// or the deepest the box allows (zeta_d = zeta_min). A structured start is one role per
-// resonance and the lowest w_o of a ladder over the w_o box at which the merit has no
-// violation (else the ladder's best merit). Every point is deterministic: it does not
-// depend on tuning.seed.
+// a few structural roles in the optima of (52) (docs/tuning.md, "Role moves"): a
+// broadband gain (zeta_n at zeta_max), an element centred on its disturbance
+// (zeta_n ~ 3 w_i) or a narrow deep one (zeta_n ~ 1e-3 w_i), each with a resonant peak
+// k = zeta_n / zeta_d of about 30 dB, 60 dB or the deepest the box allows (zeta_d =
+// zeta_min). A structured start is one role per resonance and the lowest w_o of a ladder
+// over the w_o box at which the merit has no violation (else the ladder's best merit).
+// Every point is deterministic: it does not depend on tuning.seed.
 
 // (ln zeta_n, ln zeta_d) of the roles of a resonance at w (rad/s) in the box [zlo, zhi]
 // (ln units), duplicates (after clamping) removed.
@@ -287,60 +288,6 @@ Candidate ladder_start(Context& ctx, const std::vector<std::vector<std::pair<dou
     if (ctx.visited.back().violation <= 0.0) break;  // higher rungs only raise ln w_o
   }
   return best;
-}
-
-// The structured starts, best merit first: every role assignment while R^N ladders fit in
-// the budget (R roles per resonance), else coordinate descent over the roles from each
-// uniform assignment (one resonance's role changed at a time while that lowers the merit).
-std::vector<Candidate> structured_starts(Context& ctx, int budget) {
-  constexpr int kRungs = 12;
-  std::vector<Candidate> out;
-  if (ctx.N == 0 || budget <= 0) return out;
-  std::vector<std::vector<std::pair<double, double>>> roles;
-  const std::vector<double>& omegas = ctx.omegas;
-  for (std::size_t i = 0; i < ctx.N; ++i) roles.push_back(role_family(omegas[i], ctx.xlo[1 + i], ctx.xhi[1 + i]));
-  double combos = 1.0;
-  for (const auto& r : roles) combos *= static_cast<double>(r.size());
-  const int start_evals = ctx.evaluations;
-  // Evaluations used, or the whole budget once tuning.max_seconds has ended.
-  auto spent = [&] {
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx.t0).count();
-    return s >= ctx.opt->max_seconds ? budget : ctx.evaluations - start_evals;
-  };
-  if (combos * kRungs <= budget) {
-    std::vector<std::size_t> pick(ctx.N, 0);
-    while (spent() < budget) {
-      out.push_back(ladder_start(ctx, roles, pick, kRungs));
-      std::size_t i = 0;
-      while (i < ctx.N && ++pick[i] == roles[i].size()) pick[i++] = 0;
-      if (i == ctx.N) break;
-    }
-  } else {
-    const std::size_t R = roles[0].size();
-    for (std::size_t u = 0; u < R && spent() < budget; ++u) {
-      std::vector<std::size_t> pick(ctx.N);
-      for (std::size_t i = 0; i < ctx.N; ++i) pick[i] = std::min(u, roles[i].size() - 1);
-      Candidate cur = ladder_start(ctx, roles, pick, kRungs);
-      for (bool better = true; better && spent() < budget;) {
-        better = false;
-        for (std::size_t i = 0; i < ctx.N && spent() < budget; ++i)
-          for (std::size_t r = 0; r < roles[i].size() && spent() < budget; ++r) {
-            if (r == pick[i]) continue;
-            std::vector<std::size_t> trial = pick;
-            trial[i] = r;
-            const Candidate c = ladder_start(ctx, roles, trial, kRungs);
-            if (c.merit < cur.merit - 1e-12) {
-              cur = c;
-              pick = trial;
-              better = true;
-            }
-          }
-      }
-      out.push_back(cur);
-    }
-  }
-  std::stable_sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) { return a.merit < b.merit; });
-  return out;
 }
 
 // The points to polish: the best point of every run first (independent runs settle in
@@ -388,6 +335,52 @@ std::optional<Candidate> polish(const Merit& merit, const FiniteProblem& finite,
 
 }  // namespace
 
+void add_distinct(std::vector<Candidate>& set, const Candidate& c, int most, double separation) {
+  add_if_distinct(set, c, most, separation);
+}
+
+std::vector<Candidate> role_family_starts(const Problem& problem, const Merit& merit, const std::vector<double>& lower,
+                                          const std::vector<double>& upper, const Options& opt,
+                                          std::chrono::steady_clock::time_point t0, int& evaluations) {
+  constexpr int kRungs = 12;
+  Context ctx;
+  ctx.merit = &merit;
+  ctx.opt = &opt;
+  ctx.N = problem.resonances();
+  ctx.xlo = lower;
+  ctx.xhi = upper;
+  ctx.t0 = t0;
+  std::vector<Candidate> out;
+  if (ctx.N == 0) return out;
+  std::vector<std::vector<std::pair<double, double>>> roles;
+  for (std::size_t i = 0; i < ctx.N; ++i) roles.push_back(role_family(problem.omegas()[i], lower[1 + i], upper[1 + i]));
+  // Every assignment in mixed-radix order while R^N ladders fit in the budget (about
+  // kRungs evaluations each at most); beyond, distinct assignments drawn from a fixed
+  // stream (the same for every tuning.seed) until the budget ends.
+  double combos = 1.0;
+  for (const auto& r : roles) combos *= static_cast<double>(r.size());
+  const bool all = combos * kRungs <= opt.role_evaluations;
+  std::mt19937_64 draw(0x9e3779b97f4a7c15ull);
+  std::set<std::vector<std::size_t>> seen;
+  std::vector<std::size_t> pick(ctx.N, 0);
+  for (double tried = 0; tried < combos;) {
+    if (ctx.evaluations >= opt.role_evaluations || seconds_since(t0) >= opt.max_seconds) break;
+    if (!all)
+      for (std::size_t i = 0; i < ctx.N; ++i) pick[i] = static_cast<std::size_t>(draw() % roles[i].size());
+    if (all || seen.insert(pick).second) {
+      out.push_back(ladder_start(ctx, roles, pick, kRungs));
+      ++tried;
+    }
+    if (all) {
+      std::size_t i = 0;
+      while (i < ctx.N && ++pick[i] == roles[i].size()) pick[i++] = 0;
+      if (i == ctx.N) break;
+    }
+  }
+  evaluations = ctx.evaluations;
+  return out;
+}
+
 GlobalResult global_phase(const Problem& problem, const Merit& merit, const FiniteProblem& finite,
                           const std::vector<double>& lower, const std::vector<double>& upper,
                           const std::vector<std::vector<double>>& extra, const Options& opt) {
@@ -400,16 +393,8 @@ GlobalResult global_phase(const Problem& problem, const Merit& merit, const Fini
   ctx.xlo = lower;
   ctx.xhi = upper;
   ctx.run = -1;
-  ctx.omegas = problem.omegas();
   ctx.t0 = t0;
   for (const auto& x : extra) evaluate(&ctx, x);
-  // The structured starts (deterministic) first: the best role_starts of them, pairwise
-  // >= start_separation apart, are polished before the random search's points.
-  std::vector<Candidate> structured;
-  ctx.run = -2;  // not a run of the random search
-  if (opt.role_starts > 0 && opt.global_evaluations > 0)
-    for (const Candidate& c : structured_starts(ctx, opt.role_evaluations))
-      add_if_distinct(structured, c, opt.role_starts, opt.start_separation);
   const int runs = search(ctx, lower, upper, t0, r);
   // Every seed and its SLSQP polish (the first polish_starts seeds, while time is left)
   // compete; the best by merit, pairwise >= start_separation apart, are the starts.
@@ -426,12 +411,7 @@ GlobalResult global_phase(const Problem& problem, const Merit& merit, const Fini
   }
   r.evaluations = ctx.evaluations + pc.evaluations;
   std::stable_sort(pool.begin(), pool.end(), [](const Candidate& a, const Candidate& b) { return a.merit < b.merit; });
-  // The structured starts first (each gets its own local solve: they do not depend on the
-  // seed, so the basins they reach are reached for every seed), then the best of the pool.
-  r.candidates = structured;
-  r.structured = static_cast<int>(structured.size());
-  for (const Candidate& c : pool)
-    add_if_distinct(r.candidates, c, r.structured + opt.starts, opt.start_separation);
+  for (const Candidate& c : pool) add_if_distinct(r.candidates, c, opt.starts, opt.start_separation);
   r.seconds = seconds_since(t0);
   return r;
 }

@@ -8,6 +8,7 @@
 // Conventions: see problem.h (x in ln units, gains in dB).
 #pragma once
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -46,11 +47,24 @@ struct GlobalResult {
   std::string status;         // its name
   int evaluations = 0;
   double seconds = 0.0;
-  std::vector<Candidate> candidates;  // the structured starts, then the best merits, pairwise >= start_separation apart
-  int structured = 0;         // how many of the candidates (the first) are structured starts (role families)
+  std::vector<Candidate> candidates;  // the best merits, pairwise >= start_separation apart
   int polished = 0;           // SLSQP polishes run
   std::vector<int> polish_codes;  // nlopt::result of each
 };
+
+// Adds c to `set` unless the set holds `most` points already or one within `separation`
+// (inf-norm, ln units) of c.
+void add_distinct(std::vector<Candidate>& set, const Candidate& c, int most, double separation);
+
+// The structured starts (docs/tuning.md, "The structured phase"): every assignment of one
+// role family per resonance (zeta_n at zeta_max, 3 w_i or 1e-3 w_i; resonant peak 30,
+// 1e3 or the deepest the box allows), each at the lowest rung of a 12-rung w_o ladder
+// meeting the merit's constraints (else its least-merit rung), in assignment order,
+// while tuning.role_evaluations merit evaluations and tuning.max_seconds (from t0) last.
+// Deterministic: independent of tuning.seed. `evaluations` gets the merit evaluations.
+std::vector<Candidate> role_family_starts(const Problem& problem, const Merit& merit, const std::vector<double>& lower,
+                                          const std::vector<double>& upper, const Options& opt,
+                                          std::chrono::steady_clock::time_point t0, int& evaluations);
 
 // `extra` points (e.g. the config's design) are evaluated first and compete as candidates.
 // `finite` (its gains, stability and pole-peak settings) is the problem SLSQP polishes on.

@@ -45,17 +45,20 @@ struct Options {
   // Global phase (NLopt: derivative-free search on an exact-penalty merit, SLSQP polish).
   GlobalAlgorithm global_algorithm = GlobalAlgorithm::crs2_lm;
   unsigned seed = 20240521;            // NLopt random seed: same config and seed -> same design
-  int global_evaluations = 6000;       // merit evaluations of the global phase (0: no global phase)
+  int global_evaluations = 1500;       // merit evaluations of the global phase (0: no global phase)
   int global_runs = 3;                 // independent NLopt runs (seeds seed + 7919 k) sharing the budget
   int polish_starts = 12;              // global-phase points polished by NLopt LD_SLSQP
   int polish_evaluations = 60;         // SLSQP evaluations per polish (0: no polishing)
-  int starts = 3;                      // Ipopt solves, from the best polished points
+  int starts = 2;                      // Ipopt solves, from the best polished points
   double start_separation = 0.3;       // min inf-norm distance between two starts (ln units)
   double penalty_per_db = 1.0;         // merit = ln w_o + penalty_per_db * sum of violations (dB)
   double omega_o_max = 0.0;            // upper end of the w_o box (rad/s); 0: 100 x max(omega_min, w_i), 1e4 x for a geso
   int global_points_per_decade = 16;   // density of the H-inf frequency set (merit, SLSQP, Ipopt's fixed set)
-  int role_starts = 0;                 // structured starts (role families of the resonances), each a local solve before the random search's (0: none)
-  int role_evaluations = 3000;         // merit evaluations of the structured starts (all role assignments when they fit)
+  int role_starts = 2;                 // structured starts (role families of the resonances), each a full local solve before the random search's (0: none)
+  int role_evaluations = 8000;         // merit evaluations of the structured starts (all role assignments when they fit)
+  int role_rank = 10;                  // structured assignments (best ladder merit first) ranked by a short local solve (0: all)
+  int role_rank_iterations = 6;        // Ipopt iterations of that short solve (0: rank by the ladder's merit)
+  int goal_steps = 4;                  // margin goals: continuation steps from the (52) optimum of the best structured start (0: none)
   // Local phase (Ipopt) and exchange method.
   int max_iterations = 100;            // Ipopt iterations per solve
   int persist_solves = 4;              // second pass (no start gave a verdict): re-solves from the last iterate after max_iterations
@@ -93,6 +96,13 @@ struct Options {
       "structured starts (one role family per resonance, deterministic), each a local solve before the random search's starts", "",
       in(0, 1000).note("0 = none"));
     a("role_evaluations", role_evaluations, "merit evaluations of the structured starts", "", in(0, 1e7));
+    a("role_rank", role_rank,
+      "structured assignments (best ladder merit first) ranked by a short local solve", "", in(0, 1e5).note("0 = all"));
+    a("role_rank_iterations", role_rank_iterations, "Ipopt iterations of that short solve", "",
+      in(0, 1e4).note("0: rank by the ladder's merit"));
+    a("goal_steps", goal_steps,
+      "margin goals: warm-started solves tightening them from the (52) optimum of the best structured start to their limits", "",
+      in(0, 100).note("0 = none"));
     a("max_iterations", max_iterations, "Ipopt iterations per solve", "", in(1, 1e5));
     a("persist_solves", persist_solves,
       "second pass (no start gave a verdict): re-solves from the last iterate after max_iterations", "", in(0, 1000));

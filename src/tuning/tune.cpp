@@ -364,12 +364,107 @@ Starts global_starts(const Context& cx, const std::optional<ObserverDesign>& sta
   res.global_code = gr.code;
   res.global_status = gr.status;
   res.global_seconds = gr.seconds;
-  res.evaluations = gr.evaluations;
+  res.evaluations += gr.evaluations;
   Starts starts;
   if (start) starts.push_back({x_start, -1});
   for (std::size_t k = 0; k < gr.candidates.size(); ++k)
     if (!start || gr.candidates[k].x != x_start) starts.push_back({gr.candidates[k].x, static_cast<int>(k)});
   return starts;
+}
+
+// The structured phase (docs/tuning.md): the role-family starts, deterministic, the best
+// role_rank of them by the ladder's merit each improved by a short local solve
+// (role_rank_iterations Ipopt iterations on the finite problem) and ranked by the merit
+// of where it got to; the best role_starts, pairwise >= start_separation apart, are the
+// structured starts (each a full local solve before the random search's starts).
+std::vector<std::vector<double>> structured_starts(const Context& cx, Result& res) {
+  const Options& opt = *cx.opt;
+  std::vector<std::vector<double>> out;
+  if (opt.role_starts <= 0 || opt.global_evaluations <= 0) return out;  // no global phase: no structured starts
+  int evaluations = 0;
+  std::vector<Candidate> cands =
+      role_family_starts(*cx.problem, *cx.merit, cx.lower, cx.upper, opt, cx.t0, evaluations);
+  res.evaluations += evaluations;
+  std::stable_sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return a.merit < b.merit; });
+  if (opt.role_rank > 0 && static_cast<int>(cands.size()) > opt.role_rank) cands.resize(static_cast<std::size_t>(opt.role_rank));
+  Options brief = opt;
+  brief.max_iterations = opt.role_rank_iterations;
+  const FiniteProblem fp = finite_problem(cx);
+  std::vector<Candidate> ranked;
+  for (const Candidate& c : cands) {
+    if (out_of_time(cx)) break;
+    if (opt.role_rank_iterations <= 0) {
+      ranked.push_back(c);
+      continue;
+    }
+    const LocalResult lr = solve_local(fp, c.x, brief, opt.max_seconds - seconds_since(cx.t0));
+    res.iterations += lr.iterations;
+    res.evaluations += lr.evaluations;
+    if (lr.x.empty()) continue;
+    const Merit::Value v = (*cx.merit)(lr.x);
+    ranked.push_back({lr.x, v.merit, v.violation});
+  }
+  std::stable_sort(ranked.begin(), ranked.end(), [](const Candidate& a, const Candidate& b) { return a.merit < b.merit; });
+  std::vector<Candidate> chosen;
+  for (const Candidate& c : ranked) add_distinct(chosen, c, opt.role_starts, opt.start_separation);
+  for (const Candidate& c : chosen) out.push_back(c.x);
+  return out;
+}
+
+// The spec's limit of a margin goal (nullptr for a kind that is not one).
+std::optional<double>* goal_limit(Spec& s, ConstraintKind k) {
+  switch (k) {
+    case ConstraintKind::phase_margin: return &s.phase_margin_min_deg;
+    case ConstraintKind::gain_margin: return &s.gain_margin_min_db;
+    case ConstraintKind::modulus_margin: return &s.modulus_margin_min;
+    case ConstraintKind::delay_margin: return &s.delay_margin_min_s;
+    case ConstraintKind::disk_margin: return &s.disk_margin_min;
+    default: return nullptr;
+  }
+}
+
+// Continuation in the margin goals' limits (docs/tuning.md, "The structured phase"):
+// from x0, (52) is solved without the goals; every goal its optimum misses starts at the
+// margin that design has and is tightened to the spec's limit in `steps` warm-started
+// solves, the last on the real problem. Returns that last attempt (the effort of all
+// the solves in it), or nothing when a step ends without a converged design.
+std::optional<Attempt> goal_continuation(const Context& cx, const std::vector<double>& x0, int steps) {
+  const Problem& pb = *cx.problem;
+  Spec bare = pb.spec();
+  for (ConstraintKind k : {ConstraintKind::phase_margin, ConstraintKind::gain_margin, ConstraintKind::modulus_margin,
+                           ConstraintKind::delay_margin, ConstraintKind::disk_margin})
+    *goal_limit(bare, k) = std::nullopt;
+  const Problem pb52(pb.structure(), pb.omegas(), bare);
+  Context c52 = cx;
+  c52.problem = &pb52;
+  Attempt at = solve_from(c52, x0);
+  if (!(at.converged && at.has_design)) return std::nullopt;
+  // Where the goals start: the margins of the (52) optimum, for the goals it misses.
+  const ClosedLoop loop(pb.structure(), at.design);
+  std::vector<std::pair<ConstraintKind, double>> from;
+  for (const ConstraintValue& c : margin_constraints(analyse(loop), pb.spec()))
+    if (goal_limit(bare, c.kind) && !c.satisfied && std::isfinite(c.value) && c.value > 0.0)
+      from.emplace_back(c.kind, c.value);
+  int iterations = at.iterations, evaluations = at.evaluations;
+  for (int step = 1; step <= steps && !out_of_time(cx); ++step) {
+    Spec sk = pb.spec();
+    for (const auto& [kind, v] : from) {
+      const double limit = **goal_limit(sk, kind);
+      *goal_limit(sk, kind) = v + (limit - v) * step / steps;
+    }
+    const Problem pbk(pb.structure(), pb.omegas(), sk);
+    Context ck = cx;
+    if (step < steps) ck.problem = &pbk;  // the last step is the real problem
+    const std::vector<double> x = pb.variables(at.design);
+    at = solve_from(ck, x);
+    at.start_omega_o = std::exp(x0[0]);
+    iterations += at.iterations;
+    evaluations += at.evaluations;
+    at.iterations = iterations;
+    at.evaluations = evaluations;
+    if (!(at.converged && at.has_design)) return step == steps ? std::optional<Attempt>(at) : std::nullopt;
+  }
+  return at;
 }
 
 // Lowest w_o among the converged and verified attempts not in `skip`; -1 if none.
@@ -646,15 +741,29 @@ Result tune(const LoopStructure& structure, const std::vector<Disturbance>& dist
   const Merit merit(pb, cx.exchange_grid, cx.stability_target, options.penalty_per_db);
   cx.merit = &merit;
 
-  // The config's design first (when given), then the global candidates.
+  // The config's design (when given), then the structured starts (independent of the
+  // seed), then the random search's candidates.
+  const auto structured = structured_starts(cx, res);
   const auto starts = global_starts(cx, start, res);
   double incumbent = INFINITY;
-  for (const auto& [x, k] : starts) {
-    if (out_of_time(cx)) break;
+  auto attempt = [&](const std::vector<double>& x, int k, const char* origin) {
     Attempt at = solve_from(cx, x, incumbent);
     if (at.converged && at.verified) incumbent = std::min(incumbent, at.design.omega_o);
-    record(cx, res, std::move(at), k, k >= 0 ? "global" : "config", x);
-  }
+    record(cx, res, std::move(at), k, origin, x);
+  };
+  if (start && !out_of_time(cx)) attempt(starts.front().first, -1, "config");
+  for (std::size_t k = 0; k < structured.size(); ++k)
+    if (!out_of_time(cx)) attempt(structured[k], static_cast<int>(k), "structured");
+  // With margin goals, when no structured start reached a verified optimum: the best one
+  // once more by continuation in the goals' limits.
+  if (pb.spec().has_margin_goal() && !structured.empty() && options.goal_steps > 0 && !std::isfinite(incumbent) &&
+      !out_of_time(cx))
+    if (auto at = goal_continuation(cx, structured.front(), options.goal_steps)) {
+      if (at->converged && at->verified) incumbent = std::min(incumbent, at->design.omega_o);
+      record(cx, res, std::move(*at), 0, "continuation", structured.front());
+    }
+  for (const auto& [x, k] : starts)
+    if (k >= 0 && !out_of_time(cx)) attempt(x, k, "global");
   // Second pass when no start ended with a verdict: from the same starts, minimise the
   // largest violation (then solve from a feasible minimiser, persisting).
   if (std::none_of(res.attempts.begin(), res.attempts.end(),
