@@ -228,12 +228,14 @@ double Problem::point_gain_db(const ClosedLoop& loop, const GainPoint& p, double
     const double c = std::log(p.frequency);
     double fmax = 0.0;
     double lw = brent_maximise(f, c - p.track, c + p.track, &fmax, 1e-13);
-    if (shapes_sensitivity(p.kind)) {
-      // |S| and |S - 1/2| peak at the crossover, which moves with w_o by far more than a
+    if (p.kind == ConstraintKind::disk_margin) {
+      // |S - 1/2| peaks at the crossover, which moves with w_o by far more than a
       // bracket as x moves (docs/tuning.md, "Goals"): while the maximiser sits on an edge
       // of its bracket the peak lies beyond it, so the bracket follows it (a window of
       // the same width centred on that edge, up to kTrackReach in ln w). The value stays
-      // the local maximum the point started on, continuous in x.
+      // the local maximum the point started on, continuous in x. |S| points keep the fixed
+      // bracket: following them too made a structured start of the VCM margin spec wander
+      // (28 s instead of 1.2 s, same optimum).
       constexpr double kTrackReach = 4.0;  // ln w (a factor 55 in frequency)
       const double t = p.track, edge_tol = 1e-6 * t;
       double lo = c - t, hi = c + t;
