@@ -226,18 +226,20 @@ TradeoffResult tradeoff(const LoopStructure& structure, const std::vector<Distur
 
   // Consistency: a neighbour's design that meets this point's spec with a lower w_o
   // proves this point's optimum is not the lowest; re-solve from it (local phase only)
-  // and keep the better. Each point is re-solved at most once per neighbour.
-  std::vector<std::vector<bool>> tried(values.size(), std::vector<bool>(values.size(), false));
+  // and keep the better. Each point is re-solved at most once per neighbour design (again
+  // when the neighbour itself has improved since).
+  std::vector<std::vector<double>> tried(values.size(), std::vector<double>(values.size(), INFINITY));
   for (bool changed = true; changed && left() > 0.0;) {
     changed = false;
     for (std::size_t i = 0; i < res.points.size() && left() > 0.0; ++i)
       for (std::size_t j : {i - 1, i + 1}) {
-        if (j >= res.points.size() || tried[i][j]) continue;
+        if (j >= res.points.size()) continue;
         const TradeoffPoint& nb = res.points[j];
+        if (nb.feasible && !(nb.design.omega_o < tried[i][j])) continue;
         TradeoffPoint& pt = res.points[i];
         if (!nb.feasible || (pt.feasible && !(nb.design.omega_o < pt.design.omega_o * (1.0 - 1e-6)))) continue;
         if (!meets(structure, nb.design, specs[i], omegas)) continue;
-        tried[i][j] = true;
+        tried[i][j] = nb.design.omega_o;
         Options o = options;
         o.global_evaluations = 0;  // the neighbour's design is the start
         o.max_seconds = left();
@@ -247,6 +249,19 @@ TradeoffResult tradeoff(const LoopStructure& structure, const std::vector<Distur
         TradeoffPoint q = point_of(values[i], r, "consistency", seconds_since(tp));
         q.iterations += pt.iterations;
         q.seconds += pt.seconds;
+        if (!(q.feasible && q.design.omega_o <= nb.design.omega_o)) {
+          // The re-solve did not reach the neighbour's own w_o: the neighbour's design,
+          // re-checked against this point's spec above, is the better answer this sweep has.
+          TradeoffPoint n = nb;
+          n.limit = values[i];
+          n.origin = "neighbour";
+          n.message = "optimal: the design of the point at " + std::to_string(nb.limit) +
+                      ", re-checked against this point's spec (the re-solve from it ended at " +
+                      (q.has_design ? std::to_string(q.design.omega_o) + " rad/s" : std::string("no design")) + ")";
+          n.iterations = q.iterations;
+          n.seconds = q.seconds;
+          q = n;
+        }
         if (q.feasible && (!pt.feasible || q.design.omega_o < pt.design.omega_o)) {
           pt = q;
           changed = true;

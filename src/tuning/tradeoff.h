@@ -49,7 +49,7 @@ struct TradeoffPoint {
   bool has_design = false;
   ObserverDesign design;        // the tuned (or least-violating) design
   bool feasible = false;        // a re-checked design meeting every constraint at this limit
-  std::string origin;           // "cold" (first point), "continuation" (warm-started), "consistency" (re-solved from a neighbour)
+  std::string origin;           // "cold" (first point), "continuation" (warm-started), "consistency" (re-solved from a neighbour), "neighbour" (a neighbour's design that meets this spec, when the re-solve from it ended higher)
   int iterations = 0;           // Ipopt iterations of the solves of this point
   double seconds = 0.0;
 };
