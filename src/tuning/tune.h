@@ -21,7 +21,9 @@ namespace rgeso::tuning {
 // One Ipopt-started local solve (all its exchange rounds).
 struct Attempt {
   std::string origin;           // "global" (global-phase candidate k), "config" (the config's design)
-                                // or "role" (a verified optimum with its resonances permuted)
+                                // "structured" (a role-family start, seed-independent),
+                                // "continuation" (the goal limits tightened in steps) or
+                                // "role" (a verified optimum with its resonances permuted)
   int candidate = -1;           // global: candidate index; role: index of the permuted attempt; config: -1
   double start_omega_o = 0.0;   // w_o of the starting point (rad/s)
   double start_merit = 0.0;
