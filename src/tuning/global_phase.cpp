@@ -71,6 +71,18 @@ struct Context {
   std::chrono::steady_clock::time_point t0;  // start of the global phase (tuning.max_seconds)
 };
 
+Context make_context(const Problem& problem, const Merit& merit, const std::vector<double>& lower,
+                     const std::vector<double>& upper, const Options& opt, std::chrono::steady_clock::time_point t0) {
+  Context ctx;
+  ctx.merit = &merit;
+  ctx.opt = &opt;
+  ctx.N = problem.resonances();
+  ctx.xlo = lower;
+  ctx.xhi = upper;
+  ctx.t0 = t0;
+  return ctx;
+}
+
 // Search variables y = (ln w_o, ln zeta_n, ln k) with k = zeta_n / zeta_d >= 1 (the
 // resonant peak (8), which the paper requires to be large): half of the (zeta_n, zeta_d)
 // square is never a useful design. x = (ln w_o, ln zeta_n, ln zeta_n - ln k) clamped.
@@ -343,13 +355,7 @@ std::vector<Candidate> role_family_starts(const Problem& problem, const Merit& m
                                           const std::vector<double>& upper, const Options& opt,
                                           std::chrono::steady_clock::time_point t0, int& evaluations) {
   constexpr int kRungs = 12;
-  Context ctx;
-  ctx.merit = &merit;
-  ctx.opt = &opt;
-  ctx.N = problem.resonances();
-  ctx.xlo = lower;
-  ctx.xhi = upper;
-  ctx.t0 = t0;
+  Context ctx = make_context(problem, merit, lower, upper, opt, t0);
   std::vector<Candidate> out;
   if (ctx.N == 0) return out;
   std::vector<std::vector<std::pair<double, double>>> roles;
@@ -386,14 +392,8 @@ GlobalResult global_phase(const Problem& problem, const Merit& merit, const Fini
                           const std::vector<std::vector<double>>& extra, const Options& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   GlobalResult r;
-  Context ctx;
-  ctx.merit = &merit;
-  ctx.opt = &opt;
-  ctx.N = problem.resonances();
-  ctx.xlo = lower;
-  ctx.xhi = upper;
+  Context ctx = make_context(problem, merit, lower, upper, opt, t0);
   ctx.run = -1;
-  ctx.t0 = t0;
   for (const auto& x : extra) evaluate(&ctx, x);
   const int runs = search(ctx, lower, upper, t0, r);
   // Every seed and its SLSQP polish (the first polish_starts seeds, while time is left)
