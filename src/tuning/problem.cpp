@@ -228,29 +228,33 @@ double Problem::point_gain_db(const ClosedLoop& loop, const GainPoint& p, double
     const double c = std::log(p.frequency);
     double fmax = 0.0;
     double lw = brent_maximise(f, c - p.track, c + p.track, &fmax, 1e-13);
-    if (p.kind == ConstraintKind::disk_margin) {
-      // |S - 1/2| peaks at the crossover, which moves with w_o by far more than a
-      // bracket as x moves (docs/tuning.md, "Goals"): while the maximiser sits on an edge
-      // of its bracket the peak lies beyond it, so the bracket follows it (a window of
-      // the same width centred on that edge, up to kTrackReach in ln w). The value stays
-      // the local maximum the point started on, continuous in x. |S| points keep the fixed
-      // bracket: following them too made a structured start of the VCM margin spec wander
-      // (28 s instead of 1.2 s, same optimum).
+    if (p.follow) {
+      // A crossover peak of |S| or |S - 1/2| moves with w_o by far more than a bracket as
+      // x moves (docs/tuning.md, "Goals"): while the maximiser sits on an edge of its
+      // bracket the peak lies beyond it, so the bracket follows it, up to kTrackReach in
+      // ln w. The value stays the local maximum the point started on, continuous in x.
       constexpr double kTrackReach = 4.0;  // ln w (a factor 55 in frequency)
       const double t = p.track, edge_tol = 1e-6 * t;
-      double lo = c - t, hi = c + t;
+      // The bracket grows geometrically on the side where the maximiser sits on its edge
+      // (widths t, 2t, 4t, ... beyond it), so following a peak a factor F away costs
+      // O(log(ln F / t)) maximisations, not O(ln F / t).
+      double lo = c - t, hi = c + t, step = t;
       while (hi - c <= kTrackReach && c - lo <= kTrackReach) {
+        double a = 0.0, b = 0.0;
         if (hi - lw <= edge_tol) {
-          lo = hi - t;
-          hi = hi + t;
+          a = hi;
+          b = hi + step;
+          hi = b;
         } else if (lw - lo <= edge_tol) {
-          hi = lo + t;
-          lo = lo - t;
+          b = lo;
+          a = lo - step;
+          lo = a;
         } else {
           break;
         }
+        step *= 2.0;
         double fn = 0.0;
-        const double ln = brent_maximise(f, lo, hi, &fn, 1e-13);
+        const double ln = brent_maximise(f, a, b, &fn, 1e-13);
         if (!(fn > fmax)) break;  // a flat or falling continuation: the edge was the maximum
         lw = ln;
         fmax = fn;

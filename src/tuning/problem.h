@@ -24,9 +24,11 @@ struct GainPoint {
   double limit_db = 0.0;
   // > 0: a tracked peak: the gain is max over w in [frequency e^-track, frequency e^track]
   // (Brent), its gradient that at the maximiser (envelope theorem), so the constraint
-  // follows the peak smoothly as x moves. For S and S - 1/2 the bracket also follows a
-  // maximiser that sits on its edge (up to 4 in ln w): their crossover peaks move with w_o.
+  // follows the peak smoothly as x moves.
   double track = 0.0;
+  // With `follow` (|S| and |S - 1/2| goal points, docs/tuning.md "Goals") the bracket also
+  // follows a maximiser that sits on its edge, up to 4 in ln w: crossover peaks move with w_o.
+  bool follow = false;
 };
 
 // A margin goal at one crossing of L (docs/tuning.md, "Goals"): phase_margin and

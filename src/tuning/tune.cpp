@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "algebra/errors.h"
@@ -109,6 +110,13 @@ void track(const Problem& pb, std::vector<GainPoint>& tracked, const GainPeak& p
   tracked.push_back(hinf_point(pb, pk.frequency, pk.halfwidth));
 }
 
+// A solve that ended at a solution of its finite problem (converged), or was stopped on
+// purpose (abandoned above the incumbent, or a feasible point asked for): not a
+// failure to fall back from.
+bool lr_solved(const LocalResult& lr) {
+  return lr.converged || lr.status == "User_Requested_Stop" || lr.status == "Feasible_Point_Found";
+}
+
 // One Ipopt solve of fp from x within `seconds`. With `persist` (the second pass, when no start gave a
 // verdict) it keeps going from the last iterate while Ipopt stops at max_iterations:
 // its restoration phase needs more iterations to prove local infeasibility than a
@@ -152,7 +160,19 @@ struct GoalExchange {
         t.track = std::max(t.track, halfwidth);
         return;
       }
-    tracked.push_back({k, -1, w, limit_db(k), halfwidth});
+    tracked.push_back({k, -1, w, limit_db(k), halfwidth, follows(k)});
+  }
+  // Whether a point of kind k follows its peak beyond its bracket (GainPoint::follow):
+  // |S - 1/2| points always; |S| points when the spec has no crossing goal (PM, GM, DM).
+  // With crossing goals the constraints at the re-found crossings hold the crossover, and
+  // following |S| as well made the structured starts of vcm_tune_margins.json wander (the
+  // seed test fell to 1 of 10); without them fixed |S| brackets let a solve move w_o past
+  // the peak (modulus margin 0.3 on vcm_tune.json: infeasible instead of 4516 rad/s).
+  bool follows(ConstraintKind k) const {
+    if (k == ConstraintKind::disk_margin) return true;
+    const Spec& sp = pb->spec();
+    return k == ConstraintKind::modulus_margin && !sp.phase_margin_min_deg && !sp.gain_margin_min_db &&
+           !sp.delay_margin_min_s;
   }
   // Peaks above the internal limit minus `below` dB become tracked points; returns how many.
   int add_peaks(const ClosedLoop& loop, double below) {
@@ -199,10 +219,29 @@ std::vector<double> exchange(const Context& cx, FiniteProblem fp, std::vector<do
     for (const auto& pk : gdy_peaks_above(pb.loop(x), internal - 6.0)) track(pb, tracked, pk);
     ++at.evaluations;
   }
+  bool start_ok = true;  // the start meets the real goals (and, below, everything else)
   if (pb.spec().has_margin_goal()) {
     const ClosedLoop loop0 = pb.loop(x);
     goals.add_peaks(loop0, 6.0);
-    goals.check(loop0);
+    start_ok = goals.check(loop0);
+  }
+  // A start that meets every constraint (the finite problem on the initial set, no
+  // verified M peak above the internal limit, the real margins) is the fallback of a
+  // round whose solve from the last iterate ends without a solution: the exchange's
+  // points are met there, so the solve from it starts feasible (docs/tuning.md,
+  // "Exchange from a feasible start").
+  std::optional<std::vector<double>> x_ok;
+  if (start_ok) {
+    FiniteProblem f0 = fp;
+    f0.gains.insert(f0.gains.end(), tracked.begin(), tracked.end());
+    f0.gains.insert(f0.gains.end(), goals.tracked.begin(), goals.tracked.end());
+    f0.crossings = goals.crossings;
+    std::vector<double> g;
+    f0.evaluate(x, g, nullptr);
+    const bool finite_ok = std::all_of(g.begin(), g.end(), [](double v) { return v <= 1e-6; });
+    if (finite_ok && (!pb.has_hinf() || gdy_peaks_above(pb.loop(x), internal + opt.exchange_tolerance_db).empty()))
+      x_ok = x;
+    ++at.evaluations;
   }
   for (int round = 1; round <= opt.exchange_rounds; ++round) {
     fp.gains = fixed;
@@ -214,8 +253,19 @@ std::vector<double> exchange(const Context& cx, FiniteProblem fp, std::vector<do
       at.error = "time budget (max_seconds) exhausted";
       break;
     }
-    const LocalResult lr = solve_persisting(cx, fp, x, left, persist);
+    LocalResult lr = solve_persisting(cx, fp, x, left, persist);
     at.exchange_rounds = round;
+    if (x_ok && *x_ok != x && !lr_solved(lr) && !out_of_time(cx)) {
+      LocalResult again = solve_persisting(cx, fp, *x_ok, opt.max_seconds - seconds_since(cx.t0), persist);
+      again.iterations += lr.iterations;
+      again.evaluations += lr.evaluations;
+      if (!again.x.empty() && (lr_solved(again) || lr.x.empty())) {
+        lr = std::move(again);
+      } else {
+        lr.iterations = again.iterations;
+        lr.evaluations = again.evaluations;
+      }
+    }
     add_solve(at, lr);
     if (lr.x.empty()) break;
     x = lr.x;
@@ -395,6 +445,20 @@ std::vector<std::vector<double>> structured_starts(const Context& cx, Result& re
     if (out_of_time(cx)) break;
     if (opt.role_rank_iterations <= 0) {
       ranked.push_back(c);
+      continue;
+    }
+    if (cx.problem->spec().has_margin_goal()) {
+      // With margin goals the short solve is one exchange round with them (their points
+      // and crossing goals, as a full start has), and the rank is ln w_o plus the
+      // re-checked violation of every constraint, goals included.
+      Context cb = cx;
+      cb.opt = &brief;
+      const Attempt a = solve_from(cb, c.x);
+      res.iterations += a.iterations;
+      res.evaluations += a.evaluations;
+      if (!a.has_design) continue;
+      const std::vector<double> x = cx.problem->variables(a.design);
+      ranked.push_back({x, x[0] + opt.penalty_per_db * a.violation, a.violation});
       continue;
     }
     const LocalResult lr = solve_local(fp, c.x, brief, opt.max_seconds - seconds_since(cx.t0));

@@ -74,7 +74,12 @@ void check_goal_gradients(const Problem& pb, const ObserverDesign& d) {
   const std::size_t n = x.size();
   std::vector<GainPoint> points;
   for (ConstraintKind k : {ConstraintKind::modulus_margin, ConstraintKind::disk_margin}) {
-    for (const auto& pk : response_peaks_above(loop, k, -1e9)) points.push_back({k, -1, pk.frequency, 0.0, pk.halfwidth});
+    for (const auto& pk : response_peaks_above(loop, k, -1e9)) {
+      points.push_back({k, -1, pk.frequency, 0.0, pk.halfwidth});
+      // A following point started 0.1 in ln w off its peak with a bracket of 0.02: its
+      // maximiser sits on an edge, so the value is the followed peak (GainPoint::follow).
+      points.push_back({k, -1, pk.frequency * std::exp(0.1), 0.0, 0.02, true});
+    }
     points.push_back({k, -1, 0.7 * a.grid[a.grid.size() / 2], 0.0, 0.0});
   }
   ASSERT_GT(points.size(), 2u);
