@@ -357,7 +357,19 @@ std::vector<Candidate> role_family_starts(const Problem& problem, const Merit& m
   constexpr int kRungs = 12;
   Context ctx = make_context(problem, merit, lower, upper, opt, t0);
   std::vector<Candidate> out;
-  if (ctx.N == 0) return out;
+  if (ctx.N == 0) {
+    // A GESO has w_o alone: every rung of the ladder is a start (the ranking's short
+    // solves, with the goals, tell them apart: a margin goal can hold only well above
+    // where (52) alone would put w_o, past a dip of the margin).
+    std::vector<double> x(ctx.xlo.size());
+    for (int k = 0; k < kRungs && seconds_since(t0) < opt.max_seconds; ++k) {
+      x[0] = ctx.xlo[0] + (ctx.xhi[0] - ctx.xlo[0]) * k / (kRungs - 1);
+      evaluate(&ctx, x);
+      out.push_back(ctx.visited.back());
+    }
+    evaluations = ctx.evaluations;
+    return out;
+  }
   std::vector<std::vector<std::pair<double, double>>> roles;
   for (std::size_t i = 0; i < ctx.N; ++i) roles.push_back(role_family(problem.omegas()[i], lower[1 + i], upper[1 + i]));
   // Every assignment in mixed-radix order while R^N ladders fit in the budget (about

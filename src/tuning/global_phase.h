@@ -61,6 +61,7 @@ void add_distinct(std::vector<Candidate>& set, const Candidate& c, int most, dou
 // 1e3 or the deepest the box allows), each at the lowest rung of a 12-rung w_o ladder
 // meeting the merit's constraints (else its least-merit rung), in assignment order,
 // while tuning.role_evaluations merit evaluations and tuning.max_seconds (from t0) last.
+// Without resonances (a GESO) every rung of the ladder is a start.
 // Deterministic: independent of tuning.seed. `evaluations` gets the merit evaluations.
 std::vector<Candidate> role_family_starts(const Problem& problem, const Merit& merit, const std::vector<double>& lower,
                                           const std::vector<double>& upper, const Options& opt,

@@ -27,6 +27,7 @@ struct Case {
   double omega_min;       // spec.omega_min: where the search starts
   double factor;          // the goal's limit is the margin at factor * omega_min
   ConstraintKind kind;    // disk_margin or delay_margin
+  bool every_start = true;  // every start reaches the optimum (the margin grows with w_o from omega_min)
 };
 
 double margin_of(ConstraintKind kind, const LoopAnalysis& a) {
@@ -96,6 +97,7 @@ void check_binding(const Case& c) {
   // Robust tracking: every start (the global phase's, all at omega_min here) reaches the
   // optimum verified, none ends locally infeasible on a lost peak.
   for (const auto& at : r.attempts) {
+    if (!c.every_start) break;
     EXPECT_TRUE(at.verified) << at.origin << " " << at.ipopt_status << " " << at.error << attempts;
     EXPECT_TRUE(Close(at.design.omega_o, hi, 1e-4)) << at.origin << attempts;
   }
@@ -117,6 +119,15 @@ TEST(GoalBinding, DiskMarginOfGesoWithQEqualTwoFollowsItsPeak) {
   check_binding({"GESO_1 disk margin", 0, 6000.0, 6.0, ConstraintKind::disk_margin});
   check_binding({"GESO_2 disk margin", 1, 15000.0, 10.0 / 3.0, ConstraintKind::disk_margin});
   check_binding({"GESO_3 disk margin", 2, 20000.0, 2.5, ConstraintKind::disk_margin});
+}
+
+// GESO_2 of the VCM from omega_min = 5000 rad/s: the disk margin first falls with w_o (to
+// its least near 7 krad/s), then grows, and meets its value at 49 krad/s only there. A
+// local solve from omega_min rightly ends locally infeasible (the margin's gradient points
+// down the box); the structured phase's w_o ladder, ranked by short solves with the goal,
+// starts one solve past the dip. Before the ladder this case ended `infeasible`.
+TEST(GoalBinding, DiskMarginPastADipIsFoundByTheWoLadder) {
+  check_binding({"GESO_2 disk margin past its dip", 1, 5000.0, 49000.0 / 5000.0, ConstraintKind::disk_margin, false});
 }
 
 // GESO_3 of the VCM: between w_o = 300 and about 1700 rad/s the observer's lag falls
