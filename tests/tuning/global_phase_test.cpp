@@ -5,11 +5,11 @@
 //   cases hold every N of both observers, the RGESO with both q), with specs feasible by
 //   construction and the H-inf limit binding: a random design d0 at a chosen w_o* gives
 //   the spec (its own S_i and P_i gains plus 3 dB, its H-inf peak plus 0.3 dB for M); d0's
-//   resonances are damped (zeta_d >= 1 rad/s, so d0 is clear of the stability backoff) and
-//   the zeta box is [1e-3, w_1], so no resonance acts as a broadband gain that buys any
-//   attenuation and the optimum stays near w_o* instead of falling to omega_min
-//   (random_case explains why). The reference optimum is min(w_o*, a differential
-//   evolution written here: penalty on the re-checked violations, its own random stream);
+//   resonances are damped (zeta_d >= 1 rad/s, so d0 is clear of the stability backoff),
+//   the zeta box is [1e-3, w_1] (no resonance can act as a broadband gain) or [1e-3, 3 w_N],
+//   and the optimum stays near w_o* instead of falling to omega_min (random_case explains
+//   why). The reference optimum is min(w_o*, a differential evolution written here:
+//   penalty on the re-checked violations, its own random stream);
 //   a draw whose reference is within 5 % of omega_min (omega_min, not M, binds) or whose
 //   d0 is not clear of the imaginary axis is replaced by the next draw. `tune` must reach
 //   or beat the reference within 0.1 % on every case. ctest runs 4 cases (one an RGESO
@@ -91,12 +91,9 @@ double de_reference(const Case& c, double omega_o_max, std::uint64_t seed, int p
   for (int g = 0; g < generations; ++g)
     for (int p = 0; p < population; ++p) {
       int a, b, e;
-      do a = static_cast<int>(u(rng) * population);
-      while (a == p);
-      do b = static_cast<int>(u(rng) * population);
-      while (b == p || b == a);
-      do e = static_cast<int>(u(rng) * population);
-      while (e == p || e == a || e == b);
+      do a = static_cast<int>(u(rng) * population); while (a == p);
+      do b = static_cast<int>(u(rng) * population); while (b == p || b == a);
+      do e = static_cast<int>(u(rng) * population); while (e == p || e == a || e == b);
       std::vector<double> t = pop[p];
       const std::size_t jr = static_cast<std::size_t>(u(rng) * n);
       for (std::size_t k = 0; k < n; ++k)
@@ -113,9 +110,7 @@ double de_reference(const Case& c, double omega_o_max, std::uint64_t seed, int p
 }
 
 // Which margin goal a case of GoalSet carries (none: GlobalPhaseSet's (52) cases).
-enum class Goal { none,
-                  modulus_margin,
-                  phase_margin };
+enum class Goal { none, modulus_margin, phase_margin };
 
 // The goal's value for a design analysed as `a` (the re-check's own evaluation,
 // margin_constraints: min over w of |1 + L|, or the smallest PM over every gain crossing).
@@ -135,23 +130,28 @@ double goal_value(const LoopAnalysis& a, Goal goal) {
 //   near -zeta/2 (the roots of s^2 + zeta s + w_i^2), so d0's spectral abscissa is below
 //   -0.5 rad/s and d0 is a feasible point of the tuner's problem (Re p <= -1e-3 rad/s
 //   internally). With zeta_d in [0.01, 1] as before, d0's abscissa was -0.007..-0.07 rad/s
-//   on 13 of 16 RGESO draws (every N = 3, 4 draw of the first 24), the case was dropped,
+//   on 14 of the first 16 RGESO draws (every N = 3, 4 draw among them), the case was dropped,
 //   and the set held no RGESO case with N >= 3;
-// - zeta_n of d0 in [3 zeta_d, zeta_max]: a notch |R_i(j w_i)| = zeta_n / zeta_d of 3 or
-//   more, so S_i (d0's gain + 3 dB) is met by d0 but is no free constraint;
-// - zeta_max = w_1, the lowest disturbance frequency (was 3 w_N, up to 60 w_1 for N = 4):
-//   R_i = (s^2 + zeta_n s + w_i^2)/(s^2 + zeta_d s + w_i^2) differs from 1 only within about
-//   zeta/2 <= w_1/2 of w_i, so no resonance can act as a broadband gain on the loop (a
-//   resonance with zeta >> w_i is the constant zeta_n/zeta_d over [w_i^2/zeta, zeta] and
-//   buys attenuation everywhere there). G_d^y away from the w_i is then the GESO's, whose
-//   peak grows as w_o falls: with M = d0's peak + 0.3 dB the optimum stays a few per cent
-//   below w_o* (ln w_o cannot fall far before the peak exceeds M), far above omega_min
-//   = w_1 / 2.
+// - zeta_n of d0 in [3 zeta_d, zeta_max]: |R_i(j w_i)| = zeta_n / zeta_d of 3 or more, a
+//   notch at each w_i as a tuned design has;
+// - the zeta box [1e-3, zeta_max]: zeta_max = w_1, the lowest disturbance frequency, with
+//   `narrow` (else 3 w_N, up to 60 w_1 for N = 4, as before). In the narrow box
+//   R_i = (s^2 + zeta_n s + w_i^2)/(s^2 + zeta_d s + w_i^2) differs from 1 only within
+//   about zeta/2 <= w_1/2 of w_i, so no resonance can act as a broadband gain on the loop
+//   (a resonance with zeta >> w_i is the constant zeta_n/zeta_d over [w_i^2/zeta, zeta]
+//   and buys attenuation over that whole band); G_d^y away from the w_i is the GESO's,
+//   whose peak grows as w_o falls. The wide box lets the optimiser use broad resonances
+//   (a harder problem: the optimum may move them far from d0's), and M still binds there:
+//   ln w_o cannot fall far before some peak exceeds M;
+// - M = d0's peak + 0.3 dB: the optimum stays a few per cent below w_o*, far above
+//   omega_min = w_1 / 2 (a draw whose reference falls within 5 % of omega_min is not
+//   counted, see GlobalPhaseSet).
 // With `goal`, the H-inf limit is loose (d0's peak + 6 dB) and the goal's limit is d0's
 // own value of it (modulus margin, or the smallest phase margin over the gain crossings):
 // d0 meets it with equality, so the spec is feasible, and the goal (not M) decides how
 // far w_o can fall (GoalSet counts a case only when it does, see there).
-Case random_case(std::mt19937_64& rng, std::size_t N, ObserverType type, int q, Goal goal = Goal::none) {
+Case random_case(std::mt19937_64& rng, std::size_t N, ObserverType type, int q, bool narrow,
+                 Goal goal = Goal::none) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   auto logu = [&](double a, double b) { return a * std::pow(b / a, u(rng)); };
   Case c;
@@ -172,7 +172,7 @@ Case random_case(std::mt19937_64& rng, std::size_t N, ObserverType type, int q, 
     c.disturbances.push_back({w, 0.95 * w, 1.05 * w});
   }
   Spec& sp = c.spec;
-  sp.zeta_max = w1;
+  sp.zeta_max = narrow ? w1 : 3.0 * c.disturbances.back().frequency;
   ObserverDesign d0;
   d0.omega_o = logu(3 * w1, 30 * w1);
   if (type == ObserverType::rgeso)
@@ -188,14 +188,14 @@ Case random_case(std::mt19937_64& rng, std::size_t N, ObserverType type, int q, 
   for (const auto& d : c.disturbances) {
     sp.attenuation_db.push_back(20 * std::log10(std::abs(loop.gdy(d.frequency))) + 3.0);
     sp.band_db.push_back(std::max(20 * std::log10(std::abs(loop.gdy(0.98 * d.frequency))),
-                                  20 * std::log10(std::abs(loop.gdy(1.02 * d.frequency)))) +
-                         3.0);
+                                  20 * std::log10(std::abs(loop.gdy(1.02 * d.frequency)))) + 3.0);
     sp.band_fraction.push_back(0.02);
   }
   sp.hinf_db = 20 * std::log10(a.gdy_peak.gain) + (goal == Goal::none ? 0.3 : 6.0);
   std::ostringstream t;
   t << (type == ObserverType::rgeso ? "rgeso" : "geso") << " N=" << N << " q=" << q << " plant " << b0 << "/((s+" << p1
-    << ")(s+" << p2 << ")) w_c " << std::sqrt(s.k[0]) << " w_1 " << w1 << " d0.omega_o " << d0.omega_o;
+    << ")(s+" << p2 << ")) w_c " << std::sqrt(s.k[0]) << " w_1 " << w1 << " zeta_max " << sp.zeta_max
+    << " d0.omega_o " << d0.omega_o;
   for (const auto& r : d0.resonances) t << " (" << r.omega << ", " << r.zeta_n << ", " << r.zeta_d << ")";
   c.stable = a.poles.stable && a.poles.spectral_abscissa < -0.1;  // clear of the stability backoff (1e-3 rad/s)
   if (goal != Goal::none && c.stable) {
@@ -214,19 +214,26 @@ Case random_case(std::mt19937_64& rng, std::size_t N, ObserverType type, int q, 
 }
 
 // The kinds of case in the order the sets draw them: the first 12 hold every N = 1..4 of the
-// RGESO with q = 2 and q = 1, and N = 1..4 of the GESO (q = 1 for N = 1, 2, q = 2 for N = 3,
-// 4); the first 4 (ctest's count) hold an RGESO with N = 3. Past 16 the list repeats.
+// RGESO with q = 2 and q = 1 (each N and each q in both zeta boxes), and N = 1..4 of the GESO
+// (q = 1 for N = 1, 2, q = 2 for N = 3, 4); the first 4 (ctest's count) hold an RGESO with
+// N = 3. Past 16 the list repeats.
 struct Kind {
   std::size_t N;
   ObserverType type;
   int q;
+  bool narrow = true;  // zeta box [1e-3, w_1] (else [1e-3, 3 w_N]); no matter for a GESO
 };
 constexpr ObserverType R = ObserverType::rgeso, G = ObserverType::geso;
-const Kind kKinds[] = {{3, R, 2}, {2, G, 1}, {1, R, 1}, {4, G, 2}, {2, R, 2}, {4, R, 1}, {1, G, 1}, {3, R, 1}, {3, G, 2}, {4, R, 2}, {2, R, 1}, {1, R, 2}, {1, G, 2}, {2, G, 2}, {3, G, 1}, {4, G, 1}};
+const Kind kKinds[] = {
+    {3, R, 2, true}, {2, G, 1}, {1, R, 1, false}, {4, G, 2}, {2, R, 2, false}, {4, R, 1, true},
+    {1, G, 1}, {3, R, 1, false}, {3, G, 2}, {4, R, 2, false}, {2, R, 1, true}, {1, R, 2, true},
+    {1, G, 2}, {2, G, 2}, {3, G, 1}, {4, G, 1},
+};
 constexpr int kDraws = 20;  // random draws per slot until one gives a case of the set
 
 std::string kind_text(const Kind& k) {
-  return std::string(k.type == R ? "rgeso" : "geso") + " N=" + std::to_string(k.N) + " q=" + std::to_string(k.q);
+  return std::string(k.type == R ? "rgeso" : "geso") + " N=" + std::to_string(k.N) + " q=" + std::to_string(k.q) +
+         (k.type == R ? (k.narrow ? " narrow zeta box" : " wide zeta box") : "");
 }
 
 // The lowest w_o on a dense scan (40 points per decade over [omega_min, w_o*], then 40
@@ -286,7 +293,7 @@ TEST(GlobalPhaseSet, TuneReachesOrBeatsDifferentialEvolution) {
     const Kind& kind = kKinds[slot % 16];
     bool counted = false;
     for (int draw = 0; draw < kDraws && !counted; ++draw) {
-      const Case c = random_case(rng, kind.N, kind.type, kind.q);
+      const Case c = random_case(rng, kind.N, kind.type, kind.q, kind.narrow);
       if (!c.stable) continue;  // d0 is not a feasible point: no reference by construction
       Options o;
       o.omega_o_max = 1000 * c.disturbances.back().max;
@@ -334,7 +341,7 @@ TEST(GoalSet, TuneWithAMarginGoalReachesOrBeatsTheReferences) {
     const Goal goal = slot % 2 == 0 ? Goal::modulus_margin : Goal::phase_margin;
     bool counted = false;
     for (int draw = 0; draw < kDraws && !counted; ++draw) {
-      const Case c = random_case(rng, kind.N, kind.type, kind.q, goal);
+      const Case c = random_case(rng, kind.N, kind.type, kind.q, kind.narrow, goal);
       if (!c.stable) continue;  // d0 not a feasible point, or it has no such margin
       Spec plain = c.spec;      // (52) alone
       plain.modulus_margin_min.reset();
