@@ -274,13 +274,28 @@ double scan_reference(const Case& c, const Spec& spec) {
   return hi;
 }
 
-// Whether `tune` reached the reference: status optimal and w_o <= ref (1 + 0.1 %).
+// Whether `tune` reached the reference: status optimal, w_o <= ref (1 + 0.1 %), and the
+// design, analysed afresh here, meets every constraint of the spec (within the tolerances
+// of evaluate_constraints) with its zetas inside the box: a design that beats the
+// reference must be a feasible one.
 bool check_case(const Case& c, const Result& r, double ref, const std::string& detail) {
-  const bool ok = r.status == Status::optimal && r.design.omega_o <= ref * (1 + 1e-3);
+  bool ok = r.status == Status::optimal && r.design.omega_o <= ref * (1 + 1e-3);
   EXPECT_EQ(r.status, Status::optimal) << c.text << ": " << r.message;
   EXPECT_LE(r.design.omega_o, ref * (1 + 1e-3)) << c.text << ": reference " << ref << " (" << detail << ")";
   EXPECT_GE(r.design.omega_o, c.spec.omega_min * (1 - 1e-9)) << c.text;
-  return ok;
+  if (!r.has_design) return false;
+  const ClosedLoop loop(c.structure, r.design);
+  const auto k = evaluate_constraints(loop, analyse(loop), c.spec,
+                                      design_frequencies(c.disturbances, c.spec.design_frequencies));
+  const bool feasible = all_satisfied(k);
+  EXPECT_TRUE(feasible) << c.text << ": the tuned design fails the spec's re-check here";
+  for (const auto& res : r.design.resonances) {
+    EXPECT_GE(res.zeta_n, c.spec.zeta_min * (1 - 1e-9)) << c.text;
+    EXPECT_LE(res.zeta_n, c.spec.zeta_max * (1 + 1e-9)) << c.text;
+    EXPECT_GE(res.zeta_d, c.spec.zeta_min * (1 - 1e-9)) << c.text;
+    EXPECT_LE(res.zeta_d, c.spec.zeta_max * (1 + 1e-9)) << c.text;
+  }
+  return ok && feasible;
 }
 
 TEST(GlobalPhaseSet, TuneReachesOrBeatsDifferentialEvolution) {
