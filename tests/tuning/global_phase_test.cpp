@@ -298,6 +298,16 @@ bool check_case(const Case& c, const Result& r, double ref, const std::string& d
   return ok && feasible;
 }
 
+// Every attempt of a tune that missed its reference, for the report.
+void print_attempts(const Result& r) {
+  for (const auto& at : r.attempts)
+    std::printf("  attempt %s %d: start w_o %.6g, %s (%d iterations, %d exchange rounds), verified %d, violation %.3g, "
+                "w_o %.6g%s%s\n",
+                at.origin.c_str(), at.candidate, at.start_omega_o, at.ipopt_status.c_str(), at.iterations,
+                at.exchange_rounds, at.verified ? 1 : 0, at.violation, at.has_design ? at.design.omega_o : NAN,
+                at.error.empty() ? "" : ", error ", at.error.c_str());
+}
+
 TEST(GlobalPhaseSet, TuneReachesOrBeatsDifferentialEvolution) {
   const std::uint64_t seed = test::test_seed(20261215);
   const bool measuring = std::getenv("RGESO_TEST_COUNT") != nullptr;
@@ -325,11 +335,41 @@ TEST(GlobalPhaseSet, TuneReachesOrBeatsDifferentialEvolution) {
       std::printf("case %d.%d %s: tune %.6g, reference %.6g (%s; omega_min %.4g; %zu attempts, %.2f s)%s\n", slot,
                   draw, c.text.c_str(), r.has_design ? r.design.omega_o : NAN, ref, detail.str().c_str(),
                   c.spec.omega_min, r.attempts.size(), r.seconds, ok ? "" : "  MISSED");
+      if (!ok) print_attempts(r);
     }
     EXPECT_TRUE(counted) << "slot " << slot << " (" << kind_text(kind) << "): no draw of " << kDraws
                          << " gave a case with a binding H-inf limit";
   }
   std::printf("tune reached the reference on %d of %d cases\n", met, count);
+}
+
+// A case GlobalPhaseSet drew with RGESO_TEST_SEED=7 RGESO_TEST_COUNT=12 where `tune` missed
+// (2026-12-15): slot 7 (RGESO, N = 3, q = 1, wide zeta box), replayed from the generator
+// (slots 0..6 each took their first draw, so the case is the 8th draw of the stream).
+// tune: status infeasible ("no solve converged"), least-violating design at w_o 583.42;
+// d0 (w_o* 602.157) is feasible by construction and the differential evolution found a
+// feasible design at 582.367. Opt-in (RGESO_TEST_COUNT set) while it fails, so that the
+// default ctest run stays green; it is the same check as GlobalPhaseSet's.
+TEST(GlobalPhaseSetKnownMiss, Seed7Slot7RgesoN3Q1WideBox) {
+  if (!std::getenv("RGESO_TEST_COUNT")) GTEST_SKIP() << "opt-in with RGESO_TEST_COUNT (a case tune misses today)";
+  std::mt19937_64 rng(7);
+  Case c;
+  for (int slot = 0; slot <= 7; ++slot)
+    c = random_case(rng, kKinds[slot].N, kKinds[slot].type, kKinds[slot].q, kKinds[slot].narrow);
+  ASSERT_TRUE(c.stable) << c.text;
+  ASSERT_NEAR(c.omega_star, 602.157, 1e-3) << "the generator changed: this is no longer the case that was missed";
+  Options o;
+  o.omega_o_max = 1000 * c.disturbances.back().max;
+  const double de = de_reference(c, o.omega_o_max, 7 + 100 * 7, 24, 80);
+  const double ref = std::min(c.omega_star, de);
+  const Result r = tune(c.structure, c.disturbances, c.spec, std::nullopt, o);
+  std::ostringstream detail;
+  detail << "w_o* " << c.omega_star << ", DE " << de;
+  const bool ok = check_case(c, r, ref, detail.str());
+  std::printf("%s: %s, tune %.6g, reference %.6g (%s; %zu attempts, %.2f s)%s\n  message: %s\n", c.text.c_str(),
+              to_string(r.status).c_str(), r.has_design ? r.design.omega_o : NAN, ref, detail.str().c_str(),
+              r.attempts.size(), r.seconds, ok ? "" : "  MISSED", r.message.c_str());
+  if (!ok) print_attempts(r);
 }
 
 // Margin goals binding by construction (random_case with a goal): the goal's limit is d0's
@@ -378,6 +418,7 @@ TEST(GoalSet, TuneWithAMarginGoalReachesOrBeatsTheReferences) {
       std::printf("goal case %d.%d %s: tune %.6g, reference %.6g (%s; %zu attempts, %.2f s)%s\n", slot, draw,
                   c.text.c_str(), r.has_design ? r.design.omega_o : NAN, ref, detail.str().c_str(),
                   r.attempts.size(), r.seconds, ok ? "" : "  MISSED");
+      if (!ok) print_attempts(r);
     }
     EXPECT_TRUE(counted) << "slot " << slot << " (" << kind_text(kind) << "): no draw of " << kDraws
                          << " gave a case whose goal binds";
