@@ -18,6 +18,6 @@ add_executable(rgeso-tune
   main.cpp
   output_dir.cpp)
 target_compile_definitions(rgeso-tune PRIVATE RGESO_VERSION="${PROJECT_VERSION}")
-target_link_libraries(rgeso-tune PRIVATE rgeso_io CLI11::CLI11 Threads::Threads rgeso_warnings)
+target_link_libraries(rgeso-tune PRIVATE rgeso_io CLI11::CLI11 Threads::Threads rgeso_warnings rgeso_codegen)
 rgeso_executable_sanitizer_defaults(rgeso-tune)
 install(TARGETS rgeso-tune RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -88,8 +88,10 @@ int run_tune(const CommonOptions& o) {
   }
   say(o, io::tuning_summary(r) + io::analysis_summary(loop, a, r.constraints));
   emit(o, out);
-  // budget_ended with a verified design that meets every requirement is still a pass.
-  const bool ok = (r.status == tuning::Status::optimal || r.status == tuning::Status::budget_ended) && a.poles.stable &&
+  // budget_ended or feasible with a verified design that meets every requirement is still a pass.
+  const bool ok = (r.status == tuning::Status::optimal || r.status == tuning::Status::feasible ||
+                   r.status == tuning::Status::budget_ended) &&
+                  a.poles.stable &&
                   all_satisfied(r.constraints) && robust_ok;
   return ok ? kOk : kRequirement;
 }

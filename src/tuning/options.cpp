@@ -10,6 +10,7 @@ std::string to_string(Status s) {
     case Status::infeasible: return "infeasible";
     case Status::failed: return "failed";
     case Status::budget_ended: return "budget_ended";
+    case Status::feasible: return "feasible";
   }
   return "failed";
 }

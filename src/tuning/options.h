@@ -30,6 +30,7 @@ enum class Status {
   infeasible,  // no start reached a design meeting (52): the least-violating one is reported
   failed,      // every local solve failed (Ipopt/NLopt codes in the attempts); no design
   budget_ended,  // tuning.max_seconds ended first: the best verified design so far (else the least-violating one, else none)
+  feasible,    // the lowest re-checked design meeting every constraint, but no local solve converged there: not a proven local optimum
 };
 std::string to_string(Status s);
 

@@ -121,7 +121,8 @@ TradeoffPoint point_of(double limit, const Result& r, std::string origin, double
   p.message = r.message;
   p.has_design = r.has_design;
   p.design = r.design;
-  p.feasible = r.has_design && (r.status == Status::optimal || r.status == Status::budget_ended) &&
+  p.feasible = r.has_design &&
+               (r.status == Status::optimal || r.status == Status::feasible || r.status == Status::budget_ended) &&
                all_satisfied(r.constraints);
   p.origin = std::move(origin);
   p.iterations = r.iterations;

@@ -531,12 +531,16 @@ std::optional<Attempt> goal_continuation(const Context& cx, const std::vector<do
   return at;
 }
 
-// Lowest w_o among the converged and verified attempts not in `skip`; -1 if none.
-int lowest_verified(const std::vector<Attempt>& attempts, const std::vector<std::size_t>& skip = {}) {
+// Lowest w_o among the converged (with `converged_only`) and verified attempts not in
+// `skip`; -1 if none.
+int lowest_verified(const std::vector<Attempt>& attempts, const std::vector<std::size_t>& skip = {},
+                    bool converged_only = true) {
   int best = -1;
   for (std::size_t i = 0; i < attempts.size(); ++i) {
     const Attempt& a = attempts[i];
-    if (!(a.converged && a.verified) || std::find(skip.begin(), skip.end(), i) != skip.end()) continue;
+    if (!(a.verified && a.has_design && (a.converged || !converged_only)) ||
+        std::find(skip.begin(), skip.end(), i) != skip.end())
+      continue;
     if (best < 0 || a.design.omega_o < attempts[static_cast<std::size_t>(best)].design.omega_o)
       best = static_cast<int>(i);
   }
@@ -605,7 +609,8 @@ void role_moves(const Context& cx, Result& res) {
   }
 }
 
-// Best verified optimum; otherwise the least-violating design among the attempts Ipopt
+// Best verified optimum; otherwise the lowest verified design of an attempt that did not
+// converge (feasible); otherwise the least-violating design among the attempts Ipopt
 // ended with a verdict (converged or locally infeasible); otherwise the least-violating
 // re-checked design at all: the spec was not met by any, which is an answer
 // (infeasible, with a note that no solve converged), not a numerical failure; otherwise
@@ -615,6 +620,8 @@ bool choose_design(Result& res, const LoopStructure& structure, const Spec& spec
   bool unconverged = false;
   if (best >= 0) {
     res.status = Status::optimal;
+  } else if ((best = lowest_verified(res.attempts, {}, false)) >= 0) {
+    res.status = Status::feasible;  // verified, but no solve converged: not a proven local optimum
   } else {
     best = least_violating(res.attempts, true);
     if (best < 0) {
@@ -665,6 +672,14 @@ std::string outcome_message(const Result& res, bool unconverged) {
       << (goal_names(res.constraints, false).empty() ? "" : " and every goal (" + goal_names(res.constraints, false) + ")")
       << " re-checked";
     if (res.certificate) m << "; certified robustly_stable after " << res.robust_rounds << " robust round(s)";
+  } else if (res.status == Status::feasible) {
+    m << "feasible: omega_o = " << fmt(res.design.omega_o) << " rad/s meets every constraint of (52)"
+      << (goal_names(res.constraints, false).empty() ? "" : " and every goal (" + goal_names(res.constraints, false) + ")")
+      << " re-checked, but no local solve converged (last codes:";
+    for (const auto& a : res.attempts)
+      if (a.verified) m << " " << a.ipopt_status;
+    m << "): a verified design, not a proven local optimum";
+    if (res.certificate) m << "; certified robustly_stable after " << res.robust_rounds << " robust round(s)";
   } else if (res.status == Status::infeasible && res.certificate && all_satisfied_but_robust(res.constraints)) {
     m << "infeasible: omega_o = " << fmt(res.design.omega_o) << " rad/s meets (52) and the margin goals but is not certified robustly_stable ("
       << res.certificate->verdict << ") after " << res.robust_rounds << " robust round(s) adding " << res.robust_members
@@ -698,7 +713,7 @@ std::string outcome_message(const Result& res, bool unconverged) {
 // when a re-solve finds no design meeting the rest.
 void robust_goal(Context& cx, Result& res, const Certifier& certify, const LoopStructure& structure, const Spec& spec,
                  const std::vector<double>& omegas) {
-  if (!spec.has_robust_goal() || res.status != Status::optimal) return;
+  if (!spec.has_robust_goal() || !(res.status == Status::optimal || res.status == Status::feasible)) return;
   for (int round = 1; round <= cx.opt->robust_rounds; ++round) {
     const ClosedLoop loop(structure, res.design);
     res.certificate = certify(loop);
@@ -740,7 +755,7 @@ void mark_budget_ended(Result& res, const Options& opt) {
   std::ostringstream m;
   m << "budget_ended: the time budget (tuning.max_seconds) ended after " << fmt(opt.max_seconds) << " s and "
     << res.attempts.size() << " local solve(s); ";
-  if (res.status == Status::optimal)
+  if (res.status == Status::optimal || res.status == Status::feasible)
     m << "best verified design so far (omega_o = " << fmt(res.design.omega_o)
       << " rad/s, every constraint re-checked), not proven the lowest";
   else if (res.status == Status::infeasible)
@@ -838,6 +853,17 @@ Result tune(const LoopStructure& structure, const std::vector<Disturbance>& dist
     }
   }
   role_moves(cx, res);
+  // Verified designs but no solve converged at one (all stopped at max_iterations, say):
+  // one more solve from the lowest of them, persisting past max_iterations.
+  if (lowest_verified(res.attempts) < 0 && !out_of_time(cx)) {
+    const int v = lowest_verified(res.attempts, {}, false);
+    if (v >= 0) {
+      const Attempt& base = res.attempts[static_cast<std::size_t>(v)];
+      const std::vector<double> x = pb.variables(base.design);
+      const int candidate = base.candidate;
+      record(cx, res, solve_from(cx, x, INFINITY, true), candidate, "verified+persist", x);
+    }
+  }
   res.starts_tried = static_cast<int>(res.attempts.size());
   const bool budget_ended = out_of_time(cx);
 

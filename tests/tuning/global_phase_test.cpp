@@ -278,9 +278,13 @@ double scan_reference(const Case& c, const Spec& spec) {
 // design, analysed afresh here, meets every constraint of the spec (within the tolerances
 // of evaluate_constraints) with its zetas inside the box: a design that beats the
 // reference must be a feasible one.
+// The status must be optimal, or feasible (a verified design where no solve converged,
+// docs/tuning.md "Statuses": it meets every requirement, exit 0); the design is re-checked
+// here on a fresh analysis either way.
 bool check_case(const Case& c, const Result& r, double ref, const std::string& detail) {
-  bool ok = r.status == Status::optimal && r.design.omega_o <= ref * (1 + 1e-3);
-  EXPECT_EQ(r.status, Status::optimal) << c.text << ": " << r.message;
+  const bool verified_status = r.status == Status::optimal || r.status == Status::feasible;
+  bool ok = verified_status && r.design.omega_o <= ref * (1 + 1e-3);
+  EXPECT_TRUE(verified_status) << c.text << ": " << to_string(r.status) << ": " << r.message;
   EXPECT_LE(r.design.omega_o, ref * (1 + 1e-3)) << c.text << ": reference " << ref << " (" << detail << ")";
   EXPECT_GE(r.design.omega_o, c.spec.omega_min * (1 - 1e-9)) << c.text;
   if (!r.has_design) return false;
@@ -296,6 +300,13 @@ bool check_case(const Case& c, const Result& r, double ref, const std::string& d
     EXPECT_LE(res.zeta_d, c.spec.zeta_max * (1 + 1e-9)) << c.text;
   }
   return ok && feasible;
+}
+
+// Where the chosen design's attempt started (structured, global, role, ...), for the
+// measuring runs' lines.
+std::string best_origin(const Result& r) {
+  if (r.best_attempt < 0 || r.best_attempt >= static_cast<int>(r.attempts.size())) return "none";
+  return r.attempts[static_cast<std::size_t>(r.best_attempt)].origin;
 }
 
 // Every attempt of a tune that missed its reference, for the report.
@@ -332,9 +343,9 @@ TEST(GlobalPhaseSet, TuneReachesOrBeatsDifferentialEvolution) {
       detail << "w_o* " << c.omega_star << ", DE " << de;
       const bool ok = check_case(c, r, ref, detail.str());
       met += ok ? 1 : 0;
-      std::printf("case %d.%d %s: tune %.6g, reference %.6g (%s; omega_min %.4g; %zu attempts, %.2f s)%s\n", slot,
-                  draw, c.text.c_str(), r.has_design ? r.design.omega_o : NAN, ref, detail.str().c_str(),
-                  c.spec.omega_min, r.attempts.size(), r.seconds, ok ? "" : "  MISSED");
+      std::printf("case %d.%d %s: tune %.6g, reference %.6g (%s; omega_min %.4g; %zu attempts, best from %s, %.2f s)%s\n",
+                  slot, draw, c.text.c_str(), r.has_design ? r.design.omega_o : NAN, ref, detail.str().c_str(),
+                  c.spec.omega_min, r.attempts.size(), best_origin(r).c_str(), r.seconds, ok ? "" : "  MISSED");
       if (!ok) print_attempts(r);
     }
     EXPECT_TRUE(counted) << "slot " << slot << " (" << kind_text(kind) << "): no draw of " << kDraws
@@ -346,12 +357,14 @@ TEST(GlobalPhaseSet, TuneReachesOrBeatsDifferentialEvolution) {
 // A case GlobalPhaseSet drew with RGESO_TEST_SEED=7 RGESO_TEST_COUNT=12 where `tune` missed
 // (2026-12-15): slot 7 (RGESO, N = 3, q = 1, wide zeta box), replayed from the generator
 // (slots 0..6 each took their first draw, so the case is the 8th draw of the stream).
-// tune: status infeasible ("no solve converged"), least-violating design at w_o 583.42;
-// d0 (w_o* 602.157) is feasible by construction and the differential evolution found a
-// feasible design at 582.367. Opt-in (RGESO_TEST_COUNT set) while it fails, so that the
-// default ctest run stays green; it is the same check as GlobalPhaseSet's.
-TEST(GlobalPhaseSetKnownMiss, Seed7Slot7RgesoN3Q1WideBox) {
-  if (!std::getenv("RGESO_TEST_COUNT")) GTEST_SKIP() << "opt-in with RGESO_TEST_COUNT (a case tune misses today)";
+// d0 (w_o* 602.157) is feasible by construction and the differential evolution finds a
+// feasible design at 582.367. Every attempt passed the re-check but none converged (Ipopt
+// stalls at mu ~ 4e-4 with tiny steps: a kink of the max-type constraints at the
+// optimum), and tune reported `infeasible` with its first zero-violation design (583.42).
+// It now reports the lowest verified design with status `feasible` (582.019, below the
+// reference). Opt-in (RGESO_TEST_COUNT set): one N = 3 tune of about 9 s.
+TEST(GlobalPhaseSetReplay, Seed7Slot7RgesoN3Q1WideBox) {
+  if (!std::getenv("RGESO_TEST_COUNT")) GTEST_SKIP() << "opt-in with RGESO_TEST_COUNT (one slow N = 3 tune)";
   std::mt19937_64 rng(7);
   Case c;
   for (int slot = 0; slot <= 7; ++slot)
@@ -415,9 +428,9 @@ TEST(GoalSet, TuneWithAMarginGoalReachesOrBeatsTheReferences) {
              << scan_plain;
       const bool ok = check_case(c, r, ref, detail.str());
       met += ok ? 1 : 0;
-      std::printf("goal case %d.%d %s: tune %.6g, reference %.6g (%s; %zu attempts, %.2f s)%s\n", slot, draw,
+      std::printf("goal case %d.%d %s: tune %.6g, reference %.6g (%s; %zu attempts, best from %s, %.2f s)%s\n", slot, draw,
                   c.text.c_str(), r.has_design ? r.design.omega_o : NAN, ref, detail.str().c_str(),
-                  r.attempts.size(), r.seconds, ok ? "" : "  MISSED");
+                  r.attempts.size(), best_origin(r).c_str(), r.seconds, ok ? "" : "  MISSED");
       if (!ok) print_attempts(r);
     }
     EXPECT_TRUE(counted) << "slot " << slot << " (" << kind_text(kind) << "): no draw of " << kDraws

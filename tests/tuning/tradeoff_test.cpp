@@ -86,7 +86,9 @@ TEST(TradeoffVcm, ContinuationMatchesColdSolvesAndRisesAsTheLimitTightens) {
     ASSERT_EQ(cold.status, Status::optimal) << cold.message;
     EXPECT_LE(p.design.omega_o, cold.design.omega_o * (1 + 1e-3)) << "limit " << limits[k];
     EXPECT_GE(p.design.omega_o, cold.design.omega_o * (1 - 1e-3)) << "limit " << limits[k];
-    if (k > 0) EXPECT_GE(p.design.omega_o, r.points[k - 1].design.omega_o * (1 - 1e-9));
+    if (k > 0) {
+      EXPECT_GE(p.design.omega_o, r.points[k - 1].design.omega_o * (1 - 1e-9));
+    }
   }
   EXPECT_EQ(r.points[0].origin, "cold");
   EXPECT_FALSE(r.budget_ended);
