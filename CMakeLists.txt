@@ -32,6 +32,17 @@ find_package(Threads REQUIRED)
 # exported, so consumers of the installed package do not inherit them).
 add_library(rgeso_warnings INTERFACE)
 target_compile_options(rgeso_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion-null)
+# Complex division inline with Smith's range reduction instead of libgcc's __divdc3,
+# which adds a recovery of NaN + iNaN results from infinite operands (docs/performance.md,
+# "Complex arithmetic"): frequency responses are 7 % of a tune in that call alone. A
+# non-finite response is an error wherever it is used, so the recovery buys nothing.
+# Like the warnings, added per target and not exported.
+add_library(rgeso_codegen INTERFACE)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-fcx-fortran-rules RGESO_HAVE_CX_FORTRAN_RULES)
+if(RGESO_HAVE_CX_FORTRAN_RULES)
+  target_compile_options(rgeso_codegen INTERFACE -fcx-fortran-rules)
+endif()
 
 add_subdirectory(src)
 add_subdirectory(apps)

@@ -17,7 +17,7 @@ function(rgeso_add_area name)
   target_include_directories(${_target} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/rgeso>)
-  target_link_libraries(${_target} PUBLIC ${A_PUBLIC_LIBS} PRIVATE ${A_PRIVATE_LIBS} $<BUILD_INTERFACE:rgeso_warnings>)
+  target_link_libraries(${_target} PUBLIC ${A_PUBLIC_LIBS} PRIVATE ${A_PRIVATE_LIBS} $<BUILD_INTERFACE:rgeso_warnings> $<BUILD_INTERFACE:rgeso_codegen>)
   if(RGESO_SANITIZER_LINK_FLAGS)
     # An instrumented static library needs the sanitizer run-time in whatever links it.
     target_link_options(${_target} INTERFACE ${RGESO_SANITIZER_LINK_FLAGS})

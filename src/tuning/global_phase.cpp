@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <queue>
 #include <random>
 #include <set>
 
@@ -13,23 +14,43 @@
 
 namespace rgeso::tuning {
 
+namespace {
+// Brent's tolerance for the merit's pole peaks (values only: their error is O(tol^2) dB).
+constexpr double kMeritPeakTolerance = 1e-7;
+}  // namespace
+
 Merit::Merit(const Problem& problem, std::vector<double> hinf, double stability_target, double penalty)
     : problem_(problem), hinf_(std::move(hinf)), stability_target_(stability_target), penalty_(penalty) {}
 
-Merit::Value Merit::operator()(const std::vector<double>& x) const {
+Merit::Value Merit::operator()(const std::vector<double>& x, double bound) const {
   Value v;
+  // The merit is at least bound already (a partial sum of violations is a lower bound).
+  const auto reached = [&](double violation) { return x[0] + penalty_ * violation >= bound; };
   try {
     const ClosedLoop loop = problem_.loop(x);
-    const std::vector<cplx> roots = Problem::closed_loop_roots(loop);
     for (const GainPoint& p : problem_.point_constraints())
       v.violation += std::max(0.0, Problem::gain_db(loop, p.frequency, nullptr) - p.limit_db);
+    if (reached(v.violation) && v.violation > 0.0) {
+      v.merit = x[0] + penalty_ * v.violation;
+      return v;
+    }
     if (problem_.has_hinf()) {
       double peak = -INFINITY;
-      for (double w : hinf_) peak = std::max(peak, Problem::gain_db(loop, w, nullptr));
-      peak = std::max(peak, problem_.pole_peak_db(loop, roots, nullptr));
+      for (double w : hinf_) {
+        peak = std::max(peak, Problem::gain_db(loop, w, nullptr));
+        if (peak > problem_.hinf_db() && reached(v.violation + peak - problem_.hinf_db())) {
+          v.violation += peak - problem_.hinf_db();
+          v.merit = x[0] + penalty_ * v.violation;
+          return v;
+        }
+      }
+      const std::vector<cplx> roots = Problem::closed_loop_roots(loop);
+      peak = std::max(peak, problem_.pole_peak_db(loop, roots, nullptr, nullptr, kMeritPeakTolerance));
       v.violation += std::max(0.0, peak - problem_.hinf_db());
+      v.violation += std::max(0.0, problem_.abscissa(loop, roots, false).value - stability_target_);
+    } else {
+      v.violation += std::max(0.0, problem_.abscissa(loop, false).value - stability_target_);
     }
-    v.violation += std::max(0.0, problem_.abscissa(loop, roots, false).value - stability_target_);
   } catch (const std::exception&) {
     v.violation = 1e6;
   }
@@ -96,8 +117,9 @@ std::vector<double> to_x(const Context& c, const double* y, unsigned n) {
 }
 
 // One merit evaluation, kept (with its run) as a candidate for polishing; reports progress.
-double evaluate(Context* c, std::vector<double> xv) {
-  const Merit::Value v = (*c->merit)(xv);
+// `bound`: as Merit's (only the structured ladders pass one).
+double evaluate(Context* c, std::vector<double> xv, double bound = INFINITY) {
+  const Merit::Value v = (*c->merit)(xv, bound);
   c->visited.push_back({std::move(xv), v.merit, v.violation});
   c->run_of.push_back(c->run);
   if (c->evaluations == 0 || v.merit < c->best.merit) c->best = c->visited.back();
@@ -284,8 +306,11 @@ std::vector<std::pair<double, double>> role_family(double w, double zlo, double 
 
 // The structured start of one role assignment: the first rung of the w_o ladder (low to
 // high) with no violation, else the rung of least merit. Every evaluation is counted.
+// A rung with ln w_o >= `cutoff` is not evaluated: its merit (ln w_o + penalty) and every
+// higher rung's would be at least the cutoff, the merit the ranking already holds enough
+// starts below (so the ladder's start could not be ranked among them).
 Candidate ladder_start(Context& ctx, const std::vector<std::vector<std::pair<double, double>>>& roles,
-                       const std::vector<std::size_t>& pick, int rungs) {
+                       const std::vector<std::size_t>& pick, int rungs, double cutoff) {
   std::vector<double> x(ctx.xlo.size());
   for (std::size_t i = 0; i < ctx.N; ++i) {
     x[1 + i] = roles[i][pick[i]].first;
@@ -295,7 +320,8 @@ Candidate ladder_start(Context& ctx, const std::vector<std::vector<std::pair<dou
   best.merit = INFINITY;
   for (int k = 0; k < rungs; ++k) {
     x[0] = ctx.xlo[0] + (ctx.xhi[0] - ctx.xlo[0]) * k / (rungs - 1);
-    const double m = evaluate(&ctx, x);
+    if (x[0] >= cutoff && k > 0) break;
+    const double m = evaluate(&ctx, x, cutoff);
     if (m < best.merit) best = ctx.visited.back();
     if (ctx.visited.back().violation <= 0.0) break;  // higher rungs only raise ln w_o
   }
@@ -381,12 +407,20 @@ std::vector<Candidate> role_family_starts(const Problem& problem, const Merit& m
   std::mt19937_64 draw(0x9e3779b97f4a7c15ull);
   std::set<std::vector<std::size_t>> seen;
   std::vector<std::size_t> pick(ctx.N, 0);
+  // The role_rank least merits so far (a max-heap): once it is full, its top is the cutoff
+  // of the next ladders (ladder_start); with role_rank 0 every start is ranked, no cutoff.
+  std::priority_queue<double> kept;
   for (double tried = 0; tried < combos;) {
     if (ctx.evaluations >= opt.role_evaluations || seconds_since(t0) >= opt.max_seconds) break;
     if (!all)
       for (std::size_t i = 0; i < ctx.N; ++i) pick[i] = static_cast<std::size_t>(draw() % roles[i].size());
     if (all || seen.insert(pick).second) {
-      out.push_back(ladder_start(ctx, roles, pick, kRungs));
+      const bool full = opt.role_rank > 0 && static_cast<int>(kept.size()) >= opt.role_rank;
+      out.push_back(ladder_start(ctx, roles, pick, kRungs, full ? kept.top() : INFINITY));
+      if (opt.role_rank > 0) {
+        kept.push(out.back().merit);
+        if (static_cast<int>(kept.size()) > opt.role_rank) kept.pop();
+      }
       ++tried;
     }
     if (all) {

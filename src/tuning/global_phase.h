@@ -28,7 +28,10 @@ class Merit {
     double merit = 0.0;
     double violation = 0.0;  // sum of violations (dB, rad/s for stability)
   };
-  Value operator()(const std::vector<double>& x) const;
+  // With a finite `bound`, the evaluation stops as soon as the merit is known to be at
+  // least the bound (the violation found so far pushes it there): the value returned is
+  // then that partial merit, >= bound, with a violation > 0, and not the whole merit.
+  Value operator()(const std::vector<double>& x, double bound = INFINITY) const;
 
  private:
   const Problem& problem_;

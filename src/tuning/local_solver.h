@@ -35,7 +35,7 @@ struct FiniteProblem {
   // Abandon the solve (User_Requested_Stop) when, after `abandon_after` iterations, the
   // objective x_0 is still above `abandon_above` (an incumbent it cannot beat).
   double abandon_above = INFINITY;
-  int abandon_after = 15;
+  int abandon_after = 8;
 
   // Constraint values g (size gains + stability) and, when jac != nullptr, the dense
   // row-major Jacobian (rows = constraints, columns = x).

@@ -270,7 +270,8 @@ double Problem::pole_peak_db(const ClosedLoop& loop, double* grad, double* at) c
   return pole_peak_db(loop, closed_loop_roots(loop), grad, at);
 }
 
-double Problem::pole_peak_db(const ClosedLoop& loop, const std::vector<cplx>& roots, double* grad, double* at) const {
+double Problem::pole_peak_db(const ClosedLoop& loop, const std::vector<cplx>& roots, double* grad, double* at,
+                             double xtol) const {
   double best = -INFINITY, best_w = 0.0;
   for (const cplx& r : roots) {
     const double wp = r.imag(), sg = std::abs(r.real());
@@ -278,7 +279,7 @@ double Problem::pole_peak_db(const ClosedLoop& loop, const std::vector<cplx>& ro
     const double half = std::max(5.0 * sg, 2e-3 * wp);
     double fmax = 0.0;
     const double w = brent_maximise([&](double v) { return gain_db(loop, v, nullptr); }, std::max(0.5 * wp, wp - half),
-                                    wp + half, &fmax, 1e-13);
+                                    wp + half, &fmax, xtol);
     if (fmax > best) {
       best = fmax;
       best_w = w;

@@ -109,7 +109,11 @@ class Problem {
   // maximum of the gain over w in Im p -+ max(5 |Re p|, 0.002 Im p) (Brent) for each, which no fixed
   // frequency set resolves; gradient at the maximiser. -inf (no grad) without such poles.
   double pole_peak_db(const ClosedLoop& loop, double* grad, double* at = nullptr) const;
-  double pole_peak_db(const ClosedLoop& loop, const std::vector<cplx>& roots, double* grad, double* at = nullptr) const;
+  // `xtol` is Brent's relative tolerance on the peak's frequency: the peak's value errs by
+  // O(xtol^2) only (a maximum), so a value-only caller (the global phase's merit) may pass
+  // a loose one; the gradient, taken at the maximiser, needs the tight default.
+  double pole_peak_db(const ClosedLoop& loop, const std::vector<cplx>& roots, double* grad, double* at = nullptr,
+                      double xtol = 1e-13) const;
 
  private:
   LoopStructure structure_;

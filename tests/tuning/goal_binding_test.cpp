@@ -95,9 +95,11 @@ void check_binding(const Case& c) {
   ASSERT_EQ(r.status, Status::optimal) << r.message << attempts;
   EXPECT_TRUE(Close(r.design.omega_o, hi, 1e-4)) << "tuned " << r.design.omega_o << ", brute force " << hi << attempts;
   // Robust tracking: every start (the global phase's, all at omega_min here) reaches the
-  // optimum verified, none ends locally infeasible on a lost peak.
+  // optimum verified, none ends locally infeasible on a lost peak. A start abandoned
+  // above the incumbent (User_Requested_Stop, docs/tuning.md) is not run to its end.
   for (const auto& at : r.attempts) {
     if (!c.every_start) break;
+    if (at.ipopt_status == "User_Requested_Stop") continue;
     EXPECT_TRUE(at.verified) << at.origin << " " << at.ipopt_status << " " << at.error << attempts;
     EXPECT_TRUE(Close(at.design.omega_o, hi, 1e-4)) << at.origin << attempts;
   }
