@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <type_traits>
 
 #include "algebra/errors.h"
@@ -181,7 +183,14 @@ std::vector<std::string> scalar_goal_keys() {
 std::vector<double> sweep_values(double a, double b, int steps) {
   std::vector<double> v;
   if (steps <= 1) return {a};
-  for (int k = 0; k < steps; ++k) v.push_back(k == steps - 1 ? b : a + (b - a) * k / (steps - 1));
+  // Rounded to 12 significant digits, so that 0.1:0.8:8 gives 0.3, not 0.30000000000000004
+  // (the step's rounding error, ~1e-16 relative, is far below any limit's meaning).
+  const auto round12 = [](double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.12g", x);
+    return std::strtod(buf, nullptr);
+  };
+  for (int k = 0; k < steps; ++k) v.push_back(k == steps - 1 ? b : k == 0 ? a : round12(a + (b - a) * k / (steps - 1)));
   return v;
 }
 

@@ -62,7 +62,8 @@ struct TradeoffResult {
   double seconds = 0.0;
 };
 
-// The values A, A + (B - A)/(steps - 1), ..., B (steps >= 2; steps = 1 gives A alone).
+// The values A, A + (B - A)/(steps - 1), ..., B (steps >= 2; steps = 1 gives A alone),
+// the inner ones rounded to 12 significant digits.
 std::vector<double> sweep_values(double a, double b, int steps);
 
 // The optimal w_o for spec with `goal` set to each of `values`. `start` (optional) is an

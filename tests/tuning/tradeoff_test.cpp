@@ -57,6 +57,8 @@ TEST(TradeoffValues, SweepAndRules) {
   EXPECT_EQ(v.back(), 60.0);
   EXPECT_EQ(sweep_values(0.8, 0.1, 2), (std::vector<double>{0.8, 0.1}));
   EXPECT_EQ(sweep_values(3, 7, 1), (std::vector<double>{3}));
+  // Decimal steps come out as the decimals a user typed (0.3, not 0.30000000000000004).
+  EXPECT_EQ(sweep_values(0.1, 0.8, 8), (std::vector<double>{0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8}));
   // A value outside the goal's declared range is named by its index.
   try {
     (void)tradeoff(test::vcm_structure(), test::vcm_disturbances(), test::vcm_spec(), "omega_min", {300, -1}, std::nullopt);
