@@ -61,7 +61,9 @@ TEST(CompareDobCli, FourMethodsSideBySide) {
   for (const char* k : {"phase_margin_deg", "delay_margin_s", "gain_margin_db"}) {
     const std::string key = k;
     ASSERT_EQ(m[key].is_null(), d[key].is_null()) << k;
-    if (!m[key].is_null()) EXPECT_NEAR(d[key].get<double>(), m[key].get<double>(), 1e-6 * std::abs(m[key].get<double>())) << k;
+    if (!m[key].is_null()) {
+      EXPECT_NEAR(d[key].get<double>(), m[key].get<double>(), 1e-6 * std::abs(m[key].get<double>())) << k;
+    }
   }
   EXPECT_NE(slurp(out + "/report.md").find("| DOB | continuous |"), std::string::npos);
   EXPECT_TRUE(fs::exists(out + "/compare_methods_input.svg"));

@@ -128,7 +128,9 @@ TEST(TuneBudgetCli, TinyBudgetOnNineDisturbancesExitsOneAndSaysSo) {
   EXPECT_NE(j["tuning"]["message"].get<std::string>().find("time budget"), std::string::npos);
   // A bounded multiple of the budget (a no-hang bound for a loaded machine, not a speed target).
   EXPECT_LT(j["tuning"]["seconds"].get<double>(), 20.0);
-  if (j.contains("robust")) EXPECT_TRUE(j["robust"].contains("budget_ended"));
+  if (j.contains("robust")) {
+    EXPECT_TRUE(j["robust"].contains("budget_ended"));
+  }
 }
 
 }  // namespace

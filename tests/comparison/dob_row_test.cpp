@@ -204,9 +204,15 @@ TEST(DobRow, ResponsesAndFiguresAgainstTheLoopBuiltHere) {
     ASSERT_EQ(m.phase_margin_deg.has_value(), r.phase_margin_deg.has_value());
     ASSERT_EQ(m.gain_margin_db.has_value(), r.gain_margin_db.has_value());
     ASSERT_EQ(m.delay_margin_s.has_value(), r.delay_margin_s.has_value());
-    if (m.phase_margin_deg) EXPECT_TRUE(test::Close(*r.phase_margin_deg, *m.phase_margin_deg, 1e-6, 1e-6));
-    if (m.gain_margin_db) EXPECT_TRUE(test::Close(*r.gain_margin_db, *m.gain_margin_db, 1e-6, 1e-6));
-    if (m.delay_margin_s) EXPECT_TRUE(test::Close(*r.delay_margin_s, *m.delay_margin_s, 1e-6, 1e-12));
+    if (m.phase_margin_deg) {
+      EXPECT_TRUE(test::Close(*r.phase_margin_deg, *m.phase_margin_deg, 1e-6, 1e-6));
+    }
+    if (m.gain_margin_db) {
+      EXPECT_TRUE(test::Close(*r.gain_margin_db, *m.gain_margin_db, 1e-6, 1e-6));
+    }
+    if (m.delay_margin_s) {
+      EXPECT_TRUE(test::Close(*r.delay_margin_s, *m.delay_margin_s, 1e-6, 1e-12));
+    }
     // Modulus margin 1 / ||S||_inf against a dense scan (to 1e-5: |S| exceeds 1 by 5e-7
     // near 5.6e6 rad/s on the VCM, beyond the row's grid).
     double smax = 1.0;
@@ -214,7 +220,9 @@ TEST(DobRow, ResponsesAndFiguresAgainstTheLoopBuiltHere) {
     EXPECT_TRUE(test::Close(r.modulus_margin, 1.0 / smax, 1e-5));
     // Order: observer (15) p + w states and the integrator of (37).
     EXPECT_EQ(r.controller_order, l.d.model.order + l.d.w + 1);
-    if (std::string(k.name) == "third_order_with_zero") EXPECT_EQ(l.d.w, 1);
+    if (std::string(k.name) == "third_order_with_zero") {
+      EXPECT_EQ(l.d.w, 1);
+    }
     EXPECT_EQ(r.redesign_system_size, 0);
     // Stable: on the nominal plant the poles separate into gamma's roots, eig(R) and the
     // roots of Delta(tau s) (docs/dob.md), all in the left half plane here.
