@@ -24,39 +24,34 @@ Merit::Merit(const Problem& problem, std::vector<double> hinf, double stability_
 
 Merit::Value Merit::operator()(const std::vector<double>& x, double bound) const {
   Value v;
-  // The merit is at least bound already (a partial sum of violations is a lower bound).
-  const auto reached = [&](double violation) { return x[0] + penalty_ * violation >= bound; };
   try {
-    const ClosedLoop loop = problem_.loop(x);
-    for (const GainPoint& p : problem_.point_constraints())
-      v.violation += std::max(0.0, Problem::gain_db(loop, p.frequency, nullptr) - p.limit_db);
-    if (reached(v.violation) && v.violation > 0.0) {
-      v.merit = x[0] + penalty_ * v.violation;
-      return v;
-    }
-    if (problem_.has_hinf()) {
-      double peak = -INFINITY;
-      for (double w : hinf_) {
-        peak = std::max(peak, Problem::gain_db(loop, w, nullptr));
-        if (peak > problem_.hinf_db() && reached(v.violation + peak - problem_.hinf_db())) {
-          v.violation += peak - problem_.hinf_db();
-          v.merit = x[0] + penalty_ * v.violation;
-          return v;
-        }
-      }
-      const std::vector<cplx> roots = Problem::closed_loop_roots(loop);
-      peak = std::max(peak, problem_.pole_peak_db(loop, roots, nullptr, nullptr, kMeritPeakTolerance));
-      v.violation += std::max(0.0, peak - problem_.hinf_db());
-      v.violation += std::max(0.0, problem_.abscissa(loop, roots, false).value - stability_target_);
-    } else {
-      v.violation += std::max(0.0, problem_.abscissa(loop, false).value - stability_target_);
-    }
+    v.violation = violation(x, bound);
   } catch (const std::exception&) {
     v.violation = 1e6;
   }
   if (!std::isfinite(v.violation)) v.violation = 1e6;
   v.merit = x[0] + penalty_ * v.violation;
   return v;
+}
+
+double Merit::violation(const std::vector<double>& x, double bound) const {
+  // The merit is at least bound already (a partial sum of violations is a lower bound).
+  const auto reached = [&](double violation) { return violation > 0.0 && x[0] + penalty_ * violation >= bound; };
+  const ClosedLoop loop = problem_.loop(x);
+  double v = 0.0;
+  for (const GainPoint& p : problem_.point_constraints())
+    v += std::max(0.0, Problem::gain_db(loop, p.frequency, nullptr) - p.limit_db);
+  if (reached(v)) return v;
+  if (!problem_.has_hinf()) return v + std::max(0.0, problem_.abscissa(loop, false).value - stability_target_);
+  double peak = -INFINITY;
+  for (double w : hinf_) {
+    peak = std::max(peak, Problem::gain_db(loop, w, nullptr));
+    if (reached(v + peak - problem_.hinf_db())) return v + peak - problem_.hinf_db();
+  }
+  const std::vector<cplx> roots = Problem::closed_loop_roots(loop);
+  peak = std::max(peak, problem_.pole_peak_db(loop, roots, nullptr, nullptr, kMeritPeakTolerance));
+  v += std::max(0.0, peak - problem_.hinf_db());
+  return v + std::max(0.0, problem_.abscissa(loop, roots, false).value - stability_target_);
 }
 
 namespace {
@@ -304,6 +299,9 @@ std::vector<std::pair<double, double>> role_family(double w, double zlo, double 
   return roles;
 }
 
+// ln w_o of rung k of a `rungs`-rung ladder over the w_o box (low to high).
+double rung(const Context& ctx, int k, int rungs) { return ctx.xlo[0] + (ctx.xhi[0] - ctx.xlo[0]) * k / (rungs - 1); }
+
 // The structured start of one role assignment: the first rung of the w_o ladder (low to
 // high) with no violation, else the rung of least merit. Every evaluation is counted.
 // A rung with ln w_o >= `cutoff` is not evaluated: its merit (ln w_o + penalty) and every
@@ -319,7 +317,7 @@ Candidate ladder_start(Context& ctx, const std::vector<std::vector<std::pair<dou
   Candidate best;
   best.merit = INFINITY;
   for (int k = 0; k < rungs; ++k) {
-    x[0] = ctx.xlo[0] + (ctx.xhi[0] - ctx.xlo[0]) * k / (rungs - 1);
+    x[0] = rung(ctx, k, rungs);
     if (x[0] >= cutoff && k > 0) break;
     const double m = evaluate(&ctx, x, cutoff);
     if (m < best.merit) best = ctx.visited.back();
@@ -389,7 +387,7 @@ std::vector<Candidate> role_family_starts(const Problem& problem, const Merit& m
     // where (52) alone would put w_o, past a dip of the margin).
     std::vector<double> x(ctx.xlo.size());
     for (int k = 0; k < kRungs && seconds_since(t0) < opt.max_seconds; ++k) {
-      x[0] = ctx.xlo[0] + (ctx.xhi[0] - ctx.xlo[0]) * k / (kRungs - 1);
+      x[0] = rung(ctx, k, kRungs);
       evaluate(&ctx, x);
       out.push_back(ctx.visited.back());
     }

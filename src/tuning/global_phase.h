@@ -34,6 +34,9 @@ class Merit {
   Value operator()(const std::vector<double>& x, double bound = INFINITY) const;
 
  private:
+  // The violation sum at x, stopped (returned partial, > 0) once the merit reaches bound.
+  double violation(const std::vector<double>& x, double bound) const;
+
   const Problem& problem_;
   std::vector<double> hinf_;
   double stability_target_, penalty_;

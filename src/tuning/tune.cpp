@@ -230,24 +230,25 @@ std::vector<double> exchange(const Context& cx, FiniteProblem fp, std::vector<do
   // round whose solve from the last iterate ends without a solution: the exchange's
   // points are met there, so the solve from it starts feasible (docs/tuning.md,
   // "Exchange from a feasible start").
+  // The fixed points plus the tracked ones (M's and the goals') and the crossing goals.
+  const auto assemble = [&] {
+    fp.gains = fixed;
+    fp.gains.insert(fp.gains.end(), tracked.begin(), tracked.end());
+    fp.gains.insert(fp.gains.end(), goals.tracked.begin(), goals.tracked.end());
+    fp.crossings = goals.crossings;
+  };
   std::optional<std::vector<double>> x_ok;
   if (start_ok) {
-    FiniteProblem f0 = fp;
-    f0.gains.insert(f0.gains.end(), tracked.begin(), tracked.end());
-    f0.gains.insert(f0.gains.end(), goals.tracked.begin(), goals.tracked.end());
-    f0.crossings = goals.crossings;
+    assemble();
     std::vector<double> g;
-    f0.evaluate(x, g, nullptr);
+    fp.evaluate(x, g, nullptr);
     const bool finite_ok = std::all_of(g.begin(), g.end(), [](double v) { return v <= 1e-6; });
     if (finite_ok && (!pb.has_hinf() || gdy_peaks_above(pb.loop(x), internal + opt.exchange_tolerance_db).empty()))
       x_ok = x;
     ++at.evaluations;
   }
   for (int round = 1; round <= opt.exchange_rounds; ++round) {
-    fp.gains = fixed;
-    fp.gains.insert(fp.gains.end(), tracked.begin(), tracked.end());
-    fp.gains.insert(fp.gains.end(), goals.tracked.begin(), goals.tracked.end());
-    fp.crossings = goals.crossings;
+    assemble();
     const double left = opt.max_seconds - seconds_since(cx.t0);
     if (left <= 0.0) {
       at.error = "time budget (max_seconds) exhausted";
