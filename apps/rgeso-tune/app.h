@@ -107,9 +107,9 @@ std::vector<Disturbance> robust_ranges(const io::Config& cfg, const std::optiona
 // with a progress line on a terminal; and the report of a run that produced no design
 // (a solver failure is reported with its codes, never as a design; exit 3).
 // robust_options: those of the robust goal's certificate (spec.robust_variation).
-tuning::Result tune_config(const CommonOptions& o, const io::Config& cfg, tuning::Options& opt,
+tuning::Result tune_config(const CommonOptions& o, const io::Config& cfg, tuning::TuningOptions& opt,
                            const robust::RobustOptions& robust_options = {});
 int report_tuning_failure(const CommonOptions& o, const std::string& command, const io::Config& cfg,
-                          const tuning::Result& r, const tuning::Options& opt);
+                          const tuning::Result& r, const tuning::TuningOptions& opt);
 
 }  // namespace rgeso::app

@@ -47,7 +47,7 @@ int run_compare(const CommonOptions& o, const std::optional<std::string>& method
   if (cfg.loop.observer != ObserverType::rgeso)
     throw io::ConfigError("/observer/type", "compare needs an rgeso observer (the GESOs are built from it)");
   std::optional<tuning::Result> tuned;
-  tuning::Options opt;
+  tuning::TuningOptions opt;
   ObserverDesign design;
   if (cfg.design) {
     design = cfg.closed_loop_of_design().design();

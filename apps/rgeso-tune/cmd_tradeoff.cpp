@@ -39,7 +39,7 @@ int run_tradeoff(const CommonOptions& o, const TradeoffCli& cli) {
   if (s.goal.empty()) throw InvalidArgument("tradeoff.goal", "required: give --goal KEY or the config's tradeoff.goal");
   if (s.values.empty())
     throw InvalidArgument("tradeoff.values", "required: give --values A:B:STEPS or the config's tradeoff.values");
-  tuning::Options opt = io::parse_tuning_options(cfg.tuning);
+  tuning::TuningOptions opt = io::parse_tuning_options(cfg.tuning);
   Spec probe = *cfg.spec;
   const std::string unit = tuning::find_goal(probe, s.goal).unit;
   std::optional<ObserverDesign> start;

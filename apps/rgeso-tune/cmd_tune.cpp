@@ -17,7 +17,7 @@
 
 namespace rgeso::app {
 
-tuning::Result tune_config(const CommonOptions& o, const io::Config& cfg, tuning::Options& opt,
+tuning::Result tune_config(const CommonOptions& o, const io::Config& cfg, tuning::TuningOptions& opt,
                            const robust::RobustOptions& robust_options) {
   if (!cfg.spec) throw io::ConfigError("/spec", "tune needs a spec (the constraints of (52))");
   const bool progress = !o.quiet && ::isatty(STDERR_FILENO);
@@ -40,7 +40,7 @@ tuning::Result tune_config(const CommonOptions& o, const io::Config& cfg, tuning
 }
 
 int report_tuning_failure(const CommonOptions& o, const std::string& command, const io::Config& cfg,
-                          const tuning::Result& r, const tuning::Options& opt) {
+                          const tuning::Result& r, const tuning::TuningOptions& opt) {
   Outputs out;
   out.report = report_header(o, command);
   out.report["tuning"] = io::tuning_json(r, opt);
@@ -61,7 +61,7 @@ constexpr double kTunerShare = 0.8;
 int run_tune(const CommonOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const io::Config cfg = load_config(o.config_path);
-  tuning::Options opt = io::parse_tuning_options(cfg.tuning);
+  tuning::TuningOptions opt = io::parse_tuning_options(cfg.tuning);
   io::RobustSettings rs = io::parse_robust_settings(cfg.robust);
   const double budget = opt.max_seconds;
   if (cfg.loop.observer == ObserverType::rgeso) opt.max_seconds = kTunerShare * budget;

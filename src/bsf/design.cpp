@@ -50,7 +50,7 @@ void require_coprime(const Polynomial& p, const Polynomial& q, const std::string
 
 }  // namespace
 
-void Options::validate(double sample_time) const {
+void BsfOptions::validate(double sample_time) const {
   check_fields(*this, "bsf");
   if (frequencies.empty()) throw InvalidArgument("bsf.frequencies", "the bsf design needs at least one disturbance");
   if (attenuation_db.size() != frequencies.size())
@@ -126,7 +126,7 @@ cplx bsf_factor(const BandStopFilter& f, double zeta, double w) {
 cplx BandStopFilter::num_at(double w) const { return bsf_factor(*this, zeta_n, w); }
 cplx BandStopFilter::den_at(double w) const { return bsf_factor(*this, zeta_d, w); }
 
-std::vector<BandStopFilter> band_stop_filters(const Options& o, double sample_time) {
+std::vector<BandStopFilter> band_stop_filters(const BsfOptions& o, double sample_time) {
   std::vector<BandStopFilter> out;
   for (std::size_t i = 0; i < o.frequencies.size(); ++i)
     out.push_back(band_stop_filter(o.frequencies[i], o.attenuation_db[i], o.zeta_d, sample_time));
@@ -267,7 +267,7 @@ double max_coefficient_difference(const Polynomial& x, const Polynomial& y) {
   return m;
 }
 
-Design design(const DiscretePlant& plant, const Options& o) {
+Design design(const DiscretePlant& plant, const BsfOptions& o) {
   o.validate(plant.sample_time);
   const Polynomial hr1(o.hr1), hs1(o.hs1);
   for (const cplx& z : z_roots(plant.a))

@@ -31,7 +31,7 @@ struct ExtraPoles {
 };
 
 // The config's "bsf" section, plus the frequencies that come from the disturbances.
-struct Options {
+struct BsfOptions {
   double sampling_frequency_hz = 0.0;      // f_s = 1 / T; 0: the one of plant.discrete
   std::vector<double> attenuation_db;      // M_i of (12), one per disturbance
   double zeta_d = 0.04;                    // damping ratio of the BSF denominators (11)
@@ -97,7 +97,7 @@ struct BandStopFilter {
   cplx den_at(double w) const;
 };
 BandStopFilter band_stop_filter(double omega, double attenuation_db, double zeta_d, double sample_time);
-std::vector<BandStopFilter> band_stop_filters(const Options& o, double sample_time);
+std::vector<BandStopFilter> band_stop_filters(const BsfOptions& o, double sample_time);
 
 // The solution of X U + Y V = P with deg U <= deg Y - 1, deg V <= deg X - 1 (the unique
 // minimal one when X, Y are coprime and deg P <= deg X + deg Y - 1): the Sylvester
@@ -163,7 +163,7 @@ struct Design {
 // pole; "bsf.extra_poles.count" when P_0 is too long for a minimal solution; "bsf.hr1" /
 // "bsf.hs1" for a fixed part sharing a root with A or z^-d B, which makes (18) unsolvable;
 // "plant.b" for a plant zero on the unit circle at a w_i), then designs both ways.
-Design design(const DiscretePlant& plant, const Options& o);
+Design design(const DiscretePlant& plant, const BsfOptions& o);
 
 // The largest coefficient difference of two polynomials.
 double max_coefficient_difference(const Polynomial& x, const Polynomial& y);

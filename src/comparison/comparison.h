@@ -29,7 +29,7 @@ struct Context {
   std::vector<Disturbance> disturbances;
   Spec spec;                                    // attenuation_db (GESO bandwidths (66)), band_fraction
   std::optional<bsf::DiscretePlant> bsf_plant;  // the BSF design's plant and options
-  std::optional<bsf::Options> bsf_options;
+  std::optional<bsf::BsfOptions> bsf_options;
   std::optional<dob::Plant> dob_plant;  // the DOB's plant (y and its measured derivatives) and options
   std::optional<dob::DobOptions> dob_options;  // with controller (the nominal control (37))
 };

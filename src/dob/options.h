@@ -53,7 +53,7 @@ struct DisturbanceSignal {
 
 // The comparison of Section 4.2.3: the true plant driven by the nominal control with the
 // proposed DOB (prop), the PIO (42) and the full-model observer (43).
-struct SimulationOptions {
+struct DobSimulationOptions {
   StateSpaceForm plant;                   // the true plant (same u, d and y as the nominal one)
   std::vector<double> velocity_true;      // row of the true plant's state giving the velocity
   std::vector<double> velocity_estimate;  // row of the nominal state x giving the velocity
@@ -86,7 +86,7 @@ struct DobOptions {
   std::optional<double> R;       // R = R I_w (default -1 / tau)
   double rank_tolerance = 1e-9;  // relative SVD tolerance of every rank decision
   std::optional<ControllerOptions> controller;
-  std::optional<SimulationOptions> simulation;
+  std::optional<DobSimulationOptions> simulation;
 
   template <class Archive>
   void visit(Archive& a) {

@@ -40,7 +40,7 @@ double peak(const std::vector<double>& x) {
 
 }  // namespace
 
-SimulationResult simulate(const DobDesign& d, const ControllerOptions& controller, const SimulationOptions& o) {
+SimulationResult simulate(const DobDesign& d, const ControllerOptions& controller, const DobSimulationOptions& o) {
   const std::string f = "dob.simulation";
   const Plant tp = make_plant(o.plant, field_path(f, "plant"), d.rank_tolerance);
   if (tp.m() != d.plant.m())

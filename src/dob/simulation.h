@@ -37,6 +37,6 @@ struct SimulationResult {
 // InvalidArgument at dob.simulation.* for a true plant of other sizes, rows of the wrong
 // length, a start that is not a whole number of steps, or an amplitude list that does
 // not match omega.
-SimulationResult simulate(const DobDesign& design, const ControllerOptions& controller, const SimulationOptions& o);
+SimulationResult simulate(const DobDesign& design, const ControllerOptions& controller, const DobSimulationOptions& o);
 
 }  // namespace rgeso::dob

@@ -11,8 +11,8 @@ namespace {
 
 // The section read through its visit() list; attenuation_db given as one number applies
 // to every disturbance; the frequencies and the Nyquist bounds come from the disturbances.
-bsf::Options read_options(const json& section, const std::vector<Disturbance>& disturbances) {
-  bsf::Options o;
+bsf::BsfOptions read_options(const json& section, const std::vector<Disturbance>& disturbances) {
+  bsf::BsfOptions o;
   std::set<std::string> scalars;
   FieldReader r(section, "/bsf", &scalars);
   o.visit(r);
@@ -116,6 +116,6 @@ bsf::Design design_of(const BsfSetup& s) {
   }
 }
 
-json bsf_options_json(const bsf::Options& o) { return write_fields(o); }
+json bsf_options_json(const bsf::BsfOptions& o) { return write_fields(o); }
 
 }  // namespace rgeso::io

@@ -1,4 +1,4 @@
-// The config of `rgeso-tune bsf` (docs/bsf.md): the "bsf" section (bsf::Options, read
+// The config of `rgeso-tune bsf` (docs/bsf.md): the "bsf" section (bsf::BsfOptions, read
 // through its visit() list) with the plant and the disturbances. Two forms:
 //  - a full rgeso config (it has "b0") with a "bsf" section: parse_config validates it
 //    all and bsf_setup() takes its continuous plant (ZOH at bsf.sampling_frequency_hz);
@@ -48,7 +48,7 @@ struct BsfConfigForm {
   std::string name, description;
   BsfPlantForm plant;
   std::vector<Disturbance> disturbances;
-  bsf::Options bsf;
+  bsf::BsfOptions bsf;
   template <class Archive>
   void visit(Archive& x) {
     x("name", name, "title of the reports (default: the config path)");
@@ -63,7 +63,7 @@ struct BsfConfigForm {
 struct BsfSetup {
   std::string name;  // "" = none given
   bsf::DiscretePlant plant;
-  bsf::Options options;  // frequencies and highest filled in
+  bsf::BsfOptions options;  // frequencies and highest filled in
   std::vector<Disturbance> disturbances;
   bool discrete_plant = false;  // given as plant.discrete
 };
@@ -79,6 +79,6 @@ BsfSetup bsf_setup(const Config& cfg);
 bsf::Design design_of(const BsfSetup& s);
 
 // The section's fields of `o` as JSON (read back by the parsers).
-json bsf_options_json(const bsf::Options& o);
+json bsf_options_json(const bsf::BsfOptions& o);
 
 }  // namespace rgeso::io

@@ -102,10 +102,10 @@ struct ConfigForm {
     a.section("spec", spec, "the constraints of (52) (tune)");
     a.section("design", design, "a design to analyse (margins, robust-check) or to start tuning from");
     a.template opaque<RobustSettings>("robust", robust, "robust-check options (docs/robust.md)");
-    a.template opaque<tuning::Options>("tuning", tuning, "tuning options (docs/tuning.md)");
+    a.template opaque<tuning::TuningOptions>("tuning", tuning, "tuning options (docs/tuning.md)");
     a.template opaque<estimation::CampaignOptions>("anf", anf, "adaptive notch filter campaign (docs/anf.md)");
-    a.template opaque<bsf::Options>("bsf", bsf, "band-stop-filter design (docs/bsf.md)");
-    a.template opaque<table::TableSettings>("table", table, "gain table over an operating grid (docs/batch.md)");
+    a.template opaque<bsf::BsfOptions>("bsf", bsf, "band-stop-filter design (docs/bsf.md)");
+    a.template opaque<table::TableOptions>("table", table, "gain table over an operating grid (docs/batch.md)");
     a.template opaque<implementation::ImplementationOptions>("implementation", implementation,
                                                              "discrete controller export (docs/implementation.md)");
     a.template opaque<TradeoffSettings>("tradeoff", tradeoff, "trade-off sweep of one spec goal (docs/tuning.md)");

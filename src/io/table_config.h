@@ -1,4 +1,4 @@
-// The `table` config section (docs/batch.md): its keys (table::TableSettings, declared
+// The `table` config section (docs/batch.md): its keys (table::TableOptions, declared
 // once), the axes resolved as JSON pointers on the config text, the grid's point
 // configs (the config with every axis key and every following key set) and the
 // config hash that ties point files, shards and merges to one config. Errors are
@@ -23,7 +23,7 @@ namespace rgeso::io {
 struct TablePlan {
   json base;         // the whole config as written (with its table section)
   std::string hash;  // config_hash(base)
-  table::TableSettings settings;
+  table::TableOptions settings;
   table::Grid grid{{{0.0}}};
   std::vector<std::string> pointers;  // axis k's pointer (its table.csv column)
   std::size_t disturbances = 0;       // N of the base config (the zeta columns; 0 for geso)
@@ -56,7 +56,7 @@ std::string point_label(const TablePlan& plan, const std::string& what, const st
 // point 3 (/disturbances/0/frequency = 250): must satisfy min <= frequency <= max".
 struct PointConfig {
   Config config;
-  tuning::Options tuning;
+  tuning::TuningOptions tuning;
   RobustSettings robust;
 };
 PointConfig parse_point_config(const TablePlan& plan, const std::vector<double>& x, const std::string& label);

@@ -1,5 +1,5 @@
 // The `table` section's declaration as the config sees it (an opaque section of
-// ConfigForm, read by io/table_config.h): table::TableSettings and the names of its
+// ConfigForm, read by io/table_config.h): table::TableOptions and the names of its
 // enum. Kept apart from table_config.h, which needs the whole Config.
 #pragma once
 

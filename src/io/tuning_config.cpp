@@ -4,8 +4,8 @@
 
 namespace rgeso::io {
 
-tuning::Options parse_tuning_options(const json& section, const std::string& pointer) {
-  tuning::Options o;
+tuning::TuningOptions parse_tuning_options(const json& section, const std::string& pointer) {
+  tuning::TuningOptions o;
   read_fields(section, pointer, o);
   try {
     o.validate();
@@ -15,7 +15,7 @@ tuning::Options parse_tuning_options(const json& section, const std::string& poi
   return o;
 }
 
-json tuning_options_json(const tuning::Options& o) { return write_fields(o); }
+json tuning_options_json(const tuning::TuningOptions& o) { return write_fields(o); }
 
 std::vector<Disturbance> robust_goal_box(const Spec& spec, const std::vector<Disturbance>& disturbances) {
   return spec.robust_ranges ? disturbances : robust::with_variation(disturbances, spec.robust_variation.value_or(0.0));

@@ -14,10 +14,10 @@ namespace rgeso::io {
 // Parses the optional `tuning` section (null -> defaults) found at `pointer`. Unknown
 // keys, wrong types and values breaking Options::validate() are ConfigError naming the
 // pointer, e.g. /tuning/starts.
-tuning::Options parse_tuning_options(const json& section, const std::string& pointer = "/tuning");
+tuning::TuningOptions parse_tuning_options(const json& section, const std::string& pointer = "/tuning");
 
 // Every field of `o` (the section as parse_tuning_options reads it back).
-json tuning_options_json(const tuning::Options& o);
+json tuning_options_json(const tuning::TuningOptions& o);
 
 // The box of the spec's robust goal: the disturbances' ranges ("ranges") or +-F about
 // their frequencies (spec.robust_variation = F).

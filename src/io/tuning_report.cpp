@@ -29,7 +29,7 @@ json margins_with_disk(const LoopAnalysis& a) {
 
 }  // namespace
 
-json tuning_json(const tuning::Result& r, const tuning::Options& o) {
+json tuning_json(const tuning::Result& r, const tuning::TuningOptions& o) {
   json attempts = json::array(), codes = json::array();
   for (const auto& a : r.attempts) {
     json j{{"origin", a.origin},

@@ -14,7 +14,7 @@ namespace rgeso::io {
 
 // Report key `tuning`: status, message, solver, effort, the global phase and every
 // local attempt with its Ipopt code.
-json tuning_json(const tuning::Result& r, const tuning::Options& o);
+json tuning_json(const tuning::Result& r, const tuning::TuningOptions& o);
 
 // Report key `realisation`: A_z, B_1z, B_2z, C_z, D_1z, alpha, beta, A_M, B_1M, B_2M, L_M
 // (matrices as lists of rows), and the observer input y^(d).

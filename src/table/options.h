@@ -57,7 +57,7 @@ struct Axis {
   }
 };
 
-struct TableSettings {
+struct TableOptions {
   std::vector<Axis> axes;
   Mode mode = Mode::tune;
   bool validate_between = true;  // analyse the interpolated design at every cell's midpoint

@@ -28,7 +28,7 @@ struct PointProblem {
   std::optional<Spec> spec;              // required for tune
   std::vector<double> resonance_omegas;  // where the resonances of `design` sit
   std::optional<ObserverDesign> design;  // margins: the design analysed; tune: an extra start
-  tuning::Options tuning;
+  tuning::TuningOptions tuning;
   std::vector<Disturbance> robust_ranges;  // the family of the robust check
   robust::RobustOptions robust;
 };

@@ -76,7 +76,7 @@ std::string result_name(nlopt::result r) {
 
 struct Context {
   const Merit* merit;
-  const Options* opt;
+  const TuningOptions* opt;
   std::size_t N = 0;               // resonances
   std::vector<double> xlo, xhi;    // box of x
   std::vector<Candidate> visited;
@@ -88,7 +88,7 @@ struct Context {
 };
 
 Context make_context(const Problem& problem, const Merit& merit, const std::vector<double>& lower,
-                     const std::vector<double>& upper, const Options& opt, std::chrono::steady_clock::time_point t0) {
+                     const std::vector<double>& upper, const TuningOptions& opt, std::chrono::steady_clock::time_point t0) {
   Context ctx;
   ctx.merit = &merit;
   ctx.opt = &opt;
@@ -227,7 +227,7 @@ void search_box(const Context& ctx, const std::vector<double>& lower, const std:
 // search box; its seed is seed + 7919 run, so runs are independent and reproducible.
 nlopt::result search_run(Context& ctx, const std::vector<double>& ylo, const std::vector<double>& yhi, int run,
                          int budget, double seconds) {
-  const Options& opt = *ctx.opt;
+  const TuningOptions& opt = *ctx.opt;
   const unsigned n = static_cast<unsigned>(ylo.size());
   nlopt::srand(opt.seed + 7919u * static_cast<unsigned>(run));
   nlopt::opt o(algorithm_of(opt.global_algorithm), n);
@@ -252,7 +252,7 @@ nlopt::result search_run(Context& ctx, const std::vector<double>& ylo, const std
 // of runs.
 int search(Context& ctx, const std::vector<double>& lower, const std::vector<double>& upper,
             std::chrono::steady_clock::time_point t0, GlobalResult& r) {
-  const Options& opt = *ctx.opt;
+  const TuningOptions& opt = *ctx.opt;
   std::vector<double> ylo, yhi;
   search_box(ctx, lower, upper, ylo, yhi);
   r.code = 0;
@@ -330,7 +330,7 @@ Candidate ladder_start(Context& ctx, const std::vector<std::vector<std::pair<dou
 // different basins, run -1 being the extra points), then the best remaining points,
 // pairwise >= start_separation apart.
 std::vector<Candidate> polish_seeds(const Context& ctx, int runs) {
-  const Options& opt = *ctx.opt;
+  const TuningOptions& opt = *ctx.opt;
   std::vector<std::size_t> order(ctx.visited.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(),
@@ -351,7 +351,7 @@ std::vector<Candidate> polish_seeds(const Context& ctx, int runs) {
 // its merit, or nothing when the iterate is not finite. r gets the polish's code.
 std::optional<Candidate> polish(const Merit& merit, const FiniteProblem& finite, PolishContext& pc,
                                 const std::vector<double>& lower, const std::vector<double>& upper,
-                                std::vector<double> x, const Options& opt, GlobalResult& r) {
+                                std::vector<double> x, const TuningOptions& opt, GlobalResult& r) {
   const unsigned n = static_cast<unsigned>(lower.size());
   nlopt::opt o(nlopt::LD_SLSQP, n);
   o.set_lower_bounds(lower);
@@ -376,7 +376,7 @@ void add_distinct(std::vector<Candidate>& set, const Candidate& c, int most, dou
 }
 
 std::vector<Candidate> role_family_starts(const Problem& problem, const Merit& merit, const std::vector<double>& lower,
-                                          const std::vector<double>& upper, const Options& opt,
+                                          const std::vector<double>& upper, const TuningOptions& opt,
                                           std::chrono::steady_clock::time_point t0, int& evaluations) {
   constexpr int kRungs = 12;
   Context ctx = make_context(problem, merit, lower, upper, opt, t0);
@@ -433,7 +433,7 @@ std::vector<Candidate> role_family_starts(const Problem& problem, const Merit& m
 
 GlobalResult global_phase(const Problem& problem, const Merit& merit, const FiniteProblem& finite,
                           const std::vector<double>& lower, const std::vector<double>& upper,
-                          const std::vector<std::vector<double>>& extra, const Options& opt) {
+                          const std::vector<std::vector<double>>& extra, const TuningOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   GlobalResult r;
   Context ctx = make_context(problem, merit, lower, upper, opt, t0);

@@ -70,13 +70,13 @@ void add_distinct(std::vector<Candidate>& set, const Candidate& c, int most, dou
 // Without resonances (a GESO) every rung of the ladder is a start.
 // Deterministic: independent of tuning.seed. `evaluations` gets the merit evaluations.
 std::vector<Candidate> role_family_starts(const Problem& problem, const Merit& merit, const std::vector<double>& lower,
-                                          const std::vector<double>& upper, const Options& opt,
+                                          const std::vector<double>& upper, const TuningOptions& opt,
                                           std::chrono::steady_clock::time_point t0, int& evaluations);
 
 // `extra` points (e.g. the config's design) are evaluated first and compete as candidates.
 // `finite` (its gains, stability and pole-peak settings) is the problem SLSQP polishes on.
 GlobalResult global_phase(const Problem& problem, const Merit& merit, const FiniteProblem& finite,
                           const std::vector<double>& lower, const std::vector<double>& upper,
-                          const std::vector<std::vector<double>>& extra, const Options& opt);
+                          const std::vector<std::vector<double>>& extra, const TuningOptions& opt);
 
 }  // namespace rgeso::tuning

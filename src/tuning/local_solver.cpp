@@ -313,7 +313,7 @@ class StringJournal : public Ipopt::Journal {
   void FlushBufferImpl() override {}
 };
 
-Ipopt::SmartPtr<Ipopt::IpoptApplication> make_app(const Options& opt, double max_seconds) {
+Ipopt::SmartPtr<Ipopt::IpoptApplication> make_app(const TuningOptions& opt, double max_seconds) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   auto o = app->Options();
   o->SetIntegerValue("print_level", 0);
@@ -338,7 +338,7 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> make_app(const Options& opt, double max
 
 namespace {
 
-LocalResult run(const FiniteProblem& fp, const std::vector<double>& x0, const Options& opt, double max_seconds,
+LocalResult run(const FiniteProblem& fp, const std::vector<double>& x0, const TuningOptions& opt, double max_seconds,
                 int slacks) {
   LocalResult r;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = make_app(opt, max_seconds);
@@ -370,14 +370,14 @@ LocalResult run(const FiniteProblem& fp, const std::vector<double>& x0, const Op
 
 }  // namespace
 
-LocalResult solve_local(const FiniteProblem& fp, const std::vector<double>& x0, const Options& opt,
+LocalResult solve_local(const FiniteProblem& fp, const std::vector<double>& x0, const TuningOptions& opt,
                         double max_seconds) {
   return run(fp, x0, opt, max_seconds, 0);
 }
 
-LocalResult minimise_violation(const FiniteProblem& fp, const std::vector<double>& x0, const Options& opt,
+LocalResult minimise_violation(const FiniteProblem& fp, const std::vector<double>& x0, const TuningOptions& opt,
                                double max_seconds) {
-  Options o = opt;
+  TuningOptions o = opt;
   o.max_iterations = std::max(opt.max_iterations, 500);
   // Least largest violation first (converges reliably), then, from there, least summed
   // violation, kept when it converges: the reported point should not trade a small
@@ -401,7 +401,7 @@ LocalResult minimise_violation(const FiniteProblem& fp, const std::vector<double
 DerivativeCheck check_derivatives(const FiniteProblem& fp, const std::vector<double>& x, double perturbation,
                                   double tolerance) {
   DerivativeCheck c;
-  Options opt;
+  TuningOptions opt;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = make_app(opt, 60.0);
   auto o = app->Options();
   o->SetStringValue("derivative_test", "first-order");

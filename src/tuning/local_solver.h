@@ -55,14 +55,14 @@ struct LocalResult {
   double max_constraint = 0;  // max_j g_j at x (internal limits)
 };
 
-LocalResult solve_local(const FiniteProblem& fp, const std::vector<double>& x0, const Options& opt,
+LocalResult solve_local(const FiniteProblem& fp, const std::vector<double>& x0, const TuningOptions& opt,
                         double max_seconds);
 
 // The least-violating point of the finite problem over the box: min t subject to
 // g_j(x) <= t, t >= 0, then from there min sum_j t_j subject to g_j(x) <= t_j, t_j >= 0
 // (kept when it converges). Converged with max_constraint > 0: the finite problem is
 // locally infeasible there. At least 500 iterations per solve.
-LocalResult minimise_violation(const FiniteProblem& fp, const std::vector<double>& x0, const Options& opt,
+LocalResult minimise_violation(const FiniteProblem& fp, const std::vector<double>& x0, const TuningOptions& opt,
                                double max_seconds);
 
 struct DerivativeCheck {

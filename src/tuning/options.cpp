@@ -34,7 +34,7 @@ GlobalAlgorithm global_algorithm_from_string(const std::string& name) {
                         "must be one of crs2_lm, isres, direct_l, esch, mlsl_lds, got '" + name + "'");
 }
 
-void Options::validate() const {
+void TuningOptions::validate() const {
   check_fields(*this, "tuning");
   if (!(acceptable_tolerance >= tolerance))
     throw InvalidArgument("tuning.acceptable_tolerance", "must be at least tolerance (" + format_value(tolerance) +

@@ -1,4 +1,4 @@
-// Options and outcome types of the tuner for problem (52) (Piao et al. 2024, Sec. 5.1).
+// TuningOptions and outcome types of the tuner for problem (52) (Piao et al. 2024, Sec. 5.1).
 //
 // Conventions: frequencies and bandwidths in rad/s; gains and their limits in dB
 // (20 log10|G|); optimisation variables are natural logarithms: x = (ln w_o,
@@ -42,7 +42,7 @@ struct Progress {
   double best_violation_db = 0.0;  // its summed constraint violation (dB)
 };
 
-struct Options {
+struct TuningOptions {
   // Global phase (NLopt: derivative-free search on an exact-penalty merit, SLSQP polish).
   GlobalAlgorithm global_algorithm = GlobalAlgorithm::crs2_lm;
   unsigned seed = 20240521;            // NLopt random seed: same config and seed -> same design

@@ -196,7 +196,7 @@ std::vector<double> sweep_values(double a, double b, int steps) {
 
 TradeoffResult tradeoff(const LoopStructure& structure, const std::vector<Disturbance>& disturbances, const Spec& spec,
                         const std::string& goal, const std::vector<double>& values,
-                        const std::optional<ObserverDesign>& start, const Options& options) {
+                        const std::optional<ObserverDesign>& start, const TuningOptions& options) {
   const Clock::time_point t0 = Clock::now();
   options.validate();
   Spec probe = spec;
@@ -224,7 +224,7 @@ TradeoffResult tradeoff(const LoopStructure& structure, const std::vector<Distur
       res.points.push_back(p);
       continue;
     }
-    Options o = options;
+    TuningOptions o = options;
     o.max_seconds = left();
     const Clock::time_point tp = Clock::now();
     const Result r = tune(structure, disturbances, specs[k], warm, o);
@@ -250,7 +250,7 @@ TradeoffResult tradeoff(const LoopStructure& structure, const std::vector<Distur
         if (!nb.feasible || (pt.feasible && !(nb.design.omega_o < pt.design.omega_o * (1.0 - 1e-6)))) continue;
         if (!meets(structure, nb.design, specs[i], omegas)) continue;
         tried[i][j] = nb.design.omega_o;
-        Options o = options;
+        TuningOptions o = options;
         o.global_evaluations = 0;  // the neighbour's design is the start
         o.max_seconds = left();
         const Clock::time_point tp = Clock::now();

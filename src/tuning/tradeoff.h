@@ -72,6 +72,6 @@ std::vector<double> sweep_values(double a, double b, int steps);
 // ("tradeoff.values") or a value the goal's rule rejects ("tradeoff.values.<k>").
 TradeoffResult tradeoff(const LoopStructure& structure, const std::vector<Disturbance>& disturbances, const Spec& spec,
                         const std::string& goal, const std::vector<double>& values,
-                        const std::optional<ObserverDesign>& start, const Options& options = {});
+                        const std::optional<ObserverDesign>& start, const TuningOptions& options = {});
 
 }  // namespace rgeso::tuning

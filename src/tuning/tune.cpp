@@ -35,7 +35,7 @@ bool verdict_code(int code) { return code == 0 || code == 1 || code == 2; }
 // What every step of one tuning run shares: problem, options, merit, box, fixed H-inf set.
 struct Context {
   const Problem* problem;
-  const Options* opt;
+  const TuningOptions* opt;
   const Merit* merit = nullptr;
   std::vector<double> lower, upper, exchange_grid;
   double stability_target;
@@ -123,7 +123,7 @@ bool lr_solved(const LocalResult& lr) {
 // warm-started solve needs to converge.
 LocalResult solve_persisting(const Context& cx, const FiniteProblem& fp, const std::vector<double>& x, double seconds,
                              bool persist) {
-  const Options& opt = *cx.opt;
+  const TuningOptions& opt = *cx.opt;
   LocalResult lr = solve_local(fp, x, opt, seconds);
   for (int more = 0; persist && more < opt.persist_solves && lr.code == -1 && !lr.x.empty(); ++more) {
     const int it = lr.iterations, ev = lr.evaluations;
@@ -210,7 +210,7 @@ struct GoalExchange {
 // last iterate; `at` gets the effort.
 std::vector<double> exchange(const Context& cx, FiniteProblem fp, std::vector<double> x, bool persist, Attempt& at) {
   const Problem& pb = *cx.problem;
-  const Options& opt = *cx.opt;
+  const TuningOptions& opt = *cx.opt;
   const std::vector<GainPoint> fixed = fp.gains;
   const double internal = pb.hinf_db() - opt.backoff_db;
   std::vector<GainPoint> tracked;
@@ -322,7 +322,7 @@ Attempt solve_from(const Context& cx, const std::vector<double>& x0, double incu
 // design of that start.
 Attempt feasibility_attempt(const Context& cx, const std::vector<double>& x0) {
   const Problem& pb = *cx.problem;
-  const Options& opt = *cx.opt;
+  const TuningOptions& opt = *cx.opt;
   Attempt at;
   at.start_omega_o = std::exp(x0[0]);
   try {
@@ -369,7 +369,7 @@ void record(const Context& cx, Result& res, Attempt at, int candidate, std::stri
 // disturbances with, and needs far more bandwidth than an RGESO (Table 4: up to 1e6
 // rad/s for 600 rad/s), so its default box is wider.
 double omega_o_box(const LoopStructure& structure, const Spec& spec, const std::vector<double>& omegas,
-                   const Options& options) {
+                   const TuningOptions& options) {
   double wmax = spec.omega_min;
   for (double w : omegas) wmax = std::max(wmax, w);
   const double box_factor = structure.observer == ObserverType::geso ? 1e4 : 100.0;
@@ -429,7 +429,7 @@ Starts global_starts(const Context& cx, const std::optional<ObserverDesign>& sta
 // of where it got to; the best role_starts, pairwise >= start_separation apart, are the
 // structured starts (each a full local solve before the random search's starts).
 std::vector<std::vector<double>> structured_starts(const Context& cx, Result& res) {
-  const Options& opt = *cx.opt;
+  const TuningOptions& opt = *cx.opt;
   std::vector<std::vector<double>> out;
   if (opt.role_starts <= 0 || opt.global_evaluations <= 0) return out;  // no global phase: no structured starts
   int evaluations = 0;
@@ -438,7 +438,7 @@ std::vector<std::vector<double>> structured_starts(const Context& cx, Result& re
   res.evaluations += evaluations;
   std::stable_sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return a.merit < b.merit; });
   if (opt.role_rank > 0 && static_cast<int>(cands.size()) > opt.role_rank) cands.resize(static_cast<std::size_t>(opt.role_rank));
-  Options brief = opt;
+  TuningOptions brief = opt;
   brief.max_iterations = opt.role_rank_iterations;
   const FiniteProblem fp = finite_problem(cx);
   std::vector<Candidate> ranked;
@@ -750,7 +750,7 @@ void robust_goal(Context& cx, Result& res, const Certifier& certify, const LoopS
 // When tuning.max_seconds ended before the search did: status budget_ended, and the
 // message says what the design is (the best verified so far, or the least-violating
 // one, or none), followed by the outcome the search had reached.
-void mark_budget_ended(Result& res, const Options& opt) {
+void mark_budget_ended(Result& res, const TuningOptions& opt) {
   res.budget_ended = true;
   const std::string reached = res.message;
   std::ostringstream m;
@@ -800,7 +800,7 @@ std::vector<GainPeak> response_peaks_above(const ClosedLoop& loop, ConstraintKin
 }
 
 Result tune(const LoopStructure& structure, const std::vector<Disturbance>& disturbances, const Spec& spec,
-            const std::optional<ObserverDesign>& start, const Options& options, const Certifier& certify) {
+            const std::optional<ObserverDesign>& start, const TuningOptions& options, const Certifier& certify) {
   const Clock::time_point t0 = Clock::now();
   options.validate();
   if (spec.has_robust_goal() && !certify)

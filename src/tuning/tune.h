@@ -86,7 +86,7 @@ struct Result {
 // bad spec or options; solver failures are reported in the Result, not thrown.
 // With spec.robust_variation, `certify` certifies a design over the goal's box (required then).
 Result tune(const LoopStructure& structure, const std::vector<Disturbance>& disturbances, const Spec& spec,
-            const std::optional<ObserverDesign>& start, const Options& options = {}, const Certifier& certify = {});
+            const std::optional<ObserverDesign>& start, const TuningOptions& options = {}, const Certifier& certify = {});
 
 // A local maximum of 20 log10|G_d^y(jw)|.
 struct GainPeak {

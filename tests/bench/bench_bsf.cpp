@@ -20,7 +20,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 struct Case {
   DiscretePlant plant;
-  Options options;
+  BsfOptions options;
   CentralController central;
 };
 
@@ -67,7 +67,7 @@ Case order14() {
 // One redesign: the moved frequency's BSFs rebuilt, then the controller.
 template <bool kYk>
 void redesign(benchmark::State& state, const Case& c) {
-  Options o = c.options;
+  BsfOptions o = c.options;
   double shift = 0.0;
   for (auto _ : state) {
     shift = shift > 0.05 ? 0.0 : shift + 0.001;

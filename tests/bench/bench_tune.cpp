@@ -66,7 +66,7 @@ void BM_TuneVcmGoals(benchmark::State& state) {
   if (state.range(0) != 0) sp.robust_variation = 0.1;
   const tuning::Certifier certify =
       sp.has_robust_goal() ? io::robust_goal_certifier(io::robust_goal_box(sp, vcm_disturbances()), {}) : tuning::Certifier{};
-  tuning::Options opt;
+  tuning::TuningOptions opt;
   opt.max_iterations = 400;  // as the shipped configs
   tuning::Result r;
   for (auto _ : state) {
@@ -81,7 +81,7 @@ BENCHMARK(BM_TuneVcmGoals)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Itera
 // The global phase alone (NLopt search + SLSQP polish), no Ipopt: `starts` = 0 is not
 // allowed, so the budget of the local phase is cut to one start without role moves.
 void BM_TuneVcmGlobalOnly(benchmark::State& state) {
-  tuning::Options o;
+  tuning::TuningOptions o;
   o.starts = 1;
   o.role_moves = 0;
   tuning::Result r;
@@ -96,7 +96,7 @@ BENCHMARK(BM_TuneVcmGlobalOnly)->Unit(benchmark::kMillisecond)->Iterations(3);
 // One start: the published Table 4 design as the config's start, no global phase.
 void BM_TuneVcmFromTable4(benchmark::State& state) {
   const ObserverDesign d = test::table4_design();
-  tuning::Options o;
+  tuning::TuningOptions o;
   o.global_evaluations = 0;
   o.role_moves = 0;
   tuning::Result r;
@@ -117,7 +117,7 @@ void BM_TuneVcmSeeds(benchmark::State& state) {
   for (auto _ : state) {
     wo.clear();
     for (unsigned seed = 1; seed <= 10; ++seed) {
-      tuning::Options o;
+      tuning::TuningOptions o;
       o.seed = seed;
       const tuning::Result r = tuning::tune(vcm_structure(), vcm_disturbances(), vcm_spec(true), std::nullopt, o);
       wo.push_back(r.status == tuning::Status::optimal ? r.design.omega_o : INFINITY);
@@ -141,7 +141,7 @@ void BM_TuneShippedConfig(benchmark::State& state) {
   text << f.rdbuf();
   const io::Config cfg = io::parse_config(text.str());
   const Spec& sp = *cfg.spec;
-  const tuning::Options opt = io::parse_tuning_options(cfg.tuning);
+  const tuning::TuningOptions opt = io::parse_tuning_options(cfg.tuning);
   const tuning::Certifier certify =
       sp.has_robust_goal() ? io::robust_goal_certifier(io::robust_goal_box(sp, cfg.disturbances), {}) : tuning::Certifier{};
   tuning::Result r;

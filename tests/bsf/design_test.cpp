@@ -25,8 +25,8 @@ using test::Close;
 constexpr double kPi = 3.14159265358979323846;
 
 // The VCM (58) at 1 kHz, BSFs at 200, 400, 600 rad/s, H_R1 = 1 - z^-2, 3 extra poles at 0.5.
-Options vcm_options(double fs = 1000.0) {
-  Options o;
+BsfOptions vcm_options(double fs = 1000.0) {
+  BsfOptions o;
   o.sampling_frequency_hz = fs;
   o.frequencies = {200, 400, 600};
   o.highest = {220, 440, 660};
@@ -149,7 +149,7 @@ TEST(Design, SystemSizesAreEquations19And28) {
   EXPECT_EQ(d.yk.bezout.dimension, d.yk.paper_size + 1);
   EXPECT_EQ(d.direct.paper_size - d.yk.paper_size, d.plant.na() + 0);  // reduction n_A + n_HS1 (Sec. IV)
   // With two extra samples of delay and H_S1 = 1 - 0.5 z^-1 both grow as the formulas say.
-  Options o = vcm_options();
+  BsfOptions o = vcm_options();
   o.delay = 2;
   o.hs1 = {1.0, -0.5};
   const Design e = design(vcm_plant(1000.0, 2), o);
@@ -167,7 +167,7 @@ TEST(Design, RandomOrder14PlantsAsSectionVII) {
   const int count = test::test_count(6);
   for (int c = 0; c < count; ++c) {
     const DiscretePlant p = random_plant(gen, 14, 1.0 / 800.0);
-    Options o;
+    BsfOptions o;
     o.sampling_frequency_hz = 800.0;
     o.frequencies = c % 2 ? std::vector<double>{2 * kPi * 63, 2 * kPi * 88}
                           : std::vector<double>{2 * kPi * 60, 2 * kPi * 75, 2 * kPi * 95};
@@ -200,7 +200,7 @@ double singularity(const Eigen::MatrixXd& A, cplx r) {
 
 TEST(Analysis, ClosedLoopPolesAreTheRootsOfP0PBsf) {
   for (int delay : {0, 3}) {
-    Options o = vcm_options();
+    BsfOptions o = vcm_options();
     o.delay = delay;
     const Design d = design(vcm_plant(1000.0, delay), o);
     for (const RstController* k : {&d.direct, &d.yk}) {
@@ -233,7 +233,7 @@ TEST(Analysis, ClosedLoopPolesAreTheRootsOfP0PBsf) {
 TEST(Analysis, SypFromPolynomialsEqualsStateSpace) {
   std::mt19937_64 gen(test::test_seed(77));
   for (int delay : {0, 2}) {
-    Options o = vcm_options();
+    BsfOptions o = vcm_options();
     o.delay = delay;
     const Design d = design(vcm_plant(1000.0, delay), o);
     const Responses r = responses(d, d.yk);
@@ -285,7 +285,7 @@ TEST(Analysis, AttenuationBandsAndWaterbed) {
 }
 
 TEST(Design, BadInputNamesTheField) {
-  auto field_of = [](const DiscretePlant& p, const Options& o) -> std::string {
+  auto field_of = [](const DiscretePlant& p, const BsfOptions& o) -> std::string {
     try {
       (void)design(p, o);
     } catch (const InvalidArgument& e) {
@@ -294,7 +294,7 @@ TEST(Design, BadInputNamesTheField) {
     return "";
   };
   const DiscretePlant p = vcm_plant();
-  Options o = vcm_options();
+  BsfOptions o = vcm_options();
   o.attenuation_db = {60, 0, 30};
   EXPECT_EQ(field_of(p, o), "bsf.attenuation_db.1");
   o = vcm_options();
@@ -346,7 +346,7 @@ TEST(Design, NonMinimumPhasePlantIsHandled) {
   // B with a zero outside the unit circle (z = -2): no zero is cancelled, so the design
   // places the poles all the same.
   const DiscretePlant p = discrete_plant(Polynomial({1.0, -1.2, 0.5}), Polynomial({0.0, 1.0, 2.0}), 1, 1e-3);
-  Options o = vcm_options();
+  BsfOptions o = vcm_options();
   o.extra_poles = {2, 0.3};
   const Design d = design(p, o);
   EXPECT_LT(identity_error(d, d.direct), 1e-13);

@@ -36,8 +36,8 @@ dob::ControllerOptions motor_controller() {
   return c;
 }
 
-dob::SimulationOptions motor_simulation(double duration = 1.2, double step = 1e-5) {
-  dob::SimulationOptions s;
+dob::DobSimulationOptions motor_simulation(double duration = 1.2, double step = 1e-5) {
+  dob::DobSimulationOptions s;
   const dob::Plant real = motor_physical(table1_real());
   s.plant = dob::plant_form(real);
   s.velocity_true = {0, 1, 0};
@@ -213,7 +213,7 @@ TEST(DcMotor, SimulationOfTheNominalMotor) {
   // The true plant is the nominal one in physical form (35): every loop is stable by
   // separation, and the comparison of the three observers is the one of Fig. 6.
   const dob::DobDesign d = motor_design();
-  dob::SimulationOptions o = motor_simulation();
+  dob::DobSimulationOptions o = motor_simulation();
   o.plant = dob::plant_form(motor_physical(table1_nominal()));
   const dob::SimulationResult r = dob::simulate(d, motor_controller(), o);
   const dob::SimulationRun &prop = r.runs[0], &pio = r.runs[1], &fm = r.runs[2];
@@ -231,7 +231,7 @@ TEST(DcMotor, TheDiscretisationIsExact) {
   // The autonomous closed loop is stepped by its matrix exponential: two steps give the
   // same samples up to rounding (no integration error), at the recorded times in common.
   const dob::DobDesign d = motor_design();
-  dob::SimulationOptions fine = motor_simulation(0.7, 1e-5), coarse = motor_simulation(0.7, 1e-4);
+  dob::DobSimulationOptions fine = motor_simulation(0.7, 1e-5), coarse = motor_simulation(0.7, 1e-4);
   fine.record_every = 100;
   coarse.record_every = 10;
   const dob::SimulationResult a = dob::simulate(d, motor_controller(), fine);

@@ -140,7 +140,7 @@ TEST(RoundTrip, GeneratedVariants) {
 
   // The values that differ from the defaults survive the trip.
   const Config c = parse_config(config_json(parse_config(j.dump())).dump());
-  const tuning::Options t = parse_tuning_options(c.tuning);
+  const tuning::TuningOptions t = parse_tuning_options(c.tuning);
   EXPECT_EQ(t.starts, 7);
   EXPECT_EQ(t.global_algorithm, tuning::GlobalAlgorithm::isres);
   EXPECT_FALSE(t.exact_hessian);
@@ -252,12 +252,12 @@ TEST(DocsTables, MatchTheDeclarations) {
                                {"docs/batch.md", "table", {}}, {"docs/implementation.md", "implementation", {}},
                                {"docs/config.md", "simulation", {}}};
   schema_of<ConfigForm>(&tables[0].rows);
-  schema_of<tuning::Options>(&tables[1].rows);
+  schema_of<tuning::TuningOptions>(&tables[1].rows);
   schema_of<RobustSettings>(&tables[2].rows);
   schema_of<estimation::CampaignOptions>(&tables[3].rows);
   schema_of<DobConfigForm>(&tables[4].rows);
-  schema_of<bsf::Options>(&tables[5].rows);
-  schema_of<table::TableSettings>(&tables[6].rows);
+  schema_of<bsf::BsfOptions>(&tables[5].rows);
+  schema_of<table::TableOptions>(&tables[6].rows);
   schema_of<implementation::ImplementationOptions>(&tables[7].rows);
   schema_of<simulation::SimulationOptions>(&tables[8].rows);
   const bool update = std::getenv("RGESO_UPDATE_DOCS") != nullptr;

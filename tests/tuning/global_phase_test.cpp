@@ -331,7 +331,7 @@ TEST(GlobalPhaseSet, TuneReachesOrBeatsDifferentialEvolution) {
     for (int draw = 0; draw < kDraws && !counted; ++draw) {
       const Case c = random_case(rng, kind.N, kind.type, kind.q, kind.narrow);
       if (!c.stable) continue;  // d0 is not a feasible point: no reference by construction
-      Options o;
+      TuningOptions o;
       o.omega_o_max = 1000 * c.disturbances.back().max;
       const double de = de_reference(c, o.omega_o_max, seed + 100 * static_cast<std::uint64_t>(slot) + draw,
                                      measuring ? 24 : 12, measuring ? 80 : 25);
@@ -371,7 +371,7 @@ TEST(GlobalPhaseSetReplay, Seed7Slot7RgesoN3Q1WideBox) {
     c = random_case(rng, kKinds[slot].N, kKinds[slot].type, kKinds[slot].q, kKinds[slot].narrow);
   ASSERT_TRUE(c.stable) << c.text;
   ASSERT_NEAR(c.omega_star, 602.157, 1e-3) << "the generator changed: this is no longer the case that was missed";
-  Options o;
+  TuningOptions o;
   o.omega_o_max = 1000 * c.disturbances.back().max;
   const double de = de_reference(c, o.omega_o_max, 7 + 100 * 7, 24, 80);
   const double ref = std::min(c.omega_star, de);
@@ -416,7 +416,7 @@ TEST(GoalSet, TuneWithAMarginGoalReachesOrBeatsTheReferences) {
       plain.phase_margin_min_deg.reset();
       const double scan_plain = scan_reference(c, plain), scan = scan_reference(c, c.spec);
       if (scan < 1.05 * scan_plain) continue;  // the goal does not bind along the scan
-      Options o;
+      TuningOptions o;
       o.omega_o_max = 1000 * c.disturbances.back().max;
       const double de = de_reference(c, o.omega_o_max, seed + 100 * static_cast<std::uint64_t>(slot) + draw,
                                      measuring ? 24 : 12, measuring ? 80 : 25);
@@ -443,7 +443,7 @@ TEST(GoalSet, TuneWithAMarginGoalReachesOrBeatsTheReferences) {
 void expect_seed_independent(const Spec& spec, const char* name) {
   std::vector<double> wo;
   for (unsigned seed = 1; seed <= 10; ++seed) {
-    Options o;
+    TuningOptions o;
     o.seed = seed;
     if (spec.has_margin_goal()) o.max_iterations = 400;  // as configs/vcm_tune_margins.json
     const Result r = tune(test::vcm_structure(), test::vcm_disturbances(), spec, std::nullopt, o);

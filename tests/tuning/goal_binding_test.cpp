@@ -85,7 +85,7 @@ void check_binding(const Case& c) {
   set_limit(sp, c.kind, limit);
   ASSERT_LE(hi, target * (1 + 1e-4)) << "brute force " << hi << ", constructed " << target;
 
-  Options opt;
+  TuningOptions opt;
   opt.omega_o_max = top;
   const Result r = tune(st, {}, sp, std::nullopt, opt);
   std::string attempts;

@@ -240,7 +240,7 @@ TEST(Goals, EachGoalBindsWhereABruteForceScanPutsTheOptimum) {
       before = wo;
     }
     ASSERT_GT(first, omega_min) << c.name << ": the goal does not bind";
-    Options opt;
+    TuningOptions opt;
     opt.omega_o_max = top;
     const Result r = tune(st, {}, sp, std::nullopt, opt);
     std::string attempts;
@@ -263,7 +263,7 @@ TEST(Goals, EachGoalBindsWhereABruteForceScanPutsTheOptimum) {
 TEST(Goals, InfeasibleGoalIsNamedInTheMessage) {
   Spec sp = test::vcm_spec(/*band=*/false);
   sp.disk_margin_min = 1.99;  // |S - 1/2| <= 0.5025 at every w: |S| near 1 everywhere, no attenuation
-  Options opt;  // a small search: every design misses the goal, the test needs only the verdict
+  TuningOptions opt;  // a small search: every design misses the goal, the test needs only the verdict
   opt.global_evaluations = 300;
   opt.starts = 1;
   opt.role_moves = 0;
@@ -283,7 +283,7 @@ TEST(Goals, InfeasibleGoalIsNamedInTheMessage) {
 TEST(Goals, RobustLoopCertifiesWhatThePlainSolveLeavesUncertified) {
   const LoopStructure st = test::vcm_structure();
   Spec sp = test::vcm_spec(/*band=*/false);
-  Options opt;
+  TuningOptions opt;
   opt.global_evaluations = 600;
   opt.role_moves = 0;
   const std::vector<double> member = {216.0, 400.0, 600.0};

@@ -25,7 +25,7 @@ TEST(TuneBudget, NineDisturbancesEndSoonAfterTheBudgetAndSaySo) {
     sp.band_db.push_back(-80);
     sp.band_fraction.push_back(0.02);
   }
-  Options o;
+  TuningOptions o;
   o.max_seconds = 1.0;
   const auto t0 = std::chrono::steady_clock::now();
   const Result r = tune(test::vcm_structure(), d, sp, std::nullopt, o);

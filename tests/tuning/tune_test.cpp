@@ -101,7 +101,7 @@ TEST(TuneVcm, WithoutBandBeatsPaperAndSciPy) {
 }
 
 TEST(TuneVcm, SameConfigSameDesign) {
-  Options o;
+  TuningOptions o;
   o.seed = 7;
   const Result a = tune(test::vcm_structure(), test::vcm_disturbances(), test::vcm_spec(false), std::nullopt, o);
   const Result b = tune(test::vcm_structure(), test::vcm_disturbances(), test::vcm_spec(false), std::nullopt, o);
@@ -128,7 +128,7 @@ TEST(TuneRecheck, CatchesHinfPeakBetweenGridPoints) {
   fp.stability_target = -1e-3;
   fp.lower = pb.lower();
   fp.upper = pb.upper(6.6e4);
-  Options o;
+  TuningOptions o;
   o.max_iterations = 1000;
   const LocalResult lr = solve_local(fp, pb.variables(test::table4_design()), o, 30.0);
   ASSERT_TRUE(lr.converged) << lr.status;
@@ -153,7 +153,7 @@ TEST(TuneRecheck, CatchesHinfPeakBetweenGridPoints) {
 TEST(TuneInfeasible, ReportsLeastViolatingDesignAndViolations) {
   Spec sp = test::vcm_spec(false);
   sp.stability_margin = 500;
-  Options o;
+  TuningOptions o;
   o.global_evaluations = 1500;
   const Result r = tune(test::vcm_structure(), test::vcm_disturbances(), sp, std::nullopt, o);
   ASSERT_EQ(r.status, Status::infeasible) << r.message;
@@ -175,7 +175,7 @@ TEST(TuneStart, UnstableStartStillTunes) {
   start.resonances = {{200, 1e6, 1e-3}, {400, 1e6, 1e-3}, {600, 1e6, 1e-3}};
   const ClosedLoop l0(test::vcm_structure(), start);
   ASSERT_FALSE(closed_loop_poles(l0).stable);
-  Options o;
+  TuningOptions o;
   o.global_evaluations = 0;  // the config's design is the only start
   o.role_moves = 0;
   const Result r0 = tune(test::vcm_structure(), test::vcm_disturbances(), test::vcm_spec(false), start, o);
@@ -186,7 +186,7 @@ TEST(TuneStart, UnstableStartStillTunes) {
 }
 
 TEST(TuneOptions, ValidateNamesTheField) {
-  Options o;
+  TuningOptions o;
   EXPECT_NO_THROW(o.validate());
   o.starts = 0;
   try {
@@ -195,7 +195,7 @@ TEST(TuneOptions, ValidateNamesTheField) {
   } catch (const InvalidArgument& e) {
     EXPECT_EQ(e.field(), "tuning.starts");
   }
-  o = Options{};
+  o = TuningOptions{};
   o.backoff_db = 0.5;
   EXPECT_THROW(o.validate(), InvalidArgument);
   EXPECT_THROW(global_algorithm_from_string("simplex"), InvalidArgument);
