@@ -4,13 +4,20 @@
 rgeso_add_area(tuning
   SOURCES
     compare.cpp
+    continuation.cpp
+    design_choice.cpp
+    exchange.cpp
     global_phase.cpp
     local_solver.cpp
     options.cpp
     problem.cpp
     realisation.cpp
+    robust_goal.cpp
+    starts.cpp
     tradeoff.cpp
     tune.cpp
+    # internal to the area (the steps of tune.cpp's run): built, not installed
+    tune_steps.h
   HEADERS
     compare.h
     global_phase.h
