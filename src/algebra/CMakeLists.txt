@@ -5,6 +5,7 @@ rgeso_add_area(algebra
     polynomial.cpp
     scalar_solvers.cpp
   HEADERS
+    enum_names.h
     errors.h
     fields.h
     linalg.h

@@ -1,5 +1,6 @@
 #include "tuning/options.h"
 
+#include "algebra/enum_names.h"
 #include "algebra/errors.h"
 
 namespace rgeso::tuning {
@@ -15,23 +16,21 @@ std::string to_string(Status s) {
   return "failed";
 }
 
-std::string to_string(GlobalAlgorithm a) {
-  switch (a) {
-    case GlobalAlgorithm::crs2_lm: return "crs2_lm";
-    case GlobalAlgorithm::isres: return "isres";
-    case GlobalAlgorithm::direct_l: return "direct_l";
-    case GlobalAlgorithm::esch: return "esch";
-    case GlobalAlgorithm::mlsl_lds: return "mlsl_lds";
-  }
-  return "crs2_lm";
-}
+namespace {
+
+// Every algorithm with its name, in the order the error message lists them.
+constexpr EnumName<GlobalAlgorithm> kAlgorithms[] = {{GlobalAlgorithm::crs2_lm, "crs2_lm"},
+                                                     {GlobalAlgorithm::isres, "isres"},
+                                                     {GlobalAlgorithm::direct_l, "direct_l"},
+                                                     {GlobalAlgorithm::esch, "esch"},
+                                                     {GlobalAlgorithm::mlsl_lds, "mlsl_lds"}};
+
+}  // namespace
+
+std::string to_string(GlobalAlgorithm a) { return enum_name(kAlgorithms, a); }
 
 GlobalAlgorithm global_algorithm_from_string(const std::string& name) {
-  for (GlobalAlgorithm a : {GlobalAlgorithm::crs2_lm, GlobalAlgorithm::isres, GlobalAlgorithm::direct_l,
-                            GlobalAlgorithm::esch, GlobalAlgorithm::mlsl_lds})
-    if (to_string(a) == name) return a;
-  throw InvalidArgument("tuning.global_algorithm",
-                        "must be one of crs2_lm, isres, direct_l, esch, mlsl_lds, got '" + name + "'");
+  return enum_value(kAlgorithms, name, "tuning.global_algorithm");
 }
 
 void TuningOptions::validate() const {
