@@ -48,7 +48,8 @@ add_subdirectory(src)
 add_subdirectory(apps)
 
 # Installed tree: bin/rgeso-tune, the library areas and their headers as the CMake
-# package `rgeso` (find_package(rgeso) -> rgeso::algebra ... rgeso::io), the shipped
+# package `rgeso` (find_package(rgeso) -> one target rgeso::<area> per area of src/, listed
+# in rgeso_AREAS), the shipped
 # configs as examples and the docs.
 install(DIRECTORY configs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rgeso-tune/examples FILES_MATCHING PATTERN "*.json")
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} FILES_MATCHING PATTERN "*.md")
@@ -57,6 +58,7 @@ install(FILES README.md CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 include(CMakePackageConfigHelpers)
 set(RGESO_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/rgeso)
 install(EXPORT rgesoTargets NAMESPACE rgeso:: DESTINATION ${RGESO_CMAKE_DIR})
+get_property(RGESO_AREAS GLOBAL PROPERTY RGESO_AREAS)
 configure_package_config_file(cmake/rgesoConfig.cmake.in ${PROJECT_BINARY_DIR}/rgesoConfig.cmake
                               INSTALL_DESTINATION ${RGESO_CMAKE_DIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/rgesoConfigVersion.cmake COMPATIBILITY SameMinorVersion)

@@ -4,7 +4,8 @@
 # (the name consumers of the installed package use), includes relative to src/ in the
 # build tree and to include/rgeso in the installed tree, the project's warnings, and
 # install rules for the library and its headers (include/rgeso/<NAME>/). Sources and
-# headers are listed explicitly, one per line, in each area's CMakeLists.txt.
+# headers are listed explicitly, one per line, in each area's CMakeLists.txt. Each area is
+# recorded in the global property RGESO_AREAS (the package config's rgeso_AREAS).
 function(rgeso_add_area name)
   cmake_parse_arguments(PARSE_ARGV 1 A "" "" "SOURCES;HEADERS;PUBLIC_LIBS;PRIVATE_LIBS")
   if(NOT A_SOURCES)
@@ -27,4 +28,7 @@ function(rgeso_add_area name)
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
           RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   install(FILES ${A_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rgeso/${name})
+  # The package config lists every area from this property (rgeso_AREAS), so the list
+  # cannot fall behind src/.
+  set_property(GLOBAL APPEND PROPERTY RGESO_AREAS ${name})
 endfunction()

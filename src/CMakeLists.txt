@@ -1,5 +1,6 @@
 # Dependency direction (docs/architecture.md): arrows point down only.
-#   io -> comparison -> {tuning, robust, bsf}; io -> table -> {tuning, robust};
+#   io -> workflow -> {tuning, robust} (the commands' runs, no JSON);
+#   io -> comparison -> {observer, bsf, dob}; io -> table -> {tuning, robust};
 #   io -> implementation -> observer; tuning, robust -> observer -> lti -> algebra;
 #   bsf -> lti;  io -> dob -> lti;  estimation -> (Eigen only)
 add_subdirectory(algebra)
@@ -14,4 +15,5 @@ add_subdirectory(implementation)
 add_subdirectory(estimation)
 add_subdirectory(simulation)
 add_subdirectory(comparison)
+add_subdirectory(workflow)
 add_subdirectory(io)

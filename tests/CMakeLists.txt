@@ -22,6 +22,7 @@ rgeso_add_test_program(algebra
   LIBS
     rgeso_algebra
   SOURCES
+    algebra/parallel_test.cpp
     algebra/polynomial_test.cpp)
 
 # lti_tests also links observer: three tests of margins_test.cpp check the margin
@@ -64,11 +65,13 @@ rgeso_add_test_program(robust
     robust/robust_budget_test.cpp
     robust/vcm_robust_test.cpp)
 
+# tuning_tests also links comparison: GESO bandwidths from (66) (comparison/geso.h) are
+# the independent oracle of the GESO tunes (geso_tune_test, tradeoff_test).
 rgeso_add_test_program(tuning
   LIBS
     rgeso_tuning
+    rgeso_comparison
   SOURCES
-    tuning/compare_test.cpp
     tuning/constraint_kind_test.cpp
     tuning/geso_tune_test.cpp
     tuning/goals_test.cpp
@@ -91,6 +94,9 @@ rgeso_add_test_program(simulation
   LIBS
     rgeso_simulation
   SOURCES
+    simulation/bsf_loop_test.cpp
+    simulation/campaign_test.cpp
+    simulation/changes_test.cpp
     simulation/simulation_test.cpp)
 
 rgeso_add_test_program(estimation
@@ -100,7 +106,8 @@ rgeso_add_test_program(estimation
     estimation/convergence_test.cpp
     estimation/direct_anf_test.cpp
     estimation/monte_carlo_test.cpp
-    estimation/requirement_test.cpp)
+    estimation/requirement_test.cpp
+    estimation/tracking_test.cpp)
 
 rgeso_add_test_program(dob
   LIBS
@@ -113,21 +120,30 @@ rgeso_add_test_program(comparison
   LIBS
     rgeso_comparison
   SOURCES
-    comparison/dob_row_test.cpp)
+    comparison/dob_row_test.cpp
+    comparison/geso_test.cpp)
 # table_tests also links io: the table's axes are resolved on the config's JSON there
 # (io/table_config.*), next to the grid of src/table.
 rgeso_add_test_program(table
   LIBS
     rgeso_io
   SOURCES
+    table/cell_test.cpp
     table/grid_test.cpp
     table/table_config_test.cpp)
 
+rgeso_add_test_program(workflow
+  LIBS
+    rgeso_workflow
+  SOURCES
+    workflow/export_run_test.cpp
+    workflow/robust_run_test.cpp)
 rgeso_add_test_program(io
   LIBS
     rgeso_io
   SOURCES
     io/config_test.cpp
+    io/dob_forms_test.cpp
     io/mutation_test.cpp
     io/report_test.cpp
     io/round_trip_test.cpp
@@ -149,6 +165,7 @@ rgeso_add_test_program(cli
     cli/hostile_input_cli_test.cpp
     cli/margins_cli_test.cpp
     cli/output_dir_cli_test.cpp
+    cli/reliability_cli_test.cpp
     cli/robust_cli_test.cpp
     cli/simulate_cli_test.cpp
     cli/summary_cli_test.cpp

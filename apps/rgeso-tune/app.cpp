@@ -11,6 +11,7 @@
 #include "io/plots.h"
 #include "io/report.h"
 #include "robust/robust_check.h"
+#include "io/dob_config.h"
 #include "io/fields_json.h"
 #include "output_dir.h"
 
@@ -49,6 +50,16 @@ std::string read_config_text(const std::string& path) {
   return text;
 }
 
+std::string default_command(const std::string& config_path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(config_path, ec)) return "tune";
+  try {
+    return io::command_of_form(read_config_text(config_path));
+  } catch (const io::ConfigError&) {
+    return "tune";
+  }
+}
+
 io::Config load_config(const std::string& path) {
   io::Config cfg = io::parse_config(read_config_text(path));
   if (g_requirements) g_requirements(cfg);
@@ -73,12 +84,8 @@ Outputs analysis_outputs(const CommonOptions& o, const std::string& command, con
   Outputs out;
   out.report = io::analysis_report(command, o.config_path, loop, a, cs);
   out.markdown = io::analysis_markdown(report_title(cfg, o, what), loop, a, cs);
-  out.files = io::analysis_plots(loop, cfg, a.grid);
+  out.files = io::analysis_plots(loop, cfg, a);
   return out;
-}
-
-std::vector<Disturbance> robust_ranges(const io::Config& cfg, const std::optional<double>& variation) {
-  return variation ? robust::with_variation(cfg.disturbances, *variation) : cfg.disturbances;
 }
 
 void say(const CommonOptions& o, const std::string& text) {
@@ -109,7 +116,7 @@ static io::json manifest(const CommonOptions& o, const std::string& command, con
   m["tool"] = io::tool_json();
   m["command"] = command;
   m["status"] = status;
-  m["config"] = o.config_path;
+  m["config"] = io::escape_control(o.config_path);  // JSON holds UTF-8 only
   m["config_sha256"] = g_config_sha256.empty() ? io::json(nullptr) : io::json(g_config_sha256);
   return m;
 }
@@ -147,8 +154,7 @@ namespace {
 std::string g_last_error;  // the message of the last failure guarded() reported
 }  // namespace
 
-// Prints "rgeso-tune: <message>" on stderr as one line (control characters escaped).
-static int fail(int code, const std::string& message) {
+int fail(int code, const std::string& message) {
   g_last_error = io::escape_control(message);
   std::cerr << "rgeso-tune: " << g_last_error << "\n";
   return code;

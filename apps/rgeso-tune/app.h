@@ -42,6 +42,12 @@ struct Outputs {
 // ConfigError when it cannot be read (exit 2). Its SHA-256 goes into files.json.
 std::string read_config_text(const std::string& path);
 
+// The command of `rgeso-tune CONFIG.json`: the one the config's form allows
+// (io::command_of_form: dob for a dob config, else tune). Only a regular file is read
+// here (a pipe could not be read twice); anything else, or a file that cannot be read,
+// is tune's, which reports the error.
+std::string default_command(const std::string& config_path);
+
 // Reads and parses the config, then checks the running command's requirements (see
 // set_config_requirements); throws io::ConfigError for an unreadable file as for a bad
 // one (exit 2).
@@ -90,6 +96,10 @@ void mark_failed(const CommonOptions& o, const std::string& command, int code, c
 // flag in `flags` that set it, else its JSON pointer.
 int guarded(const std::function<int()>& body, const io::Origins& flags = {});
 
+// Prints "rgeso-tune: <message>" on stderr as one line (control characters escaped) and
+// returns `code`: every failure the CLI reports goes through it.
+int fail(int code, const std::string& message);
+
 // The message (without the "rgeso-tune: " prefix) of the last failure guarded() printed.
 const std::string& last_error();
 
@@ -98,10 +108,6 @@ const std::string& last_error();
 Outputs analysis_outputs(const CommonOptions& o, const std::string& command, const io::Config& cfg,
                          const ClosedLoop& loop, const LoopAnalysis& a, const std::vector<ConstraintValue>& cs,
                          const std::string& what);
-
-// The disturbance ranges a robust check covers: the config's min/max, or f_i (1 -+ F)
-// with F = variation when given.
-std::vector<Disturbance> robust_ranges(const io::Config& cfg, const std::optional<double>& variation);
 
 // Shared by `tune` and `compare` (cmd_tune.cpp): the tuner run on the config's spec,
 // with a progress line on a terminal; and the report of a run that produced no design

@@ -13,13 +13,13 @@
 #include "app.h"
 #include "commands.h"
 #include "comparison/comparison.h"
+#include "comparison/geso.h"
 #include "io/bsf_config.h"
 #include "io/dob_config.h"
 #include "io/plots.h"
 #include "io/report.h"
 #include "io/tuning_config.h"
 #include "io/tuning_report.h"
-#include "tuning/compare.h"
 #include "tuning/realisation.h"
 
 namespace rgeso::app {
@@ -41,59 +41,62 @@ std::vector<std::string> split_methods(const std::string& s) {
   return out;
 }
 
-int run_compare(const CommonOptions& o, const std::optional<std::string>& methods) {
-  const io::Config cfg = load_config(o.config_path);
-  if (!cfg.spec) throw io::ConfigError("/spec", "compare needs a spec (S_i of (66))");
-  if (cfg.loop.observer != ObserverType::rgeso)
-    throw io::ConfigError("/observer/type", "compare needs an rgeso observer (the GESOs are built from it)");
-  std::optional<tuning::Result> tuned;
-  tuning::TuningOptions opt;
+// The RGESO of the comparison: the config's design, or the tuned one (`tuned` set).
+struct Rgeso {
   ObserverDesign design;
-  if (cfg.design) {
-    design = cfg.closed_loop_of_design().design();
-  } else {
-    opt = io::parse_tuning_options(cfg.tuning);
-    tuned = tune_config(o, cfg, opt);
-    if (!tuned->has_design) return report_tuning_failure(o, "compare", cfg, *tuned, opt);
-    design = tuned->design;
+  std::optional<tuning::Result> tuned;
+  tuning::TuningOptions options;
+};
+
+// The context of `compare --methods`: the RGESO, and the bsf and dob inputs of the
+// methods that need them (bad input named by its config key; no low-order DOB for the
+// plant: exit 2 at /dob).
+comparison::Context methods_context(const io::Config& cfg, const ObserverDesign& design,
+                                    const std::vector<std::string>& names) {
+  comparison::Context ctx;
+  ctx.structure = cfg.loop;
+  ctx.rgeso = design;
+  ctx.disturbances = cfg.disturbances;
+  ctx.spec = *cfg.spec;
+  if (std::find(names.begin(), names.end(), "bsf") != names.end()) {
+    const io::BsfSetup s = io::bsf_setup(cfg);
+    (void)io::design_of(s);
+    ctx.bsf_plant = s.plant;
+    ctx.bsf_options = s.options;
   }
-  const ClosedLoop rgeso(cfg.loop, design);
-  if (methods) {
-    comparison::Context ctx;
-    ctx.structure = cfg.loop;
-    ctx.rgeso = design;
-    ctx.disturbances = cfg.disturbances;
-    ctx.spec = *cfg.spec;
-    const std::vector<std::string> names = split_methods(*methods);
-    if (std::find(names.begin(), names.end(), "bsf") != names.end()) {
-      const io::BsfSetup s = io::bsf_setup(cfg);
-      (void)io::design_of(s);  // bad bsf input is named by its config key
-      ctx.bsf_plant = s.plant;
-      ctx.bsf_options = s.options;
-    }
-    if (std::find(names.begin(), names.end(), "dob") != names.end()) {
-      const io::CompareDobSetup s = io::compare_dob_setup(cfg);
-      io::check_compare_dob(s, cfg);  // no low-order DOB for this plant: exit 2 at /dob
-      ctx.dob_plant = s.plant;
-      ctx.dob_options = s.options;
-    }
-    const std::vector<comparison::Row> rows = comparison::compare(ctx, names);
-    const std::vector<double> g = comparison::band_fractions(ctx);
-    const LoopAnalysis a = analyse(rgeso);
-    const std::vector<ConstraintValue> cs = evaluate_constraints(rgeso, a, *cfg.spec, cfg.resonance_frequencies());
-    Outputs out = analysis_outputs(o, "compare", cfg, rgeso, a, cs, "compare --methods " + *methods);
-    out.report["methods"] = names;
-    out.report["comparison"] = io::method_rows_json(rows, g);
-    if (tuned) out.report["tuning"] = io::tuning_json(*tuned, opt);
-    out.markdown += "\n" + io::method_rows_markdown(rows, cfg.disturbances, g);
-    out.files.merge(io::method_plots(rows, cfg.disturbances));
-    say(o, io::method_rows_summary(rows));
-    emit(o, out);
-    bool ok = all_satisfied(cs);
-    for (const auto& r : rows) ok = ok && r.stable;
-    return ok ? kOk : kRequirement;
+  if (std::find(names.begin(), names.end(), "dob") != names.end()) {
+    const io::CompareDobSetup s = io::compare_dob_setup(cfg);
+    io::check_compare_dob(s, cfg);
+    ctx.dob_plant = s.plant;
+    ctx.dob_options = s.options;
   }
-  const tuning::CompareResult c = tuning::compare_observers(rgeso, cfg.disturbances, *cfg.spec);
+  return ctx;
+}
+
+int run_methods(const CommonOptions& o, const io::Config& cfg, const Rgeso& g, const std::string& methods) {
+  const std::vector<std::string> names = split_methods(methods);
+  const comparison::Context ctx = methods_context(cfg, g.design, names);
+  const std::vector<comparison::Row> rows = comparison::compare(ctx, names);
+  const std::vector<double> bands = comparison::band_fractions(ctx);
+  const ClosedLoop rgeso(cfg.loop, g.design);
+  const LoopAnalysis a = analyse(rgeso);
+  const std::vector<ConstraintValue> cs = evaluate_constraints(rgeso, a, *cfg.spec, cfg.resonance_frequencies());
+  Outputs out = analysis_outputs(o, "compare", cfg, rgeso, a, cs, "compare --methods " + methods);
+  out.report["methods"] = names;
+  out.report["comparison"] = io::method_rows_json(rows, bands);
+  if (g.tuned) out.report["tuning"] = io::tuning_json(*g.tuned, g.options);
+  out.markdown += "\n" + io::method_rows_markdown(rows, cfg.disturbances, bands);
+  out.files.merge(io::method_plots(rows, cfg.disturbances));
+  say(o, io::method_rows_summary(rows));
+  emit(o, out);
+  bool ok = all_satisfied(cs);
+  for (const auto& r : rows) ok = ok && r.stable;
+  return ok ? kOk : kRequirement;
+}
+
+int run_observers(const CommonOptions& o, const io::Config& cfg, const Rgeso& g) {
+  const ClosedLoop rgeso(cfg.loop, g.design);
+  const comparison::CompareResult c = comparison::compare_observers(rgeso, cfg.disturbances, *cfg.spec);
   const LoopAnalysis& a = c.entries.back().analysis;
   const std::vector<ConstraintValue> cs = evaluate_constraints(rgeso, a, *cfg.spec, cfg.resonance_frequencies());
   Outputs out = analysis_outputs(o, "compare", cfg, rgeso, a, cs, "compare (RGESO)");
@@ -101,15 +104,31 @@ int run_compare(const CommonOptions& o, const std::optional<std::string>& method
   out.report["comparison_frequency"] = c.compare_frequency;
   out.report["comparison_limit_db"] = c.compare_limit_db;
   out.report["realisation"] = io::realisation_json(rgeso_realisation(rgeso));
-  if (tuned) out.report["tuning"] = io::tuning_json(*tuned, opt);
-  out.markdown += "\n" + io::comparison_markdown(c) + (tuned ? "\n" + io::tuning_markdown(*tuned) : std::string());
+  if (g.tuned) out.report["tuning"] = io::tuning_json(*g.tuned, g.options);
+  out.markdown += "\n" + io::comparison_markdown(c) + (g.tuned ? "\n" + io::tuning_markdown(*g.tuned) : std::string());
   out.files.merge(io::comparison_plots(c, cfg));
-
   say(o, io::comparison_summary(c));
   emit(o, out);
   bool ok = all_satisfied(cs);
   for (const auto& e : c.entries) ok = ok && e.analysis.poles.stable;
   return ok ? kOk : kRequirement;
+}
+
+int run_compare(const CommonOptions& o, const std::optional<std::string>& methods) {
+  const io::Config cfg = load_config(o.config_path);
+  if (!cfg.spec) throw io::ConfigError("/spec", "compare needs a spec (S_i of (66))");
+  if (cfg.loop.observer != ObserverType::rgeso)
+    throw io::ConfigError("/observer/type", "compare needs an rgeso observer (the GESOs are built from it)");
+  Rgeso g;
+  if (cfg.design) {
+    g.design = cfg.closed_loop_of_design().design();
+  } else {
+    g.options = io::parse_tuning_options(cfg.tuning);
+    g.tuned = tune_config(o, cfg, g.options);
+    if (!g.tuned->has_design) return report_tuning_failure(o, "compare", cfg, *g.tuned, g.options);
+    g.design = g.tuned->design;
+  }
+  return methods ? run_methods(o, cfg, g, *methods) : run_observers(o, cfg, g);
 }
 
 }  // namespace

@@ -10,7 +10,7 @@
 #include "commands.h"
 #include "dob/loop_analysis.h"
 #include "dob/robustness.h"
-#include "dob/simulation.h"
+#include "dob/time_response.h"
 #include "io/dob_config.h"
 #include "io/dob_report.h"
 
@@ -28,7 +28,7 @@ int run_dob(const CommonOptions& o) {
     r.b_ratio = dob::b_ratio_range(r.design.model);
   if (cfg.options.controller) r.loop = dob::analyse_dob_loop(r.design, *cfg.options.controller);
   if (cfg.options.simulation) {
-    r.simulation = dob::simulate(r.design, *cfg.options.controller, *cfg.options.simulation);
+    r.simulation = dob::time_response(r.design, *cfg.options.controller, *cfg.options.simulation);
     r.disturbance_start = cfg.options.simulation->disturbance.start;
     r.reference = cfg.options.simulation->reference;
   }

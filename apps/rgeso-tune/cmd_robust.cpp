@@ -16,6 +16,7 @@
 #include "io/robust_config.h"
 #include "io/robust_report.h"
 #include "robust/value_set_plot.h"
+#include "workflow/robust_run.h"
 
 namespace rgeso::app {
 namespace {
@@ -29,12 +30,12 @@ struct RobustCli {
   std::optional<int> jobs;
 };
 
-int run_robust_check(const CommonOptions& o, const RobustCli& cli) {
-  // Command-line values first: a bad flag is reported before anything runs.
-  // Errors name the options' fields; guarded() maps those set by flags to the flag.
+// The flags' values, checked before anything runs (errors name the options' fields;
+// guarded() maps those set by flags to the flag).
+std::vector<double> checked_flags(const RobustCli& cli) {
   std::vector<double> sweep;
   if (!cli.sweep.empty()) sweep = io::parse_sweep(cli.sweep);
-  io::RobustSettings flags;
+  workflow::RobustRunOptions flags;
   flags.variation = cli.variation;
   check_fields(flags, "robust");
   if ((cli.samples || cli.seed) && !cli.perturb)
@@ -44,9 +45,12 @@ int run_robust_check(const CommonOptions& o, const RobustCli& cli) {
     throw InvalidArgument("robust.plant_perturbation.seed", "must be >= 0, got " + std::to_string(*cli.seed));
   if (cli.jobs && (*cli.jobs < 1 || *cli.jobs > 1024))
     throw InvalidArgument("robust.jobs", "must be in [1, 1024], got " + std::to_string(*cli.jobs));
+  return sweep;
+}
 
-  const io::Config cfg = load_config(o.config_path);
-  io::RobustSettings s = io::parse_robust_settings(cfg.robust);
+// The config's "robust" section with the flags laid over it.
+workflow::RobustRunOptions options_of(const io::Config& cfg, const RobustCli& cli, const std::vector<double>& sweep) {
+  workflow::RobustRunOptions s = io::parse_robust_options(cfg.robust);
   if (cli.variation) s.variation = cli.variation;
   if (cli.jobs) s.options.jobs = *cli.jobs;
   if (!sweep.empty()) s.sweep = sweep;
@@ -58,48 +62,41 @@ int run_robust_check(const CommonOptions& o, const RobustCli& cli) {
     mc.validate();
     s.perturbation = mc;
   }
+  return s;
+}
 
-  const ClosedLoop loop = cfg.closed_loop_of_design();
+Outputs robust_outputs(const CommonOptions& o, const io::Config& cfg, const ClosedLoop& loop,
+                       const workflow::RobustRun& run, const robust::RobustOptions& options) {
   const LoopAnalysis a = analyse(loop);
-  const std::vector<Disturbance> ranges = robust_ranges(cfg, s.variation);
-  const robust::RobustResult r = robust::check_family(loop, ranges, s.options);
-  std::vector<robust::RobustResult> sweep_results;
-  robust::RobustOptions sweep_opt = s.options;
-  sweep_opt.certify_variation = false;  // the same number for every entry: copied from the main check
-  for (double F : s.sweep) {
-    robust::RobustResult e = robust::check_family(loop, robust_ranges(cfg, F), sweep_opt);
-    e.certified_variation = r.certified_variation;
-    sweep_results.push_back(std::move(e));
-  }
-  std::optional<robust::PlantPerturbationResult> mc;
-  if (s.perturbation) mc = robust::plant_monte_carlo(loop, *s.perturbation);
-  std::optional<robust::DelayResult> delay;
-  if (s.delay) delay = robust::delay_tolerance(loop, s.delay_options);
-
+  const robust::RobustResult& r = run.result;
   Outputs out;
   out.report = report_header(o, "robust-check");
   out.report["design"] = io::design_json(loop);
   out.report["closed_loop"] = io::closed_loop_json(a.poles);
   out.report["margins"] = io::margins_json(a.margins);
   out.report["margins"]["disk_margin"] = io::disk_margin_json(a.disk_margin);
-  io::json rj = io::robust_json(r);
-  if (!s.sweep.empty()) {
-    rj["sweep"] = io::json::array();
-    for (const auto& e : sweep_results) rj["sweep"].push_back(io::robust_json(e));
-  }
-  if (mc) rj["plant_monte_carlo"] = io::plant_perturbation_json(*mc);
-  if (delay) rj["delay"] = io::delay_json(*delay);
-  out.report["robust"] = rj;
-  out.markdown = "# " + report_title(cfg, o, "robust check") + "\n\n" + io::robust_markdown(r, sweep_results, mc, delay);
-  const auto samples = robust::value_set_samples(loop, ranges, robust::value_set_plot_frequencies(r), s.options.error_safety);
+  out.report["robust"] = io::robust_run_json(run);
+  out.markdown = "# " + report_title(cfg, o, "robust check") + "\n\n" +
+                 io::robust_markdown(r, run.sweep, run.monte_carlo, run.delay);
+  const auto samples =
+      robust::value_set_samples(loop, run.ranges, robust::value_set_plot_frequencies(r), options.error_safety);
   out.files["value_sets.csv"] = io::value_set_csv(samples);
   out.files["value_sets.svg"] = io::value_set_svg(
       samples, r.critical_frequency,
       report_title(cfg, o, "value sets, variation +-" + io::format_number(100.0 * r.variation, "%.3g") + " %"));
-  say(o, io::robust_summary(r, sweep_results, mc, delay));
+  return out;
+}
+
+int run_robust_check(const CommonOptions& o, const RobustCli& cli) {
+  const std::vector<double> sweep = checked_flags(cli);
+  const io::Config cfg = load_config(o.config_path);
+  const workflow::RobustRunOptions s = options_of(cfg, cli, sweep);
+  const ClosedLoop loop = cfg.closed_loop_of_design();
+  const workflow::RobustRun run = workflow::run_robust(loop, cfg.disturbances, s);
+  const Outputs out = robust_outputs(o, cfg, loop, run, s.options);
+  say(o, io::robust_summary(run.result, run.sweep, run.monte_carlo, run.delay));
   emit(o, out);
-  const bool ok = r.verdict == robust::Verdict::robustly_stable && (!mc || mc->all_stable());
-  return ok ? kOk : kRequirement;
+  return run.ok() ? kOk : kRequirement;
 }
 
 }  // namespace

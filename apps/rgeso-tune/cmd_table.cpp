@@ -109,6 +109,62 @@ bool compute_point(const io::TablePlan& plan, const std::vector<io::PointConfig>
   return rep["point"]["status"] == "ok";
 }
 
+// One forked worker: computes todo[w], todo[w + J], ... and reports "<index> <ok>\n" on
+// `out` after each point; never returns.
+[[noreturn]] void worker_main(const std::vector<std::size_t>& todo, std::size_t w, std::size_t J,
+                              const std::function<bool(std::size_t)>& compute, int out) {
+  int code = 0;
+  try {
+    for (std::size_t k = w; k < todo.size(); k += J) {
+      const std::string line = std::to_string(todo[k]) + " " + (compute(todo[k]) ? "1" : "0") + "\n";
+      if (::write(out, line.data(), line.size()) < 0) code = 3;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rgeso-tune: table worker %zu: %s\n", w, e.what());
+    code = 3;
+  }
+  ::close(out);
+  ::_exit(code);
+}
+
+// Reads the workers' lines until every pipe is closed, counting each point in `progress`.
+void collect_lines(std::vector<pollfd>& fds, Progress& progress) {
+  std::vector<std::string> pending(fds.size());
+  std::size_t open = fds.size();
+  while (open > 0) {
+    if (::poll(fds.data(), fds.size(), -1) < 0) continue;
+    for (std::size_t w = 0; w < fds.size(); ++w) {
+      if (fds[w].fd < 0 || !(fds[w].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      char buf[256];
+      const ssize_t n = ::read(fds[w].fd, buf, sizeof buf);
+      if (n <= 0) {
+        ::close(fds[w].fd);
+        fds[w].fd = -1;
+        --open;
+        continue;
+      }
+      pending[w].append(buf, static_cast<std::size_t>(n));
+      for (std::size_t nl; (nl = pending[w].find('\n')) != std::string::npos; pending[w].erase(0, nl + 1))
+        progress.point(pending[w][nl - 1] == '1');
+    }
+  }
+}
+
+// Waits for every worker; throws when one ended abnormally.
+void reap_workers(const std::vector<pid_t>& pids) {
+  std::string died;
+  for (std::size_t w = 0; w < pids.size(); ++w) {
+    int status = 0;
+    ::waitpid(pids[w], &status, 0);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+      died += " worker " + std::to_string(w) +
+              (WIFSIGNALED(status) ? " (signal " + std::to_string(WTERMSIG(status)) + ")"
+                                   : " (exit " + std::to_string(WEXITSTATUS(status)) + ")");
+  }
+  if (!died.empty())
+    throw std::runtime_error("table:" + died + " ended abnormally; the points it finished are kept (rerun with --resume)");
+}
+
 // Runs compute(i) for every index on `jobs` forked workers (worker w takes positions
 // w, w + J, ...); each reports "<index> <ok>\n" on its pipe after writing a point.
 void run_workers(const std::vector<std::size_t>& todo, int jobs, const std::function<bool(std::size_t)>& compute,
@@ -130,111 +186,90 @@ void run_workers(const std::vector<std::size_t>& todo, int jobs, const std::func
     if (pid == 0) {
       ::close(p[0]);
       for (const pollfd& f : fds) ::close(f.fd);
-      int code = 0;
-      try {
-        for (std::size_t k = w; k < todo.size(); k += J) {
-          const std::string line = std::to_string(todo[k]) + " " + (compute(todo[k]) ? "1" : "0") + "\n";
-          if (::write(p[1], line.data(), line.size()) < 0) code = 3;
-        }
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "rgeso-tune: table worker %zu: %s\n", w, e.what());
-        code = 3;
-      }
-      ::close(p[1]);
-      ::_exit(code);
+      worker_main(todo, w, J, compute, p[1]);
     }
     ::close(p[1]);
     pids.push_back(pid);
     fds.push_back({p[0], POLLIN, 0});
   }
-  std::vector<std::string> pending(J);
-  std::size_t open = J;
-  while (open > 0) {
-    if (::poll(fds.data(), fds.size(), -1) < 0) continue;
-    for (std::size_t w = 0; w < J; ++w) {
-      if (fds[w].fd < 0 || !(fds[w].revents & (POLLIN | POLLHUP | POLLERR))) continue;
-      char buf[256];
-      const ssize_t n = ::read(fds[w].fd, buf, sizeof buf);
-      if (n <= 0) {
-        ::close(fds[w].fd);
-        fds[w].fd = -1;
-        --open;
-        continue;
-      }
-      pending[w].append(buf, static_cast<std::size_t>(n));
-      for (std::size_t nl; (nl = pending[w].find('\n')) != std::string::npos; pending[w].erase(0, nl + 1))
-        progress.point(pending[w][nl - 1] == '1');
-    }
+  collect_lines(fds, progress);
+  reap_workers(pids);
+}
+
+// What a run of `table` works on: the plan, its point configs, this shard (k of n), and
+// the shard's indices with those still to compute.
+struct TableRun {
+  io::TablePlan plan;
+  std::vector<io::PointConfig> configs;
+  int k = 1, n = 1;
+  fs::path dir;
+  std::vector<std::size_t> mine, todo;
+  std::size_t resumed() const { return mine.size() - todo.size(); }
+};
+
+TableRun plan_run(const CommonOptions& o, const TableFlags& f) {
+  const std::string text = read_text(o.config_path);
+  (void)load_config(o.config_path);  // the base config itself must be valid
+  TableRun r{io::plan_table(text), {}, 1, 1, {}, {}, {}};
+  if (!f.shard.empty()) table::parse_shard(f.shard, r.k, r.n);
+  if (f.jobs < 1 || f.jobs > 1024)
+    throw InvalidArgument("table.jobs", "must be an integer in [1, 1024], got " + std::to_string(f.jobs));
+  r.configs = io::check_points(r.plan);
+  r.dir = o.output_dir.empty() ? fs::path(default_output_dir(o.config_path)) : fs::path(o.output_dir);
+  fs::create_directories(r.dir / kPointsDirectory);
+  r.mine = table::shard_indices(r.plan.grid.size(), r.k, r.n);
+  for (std::size_t i : r.mine)
+    if (!(f.resume && trusted_point(point_path(r.dir, i), r.plan, i))) r.todo.push_back(i);
+  return r;
+}
+
+// A shard's outputs: its own points' verdicts; the table files come from `merge`.
+int emit_shard(const CommonOptions& o, const TableRun& r, Outputs& out) {
+  std::vector<std::size_t> errors, not_ok;
+  for (std::size_t i : r.mine) {
+    const io::json p = io::json::parse(std::ifstream(point_path(r.dir, i)));
+    const std::string s = p["point"]["status"];
+    if (s == "error" || s == "failed") errors.push_back(i);
+    else if (s != "ok") not_ok.push_back(i);
   }
-  std::string died;
-  for (std::size_t w = 0; w < J; ++w) {
-    int status = 0;
-    ::waitpid(pids[w], &status, 0);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-      died += " worker " + std::to_string(w) + (WIFSIGNALED(status) ? " (signal " + std::to_string(WTERMSIG(status)) + ")" : " (exit " + std::to_string(WEXITSTATUS(status)) + ")");
-  }
-  if (!died.empty())
-    throw std::runtime_error("table:" + died + " ended abnormally; the points it finished are kept (rerun with --resume)");
+  out.report["shard"] = {{"k", r.k},           {"n", r.n},         {"config_hash", r.plan.hash},
+                         {"points", r.mine.size()}, {"computed", r.todo.size()}, {"resumed", r.resumed()},
+                         {"errors", errors},   {"not_ok", not_ok}};
+  say(o, "table shard " + std::to_string(r.k) + "/" + std::to_string(r.n) + ": " + std::to_string(r.mine.size()) +
+             " points (" + std::to_string(r.resumed()) + " resumed), " + std::to_string(errors.size()) + " failed, " +
+             std::to_string(not_ok.size()) + " missing requirements; join the shards with rgeso-tune merge\n");
+  emit(o, out);
+  return !errors.empty() ? kInternal : (not_ok.empty() ? kOk : kRequirement);
 }
 
 int run_table(const CommonOptions& o, const TableFlags& f) {
-  const std::string text = read_text(o.config_path);
-  (void)load_config(o.config_path);  // the base config itself must be valid
-  const io::TablePlan plan = io::plan_table(text);
-  int k = 1, n = 1;
-  if (!f.shard.empty()) table::parse_shard(f.shard, k, n);
-  if (f.jobs < 1 || f.jobs > 1024) throw InvalidArgument("table.jobs", "must be an integer in [1, 1024], got " + std::to_string(f.jobs));
-  const std::vector<io::PointConfig> configs = io::check_points(plan);
-
-  const fs::path dir = o.output_dir.empty() ? fs::path(default_output_dir(o.config_path)) : fs::path(o.output_dir);
-  fs::create_directories(dir / kPointsDirectory);
-  const std::vector<std::size_t> mine = table::shard_indices(plan.grid.size(), k, n);
-  std::vector<std::size_t> todo;
-  for (std::size_t i : mine)
-    if (!(f.resume && trusted_point(point_path(dir, i), plan, i))) todo.push_back(i);
-  const std::size_t resumed = mine.size() - todo.size();
-
-  Progress progress(!o.quiet && ::isatty(STDERR_FILENO), todo.size(), resumed);
+  const TableRun r = plan_run(o, f);
+  Progress progress(!o.quiet && ::isatty(STDERR_FILENO), r.todo.size(), r.resumed());
   run_workers(
-      todo, f.jobs,
-      [&](std::size_t i) { return compute_point(plan, configs, o.config_path, dir, i, f.jobs > 1); }, progress);
+      r.todo, f.jobs,
+      [&](std::size_t i) { return compute_point(r.plan, r.configs, o.config_path, r.dir, i, f.jobs > 1); }, progress);
   progress.finish();
 
   Outputs out;
   out.report = report_header(o, "table");
   // The point reports go into the new output set with the table files, so the swap
   // keeps them (and --resume finds them in the next run).
-  for (std::size_t i : mine) {
-    std::ifstream in(point_path(dir, i), std::ios::binary);
+  for (std::size_t i : r.mine) {
+    std::ifstream in(point_path(r.dir, i), std::ios::binary);
     std::ostringstream point_text;
     point_text << in.rdbuf();
     out.files[std::string(kPointsDirectory) + "/" + std::to_string(i) + ".json"] = point_text.str();
   }
-  out.files["shard.json"] = io::shard_manifest(plan, o.config_path, k, n).dump(2) + "\n";
-  if (n == 1) {
-    const io::TableOutputs t = io::table_outputs(plan, o.config_path, collect_table_points(plan, {dir.string()}));
-    out.report["table"] = t.summary;
-    out.report["table"]["computed"] = todo.size();
-    out.report["table"]["resumed"] = resumed;
-    for (const auto& [name, body] : t.files) out.files[name] = body;
-    say(o, io::table_summary(t));
-    emit(o, out);
-    return !t.errors.empty() ? kInternal : (t.ok() ? kOk : kRequirement);
-  }
-  // A shard: its own points' verdicts; the table files come from `merge`.
-  std::vector<std::size_t> errors, not_ok;
-  for (std::size_t i : mine) {
-    const io::json p = io::json::parse(std::ifstream(point_path(dir, i)));
-    const std::string s = p["point"]["status"];
-    if (s == "error" || s == "failed") errors.push_back(i);
-    else if (s != "ok") not_ok.push_back(i);
-  }
-  out.report["shard"] = {{"k", k}, {"n", n}, {"config_hash", plan.hash}, {"points", mine.size()}, {"computed", todo.size()}, {"resumed", resumed}, {"errors", errors}, {"not_ok", not_ok}};
-  say(o, "table shard " + std::to_string(k) + "/" + std::to_string(n) + ": " + std::to_string(mine.size()) + " points (" +
-             std::to_string(resumed) + " resumed), " + std::to_string(errors.size()) + " failed, " +
-             std::to_string(not_ok.size()) + " missing requirements; join the shards with rgeso-tune merge\n");
+  out.files["shard.json"] = io::shard_manifest(r.plan, o.config_path, r.k, r.n).dump(2) + "\n";
+  if (r.n > 1) return emit_shard(o, r, out);
+  const io::TableOutputs t = io::table_outputs(r.plan, o.config_path, collect_table_points(r.plan, {r.dir.string()}));
+  out.report["table"] = t.summary;
+  out.report["table"]["computed"] = r.todo.size();
+  out.report["table"]["resumed"] = r.resumed();
+  for (const auto& [name, body] : t.files) out.files[name] = body;
+  say(o, io::table_summary(t));
   emit(o, out);
-  return !errors.empty() ? kInternal : (not_ok.empty() ? kOk : kRequirement);
+  return !t.errors.empty() ? kInternal : (t.ok() ? kOk : kRequirement);
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ int run_tradeoff(const CommonOptions& o, const TradeoffCli& cli) {
   if (!cli.values.empty()) flag_values = io::parse_tradeoff_values(cli.values);
   const io::Config cfg = load_config(o.config_path);
   if (!cfg.spec) throw io::ConfigError("/spec", "tradeoff needs a spec (the goal is one of its keys)");
-  io::TradeoffSettings s = io::parse_tradeoff_settings(cfg.tradeoff);
+  workflow::TradeoffOptions s = io::parse_tradeoff_options(cfg.tradeoff);
   if (!cli.goal.empty()) s.goal = cli.goal;
   if (!flag_values.empty()) s.values = flag_values;
   if (s.goal.empty()) throw InvalidArgument("tradeoff.goal", "required: give --goal KEY or the config's tradeoff.goal");

@@ -14,6 +14,8 @@
 #include "io/tuning_config.h"
 #include "io/tuning_report.h"
 #include "tuning/realisation.h"
+#include "workflow/robust_goal.h"
+#include "workflow/robust_run.h"
 
 namespace rgeso::app {
 
@@ -29,10 +31,7 @@ tuning::Result tune_config(const CommonOptions& o, const io::Config& cfg, tuning
     };
   std::optional<ObserverDesign> start;
   if (cfg.design) start = cfg.closed_loop(*cfg.design).design();
-  const tuning::Certifier certify =
-      cfg.spec->has_robust_goal()
-          ? io::robust_goal_certifier(io::robust_goal_box(*cfg.spec, cfg.disturbances), robust_options)
-          : tuning::Certifier{};
+  const tuning::Certifier certify = workflow::certifier_of(*cfg.spec, cfg.disturbances, robust_options);
   tuning::Result r = tuning::tune(cfg.loop, cfg.disturbances, *cfg.spec, start, opt, certify);
   if (progress) std::fprintf(stderr, "\rglobal phase done: %d evaluations in %.2f s%40s\n", r.global_evaluations,
                              r.global_seconds, "");
@@ -62,7 +61,7 @@ int run_tune(const CommonOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const io::Config cfg = load_config(o.config_path);
   tuning::TuningOptions opt = io::parse_tuning_options(cfg.tuning);
-  io::RobustSettings rs = io::parse_robust_settings(cfg.robust);
+  workflow::RobustRunOptions rs = io::parse_robust_options(cfg.robust);
   const double budget = opt.max_seconds;
   if (cfg.loop.observer == ObserverType::rgeso) opt.max_seconds = kTunerShare * budget;
   const tuning::Result r = tune_config(o, cfg, opt, rs.options);
@@ -79,9 +78,8 @@ int run_tune(const CommonOptions& o) {
   bool robust_ok = true;
   if (loop.has_resonance() && a.poles.stable) {
     // With a robust goal the report's check is over the goal's box.
-    const std::vector<Disturbance> box =
-        cfg.spec->has_robust_goal() ? io::robust_goal_box(*cfg.spec, cfg.disturbances) : robust_ranges(cfg, rs.variation);
-    const robust::RobustResult rr = robust::check_family(loop, box, rs.options);
+    const robust::RobustResult rr =
+        workflow::check_tuned_design(loop, &*cfg.spec, cfg.disturbances, rs.variation, rs.options);
     out.report["robust"] = io::robust_json(rr);
     out.markdown += "\n" + io::robust_markdown(rr, {}, std::nullopt, std::nullopt);
     robust_ok = rr.verdict == robust::Verdict::robustly_stable;

@@ -9,6 +9,7 @@
 
 #include "app.h"
 #include "commands.h"
+#include "io/anf_config.h"
 #include "io/bsf_config.h"
 #include "io/dob_config.h"
 #include "io/format.h"
@@ -30,7 +31,7 @@ int run_validate(const CommonOptions& o) {
   if (io::is_dob_config(io::parse_json_strict(text))) {
     (void)io::parse_dob_config(text);
     if (o.json)
-      std::cout << io::json{{"config", o.config_path}, {"valid", true}, {"commands", {{"dob", {{"valid", true}}}}}}.dump(2)
+      std::cout << io::json{{"config", io::escape_control(o.config_path)}, {"valid", true}, {"commands", {{"dob", {{"valid", true}}}}}}.dump(2)
                 << "\n";
     say(o, "config OK: " + o.config_path + "\nvalid for: dob\n");
     return kOk;
@@ -56,7 +57,7 @@ int run_validate(const CommonOptions& o) {
     }
     commands[c.name] = entry;
   }
-  if (o.json) std::cout << io::json{{"config", o.config_path}, {"valid", true}, {"commands", commands}}.dump(2) << "\n";
+  if (o.json) std::cout << io::json{{"config", io::escape_control(o.config_path)}, {"valid", true}, {"commands", commands}}.dump(2) << "\n";
   say(o, "config OK: " + o.config_path + "\nvalid for: " + (valid.empty() ? "no command" : valid) + "\n" +
              (invalid.empty() ? "" : "not valid for:\n" + invalid));
   return kOk;
@@ -93,7 +94,7 @@ std::function<void(const io::Config&)> builtin_requirements(const std::string& n
       (void)c.closed_loop_of_design();
       if (!c.implementation.is_null()) (void)io::parse_implementation_options(c.implementation);
     };
-  if (name == "simulate") return [](const io::Config& c) { (void)io::simulation_setup(c); };
+  if (name == "simulate") return [](const io::Config& c) { io::check_simulation(c); };
   if (name == "table")
     return [](const io::Config& c) {
       if (c.form.table.is_null()) throw io::ConfigError("/table", "table needs a table section (docs/batch.md)");

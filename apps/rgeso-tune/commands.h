@@ -2,7 +2,8 @@
 // defines `Command <name>_command()`; RGESO_COMMANDS lists them once, in --help order.
 // Adding a command is one new file plus one entry here. main.cpp adds every listed
 // command with the common options, runs its body through guarded(), and treats a first
-// argument that names no registered subcommand as a config for `tune`.
+// argument that names no registered subcommand as a config for the one command its
+// form allows (default_command: dob for a dob config, else tune).
 #pragma once
 
 #include <CLI/CLI.hpp>

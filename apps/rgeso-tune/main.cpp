@@ -35,16 +35,10 @@ const std::vector<Command>& registered_commands() {
   return commands;
 }
 
-}  // namespace rgeso::app
+namespace {
 
-int main(int argc, char** argv) {
-  using namespace rgeso::app;
-  install_signal_handling();  // before any thread starts: SIGINT/SIGTERM exit 130/143
-  CLI::App app{"rgeso-tune: design and tuning of RGESO-based rejection of narrow-band disturbances", "rgeso-tune"};
-  app.set_version_flag("--version", std::string("rgeso-tune ") + RGESO_VERSION);
-  app.require_subcommand(1);
-  CommonOptions common;
-  int rc = kOk;
+// Adds every registered command to `app`; the command that runs stores its exit code in rc.
+void add_commands(CLI::App& app, CommonOptions& common, int& rc) {
   for (const Command& c : registered_commands()) {
     CLI::App* sub = app.add_subcommand(c.name, c.help);
     if (c.takes_config) add_common_options(sub, common);
@@ -59,15 +53,34 @@ int main(int argc, char** argv) {
       if (writes && (rc == kBadInput || rc == kInternal)) mark_failed(common, name, rc, last_error());
     });
   }
+}
 
-  // `rgeso-tune CONFIG.json` is `rgeso-tune tune CONFIG.json`: a first argument that is
-  // neither an option nor a registered subcommand is the config.
+// The arguments in CLI11's order (reversed). `rgeso-tune CONFIG.json`: a first argument
+// that is neither an option nor a registered subcommand is the config of the one command
+// its form allows (dob for a dob config, else tune; default_command).
+std::vector<std::string> arguments(CLI::App& app, int argc, char** argv) {
   std::set<std::string> names;
   for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) names.insert(sub->get_name());
   std::vector<std::string> args(argv + 1, argv + argc);
-  if (!args.empty() && args[0].rfind("-", 0) != 0 && !names.count(args[0])) args.insert(args.begin(), "tune");
+  if (!args.empty() && args[0].rfind('-', 0) != 0 && !names.count(args[0]))
+    args.insert(args.begin(), default_command(args[0]));
+  return {args.rbegin(), args.rend()};
+}
 
-  std::vector<std::string> rev(args.rbegin(), args.rend());
+}  // namespace
+
+}  // namespace rgeso::app
+
+int main(int argc, char** argv) {
+  using namespace rgeso::app;
+  install_signal_handling();  // before any thread starts: SIGINT/SIGTERM exit 130/143
+  CLI::App app{"rgeso-tune: design and tuning of RGESO-based rejection of narrow-band disturbances", "rgeso-tune"};
+  app.set_version_flag("--version", std::string("rgeso-tune ") + RGESO_VERSION);
+  app.require_subcommand(1);
+  CommonOptions common;
+  int rc = kOk;
+  add_commands(app, common, rc);
+  std::vector<std::string> rev = arguments(app, argc, argv);
   try {
     app.parse(rev);
   } catch (const CLI::CallForHelp& e) {
@@ -75,8 +88,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kBadInput;
+    // One line with the prefix, as every other error (CLI11's exit() prints two).
+    return fail(kBadInput, std::string("command line: ") + e.what() + " (see rgeso-tune --help)");
   }
   return rc;
 }

@@ -28,6 +28,7 @@ namespace {
 // Held by a swap from the creation of its temporary directory to its end; the signal
 // thread takes it before it exits, so it never exits in the middle of a swap.
 std::mutex g_swap_mutex;
+std::atomic<int> g_swap_counter{0};  // numbers the temporary directories of this process
 std::atomic<int> g_stop{0};  // the signal received (0: none)
 fs::path g_temporary;        // the temporary directory of the swap in progress (under g_swap_mutex)
 
@@ -192,17 +193,14 @@ bool is_replaceable_output(const std::string& dir) {
   return fs::exists(fs::symlink_status(dir, ec)) && why_not_replaceable(dir).empty();
 }
 
-void replace_directory(const std::string& dir, const std::map<std::string, std::string>& files, nlohmann::json manifest) {
-  static std::atomic<int> counter{0};
-  fs::path parent;
-  std::string name;
-  split(dir, parent, name);
-  check_replaceable(dir);
-  fs::create_directories(parent);
+namespace {
+
+// Lists the file names in manifest["files"]; true when some go into points/. Each name
+// is plain, or points/<plain name> (a table's point reports).
+bool list_files(const std::map<std::string, std::string>& files, nlohmann::json& manifest) {
   manifest["files"] = nlohmann::json::array();
   bool points = false;
   for (const auto& [f, text] : files) {
-    // A plain name, or points/<plain name> (a table's point reports).
     const std::string prefix = std::string(kPointsDirectory) + "/";
     const bool in_points = f.rfind(prefix, 0) == 0;
     const std::string base = in_points ? f.substr(prefix.size()) : f;
@@ -211,10 +209,44 @@ void replace_directory(const std::string& dir, const std::map<std::string, std::
     points = points || in_points;
     manifest["files"].push_back(f);
   }
+  return points;
+}
+
+// Puts the complete set `tmp` in place of `target` (absent: one rename; present: an
+// atomic exchange, or two renames where the file system has none).
+void swap_into(const fs::path& tmp, const fs::path& target, const fs::path& parent, const std::string& name,
+               const std::string& tag) {
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(target, ec))) {
+    if (::rename(tmp.c_str(), target.c_str()) != 0) fail_io("cannot rename into", target);
+  } else if (exchange_supported() &&
+             ::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) == 0) {
+    remove_quietly(tmp);  // now the previous contents
+  } else {
+    if (exchange_supported() && errno != EINVAL && errno != ENOSYS && errno != ENOTSUP)
+      fail_io("cannot exchange with", target);
+    // Two renames: in between, the target does not exist (never a mix).
+    const fs::path old = parent / ("." + name + ".old-" + tag);
+    if (::rename(target.c_str(), old.c_str()) != 0) fail_io("cannot rename", target);
+    test_hook("between-renames");
+    if (::rename(tmp.c_str(), target.c_str()) != 0) fail_io("cannot rename into", target);
+    remove_quietly(old);
+  }
+}
+
+}  // namespace
+
+void replace_directory(const std::string& dir, const std::map<std::string, std::string>& files, nlohmann::json manifest) {
+  fs::path parent;
+  std::string name;
+  split(dir, parent, name);
+  check_replaceable(dir);
+  fs::create_directories(parent);
+  const bool points = list_files(files, manifest);
 
   std::lock_guard<std::mutex> swap(g_swap_mutex);
   if (g_stop.load()) exit_on_signal(g_stop.load());
-  const std::string tag = std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  const std::string tag = std::to_string(::getpid()) + "-" + std::to_string(g_swap_counter++);
   const fs::path tmp = parent / ("." + name + ".tmp-" + tag);
   if (::mkdir(tmp.c_str(), 0777) != 0) fail_io("cannot create", tmp);
   g_temporary = tmp;
@@ -235,22 +267,7 @@ void replace_directory(const std::string& dir, const std::map<std::string, std::
     }
     const fs::path target = parent / name;
     check_replaceable(target.string());  // again, under the lock
-    std::error_code ec;
-    if (!fs::exists(fs::symlink_status(target, ec))) {
-      if (::rename(tmp.c_str(), target.c_str()) != 0) fail_io("cannot rename into", target);
-    } else if (exchange_supported() &&
-               ::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) == 0) {
-      remove_quietly(tmp);  // now the previous contents
-    } else {
-      if (exchange_supported() && errno != EINVAL && errno != ENOSYS && errno != ENOTSUP)
-        fail_io("cannot exchange with", target);
-      // Two renames: in between, the target does not exist (never a mix).
-      const fs::path old = parent / ("." + name + ".old-" + tag);
-      if (::rename(target.c_str(), old.c_str()) != 0) fail_io("cannot rename", target);
-      test_hook("between-renames");
-      if (::rename(tmp.c_str(), target.c_str()) != 0) fail_io("cannot rename into", target);
-      remove_quietly(old);
-    }
+    swap_into(tmp, target, parent, name, tag);
     g_temporary.clear();
     sync_directory(parent);
   } catch (...) {
@@ -260,8 +277,12 @@ void replace_directory(const std::string& dir, const std::map<std::string, std::
   }
 }
 
-// FIPS 180-4.
-std::string sha256_hex(const std::string& bytes) {
+namespace {
+
+std::uint32_t rotr(std::uint32_t x, int n) { return (x >> n) | (x << (32 - n)); }
+
+// FIPS 180-4, 6.2.2: one 64-byte block into the hash state h.
+void sha256_block(std::uint32_t h[8], const unsigned char* block) {
   static const std::uint32_t k[64] = {
       0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4, 0xab1c5ed5, 0xd807aa98,
       0x12835b01, 0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe, 0x9bdc06a7, 0xc19bf174, 0xe49b69c1, 0xefbe4786,
@@ -271,39 +292,44 @@ std::string sha256_hex(const std::string& bytes) {
       0xd6990624, 0xf40e3585, 0x106aa070, 0x19a4c116, 0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a,
       0x5b9cca4f, 0x682e6ff3, 0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7,
       0xc67178f2};
+  std::uint32_t w[64];
+  for (int i = 0; i < 16; ++i) {
+    w[i] = 0;
+    for (int b = 0; b < 4; ++b) w[i] = (w[i] << 8) | block[4 * i + b];
+  }
+  for (int i = 16; i < 64; ++i) {
+    const std::uint32_t s0 = rotr(w[i - 15], 7) ^ rotr(w[i - 15], 18) ^ (w[i - 15] >> 3);
+    const std::uint32_t s1 = rotr(w[i - 2], 17) ^ rotr(w[i - 2], 19) ^ (w[i - 2] >> 10);
+    w[i] = w[i - 16] + s0 + w[i - 7] + s1;
+  }
+  std::uint32_t a = h[0], b = h[1], c = h[2], d = h[3], e = h[4], f = h[5], g = h[6], hh = h[7];
+  for (int i = 0; i < 64; ++i) {
+    const std::uint32_t t1 = hh + (rotr(e, 6) ^ rotr(e, 11) ^ rotr(e, 25)) + ((e & f) ^ (~e & g)) + k[i] + w[i];
+    const std::uint32_t t2 = (rotr(a, 2) ^ rotr(a, 13) ^ rotr(a, 22)) + ((a & b) ^ (a & c) ^ (b & c));
+    hh = g;
+    g = f;
+    f = e;
+    e = d + t1;
+    d = c;
+    c = b;
+    b = a;
+    a = t1 + t2;
+  }
+  h[0] += a, h[1] += b, h[2] += c, h[3] += d, h[4] += e, h[5] += f, h[6] += g, h[7] += hh;
+}
+
+}  // namespace
+
+// FIPS 180-4.
+std::string sha256_hex(const std::string& bytes) {
   std::uint32_t h[8] = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
   std::string m = bytes;
   const std::uint64_t bits = static_cast<std::uint64_t>(bytes.size()) * 8;
   m += static_cast<char>(0x80);
   while (m.size() % 64 != 56) m += '\0';
   for (int i = 7; i >= 0; --i) m += static_cast<char>((bits >> (8 * i)) & 0xff);
-  auto rotr = [](std::uint32_t x, int n) { return (x >> n) | (x << (32 - n)); };
-  for (std::size_t off = 0; off < m.size(); off += 64) {
-    std::uint32_t w[64];
-    for (int i = 0; i < 16; ++i) {
-      w[i] = 0;
-      for (int b = 0; b < 4; ++b) w[i] = (w[i] << 8) | static_cast<unsigned char>(m[off + 4 * i + b]);
-    }
-    for (int i = 16; i < 64; ++i) {
-      const std::uint32_t s0 = rotr(w[i - 15], 7) ^ rotr(w[i - 15], 18) ^ (w[i - 15] >> 3);
-      const std::uint32_t s1 = rotr(w[i - 2], 17) ^ rotr(w[i - 2], 19) ^ (w[i - 2] >> 10);
-      w[i] = w[i - 16] + s0 + w[i - 7] + s1;
-    }
-    std::uint32_t a = h[0], b = h[1], c = h[2], d = h[3], e = h[4], f = h[5], g = h[6], hh = h[7];
-    for (int i = 0; i < 64; ++i) {
-      const std::uint32_t t1 = hh + (rotr(e, 6) ^ rotr(e, 11) ^ rotr(e, 25)) + ((e & f) ^ (~e & g)) + k[i] + w[i];
-      const std::uint32_t t2 = (rotr(a, 2) ^ rotr(a, 13) ^ rotr(a, 22)) + ((a & b) ^ (a & c) ^ (b & c));
-      hh = g;
-      g = f;
-      f = e;
-      e = d + t1;
-      d = c;
-      c = b;
-      b = a;
-      a = t1 + t2;
-    }
-    h[0] += a, h[1] += b, h[2] += c, h[3] += d, h[4] += e, h[5] += f, h[6] += g, h[7] += hh;
-  }
+  for (std::size_t off = 0; off < m.size(); off += 64)
+    sha256_block(h, reinterpret_cast<const unsigned char*>(m.data() + off));
   char out[65];
   for (int i = 0; i < 8; ++i) std::snprintf(out + 8 * i, 9, "%08x", h[i]);
   return std::string(out, 64);

@@ -9,6 +9,7 @@ rgeso_add_area(algebra
     errors.h
     fields.h
     linalg.h
+    parallel.h
     polynomial.h
     scalar_solvers.h
   PUBLIC_LIBS

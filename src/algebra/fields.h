@@ -40,6 +40,8 @@ struct Rule {
   bool is_required = false;  // the key must be present
   bool is_non_empty = false; // a list needs at least one element
   bool is_distinct = false;  // a list must not repeat an element
+  bool column_ok = false;    // a list of numbers may also be written as rows of one number (n x 1)
+  bool identity_ok = false;  // a number c may also be written as a square matrix equal to c I
   const char* extra = "";    // appended to the rule text, e.g. "0 = automatic"
 
   Rule required() const { Rule r = *this; r.is_required = true; return r; }
@@ -47,6 +49,8 @@ struct Rule {
   Rule distinct() const { Rule r = *this; r.is_distinct = true; return r; }
   Rule infinity_allowed() const { Rule r = *this; r.infinite_ok = true; return r; }
   Rule note(const char* text) const { Rule r = *this; r.extra = text; return r; }
+  Rule column_form() const { Rule r = *this; r.column_ok = true; return r; }
+  Rule identity_form() const { Rule r = *this; r.identity_ok = true; return r; }
 
   bool bounded() const { return std::isfinite(lo) || std::isfinite(hi); }
   bool holds(double v) const {

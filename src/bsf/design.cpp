@@ -41,6 +41,48 @@ std::string z_text(cplx x) {
   return s;
 }
 
+// Two factors of (18) whose coprimality the design needs, and the key that answers for it.
+struct FactorPair {
+  const Polynomial* p;
+  const Polynomial* q;
+  const char* field;
+  const char* what;
+};
+
+// After a Sylvester matrix singular to working precision: InvalidArgument naming the pair
+// of factors with the closest roots (relative distance), which the tolerance of
+// require_coprime let through (the roots of a plant sampled far faster than its slowest
+// dynamics all crowd at z = 1).
+[[noreturn]] void throw_nearly_common_root(const std::vector<FactorPair>& pairs, const SingularSylvester& e,
+                                           double sample_time) {
+  double best = INFINITY;
+  const FactorPair* where = &pairs.front();
+  cplx a_best(0.0), b_best(0.0);
+  for (const FactorPair& f : pairs) {
+    if (f.p->degree() <= 0 || f.q->degree() <= 0) continue;
+    for (const cplx& a : f.p->roots())
+      for (const cplx& b : f.q->roots()) {
+        const double d = std::abs(a - b) / std::max(1.0, std::abs(a));
+        if (d < best) {
+          best = d;
+          where = &f;
+          a_best = a;
+          b_best = b;
+        }
+      }
+  }
+  std::string rule = std::string(e.what()) + ": ";
+  if (std::isfinite(best))
+    rule += std::string("the closest roots are those of ") + where->what + ", " + z_text(a_best) + " and " +
+            z_text(b_best) + " (relative distance " + format_value(best) + ")";
+  else
+    rule += "the factors of (18) are nearly dependent";
+  rule += "; at f_s = " + format_value(1.0 / sample_time) +
+          " Hz the design cannot separate them: a lower bsf.sampling_frequency_hz, or a plant without the near "
+          "pole-zero pair";
+  throw InvalidArgument(where->field, rule);
+}
+
 void require_coprime(const Polynomial& p, const Polynomial& q, const std::string& field, const std::string& what) {
   if (const auto r = common_root(p, q))
     throw InvalidArgument(field, what + " share the root " + z_text(*r) +
@@ -171,7 +213,7 @@ BezoutSolution solve_bezout(const Polynomial& X, const Polynomial& Y, const Poly
   s.dimension = N;
   s.reciprocal_condition = rmax > 0.0 ? rmin / rmax : 0.0;
   if (!(s.reciprocal_condition > kSingular))
-    throw NumericalError("Bezout equation: the Sylvester matrix (" + std::to_string(N) + " x " + std::to_string(N) +
+    throw SingularSylvester("Bezout equation: the Sylvester matrix (" + std::to_string(N) + " x " + std::to_string(N) +
                          ") is singular to working precision (reciprocal condition " +
                          format_value(s.reciprocal_condition) + "): the two factors have a (nearly) common root");
   Eigen::VectorXd w = qr.solve(p);
@@ -302,10 +344,20 @@ Design design(const DiscretePlant& plant, const BsfOptions& o) {
                                            " rad/s (disturbance " + std::to_string(i) +
                                            "): no feedback acts there, S_yp = 1 whatever the controller");
   }
-  d.central = central_controller(plant, hr1, hs1, central_poles(plant, o.extra_poles));
-  d.p = d.central.p0 * d.p_bsf;
-  d.direct = direct_design(plant, d.central, d.filters);
-  d.yk = yk_design(plant, d.central, d.filters);
+  try {
+    d.central = central_controller(plant, hr1, hs1, central_poles(plant, o.extra_poles));
+    d.p = d.central.p0 * d.p_bsf;
+    d.direct = direct_design(plant, d.central, d.filters);
+    d.yk = yk_design(plant, d.central, d.filters);
+  } catch (const SingularSylvester& e) {
+    throw_nearly_common_root({{&plant.a, &plant.b, "plant.b", "A and B"},
+                              {&plant.a, &hr1, "bsf.hr1", "A and H_R1"},
+                              {&hs1, &plant.b, "bsf.hs1", "H_S1 and B"},
+                              {&hs1, &hr1, "bsf.hs1", "H_S1 and H_R1"},
+                              {&d.s_bsf, &hr1, "bsf.hr1", "S_BSF and H_R1"},
+                              {&d.s_bsf, &plant.b, "plant.b", "S_BSF and B"}},
+                             e, plant.sample_time);
+  }
   d.yk_direct_difference =
       std::max(max_coefficient_difference(d.direct.r, d.yk.r), max_coefficient_difference(d.direct.s, d.yk.s));
   return d;

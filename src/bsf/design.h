@@ -109,8 +109,14 @@ struct BezoutSolution {
   double relative_residual = 0;     // ||X U + Y V - P||_inf / (||X|| ||U|| + ||Y|| ||V|| + ||P||)_inf, coefficients
   double reciprocal_condition = 0;  // |r_min| / |r_max| of the pivoted R (an estimate of 1 / cond)
 };
-// Throws NumericalError when the system is singular to working precision (X and Y have
-// a common root) or the identity does not hold after refinement.
+// The Sylvester system is singular to working precision (X and Y have a nearly common
+// root); design() turns it into InvalidArgument naming the closest pair of roots.
+class SingularSylvester : public NumericalError {
+ public:
+  using NumericalError::NumericalError;
+};
+// Throws SingularSylvester when the system is singular to working precision, and
+// NumericalError when the identity does not hold after refinement.
 BezoutSolution solve_bezout(const Polynomial& X, const Polynomial& Y, const Polynomial& P);
 
 // The central controller (20)-(22): A S_0 + z^-d B R_0 = P_0, S_0 = H_S1 S'', R_0 = H_R1 R''.

@@ -6,9 +6,9 @@
 
 #include "algebra/errors.h"
 #include "bsf/analysis.h"
+#include "comparison/geso.h"
 #include "dob/loop_analysis.h"
 #include "observer/analysis.h"
-#include "tuning/compare.h"
 
 namespace rgeso::comparison {
 
@@ -82,7 +82,7 @@ std::vector<Row> rgeso_rows(const Context& c) {
 std::vector<Row> geso_rows(const Context& c) {
   LoopStructure st = c.structure;
   st.observer = ObserverType::rgeso;
-  const tuning::CompareResult cr = tuning::compare_observers(ClosedLoop(st, c.rgeso), c.disturbances, c.spec);
+  const comparison::CompareResult cr = comparison::compare_observers(ClosedLoop(st, c.rgeso), c.disturbances, c.spec);
   std::vector<Row> out;
   for (const auto& e : cr.entries) {
     if (e.observer == "RGESO") continue;

@@ -1,6 +1,6 @@
 # Kim and Son's low-order harmonic disturbance observer (docs/dob.md): the design of
 # (5)-(19), the robustness interval of (28), the observer-based controllers of the
-# DC-motor study and the analysis and simulation of the compensated loop.
+# DC-motor study and the analysis and time response of the compensated loop.
 rgeso_add_area(dob
   SOURCES
     controllers.cpp
@@ -8,7 +8,7 @@ rgeso_add_area(dob
     loop_analysis.cpp
     plant.cpp
     robustness.cpp
-    simulation.cpp
+    time_response.cpp
   HEADERS
     controllers.h
     design.h
@@ -16,6 +16,6 @@ rgeso_add_area(dob
     options.h
     plant.h
     robustness.h
-    simulation.h
+    time_response.h
   PUBLIC_LIBS
     rgeso_lti)

@@ -53,7 +53,11 @@ struct DisturbanceSignal {
 
 // The comparison of Section 4.2.3: the true plant driven by the nominal control with the
 // proposed DOB (prop), the PIO (42) and the full-model observer (43).
-struct DobSimulationOptions {
+// The most steps a time-response run records (steps / record_every + 1): each is a row
+// of dob_traces.csv per method and a point of its plots.
+inline constexpr double kMaxRecordedSteps = 100000;
+
+struct TimeResponseOptions {
   StateSpaceForm plant;                   // the true plant (same u, d and y as the nominal one)
   std::vector<double> velocity_true;      // row of the true plant's state giving the velocity
   std::vector<double> velocity_estimate;  // row of the nominal state x giving the velocity
@@ -86,7 +90,7 @@ struct DobOptions {
   std::optional<double> R;       // R = R I_w (default -1 / tau)
   double rank_tolerance = 1e-9;  // relative SVD tolerance of every rank decision
   std::optional<ControllerOptions> controller;
-  std::optional<DobSimulationOptions> simulation;
+  std::optional<TimeResponseOptions> simulation;
 
   template <class Archive>
   void visit(Archive& a) {
@@ -96,7 +100,8 @@ struct DobOptions {
     a("tau", tau, "tau of (5)", "s", above(0).required());
     a("alpha", alpha, "alpha_0 .. alpha_{p-1} of (5), lambda^p + ... + alpha_0 Hurwitz (default: (lambda + 1)^p)", "",
       above(0));
-    a("R", R, "R = R I_w of (15b) (default -1 / tau, Section 3.2)", "1/s", negative());
+    a("R", R, "R = R I_w of (15b): the number R, or the w x w matrix R I_w (default -1 / tau, Section 3.2)", "1/s",
+      negative().identity_form());
     a("rank_tolerance", rank_tolerance, "singular values below this times the largest count as zero", "",
       in_open(0, 1));
     a.section("controller", controller, "nominal control (37)-(38), for the loop analysis and the simulation");

@@ -29,8 +29,8 @@ struct StateSpaceForm {
     a("B", B, "input matrix (n x m), a list of n rows of m numbers", "", any_value().required().non_empty());
     a("C", C, "measured outputs (l x n, full row rank), a list of l rows of n numbers", "",
       any_value().required().non_empty());
-    a("F", F, "disturbance column (n numbers, not all zero): x' = A x + B u + F d", "",
-      any_value().required().non_empty());
+    a("F", F, "disturbance column (n numbers, not all zero; or n rows of one number): x' = A x + B u + F d", "",
+      any_value().required().non_empty().column_form());
   }
 };
 

@@ -61,6 +61,12 @@ struct AnfOptions {
   // 1; DEVIATION from the paper (no bound in (44)): delta is kept <= delta_max.
   // Default +infinity = off (the faithful algorithm).
   double delta_max = std::numeric_limits<double>::infinity();
+  // DEVIATION from the paper (off by default): delta is taken relative to the regressor's
+  // power, Lambda^-1 = diag(1, d_m delta q(t)) in (41) with q(t) the running mean of
+  // |psi_theta|^2 / N (forgetting lambda), so delta is dimensionless: the same delta damps
+  // a signal of amplitude 1e-3 and of 1e3 alike, and delta_max = 1 bounds the LM term to
+  // the data's own information per sample (at most about half the Gauss-Newton gain).
+  bool delta_normalised = false;
   CascadedGradient cascaded_gradient = CascadedGradient::exact;  // A(36), see above
   bool supervision = false;    // clamp theta_i into [omega_i^- dT, omega_i^+ dT] after each update (46)
   PrefilterOptions prefilter;  // optional band-pass before the ANF (Section 4)
@@ -82,6 +88,8 @@ struct AnfOptions {
     a("kappa", kappa, "factor of the delta rule (44)", "1", above(1));
     a("delta_max", delta_max, "DEVIATION, off by default: upper bound on delta, not in (44); null = no bound", "1",
       above(0).infinity_allowed());
+    a("delta_normalised", delta_normalised,
+      "DEVIATION, off by default: delta relative to the running power of psi_theta (dimensionless, scale-free)");
     a("cascaded_gradient", cascaded_gradient,
       "A(36): exact = -d eps/d a; printed = the literal closed form (deviation)");
     a.section("prefilter", prefilter, "optional band-pass before the ANF (Section 4)");

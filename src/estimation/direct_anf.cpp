@@ -238,7 +238,15 @@ void DirectFrequencyAnf::step(double v) {
 
   if (adapting()) {
     // (39)-(41): P(t), then theta(t) = theta(t-1) + P(t) psi_theta(t) e(t).
-    lm_update_raw(p_.data(), psi_theta_.data(), n, t_ % n, lambda, delta_, u_.data(), w_.data(), gain_.data());
+    double delta = delta_;
+    if (opt_.delta_normalised) {
+      double s = 0.0;
+      for (std::size_t i = 0; i < n; ++i) s += psi_theta_[i] * psi_theta_[i];
+      s /= static_cast<double>(n);
+      psi_power_ = t_ == 1 ? s : lambda * psi_power_ + (1.0 - lambda) * s;
+      delta *= psi_power_;
+    }
+    lm_update_raw(p_.data(), psi_theta_.data(), n, t_ % n, lambda, delta, u_.data(), w_.data(), gain_.data());
     for (std::size_t i = 0; i < n; ++i) {
       theta_[i] += gain_[i] * e_;
       if (opt_.supervision) theta_[i] = std::min(std::max(theta_[i], theta_min_[i]), theta_max_[i]);  // (46)

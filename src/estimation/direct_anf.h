@@ -86,6 +86,7 @@ class DirectFrequencyAnf : public FrequencyEstimator {
   std::vector<double> theta_max_;   // theta_i^+ (46)
   std::vector<double> p_;           // P(t) (39), row-major N x N
   double delta_;                    // delta(t) (41), (44)
+  double psi_power_ = 0.0;          // q(t): running mean of |psi_theta|^2 / N (delta_normalised)
   Transient lambda_;                // (45)
   Transient gamma_;                 // (45)
   std::size_t t_ = 0;               // samples processed

@@ -1,16 +1,13 @@
 #include "estimation/monte_carlo.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <limits>
-#include <mutex>
 #include <string>
-#include <thread>
 
 #include "algebra/errors.h"
+#include "algebra/parallel.h"
 
 namespace rgeso::estimation {
 namespace {
@@ -37,32 +34,6 @@ double median(std::vector<double> x) {
   std::sort(x.begin(), x.end());
   const std::size_t m = x.size() / 2;
   return x.size() % 2 ? x[m] : 0.5 * (x[m - 1] + x[m]);
-}
-
-// Runs jobs 0..count-1 on `threads` workers; each job writes only its own slot.
-template <class Job>
-void parallel_for(std::size_t count, unsigned threads, Job job) {
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  auto worker = [&]() {
-    for (;;) {
-      const std::size_t k = next.fetch_add(1);
-      if (k >= count) return;
-      try {
-        job(k);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-        next = count;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned i = 1; i < threads; ++i) pool.emplace_back(worker);
-  worker();
-  for (auto& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
 }
 
 }  // namespace
@@ -96,10 +67,59 @@ std::uint64_t run_seed(std::uint64_t seed, std::uint64_t stream, std::uint64_t r
   return splitmix(splitmix(splitmix(seed) ^ stream) ^ (run * 0xd1342543de82ef95ULL + 1));
 }
 
+std::size_t trace_decimation(std::size_t samples, std::size_t points) {
+  if (samples <= points) return 1;
+  // The multiples of d in [0, samples - 1] are floor((samples - 1) / d) + 1 <= points - 1,
+  // which leaves room for the last sample.
+  if (points <= 2) return samples;
+  return (samples - 1 + points - 3) / (points - 2);
+}
+
 double true_frequency(double omega, double rate, std::size_t k, std::size_t samples, double sample_time) {
   const double t = static_cast<double>(k) * sample_time, period = static_cast<double>(samples) * sample_time;
   return omega + rate * (t - 0.5 * period);
 }
+
+CampaignWork campaign_work(const CampaignOptions& o) {
+  CampaignWork w;
+  w.cases = o.methods.size() * o.supervision.size() * o.snr_db.size();
+  std::vector<double> rates{0.0};
+  if (o.traces) rates.push_back(o.trace_rate);
+  if (o.tracking) {
+    w.cases += o.tracking_methods.size() * o.ramp_rates.size() * o.snr_db.size();
+    rates.insert(rates.end(), o.ramp_rates.begin(), o.ramp_rates.end());
+  }
+  std::sort(rates.begin(), rates.end());
+  w.signals = static_cast<std::size_t>(std::unique(rates.begin(), rates.end()) - rates.begin());
+  w.traces = o.traces ? o.methods.size() : 0;
+  // In doubles: the products of unchecked counts may pass 2^64.
+  w.runs = static_cast<double>(w.cases) * static_cast<double>(o.runs) + static_cast<double>(w.traces);
+  w.samples = w.runs * static_cast<double>(o.samples);
+  w.signal_samples = static_cast<double>(w.signals) * static_cast<double>(o.samples);
+  return w;
+}
+
+namespace {
+
+// The budgets of CampaignWork, each naming the key that sets the dominant count.
+void check_budget(const CampaignOptions& o) {
+  const CampaignWork w = campaign_work(o);
+  const std::string cases = std::to_string(w.cases) + " cases x " + std::to_string(o.runs) + " runs + " +
+                            std::to_string(w.traces) + " traces";
+  if (w.runs > kMaxCampaignRuns)
+    throw InvalidArgument("anf.runs", cases + " = " + format_value(w.runs) + " runs, more than the budget of " +
+                                          format_value(kMaxCampaignRuns) + " runs of a campaign");
+  if (w.samples > kMaxCampaignSamples)
+    throw InvalidArgument("anf.samples", "(" + cases + ") x " + std::to_string(o.samples) + " samples = " +
+                                             format_value(w.samples) + " samples, more than the budget of " +
+                                             format_value(kMaxCampaignSamples) + " samples of a campaign");
+  if (w.signal_samples > kMaxSignalSamples)
+    throw InvalidArgument("anf.samples", std::to_string(w.signals) + " noise-free signals (one per ramp rate) x " +
+                                             std::to_string(o.samples) + " samples = " + format_value(w.signal_samples) +
+                                             " samples held, more than the budget of " + format_value(kMaxSignalSamples));
+}
+
+}  // namespace
 
 void CampaignOptions::validate() const {
   anf.validate();
@@ -126,15 +146,19 @@ void CampaignOptions::validate() const {
   }
   if (tracking && (ramp_rates.empty() || tracking_methods.empty()))
     throw InvalidArgument("anf.tracking.rates", "tracking needs at least one rate and one method");
-  // The ramp must keep every true frequency inside (0, pi/dT).
+  check_budget(*this);
+  // The ramps that run must keep every true frequency inside (0, pi/dT).
   const double half = 0.5 * static_cast<double>(samples) * anf.sample_time;
-  std::vector<double> rates = ramp_rates;
-  rates.push_back(trace_rate);
-  for (double r : rates)
+  auto check_ramp = [&](const std::string& field, double r) {
     for (double w : frequencies)
       if (w - std::abs(r) * half <= 0.0 || w + std::abs(r) * half >= nyquist)
-        throw InvalidArgument("anf.tracking.rates", "the ramp of " + format_value(r) + " rad/s^2 takes " + format_value(w) +
-                                                " rad/s outside (0, pi/dT) within the run");
+        throw InvalidArgument(field, "the ramp of " + format_value(r) + " rad/s^2 takes " + format_value(w) +
+                                         " rad/s outside (0, pi/dT) within the run of samples x dT = " +
+                                         format_value(2.0 * half) + " s");
+  };
+  if (tracking)
+    for (std::size_t i = 0; i < ramp_rates.size(); ++i) check_ramp(field_path("anf.tracking.rates", i), ramp_rates[i]);
+  if (traces) check_ramp("anf.trace.rate", trace_rate);
 }
 
 namespace {
@@ -173,9 +197,10 @@ RunOutcome simulate(const CampaignOptions& options, Method method, bool supervis
   const double sigma = std::sqrt(power / std::pow(10.0, snr_db / 10.0));
   NoiseGenerator noise(noise_seed);
 
+  // Every `decimation`-th sample and the last one: at most trace_points in all.
   std::size_t decimation = 1;
   if (trace) {
-    decimation = std::max<std::size_t>(1, (options.samples + options.trace_points - 1) / options.trace_points);
+    decimation = trace_decimation(options.samples, options.trace_points);
     *trace = Trace{method, supervision, snr_db, rate, {}, {}, {}};
   }
   for (std::size_t k = 0; k < options.samples; ++k) {
@@ -245,7 +270,8 @@ std::vector<Case> campaign_cases(const CampaignOptions& options) {
 // The noise-free signal of every rate in use, computed once and shared by the runs.
 class CleanSignals {
  public:
-  CleanSignals(const CampaignOptions& options, const std::vector<Case>& cases) : rates_{0.0, options.trace_rate} {
+  CleanSignals(const CampaignOptions& options, const std::vector<Case>& cases) : rates_{0.0} {
+    if (options.traces) rates_.push_back(options.trace_rate);
     for (const Case& c : cases) rates_.push_back(c.rate);
     std::sort(rates_.begin(), rates_.end());
     rates_.erase(std::unique(rates_.begin(), rates_.end()), rates_.end());
@@ -318,8 +344,8 @@ void summarise(const CampaignOptions& options, const Case& c, const RunOutcome* 
 CampaignResult run_campaign(const CampaignOptions& options) {
   options.validate();
   CampaignResult result;
-  unsigned threads = options.threads ? options.threads : std::thread::hardware_concurrency();
-  result.threads = threads = std::max(1u, threads);
+  const std::size_t threads = resolve_threads(options.threads);
+  result.threads = static_cast<unsigned>(threads);
   const std::size_t runs = options.runs;
   const std::vector<Case> cases = campaign_cases(options);
   const CleanSignals clean(options, cases);
@@ -329,7 +355,7 @@ CampaignResult run_campaign(const CampaignOptions& options) {
   const std::size_t n_traces = options.traces ? options.methods.size() : 0;
   std::vector<RunOutcome> outcomes(cases.size() * runs);
   result.traces.resize(n_traces);
-  parallel_for(outcomes.size() + n_traces, threads, [&](std::size_t job) {
+  parallel_for(outcomes.size() + n_traces, threads, "anf.threads", [&](std::size_t job) {
     if (job >= outcomes.size()) {
       const std::size_t k = job - outcomes.size();
       simulate(options, options.methods[k], options.trace_supervision, options.trace_snr_db, options.trace_rate,

@@ -62,7 +62,7 @@ struct CampaignOptions {
     a("runs", runs, "runs per case (Section 6.1)", "", at_least(1));
     a("snr_db", snr_db, "SNRs (Tables 2, 3)", "dB", any_value().non_empty());
     a("seed", seed, "master seed", "", at_least(0));
-    a("threads", threads, "worker threads, 0 = all cores (results do not depend on it)", "", at_least(0));
+    a("threads", threads, "worker threads, 0 = all cores (results do not depend on it)", "", in(0, 1024));
     a("initial_fraction", initial_fraction, "theta(0) = initial_fraction theta*", "1", above(0));
     a("tolerance", tolerance, "convergence: every final relative error below it", "1", above(0));
     a("amplitudes", amplitudes, "m_i, one per disturbance (empty: all 1)", "1", above(0));
@@ -77,7 +77,7 @@ struct CampaignOptions {
       g("snr_db", trace_snr_db, "SNR of the traced runs", "dB");
       g("rate", trace_rate, "ramp of the traced runs", "rad/s^2");
       g("supervision", trace_supervision, "traced runs with (46)");
-      g("points", trace_points, "at most this many points per trace", "", at_least(2));
+      g("points", trace_points, "at most this many points per trace (the last sample included)", "", in(2, 20000));
     });
   }
 
@@ -86,6 +86,28 @@ struct CampaignOptions {
   // bounds are anf.frequencies and anf.bounds.
   void validate() const;
 };
+
+// The work budget of a campaign, checked by validate() before anything is allocated
+// (docs/anf.md): the runs held (one outcome each), the samples processed and the
+// noise-free signals held (one per distinct ramp rate, 8 bytes a sample). The paper's
+// campaign (Section 6.1: 36 cases x 100 runs + 3 traces of 10 000 samples) is 3 603 runs
+// and 3.6e7 samples; a budget is about 30 times that.
+inline constexpr double kMaxCampaignRuns = 1e6;
+inline constexpr double kMaxCampaignSamples = 1e9;
+inline constexpr double kMaxSignalSamples = 5e7;
+
+struct CampaignWork {
+  std::size_t cases = 0;        // Table 2 and Table 3 cases
+  std::size_t traces = 0;       // traced runs
+  std::size_t signals = 0;      // distinct ramp rates (noise-free signals held)
+  double runs = 0.0;            // cases x runs + traces
+  double samples = 0.0;         // runs x samples
+  double signal_samples = 0.0;  // signals x samples
+};
+CampaignWork campaign_work(const CampaignOptions& options);
+
+// The decimation of a trace: every d-th sample and the last one make at most `points`.
+std::size_t trace_decimation(std::size_t samples, std::size_t points);
 
 // Outcome of one run.
 struct RunOutcome {

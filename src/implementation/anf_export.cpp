@@ -97,6 +97,7 @@ static const @R@ k_lambda[3] = @LAMBDA@; /* lambda(0), lambda_r, lambda(inf) (45
 static const @R@ k_gamma[3] = @GAMMA@;   /* gamma(0), gamma_r, gamma(inf) (45) */
 #define LM @LM@
 #define SUPERVISION @SUPERVISION@
+#define DELTA_NORMALISED @DELTANORM@
 #define N2 (2 * N)
 
 static @R@ theta_of(const @P@anf* ctx, int i) { return ctx->theta[i]; }
@@ -224,8 +225,16 @@ static void step(@P@anf* c, @R@ v) {
     for (i = 0; i < N; ++i) s += c->jac[i * N + j] * c->psi_a[i + 1];
     c->psi_theta[j] = s;
   }
-  if (c->adapt) {
-    lm_update(c->p, c->psi_theta, (int)(c->t % N), lambda, c->delta, c->u, c->w, c->gain);
+  if (c->adapt) { /* (39)-(41) */
+    @R@ delta = c->delta;
+    if (DELTA_NORMALISED) { /* delta relative to q(t), the running mean of |psi_theta|^2 / N */
+      @R@ s = 0;
+      for (i = 0; i < N; ++i) s += c->psi_theta[i] * c->psi_theta[i];
+      s /= (@R@)N;
+      c->psi_power = c->t == 1 ? s : lambda * c->psi_power + (1 - lambda) * s;
+      delta *= c->psi_power;
+    }
+    lm_update(c->p, c->psi_theta, (int)(c->t % N), lambda, delta, c->u, c->w, c->gain);
     for (i = 0; i < N; ++i) {
       c->theta[i] += c->gain[i] * c->e;
       if (SUPERVISION) c->theta[i] = clamp(c->theta[i], k_theta_min[i], k_theta_max[i]); /* (46) */
@@ -381,6 +390,7 @@ typedef struct {
   @R@ f[2 * @NN@ + 1];                    /* F(z^-1) (24), ascending powers */
   @R@ p[@NN@ * @NN@];                     /* P(t) (39), row-major */
   @R@ delta, lambda, gamma;               /* (41), (44), (45) */
+  @R@ psi_power;                          /* q(t), running mean of |psi_theta|^2 / N (delta_normalised) */
   unsigned long t;                        /* samples processed */
   @R@ e, psi_theta[@NN@];                 /* e(t) (25), psi_theta(t) (29) */
   @R@ v_hist[2 * @NN@], ebar_hist[2 * @NN@], vf_hist[2 * @NN@], ef_hist[2 * @NN@];
@@ -507,6 +517,7 @@ GeneratedAnf generate_anf_code(const AnfExport& a, Precision precision, const st
       {"GAMMA", list({o.gamma_0, o.gamma_r, o.gamma_inf}, single)},
       {"LM", a.method == Method::rlm ? "1" : "0"},
       {"SUPERVISION", a.options.supervision ? "1" : "0"},
+      {"DELTANORM", o.delta_normalised ? "1" : "0"},
       {"EXACT", o.cascaded_gradient == estimation::CascadedGradient::exact ? "1" : "0"},
       {"P0", c_number(o.p_0, single)},
       {"DELTA0", c_number(o.delta_0, single)},

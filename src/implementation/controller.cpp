@@ -101,6 +101,84 @@ ObserverRow output_on_states(const StateSpace& b, const std::vector<Polynomial>&
 
 std::string to_string(DiscretisationMethod m) { return m == DiscretisationMethod::tustin ? "tustin" : "zoh"; }
 std::string to_string(Precision p) { return p == Precision::double_precision ? "double" : "float"; }
+std::string to_string(Compensation c) { return c == Compensation::none ? "none" : "predictor"; }
+
+ImplementationOptions::Delay ImplementationOptions::delay_at(double T) const {
+  Delay d;
+  if (!delay_s) {
+    d.samples = delay_samples;
+    return d;
+  }
+  const double x = *delay_s / T;
+  if (!(std::isfinite(x) && x <= 100.0 + 1e-9))
+    throw InvalidArgument("implementation.delay_s", "must be at most 100 samples (" + format_value(100 * T) +
+                                                        " s at this sampling frequency), got " + format_value(*delay_s));
+  // A delay within 1e-9 of a sample of a whole number of samples is that number.
+  const double k = std::round(x);
+  if (std::abs(x - k) <= 1e-9) {
+    d.samples = static_cast<int>(k);
+    return d;
+  }
+  d.samples = static_cast<int>(std::floor(x));
+  d.fraction = x - d.samples;
+  return d;
+}
+
+std::vector<double> predictor_taps(const std::vector<double>& omega, double T, int K, double f) {
+  // Complex numbers as (re, im) pairs: the generated C runs the same operations.
+  const std::size_t N = omega.size(), M = 2 * N;
+  std::vector<double> xr(M), xi(M), ar(M), ai(M);
+  for (std::size_t i = 0; i < N; ++i) {
+    const double th = omega[i] * T;
+    if (!(th > 0 && th < kPi))
+      throw InvalidArgument("implementation.sampling_frequency_hz",
+                            "the predictor needs every resonance below the Nyquist frequency " + format_value(kPi / T) +
+                                " rad/s, got " + format_value(omega[i]));
+    for (std::size_t j = 0; j < i; ++j)
+      if (omega[j] == omega[i])
+        throw InvalidArgument("design.omega", "the predictor needs distinct resonance frequencies, " +
+                                                  format_value(omega[i]) + " rad/s is repeated");
+    // 1 / D(e^{j th}) = e^{j K th} / (1 - f + f e^{-j th}).
+    const double dr = 1 - f + f * std::cos(th), di = -f * std::sin(th), dd = dr * dr + di * di;
+    const double er = std::cos(K * th), ei = std::sin(K * th);
+    const double cr = (er * dr + ei * di) / dd, ci = (ei * dr - er * di) / dd;
+    xr[2 * i] = std::cos(th);
+    xi[2 * i] = -std::sin(th);
+    xr[2 * i + 1] = std::cos(th);
+    xi[2 * i + 1] = std::sin(th);
+    ar[2 * i] = cr;
+    ai[2 * i] = ci;
+    ar[2 * i + 1] = cr;
+    ai[2 * i + 1] = -ci;
+  }
+  // Divided differences a_m = P[x_0..x_m].
+  for (std::size_t k = 1; k < M; ++k)
+    for (std::size_t m = M - 1; m >= k; --m) {
+      const double nr = ar[m] - ar[m - 1], ni = ai[m] - ai[m - 1];
+      const double hr = xr[m] - xr[m - k], hi = xi[m] - xi[m - k], hh = hr * hr + hi * hi;
+      ar[m] = (nr * hr + ni * hi) / hh;
+      ai[m] = (ni * hr - nr * hi) / hh;
+    }
+  // Horner on the Newton form: p <- p (x - x_k) + a_k, k = M-2 .. 0.
+  std::vector<double> pr(M, 0.0), pi(M, 0.0);
+  if (M == 0) return {};
+  pr[0] = ar[M - 1];
+  pi[0] = ai[M - 1];
+  for (std::size_t k = M - 1; k-- > 0;) {
+    for (std::size_t j = M - 1; j >= 1; --j) {  // degree grows by one: coefficient j from j - 1
+      const double r = pr[j - 1] - (xr[k] * pr[j] - xi[k] * pi[j]);
+      const double im = pi[j - 1] - (xr[k] * pi[j] + xi[k] * pr[j]);
+      pr[j] = r;
+      pi[j] = im;
+    }
+    const double r0 = ar[k] - (xr[k] * pr[0] - xi[k] * pi[0]);
+    const double i0 = ai[k] - (xr[k] * pi[0] + xi[k] * pr[0]);
+    pr[0] = r0;
+    pi[0] = i0;
+  }
+  return pr;  // the imaginary parts vanish up to rounding (conjugate nodes and values)
+}
+
 std::string to_string(SectionForm f) {
   return f == SectionForm::direct ? "direct" : f == SectionForm::delta ? "delta" : "auto";
 }
@@ -159,16 +237,38 @@ DeltaSection resonant_delta_section(DiscretisationMethod method, double T, const
   return d;
 }
 
-DiscreteController discretise(const ClosedLoop& loop, double T, DiscretisationMethod method, int delay_samples) {
+namespace {
+// The predictor's taps at c's resonances, sample time and delay.
+std::vector<double> predictor_of(const DiscreteController& c) {
+  std::vector<double> w;
+  for (const Resonance& r : c.resonances) w.push_back(r.omega);
+  return predictor_taps(w, c.sample_time, c.delay_samples, c.delay_fraction);
+}
+}  // namespace
+
+DiscreteController discretise(const ClosedLoop& loop, double T, const ImplementationOptions& o) {
+  const ImplementationOptions::Delay d = o.delay_at(T);
+  return discretise(loop, T, o.method, d.samples, o.resolved_compensation(T), d.fraction);
+}
+
+DiscreteController discretise(const ClosedLoop& loop, double T, DiscretisationMethod method, int delay_samples,
+                              Compensation compensation, double delay_fraction) {
   if (!(std::isfinite(T) && T > 0))
     throw InvalidArgument("implementation.sampling_frequency_hz", "must be finite and > 0");
   if (delay_samples < 0)
     throw InvalidArgument("implementation.delay_samples", "must be >= 0, got " + std::to_string(delay_samples));
+  if (!(delay_fraction >= 0 && delay_fraction < 1))
+    throw InvalidArgument("implementation.delay_s", "the fraction of a sample must lie in [0, 1), got " +
+                                                        format_value(delay_fraction));
   const LoopStructure& st = loop.structure();
   DiscreteController c;
   c.method = method;
   c.sample_time = T;
   c.delay_samples = delay_samples;
+  c.delay_fraction = delay_fraction;
+  c.ua_taps.assign(static_cast<std::size_t>(delay_samples) + (delay_fraction > 0 ? 2 : 1), 0.0);
+  c.ua_taps[static_cast<std::size_t>(delay_samples)] = 1 - delay_fraction;
+  if (delay_fraction > 0) c.ua_taps[static_cast<std::size_t>(delay_samples) + 1] = delay_fraction;
   c.q = st.q;
   c.b0 = st.b0;
 
@@ -234,6 +334,14 @@ DiscreteController discretise(const ClosedLoop& loop, double T, DiscretisationMe
   c.core.sample_time = T;
   c.core_f_hat_C = d3.C.row(2);
   c.core_f_hat_D = d3.D.row(2);
+  // The two rows' blocks stay apart (both discretisations map a block-diagonal system to a
+  // block-diagonal one); the coupling entries, zero in exact arithmetic, are set to zero.
+  c.core_u_states = na;
+  c.core.A.topRightCorner(na, na).setZero();
+  c.core.A.bottomLeftCorner(na, na).setZero();
+  c.core.C.block(0, na, 1, na).setZero();
+  c.core.C.block(1, 0, 1, na).setZero();
+  c.core_f_hat_C.head(na).setZero();
 
   // Reference path.
   if (st.reference == ReferencePath::position) {
@@ -251,19 +359,41 @@ DiscreteController discretise(const ClosedLoop& loop, double T, DiscretisationMe
     c.resonances = loop.design().resonances;
     for (const Resonance& r : c.resonances) c.sections.push_back(resonant_section(method, T, r));
   }
+  // Without a resonance there is nothing to carry forward: the predictor is `none`.
+  c.compensation = c.sections.empty() ? Compensation::none : compensation;
+  if (c.compensation == Compensation::predictor) {
+    c.predictor = predictor_of(c);
+  }
   c.assembled = assemble(c);
   return c;
+}
+
+void set_frequency(DiscreteController& c, std::size_t i, double omega) {
+  if (i >= c.sections.size())
+    throw InvalidArgument("design.omega", "no resonance " + std::to_string(i) + " (the controller has " +
+                                              std::to_string(c.sections.size()) + ")");
+  Resonance r = c.resonances[i];
+  r.omega = omega;
+  c.sections[i] = resonant_section(c.method, c.sample_time, r);
+  c.resonances[i] = r;
+  if (c.compensation == Compensation::predictor) {
+    c.predictor = predictor_of(c);
+  }
+  c.assembled = assemble(c);
 }
 
 namespace {
 // Both outputs: row 0 u, row 1 f_hat.
 DiscreteStateSpace assemble_outputs(const DiscreteController& c) {
-  const int q = c.q, K = c.delay_samples;
-  const Eigen::Index nc = c.core.A.rows();
+  const int q = c.q;
+  const bool pred = c.compensation == Compensation::predictor && !c.predictor.empty();
+  const Eigen::Index nc = c.core.A.rows(), ncu = c.core_u_states;
   const Eigen::Index ns = 2 * static_cast<Eigen::Index>(c.sections.size());
   const Eigen::Index nr = static_cast<Eigen::Index>(c.reference.size()) - 1;
-  const Eigen::Index nx = nc + ns + nr + K, nin = 1 + q, nz = nx + nin;
-  const Eigen::Index oc = 0, os = nc, orr = nc + ns, ou = nc + ns + nr, oin = nx;
+  const Eigen::Index nu = static_cast<Eigen::Index>(c.ua_taps.size()) - 1;               // u[k-1..k-nu]
+  const Eigen::Index nv = pred ? static_cast<Eigen::Index>(c.predictor.size()) - 1 : 0;  // v[k-1..k-nv]
+  const Eigen::Index nx = nc + ns + nr + nu + nv, nin = 1 + q, nz = nx + nin;
+  const Eigen::Index oc = 0, os = nc, orr = nc + ns, ou = nc + ns + nr, ov = ou + nu, oin = nx;
   auto unit = [&](Eigen::Index i) {
     Row r = Row::Zero(nz);
     r(i) = 1.0;
@@ -272,6 +402,10 @@ DiscreteStateSpace assemble_outputs(const DiscreteController& c) {
   const Eigen::MatrixXd& Cc = c.core.C;
   const Eigen::MatrixXd& Dc = c.core.D;
   const Eigen::Index iua = q, irho = q + 1;
+  // u_a = a0 u + ua_past.
+  const double a0 = c.ua_taps[0];
+  Row ua_past = Row::Zero(nz);
+  for (Eigen::Index j = 1; j <= nu; ++j) ua_past += c.ua_taps[static_cast<std::size_t>(j)] * unit(ou + j - 1);
   // Parts of eta and u known before the loops are solved.
   Row eta0 = Row::Zero(nz), u0 = Row::Zero(nz);
   eta0.segment(oc, nc) = Cc.row(1);
@@ -282,14 +416,6 @@ DiscreteStateSpace assemble_outputs(const DiscreteController& c) {
   }
   u0 += c.reference[0] * unit(oin);
   for (Eigen::Index j = 1; j <= nr; ++j) u0 += c.reference[static_cast<std::size_t>(j)] * unit(orr + j - 1);
-  double d_eu = 0.0, d_uu = 0.0;  // couplings to u through u_a (K = 0 only)
-  if (K > 0) {
-    eta0 += Dc(1, iua) * unit(ou + K - 1);
-    u0 += Dc(0, iua) * unit(ou + K - 1);
-  } else {
-    d_eu = Dc(1, iua);
-    d_uu = Dc(0, iua);
-  }
   // rho = rho0 + dR eta (the cascade with zero input, then its gain).
   Row rho0 = Row::Zero(nz);
   double dR = 0.0;
@@ -300,25 +426,35 @@ DiscreteStateSpace assemble_outputs(const DiscreteController& c) {
       dR *= c.sections[i].b0;
     }
   }
-  const double d_er = Dc(1, irho), d_ur = Dc(0, irho);
-  // [1 - d_er dR, -d_eu; -d_ur dR, 1 - d_uu] [eta; u] = [eta0 + d_er rho0; u0 + d_ur rho0].
-  const double m11 = 1 - d_er * dR, m12 = -d_eu, m21 = -d_ur * dR, m22 = 1 - d_uu;
+  // The control law's inputs: none: u_in = u_a, rho_in = rho; predictor: u_in = u,
+  // rho_in = eta + P (rho - eta) = p0 rho0 + (1 + p0 (dR - 1)) eta + v_past.
+  Row v_past = Row::Zero(nz);
+  const double p0 = pred ? c.predictor[0] : 1.0;
+  for (Eigen::Index j = 1; j <= nv; ++j) v_past += c.predictor[static_cast<std::size_t>(j)] * unit(ov + j - 1);
+  const double d_eu = Dc(1, iua), d_er = Dc(1, irho), d_uu = Dc(0, iua), d_ur = Dc(0, irho);
+  const double g = pred ? 1 + p0 * (dR - 1) : dR, h = pred ? 1.0 : a0;
+  // [1 - d_er dR, -d_eu a0; -d_ur g, 1 - d_uu h] [eta; u] = [rhs1; rhs2].
+  const double m11 = 1 - d_er * dR, m12 = -d_eu * a0, m21 = -d_ur * g, m22 = 1 - d_uu * h;
   const double det = m11 * m22 - m12 * m21;
   if (!(std::abs(det) > 1e-12 * (std::abs(m11 * m22) + std::abs(m12 * m21))))
     throw NumericalError("discrete controller: the per-sample loop (u, eta, rho) is singular (det " + format_value(det) +
                          ")");
-  const Row rhs1 = eta0 + d_er * rho0, rhs2 = u0 + d_ur * rho0;
+  const Row rhs1 = eta0 + d_eu * ua_past + d_er * rho0;
+  const Row rhs2 = pred ? Row(u0 + d_ur * (p0 * rho0 + v_past)) : Row(u0 + d_uu * ua_past + d_ur * rho0);
   const Row eta = (m22 * rhs1 - m12 * rhs2) / det;
   const Row u = (m11 * rhs2 - m21 * rhs1) / det;
   const Row rho = rho0 + dR * eta;
-  const Row ua = K > 0 ? unit(ou + K - 1) : u;
+  const Row ua = a0 * u + ua_past;
+  const Row u_in = pred ? u : ua;
+  const Row rho_in = pred ? Row(p0 * rho + (1 - p0) * eta + v_past) : rho;
 
   Eigen::MatrixXd next = Eigen::MatrixXd::Zero(nx, nz);
   for (Eigen::Index i = 0; i < nc; ++i) {
     Row r = Row::Zero(nz);
     r.segment(oc, nc) = c.core.A.row(i);
     for (int j = 0; j < q; ++j) r += c.core.B(i, j) * unit(oin + 1 + j);
-    r += c.core.B(i, iua) * ua + c.core.B(i, irho) * rho;
+    const bool law = i < ncu;  // a state of the control law's row
+    r += c.core.B(i, iua) * (law ? u_in : ua) + c.core.B(i, irho) * (law ? rho_in : rho);
     next.row(oc + i) = r;
   }
   Row e = eta;
@@ -331,9 +467,10 @@ DiscreteStateSpace assemble_outputs(const DiscreteController& c) {
     e = out;
   }
   for (Eigen::Index j = 0; j < nr; ++j) next.row(orr + j) = j == 0 ? unit(oin) : unit(orr + j - 1);
-  for (Eigen::Index j = 0; j < K; ++j) next.row(ou + j) = j == 0 ? u : unit(ou + j - 1);
+  for (Eigen::Index j = 0; j < nu; ++j) next.row(ou + j) = j == 0 ? u : unit(ou + j - 1);
+  for (Eigen::Index j = 0; j < nv; ++j) next.row(ov + j) = j == 0 ? Row(rho - eta) : unit(ov + j - 1);
 
-  // f_hat = rho + fn, fn the core's third output.
+  // f_hat = rho + fn, fn the core's third output (the observer's row: u_a, rho).
   Row f_hat = rho;
   if (c.core_f_hat_C.size() == nc && c.core_f_hat_D.size() == q + 2) {
     f_hat.segment(oc, nc) += c.core_f_hat_C;

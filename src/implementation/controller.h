@@ -22,8 +22,15 @@
 //   reference: k_1 r, or sum_i k_i nabla^(i-1) r with the backward difference
 //         nabla = (1 - z^-1) / T for `derivatives` (r is sampled; its derivatives are not
 //         inputs);
-//   delay: u_a[k] = u[k - K]; with K = 0 the loops u -> u_a and eta -> rho are solved
-//         per sample (a 2 x 2 linear system).
+//   delay: u_a[k] = u[k - K] (with a fraction f of a sample more: u_a[k] = (1 - f) u[k - K]
+//         + f u[k - K - 1], the mean of what the plant receives over the sample);
+//   predictor (compensation predictor): the control law's row of the core takes the
+//         controller's own u and rho_p = eta + P(z) (rho - eta), the observer's row u_a
+//         and rho; P is the FIR of 2N taps with P(e^{j w_i T}) = 1 / D(e^{j w_i T}) at
+//         every resonance, D(z) the delay line's transfer (predictor_taps), so the
+//         estimate's resonant part reaches the plant in phase (docs/implementation.md);
+//   the loops u -> u_a, u -> u (predictor) and eta -> rho are solved per sample (a 2 x 2
+//         linear system).
 #pragma once
 
 #include <vector>
@@ -63,10 +70,30 @@ struct DeltaSection {
 Section resonant_section(DiscretisationMethod method, double sample_time, const Resonance& r);
 DeltaSection resonant_delta_section(DiscretisationMethod method, double sample_time, const Resonance& r);
 
+// The taps p_0..p_{2N-1} of P(z) = sum_k p_k z^-k with P(e^{j w_i T}) = 1 / D(e^{j w_i T})
+// for the N frequencies w (and their conjugates), D(z) = z^-K (1 - f + f z^-1) the
+// observer's delay line: the Newton form of the interpolant in x = z^-1 on the nodes
+// e^{-j w_i T}, e^{+j w_i T} expanded into powers of x (closed form, O(N^2); the
+// generated set_frequency runs the same steps). For one frequency and f = 0:
+// P = [sin((K + 1) theta) - sin(K theta) z^-1] / sin(theta), theta = w T. Empty for N = 0.
+// Requires distinct frequencies in (0, pi / T).
+std::vector<double> predictor_taps(const std::vector<double>& omega, double sample_time, int delay_samples,
+                                   double delay_fraction);
+
 struct DiscreteController {
   DiscretisationMethod method = DiscretisationMethod::tustin;
   double sample_time = 0.0;
-  int delay_samples = 1;
+  int delay_samples = 1;        // K, the whole samples of the delay
+  double delay_fraction = 0.0;  // f in [0, 1): the delay is (K + f) T
+  Compensation compensation = Compensation::none;
+  // Taps of u_a: u_a[k] = sum_j ua_taps[j] u[k - j] (size K + 1, or K + 2 with a fraction).
+  std::vector<double> ua_taps;
+  // The predictor's taps p_0..p_{2N-1} (compensation predictor; empty otherwise).
+  std::vector<double> predictor;
+  // The core's first core_u_states states belong to the control law's row (u_core), the
+  // rest to the observer's (eta, f_hat); with the predictor the two take different u and
+  // rho inputs.
+  Eigen::Index core_u_states = 0;
   int q = 1;  // measured inputs y, ..., y^(q-1)
   double b0 = 1.0;
   std::vector<double> reference;  // u_r[k] = sum_j reference[j] r[k - j]
@@ -81,7 +108,8 @@ struct DiscreteController {
   Eigen::RowVectorXd core_f_hat_C, core_f_hat_D;
   // The whole controller: inputs (r, y, ..., y^(q-1)), output u at sample k; states
   // (core, the sections' (s1, s2) in transposed direct form II, r[k-1..k-n+1] for the
-  // derivative reference, u[k-1..k-K] for the observer's u_a).
+  // derivative reference, u[k-1..k-K(-1)] for the observer's u_a, and with the predictor
+  // v[k-1..k-2N+1] of v = rho - eta).
   DiscreteStateSpace assembled;
 };
 
@@ -90,7 +118,15 @@ struct DiscreteController {
 // not realisable from the measured derivatives; NumericalError when the per-sample
 // loops are singular.
 DiscreteController discretise(const ClosedLoop& loop, double sample_time, DiscretisationMethod method,
-                              int delay_samples);
+                              int delay_samples, Compensation compensation = Compensation::none,
+                              double delay_fraction = 0.0);
+// With the options' delay and compensation at sample_time.
+DiscreteController discretise(const ClosedLoop& loop, double sample_time, const ImplementationOptions& options);
+
+// Moves resonance i of c to omega (zeta_n, zeta_d kept): the section and, with the
+// predictor, its taps recomputed in closed form (what the generated set_frequency does),
+// c.assembled rebuilt. Throws InvalidArgument for i or omega out of range.
+void set_frequency(DiscreteController& c, std::size_t i, double omega);
 
 // The assembled state space of c (c's sections may have been retuned).
 DiscreteStateSpace assemble(const DiscreteController& c);

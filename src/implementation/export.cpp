@@ -32,24 +32,28 @@ double highest_required_frequency(const ClosedLoop& loop, const std::vector<Dist
   for (const Disturbance& d : dist) w = std::max({w, d.frequency, d.max});
   for (const Resonance& r : loop.design().resonances) w = std::max(w, r.omega);
   for (const ConstraintValue& c : cs)
-    if (at_frequency(c.kind) && c.kind != ConstraintKind::hinf) w = std::max(w, c.frequency);
+    // A goal without a frequency (a gain margin with no phase crossing: infinite) bounds nothing.
+    if (at_frequency(c.kind) && c.kind != ConstraintKind::hinf && std::isfinite(c.frequency)) w = std::max(w, c.frequency);
   return w;
 }
 
 SearchResult minimum_sampling_frequency(const ClosedLoop& loop, const LoopAnalysis& cont,
                                         const std::vector<ConstraintValue>& cc, const std::vector<Disturbance>& dist,
-                                        DiscretisationMethod method, int K, const Requirements& req) {
+                                        const ImplementationOptions& opt, const Requirements& req) {
   SearchResult r;
   const double wmax = highest_required_frequency(loop, dist, cc);
   r.lower_bound_hz = wmax / kPi;
   auto passes = [&](double fs) {
     ++r.evaluations;
-    const DiscreteController c = discretise(loop, 1.0 / fs, method, K);
+    const DiscreteController c = discretise(loop, 1.0 / fs, opt);
     const SampledAnalysis s = analyse_sampled(loop, cont, c, req.spec, req.design_frequencies);
     return compare(cont, cc, s).ok();
   };
   const double wc = cont.margins.crossover_frequency.value_or(wmax);
-  const double top = std::max(1000.0 * r.lower_bound_hz, 100.0 * wc / kPi);
+  double top = std::max(1000.0 * r.lower_bound_hz, 100.0 * wc / kPi);
+  // A delay given in seconds grows in samples with f_s: the scan stops where it reaches the
+  // 100 samples a controller may delay.
+  if (opt.delay_s && *opt.delay_s > 0) top = std::min(top, 100.0 / *opt.delay_s);
   double lo = 1.01 * r.lower_bound_hz, hi = lo;
   if (!passes(hi)) {
     for (;;) {

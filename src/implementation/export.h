@@ -47,10 +47,12 @@ struct SearchResult {
 // upwards from 1.01 x the Nyquist bound with ratio 1.1 to the first passing f_s, then
 // bisection (in log f) between it and the last failing one to 0.5 %. When nothing up to
 // max(1000 x the bound, 100 x W_c / pi) passes, found is false (an answer, not an error).
+// With a delay in seconds (options.delay_s) the top is at most the f_s where the delay is
+// 100 samples.
 SearchResult minimum_sampling_frequency(const ClosedLoop& loop, const LoopAnalysis& continuous,
                                         const std::vector<ConstraintValue>& continuous_constraints,
-                                        const std::vector<Disturbance>& disturbances, DiscretisationMethod method,
-                                        int delay_samples, const Requirements& req);
+                                        const std::vector<Disturbance>& disturbances,
+                                        const ImplementationOptions& options, const Requirements& req);
 
 // The tool's double-precision run of the assembled controller on a step of r (y = 0), a
 // chirp on y (r = 0; 1 rad/s to 0.8 pi / T, derivatives analytic) and a multisine on y

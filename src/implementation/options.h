@@ -29,6 +29,16 @@ enum class SectionForm { direct,
                          automatic };
 std::string to_string(SectionForm f);  // "direct", "delta", "auto"
 
+// The observer's answer to the computation delay (docs/implementation.md, "The
+// delay-compensated controller"): none (the control law and the observer both use the
+// applied, delayed u; the estimate cancels the disturbance the delay late) or predictor
+// (the control law uses its own u, the observer the applied one, and the resonant part
+// of the estimate is carried forward over the delay by the FIR P(z) with
+// P(e^{j w_i T}) = 1 / D(e^{j w_i T}) at every resonance, D the delay line's transfer).
+enum class Compensation { none,
+                          predictor };
+std::string to_string(Compensation c);  // "none", "predictor"
+
 // w_i T below which `auto` takes the delta form: the direct form keeps the pole in
 // 1 + a1 + a2 ~ (w_i T)^2, losing 2 log10(1 / (w_i T)) digits: 4 of float's 7 at 1e-2,
 // 8 of double's 16 at 1e-4.
@@ -39,6 +49,11 @@ struct ImplementationOptions {
   std::optional<double> sampling_frequency_hz;  // absent: the lowest that meets the goals (search)
   DiscretisationMethod method = DiscretisationMethod::tustin;
   int delay_samples = 1;  // computation delay K: u computed from samples k reaches the plant at k + K
+  // The whole computation delay in seconds (K T plus a fraction of T); when given it
+  // replaces delay_samples (whole_delay()).
+  std::optional<double> delay_s;
+  // Absent: predictor when the delay is > 0, none without delay (resolved_compensation()).
+  std::optional<Compensation> compensation;
   Precision precision = Precision::double_precision;
   SectionForm section_form = SectionForm::automatic;
 
@@ -50,6 +65,13 @@ struct ImplementationOptions {
     a("method", method, "discretisation: Tustin with each resonance prewarped at w_i, or zero-order hold");
     a("delay_samples", delay_samples, "computation delay K in samples (u reaches the plant K samples later)", "",
       in(0, 100).note("an integer from 0 to 100"));
+    a("delay_s", delay_s,
+      "the whole computation delay (K T plus a fraction of T, exact in the ZOH plant); replaces delay_samples when "
+      "given",
+      "s", at_least(0));
+    a("compensation", compensation,
+      "the observer's delay compensation: none (the estimate acts the delay late) or predictor (the resonant estimate "
+      "carried forward over the delay); absent: predictor when the delay is > 0, else none");
     a("precision", precision, "floating-point type of the generated C code");
     a("section_form", section_form,
       "resonant sections in the C code: direct form, delta operator, or auto (delta when some w_i T < 1e-2 in float, "
@@ -58,6 +80,19 @@ struct ImplementationOptions {
 
   // The declared rules; throws InvalidArgument("implementation.<key>", rule).
   void validate() const { check_fields(*this, "implementation"); }
+
+  // The delay at the sample time T: its whole samples K and the fraction of T beyond them
+  // (delay_s when given, else delay_samples and 0). Throws InvalidArgument at
+  // implementation.delay_s for more than 100 samples.
+  struct Delay {
+    int samples = 0;
+    double fraction = 0.0;
+    bool positive() const { return samples > 0 || fraction > 0; }
+  };
+  Delay delay_at(double sample_time) const;
+  Compensation resolved_compensation(double sample_time) const {
+    return compensation.value_or(delay_at(sample_time).positive() ? Compensation::predictor : Compensation::none);
+  }
 };
 
 }  // namespace rgeso::implementation

@@ -15,7 +15,7 @@ using Row = Eigen::RowVectorXd;
 
 }  // namespace
 
-DiscreteStateSpace plant_zoh(const LoopStructure& st, double T) {
+StateSpace plant_continuous(const LoopStructure& st, double T) {
   const double tscale = 1.0 / T;
   const Polynomial den = st.plant_den.scaled(tscale);
   StateSpace p;
@@ -34,30 +34,71 @@ DiscreteStateSpace plant_zoh(const LoopStructure& st, double T) {
     p.C.row(j) = cj.C;
     p.D.row(j) = cj.D;
   }
-  DiscreteStateSpace d = zoh(p, 1.0);
+  return p;
+}
+
+DiscreteStateSpace plant_zoh(const LoopStructure& st, double T, double fraction) {
+  if (!(fraction >= 0 && fraction < 1))
+    throw InvalidArgument("implementation.delay_s", "the fraction of a sample must lie in [0, 1), got " + format_value(fraction));
+  const StateSpace p = plant_continuous(st, T);
+  if (fraction == 0) {
+    DiscreteStateSpace d = zoh(p, 1.0);
+    d.sample_time = T;
+    return d;
+  }
+  // The held input switches at k T + f T: over [k T, k T + f T) the previous sample's
+  // v[k-1], over the rest v[k]. Exact by the two sub-intervals' ZOH (time unit T):
+  // x[k+1] = e^{A (1-f)} (e^{A f} x + G_f v[k-1]) + G_{1-f} v[k], G_h = int_0^h e^{A s} ds B,
+  // and y[k] = C x[k] + D v[k-1] (at the sampling instant the previous value is still held).
+  // The state is augmented by v[k-1].
+  const DiscreteStateSpace a = zoh(p, fraction), b = zoh(p, 1.0 - fraction);
+  const Eigen::Index n = p.A.rows();
+  DiscreteStateSpace d;
   d.sample_time = T;
+  d.A = Eigen::MatrixXd::Zero(n + 1, n + 1);
+  d.A.topLeftCorner(n, n) = b.A * a.A;
+  d.A.topRightCorner(n, 1) = b.A * a.B;
+  d.B = Eigen::MatrixXd::Zero(n + 1, 1);
+  d.B.topRows(n) = b.B;
+  d.B(n, 0) = 1.0;
+  d.C = Eigen::MatrixXd::Zero(st.q, n + 1);
+  d.C.leftCols(n) = p.C;
+  d.C.rightCols(1) = p.D;
+  d.D = Eigen::MatrixXd::Zero(st.q, 1);
   return d;
 }
 
 std::vector<cplx> controller_response(const DiscreteController& c, cplx z) {
   const int q = c.q;
   const cplx zi = 1.0 / z;
-  cplx zk = 1.0;
-  for (int k = 0; k < c.delay_samples; ++k) zk *= zi;
+  // The observer's delay line A(z) = sum_j ua_taps[j] z^-j.
+  cplx Aua = 0.0, zk = 1.0;
+  for (double a : c.ua_taps) {
+    Aua += a * zk;
+    zk *= zi;
+  }
   cplx R = 0.0;
   if (!c.sections.empty()) {
     R = 1.0;
     for (const Section& s : c.sections) R *= (s.b0 + zi * (s.b1 + zi * s.b2)) / (1.0 + zi * (s.a1 + zi * s.a2));
+  }
+  const bool pred = c.compensation == Compensation::predictor && !c.predictor.empty();
+  cplx P = 0.0, zp = 1.0;
+  for (double p : c.predictor) {
+    P += p * zp;
+    zp *= zi;
   }
   cplx F = 0.0, zj = 1.0;
   for (double r : c.reference) {
     F += r * zj;
     zj *= zi;
   }
+  // The control law's inputs: none u_a = A u, rho; predictor u, (1 + P (R - 1)) eta.
+  const cplx Rin = pred ? 1.0 + P * (R - 1.0) : R, Hin = pred ? cplx(1.0) : Aua;
   auto G = [&](int out, int in) { return c.core.transfer(z, in, out); };
   const cplx Gua_u = G(0, q), Grho_u = G(0, q + 1), Gua_e = G(1, q), Grho_e = G(1, q + 1);
-  // [1 - Grho_e R, -Gua_e z^-K; -Grho_u R, 1 - Gua_u z^-K] [eta; u] = [e_in; u_in].
-  const cplx m11 = 1.0 - Grho_e * R, m12 = -Gua_e * zk, m21 = -Grho_u * R, m22 = 1.0 - Gua_u * zk;
+  // [1 - Grho_e R, -Gua_e A; -Grho_u Rin, 1 - Gua_u Hin] [eta; u] = [e_in; u_in].
+  const cplx m11 = 1.0 - Grho_e * R, m12 = -Gua_e * Aua, m21 = -Grho_u * Rin, m22 = 1.0 - Gua_u * Hin;
   const cplx det = m11 * m22 - m12 * m21;
   auto solve_u = [&](cplx e_in, cplx u_in) { return (m11 * u_in - m21 * e_in) / det; };
   std::vector<cplx> out(static_cast<std::size_t>(q + 1));
@@ -69,7 +110,7 @@ std::vector<cplx> controller_response(const DiscreteController& c, cplx z) {
 SampledLoop sampled_loop(const DiscreteController& c, const LoopStructure& st) {
   SampledLoop s;
   s.controller = &c;
-  s.plant = plant_zoh(st, c.sample_time);
+  s.plant = plant_zoh(st, c.sample_time, c.delay_fraction);
   return s;
 }
 

@@ -1,5 +1,6 @@
 // The sampled-data loop (docs/implementation.md): the plant discretised exactly by
-// zero-order hold, u[k] reaching it K = delay_samples later, the discrete controller in
+// zero-order hold, u[k] reaching it (K + f) T later (K = delay_samples whole samples
+// outside the plant, the fraction f inside its ZOH), the discrete controller in
 // the loop; margins with the loop broken at the plant input, closed-loop poles in z,
 // G_d^y up to the Nyquist frequency and the constraints of the spec in discrete time.
 #pragma once
@@ -14,8 +15,14 @@
 namespace rgeso::implementation {
 
 // ZOH of Gp with outputs y, y', ..., y^(q-1) (s^j Np / Dp, built in the time unit T).
-// Throws InvalidArgument when a measured derivative of the plant is improper.
-DiscreteStateSpace plant_zoh(const LoopStructure& st, double sample_time);
+// With a fraction f in (0, 1) of a sample of input delay (the held input switches at
+// k T + f T), exact by state augmentation: the two sub-intervals' ZOH and the previous
+// input as one more state (docs/implementation.md). Throws InvalidArgument when a
+// measured derivative of the plant is improper or f is outside [0, 1).
+DiscreteStateSpace plant_zoh(const LoopStructure& st, double sample_time, double fraction = 0.0);
+// The continuous plant of plant_zoh with outputs y, ..., y^(q-1), in the time unit T (its
+// zoh(p, h) is the map over h T, in the same state coordinates for every h).
+StateSpace plant_continuous(const LoopStructure& st, double sample_time);
 
 // The discrete controller's responses at z: u = C_r(z) r + sum_j C_j(z) y^(j), from the
 // blocks (core, sections, reference, the observer's delay z^-K), not the assembled state

@@ -65,5 +65,6 @@ rgeso_add_area(io
     rgeso_simulation
     rgeso_table
     rgeso_implementation
+    rgeso_workflow
     nlohmann_json::nlohmann_json)
 target_compile_definitions(rgeso_io PRIVATE RGESO_VERSION_STRING="${PROJECT_VERSION}")

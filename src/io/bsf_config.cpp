@@ -3,6 +3,7 @@
 #include <set>
 
 #include "algebra/errors.h"
+#include "io/config.h"
 #include "io/fields_json.h"
 
 namespace rgeso::io {
@@ -62,22 +63,15 @@ BsfSetup parse_bsf_config(const std::string& text) {
   reader.finish();
   BsfSetup s;
   s.name = f.name;
-  s.disturbances = f.disturbances;
-  for (std::size_t i = 0; i < s.disturbances.size(); ++i) {
-    Disturbance& d = s.disturbances[i];
-    if (d.min == 0.0) d.min = d.frequency;
-    if (d.max == 0.0) d.max = d.frequency;
-    if (d.min > d.frequency || d.max < d.frequency)
-      throw ConfigError(child_pointer("/disturbances", i), "must satisfy min <= frequency <= max");
-  }
+  s.disturbances = disturbance_ranges(f.disturbances);
   const json& section = root.at("bsf");
   s.options = read_options(section, s.disturbances);
   const bool continuous = !f.plant.num.empty() || !f.plant.den.empty();
   if (continuous && f.plant.discrete) throw ConfigError("/plant", "give either num and den or discrete, not both");
   if (!continuous && !f.plant.discrete) throw ConfigError("/plant", "needs num and den, or discrete");
   if (continuous) {
-    if (f.plant.num.empty()) throw ConfigError("/plant/num", "required key is missing");
-    if (f.plant.den.empty()) throw ConfigError("/plant/den", "required key is missing");
+    if (f.plant.num.empty()) throw missing_key("/plant/num");
+    if (f.plant.den.empty()) throw missing_key("/plant/den");
     if (f.plant.den[0] == 0.0) throw ConfigError("/plant/den/0", "leading coefficient must be non-zero");
     continuous_plant(s, Polynomial::from_descending(f.plant.num), Polynomial::from_descending(f.plant.den));
     return s;

@@ -9,8 +9,10 @@
 #include "io/dob_config.h"
 #include "io/implementation_config.h"
 #include "io/simulation_config.h"
+#include "io/table_config.h"
 #include "io/fields_json.h"
 #include "io/tuning_config.h"
+#include "simulation/simulate.h"
 
 namespace rgeso::io {
 
@@ -206,17 +208,24 @@ void build_observer(const ObserverForm& o, LoopStructure& loop) {
   loop.m = o.disturbance_states;
 }
 
-// Absent min, max (0) are the frequency; min <= frequency <= max.
-std::vector<Disturbance> build_disturbances(const ConfigForm& f) {
-  std::vector<Disturbance> out = f.disturbances;
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    Disturbance& x = out[i];
+}  // namespace
+
+std::vector<Disturbance> disturbance_ranges(std::vector<Disturbance> given) {
+  for (std::size_t i = 0; i < given.size(); ++i) {
+    Disturbance& x = given[i];
     const std::string p = child_pointer("/disturbances", i);
     if (x.min == 0.0) x.min = x.frequency;
     if (x.max == 0.0) x.max = x.frequency;
     if (x.min > x.frequency) throw ConfigError(p + "/min", "must satisfy min <= frequency <= max (min > frequency)");
     if (x.max < x.frequency) throw ConfigError(p + "/max", "must satisfy min <= frequency <= max (max < frequency)");
   }
+  return given;
+}
+
+namespace {
+
+std::vector<Disturbance> build_disturbances(const ConfigForm& f) {
+  std::vector<Disturbance> out = disturbance_ranges(f.disturbances);
   if (f.observer.type == ObserverType::rgeso && out.empty())
     throw ConfigError("/disturbances", "an rgeso observer needs at least one disturbance");
   return out;
@@ -249,7 +258,7 @@ DesignInput build_design(const DesignInput& d, ObserverType type, std::size_t n)
     if (type == ObserverType::geso) {
       if (!v->empty()) throw ConfigError(p, "a geso design gives omega_o only");
     } else if (v->empty()) {
-      throw ConfigError(p, "required key is missing");
+      throw missing_key(p);
     } else if (v->size() != n) {
       throw ConfigError(p, "needs one value per disturbance (" + std::to_string(n) + "), got " + std::to_string(v->size()));
     }
@@ -310,12 +319,12 @@ Config parse_config(const std::string& text) {
   // Every section present is validated, whichever command runs: a config is valid or
   // not as a whole (docs/config.md), never valid for one command only because that
   // command ignores a broken section.
-  if (!c.robust.is_null()) (void)parse_robust_settings(c.robust);
+  if (!c.robust.is_null()) (void)parse_robust_options(c.robust);
   if (!c.anf.is_null()) (void)parse_anf_options(c.anf, c.disturbances);
   if (!c.tuning.is_null()) (void)parse_tuning_options(c.tuning);
   if (!c.implementation.is_null()) (void)parse_implementation_options(c.implementation);
   c.tradeoff = f.tradeoff;
-  if (!c.tradeoff.is_null()) (void)parse_tradeoff_settings(c.tradeoff);
+  if (!c.tradeoff.is_null()) (void)parse_tradeoff_options(c.tradeoff);
   c.dob = f.dob;
   c.simulation = f.simulation;
   if (!c.simulation.is_null()) (void)parse_simulation_options(c.simulation);
@@ -325,11 +334,19 @@ Config parse_config(const std::string& text) {
     c.loop.validate();
     if (c.spec) c.spec->validate(N);
     if (c.design) (void)c.closed_loop_of_design();
+    // The schedules against the disturbances' ranges (every command, not simulate's only).
+    if (!c.simulation.is_null()) simulation::check_schedules(parse_simulation_options(c.simulation), c.disturbances);
   } catch (const InvalidArgument& e) {
     throw_config_error(e);
   }
   if (!c.bsf.is_null()) (void)bsf_setup(c);  // the bsf section's options and plant rules
   if (!c.dob.is_null()) (void)compare_dob_setup(c);  // the dob section's options and the derived plant
+  // The table section's keys and the config keys its pointers name (io/table_config.h),
+  // on the config as given, once the rest is known to be sound.
+  if (!f.table.is_null()) {
+    if (robust_ranges) root["spec"]["robust_variation"] = "ranges";
+    (void)plan_table(root);
+  }
   return c;
 }
 
@@ -337,12 +354,12 @@ json config_json(const Config& c) {
   ConfigForm f = c.form;
   f.disturbances = c.disturbances;
   f.spec = c.spec;
-  if (!f.robust.is_null()) f.robust = robust_settings_json(parse_robust_settings(f.robust));
+  if (!f.robust.is_null()) f.robust = robust_options_json(parse_robust_options(f.robust));
   if (!f.tuning.is_null()) f.tuning = tuning_options_json(parse_tuning_options(f.tuning));
   if (!f.anf.is_null()) f.anf = anf_options_json(parse_anf_options(f.anf, c.disturbances));
   if (!f.bsf.is_null()) f.bsf = bsf_options_json(bsf_setup(c).options);
   if (!f.implementation.is_null()) f.implementation = implementation_options_json(parse_implementation_options(f.implementation));
-  if (!f.tradeoff.is_null()) f.tradeoff = tradeoff_settings_json(parse_tradeoff_settings(f.tradeoff));
+  if (!f.tradeoff.is_null()) f.tradeoff = tradeoff_options_json(parse_tradeoff_options(f.tradeoff));
   if (!f.dob.is_null()) f.dob = write_fields(compare_dob_setup(c).options);
   if (!f.simulation.is_null()) f.simulation = simulation_options_json(parse_simulation_options(f.simulation));
   json out = write_fields(f);
@@ -379,11 +396,11 @@ std::vector<double> Config::resonance_frequencies() const {
 
 ClosedLoop Config::closed_loop(const DesignInput& d) const { return closed_loop(d, resonance_frequencies()); }
 
-ClosedLoop Config::closed_loop(const DesignInput& d, const std::vector<double>& w) const {
+ClosedLoop Config::closed_loop(const DesignInput& d, const std::vector<double>& resonance_omegas) const {
   ObserverDesign od;
   od.omega_o = d.omega_o;
   if (loop.observer == ObserverType::rgeso)
-    for (std::size_t i = 0; i < w.size(); ++i) od.resonances.push_back({w[i], d.zeta_n.at(i), d.zeta_d.at(i)});
+    for (std::size_t i = 0; i < resonance_omegas.size(); ++i) od.resonances.push_back({resonance_omegas[i], d.zeta_n.at(i), d.zeta_d.at(i)});
   return ClosedLoop(loop, od);
 }
 

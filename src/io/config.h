@@ -101,14 +101,14 @@ struct ConfigForm {
     a.list("disturbances", disturbances, "one per narrow-band component (rgeso: at least one)");
     a.section("spec", spec, "the constraints of (52) (tune)");
     a.section("design", design, "a design to analyse (margins, robust-check) or to start tuning from");
-    a.template opaque<RobustSettings>("robust", robust, "robust-check options (docs/robust.md)");
+    a.template opaque<workflow::RobustRunOptions>("robust", robust, "robust-check options (docs/robust.md)");
     a.template opaque<tuning::TuningOptions>("tuning", tuning, "tuning options (docs/tuning.md)");
     a.template opaque<estimation::CampaignOptions>("anf", anf, "adaptive notch filter campaign (docs/anf.md)");
     a.template opaque<bsf::BsfOptions>("bsf", bsf, "band-stop-filter design (docs/bsf.md)");
     a.template opaque<table::TableOptions>("table", table, "gain table over an operating grid (docs/batch.md)");
     a.template opaque<implementation::ImplementationOptions>("implementation", implementation,
                                                              "discrete controller export (docs/implementation.md)");
-    a.template opaque<TradeoffSettings>("tradeoff", tradeoff, "trade-off sweep of one spec goal (docs/tuning.md)");
+    a.template opaque<workflow::TradeoffOptions>("tradeoff", tradeoff, "trade-off sweep of one spec goal (docs/tuning.md)");
     a.template opaque<dob::DobOptions>("dob", dob, "low-order DOB beside the RGESO (compare --methods dob, docs/compare.md)");
     a.template opaque<simulation::SimulationOptions>("simulation", simulation,
                                                      "the adaptive loop in simulation (docs/implementation.md)");
@@ -176,5 +176,9 @@ json config_json(const Config& c);
 
 // The JSON Schema (draft 2020-12) of the whole config, from the same declarations.
 json config_schema();
+
+// The disturbances with their ranges resolved: absent min, max (0) are the frequency,
+// and min <= frequency <= max (ConfigError at /disturbances/i/min or /max otherwise).
+std::vector<Disturbance> disturbance_ranges(std::vector<Disturbance> given);
 
 }  // namespace rgeso::io

@@ -2,11 +2,34 @@
 
 #include "algebra/errors.h"
 #include "dob/controllers.h"
+#include "dob/design.h"
 #include "io/fields_json.h"
 
 namespace rgeso::io {
 
+namespace {
+
+// dob.R written as a matrix must be w x w, w the rank of (13), known from the design.
+void check_R_size(const json& dob_section, const dob::DobDesign& d) {
+  if (!dob_section.is_object() || !dob_section.contains("R") || !dob_section.at("R").is_array()) return;
+  const std::size_t k = dob_section.at("R").size();
+  if (k != static_cast<std::size_t>(d.w))
+    throw ConfigError("/dob/R", "is a " + std::to_string(k) + " x " + std::to_string(k) + " matrix, but R I_w has w = " +
+                                    std::to_string(d.w) + " for this plant (the rank of (13), docs/dob.md); give " +
+                                    (d.w == 0 ? "a number" : std::to_string(d.w) + " x " + std::to_string(d.w) + " or a number"));
+}
+
+}  // namespace
+
 bool is_dob_config(const json& doc) { return doc.is_object() && doc.contains("dob") && !doc.contains("b0"); }
+
+std::string command_of_form(const std::string& text) {
+  try {
+    return is_dob_config(parse_json_strict(text)) ? "dob" : "tune";
+  } catch (const ConfigError&) {
+    return "tune";
+  }
+}
 
 DobConfig parse_dob_config(const std::string& text) { return parse_dob_config(parse_json_strict(text)); }
 
@@ -24,6 +47,13 @@ DobConfig parse_dob_config(const json& doc) {
   }
   c.name = c.form.name;
   c.options = c.form.dob;
+  if (doc.at("dob").is_object() && doc.at("dob").contains("R") && doc.at("dob").at("R").is_array()) {
+    try {
+      check_R_size(doc.at("dob"), dob::design_dob(c.plant, c.options));
+    } catch (const InvalidArgument& e) {
+      throw_config_error(e);
+    }
+  }
   return c;
 }
 
@@ -71,6 +101,7 @@ CompareDobSetup compare_dob_setup(const Config& c) {
 void check_compare_dob(const CompareDobSetup& s, const Config& c) {
   try {
     const dob::DobDesign d = dob::design_dob(s.plant, s.options);
+    check_R_size(c.dob, d);
     (void)dob::prop_observer(d);
     (void)dob::nominal_gains(d.plant, *s.options.controller, d.rank_tolerance);
   } catch (const InvalidArgument& e) {

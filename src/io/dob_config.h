@@ -47,6 +47,11 @@ struct DobConfig {
 // "b0").
 bool is_dob_config(const json& doc);
 
+// The one command a config's form allows when the command line names none: "dob" for a
+// dob config (is_dob_config), "tune" for anything else, text that is not JSON included
+// (tune then reports what is wrong with it).
+std::string command_of_form(const std::string& text);
+
 // Parses and validates; ConfigError at the JSON pointer (/plant/state_space/A/2,
 // /dob/tau) for unknown keys, wrong types, non-finite numbers, broken rules and plant
 // matrices of wrong or inconsistent sizes.

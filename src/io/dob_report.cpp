@@ -52,7 +52,7 @@ json loop_json(const dob::DobLoopAnalysis& a, const std::vector<double>& omega) 
   return j;
 }
 
-json simulation_json(const dob::SimulationResult& s) {
+json simulation_json(const dob::TimeResponse& s) {
   json j;
   j["step"] = s.step;
   j["true_b_ratio"] = number_or_null(s.true_b_ratio);
@@ -191,7 +191,7 @@ std::map<std::string, std::string> dob_files(const DobOutcome& o) {
           << csv_number(r.velocity[i]) << "," << csv_number(r.velocity_estimate[i]) << "," << csv_number(r.d_hat[i])
           << "," << csv_number(r.u[i]) << "\n";
     f["dob_traces.csv"] = c.str();
-    const Files plots = dob_simulation_plots(*o.simulation, o.disturbance_start, o.reference);
+    const Files plots = dob_time_response_plots(*o.simulation, o.disturbance_start, o.reference);
     f.insert(plots.begin(), plots.end());
   }
   if (o.loop) {

@@ -11,7 +11,7 @@
 #include "dob/design.h"
 #include "dob/loop_analysis.h"
 #include "dob/robustness.h"
-#include "dob/simulation.h"
+#include "dob/time_response.h"
 #include "io/json_reader.h"
 
 namespace rgeso::io {
@@ -21,7 +21,7 @@ struct DobOutcome {
   std::optional<dob::BRatioRange> b_ratio;  // null when Section 3.2 does not apply:
   std::string b_ratio_reason;               // why
   std::optional<dob::DobLoopAnalysis> loop;
-  std::optional<dob::SimulationResult> simulation;
+  std::optional<dob::TimeResponse> simulation;
   double disturbance_start = 0.0;
   double reference = 0.0;
 };

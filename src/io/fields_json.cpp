@@ -52,10 +52,37 @@ using simulation::Interpolation;
 using simulation::PlantMode;
 RGESO_ENUM_VALUES(PlantMode, PlantMode::zoh, PlantMode::continuous)
 RGESO_ENUM_VALUES(Interpolation, Interpolation::step, Interpolation::linear)
+RGESO_ENUM_VALUES(simulation::LoopController, simulation::LoopController::rgeso, simulation::LoopController::bsf)
+RGESO_ENUM_VALUES(simulation::BsfRedesign, simulation::BsfRedesign::adaptive, simulation::BsfRedesign::self_tuning)
 RGESO_ENUM_VALUES(Precision, Precision::double_precision, Precision::single_precision)
+RGESO_ENUM_VALUES(implementation::Compensation, implementation::Compensation::none,
+                  implementation::Compensation::predictor)
 RGESO_ENUM_VALUES(implementation::SectionForm, implementation::SectionForm::direct, implementation::SectionForm::delta,
                   implementation::SectionForm::automatic)
 #undef RGESO_ENUM_VALUES
+
+double FieldReader::scaled_identity(const json& j, const std::string& ptr) {
+  const std::size_t k = j.size();
+  if (k == 0) throw ConfigError(ptr, "must be a number or a square matrix equal to it times I, got []");
+  double c = 0.0;
+  for (std::size_t i = 0; i < k; ++i) {
+    const std::string row = child_pointer(ptr, i);
+    if (!j[i].is_array() || j[i].size() != k)
+      throw ConfigError(row, "must be a row of " + std::to_string(k) + " numbers (a square matrix equal to c I), got " +
+                                 (j[i].is_array() ? std::to_string(j[i].size()) + " numbers" : j[i].dump()));
+    for (std::size_t m = 0; m < k; ++m) {
+      const std::string at = child_pointer(row, m);
+      const double x = as_number(j[i][m], at);
+      if (i == 0 && m == 0) c = x;
+      if (i != m && x != 0.0)
+        throw ConfigError(at, "must be 0: the matrix must equal c I (a multiple of the identity), got " + j[i][m].dump());
+      if (i == m && x != c)
+        throw ConfigError(at, "must equal the first diagonal entry " + format_value(c) +
+                                  ": the matrix must equal c I (a multiple of the identity), got " + j[i][m].dump());
+    }
+  }
+  return c;
+}
 
 SchemaWriter::SchemaWriter(json& schema, std::vector<KeyRow>* rows, std::string prefix)
     : schema_(schema), rows_(rows), prefix_(std::move(prefix)) {

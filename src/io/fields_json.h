@@ -92,6 +92,9 @@ class FieldReader {
       read(*x, obj_.pointer(key), one, rule);
       v = {one};
       if (scalars_) scalars_->insert(obj_.pointer(key));
+    } else if (x->is_array() && x->empty()) {
+      // An empty list would read as the key's absence (the schema's minItems 1).
+      throw ConfigError(obj_.pointer(key), "must not be empty (one number, or one per disturbance)");
     } else {
       (*this)(key, v, doc, unit, rule);
     }
@@ -159,6 +162,11 @@ class FieldReader {
         v = std::numeric_limits<T>::infinity();
         return;
       }
+      if (j.is_array() && rule.identity_ok) {  // c I written out: the rule applies to c
+        v = scaled_identity(j, ptr);
+        check(child_pointer(child_pointer(ptr, 0), 0), v, rule);
+        return;
+      }
       v = as_number(j, ptr);
       check(ptr, v, rule);
     } else if constexpr (std::is_integral_v<T>) {
@@ -187,6 +195,22 @@ class FieldReader {
       }
       if (!j.is_array()) throw ConfigError(ptr, "must be an array, got " + std::string(j.type_name()));
       if (rule.is_non_empty && j.empty()) throw ConfigError(ptr, "must not be empty");
+      if constexpr (std::is_floating_point_v<E>) {
+        if (rule.column_ok && !j.empty() && j[0].is_array()) {  // n x 1: each row one number
+          T out;
+          for (std::size_t i = 0; i < j.size(); ++i) {
+            const std::string row = child_pointer(ptr, i);
+            if (!j[i].is_array() || j[i].size() != 1)
+              throw ConfigError(row, "must be a row of one number (the matrix is n x 1, a list of rows like [[1], [0]]), got " +
+                                         (j[i].is_array() ? std::to_string(j[i].size()) + " numbers" : j[i].dump()));
+            E x{};
+            read(j[i][0], child_pointer(row, 0), x, rule);
+            out.push_back(x);
+          }
+          v = std::move(out);
+          return;
+        }
+      }
       T out;
       for (std::size_t i = 0; i < j.size(); ++i) {
         E x{};
@@ -201,6 +225,11 @@ class FieldReader {
       static_assert(sizeof(T) == 0, "FieldReader: unsupported field type");
     }
   }
+
+  // c of a square matrix written as c I (Rule::identity_form): ConfigError at the first
+  // entry that breaks the form (not square, an off-diagonal entry not 0, a diagonal
+  // entry other than the first).
+  static double scaled_identity(const json& j, const std::string& ptr);
 
   ObjectReader obj_;
   std::set<std::string>* scalars_;
@@ -385,6 +414,10 @@ class SchemaWriter {
     } else if constexpr (std::is_floating_point_v<T>) {
       json s = number_schema(false, rule);
       if (rule.infinite_ok) s["type"] = json::array({"number", "null"});
+      if (rule.identity_ok)
+        return {{"oneOf", json::array({s, json{{"type", "array"},
+                                              {"minItems", 1},
+                                              {"items", {{"type", "array"}, {"minItems", 1}, {"items", s}}}}})}};
       return s;
     } else if constexpr (std::is_integral_v<T>) {
       Rule r = rule;
@@ -406,6 +439,12 @@ class SchemaWriter {
       if (rule.is_distinct) s["uniqueItems"] = true;
       if constexpr (std::is_same_v<typename T::value_type, bool>)
         return {{"oneOf", json::array({json{{"type", "boolean"}}, s})}};
+      if (rule.column_ok) {
+        json rows = s;
+        rows["items"] = {{"type", "array"}, {"minItems", 1}, {"maxItems", 1}, {"items", s["items"]}};
+        rows.erase("uniqueItems");
+        return {{"oneOf", json::array({s, rows})}};
+      }
       return s;
     }
   }
@@ -414,7 +453,7 @@ class SchemaWriter {
     if constexpr (std::is_same_v<T, bool>) {
       return "bool";
     } else if constexpr (std::is_floating_point_v<T>) {
-      return "number" + rule_text(rule);
+      return "number" + rule_text(rule) + (rule.identity_ok ? ", or a square matrix equal to it times I" : "");
     } else if constexpr (std::is_integral_v<T>) {
       return "integer" + rule_text(rule);
     } else if constexpr (std::is_enum_v<T>) {
@@ -430,6 +469,7 @@ class SchemaWriter {
       if constexpr (std::is_same_v<typename T::value_type, bool>) t = "bool or " + t;
       if (rule.is_non_empty) t += ", non-empty";
       if (rule.is_distinct) t += ", distinct";
+      if (rule.column_ok) t += ", or rows of one number (n x 1)";
       return t;
     }
   }

@@ -58,7 +58,7 @@ std::optional<double> db_of(const Peak& p) { return 20.0 * std::log10(p.gain); }
 
 }  // namespace
 
-std::vector<std::string> float_warnings(const ExportFindings& f) {
+std::vector<std::string> float_warnings(const workflow::ExportRun& f) {
   std::vector<std::string> w;
   if (!f.rounded) return w;
   for (const auto& s : f.shifts) {
@@ -87,11 +87,14 @@ std::vector<std::string> float_warnings(const ExportFindings& f) {
   return w;
 }
 
-json implementation_json(const ExportFindings& f) {
-  const DiscreteController& c = *f.controller;
+json implementation_json(const workflow::ExportRun& f) {
+  const DiscreteController& c = f.controller;
   json j{{"sampling_frequency_hz", *f.options.sampling_frequency_hz},
          {"method", implementation::to_string(f.options.method)},
-         {"delay_samples", f.options.delay_samples},
+         {"delay_samples", c.delay_samples},
+         {"delay_s", (c.delay_samples + c.delay_fraction) * c.sample_time},
+         {"compensation", implementation::to_string(c.compensation)},
+         {"predictor", c.predictor},
          {"precision", implementation::to_string(f.options.precision)},
          {"section_form", implementation::to_string(f.section_form)},
          {"sample_time", c.sample_time},
@@ -109,14 +112,14 @@ json implementation_json(const ExportFindings& f) {
          {"closed_loop", sampled_closed_loop_json(f.sampled)},
          {"constraints", constraints_json(f.sampled.constraints)},
          {"continuous",
-          {{"margins", margins_json(f.continuous->margins)},
-           {"gdy_peak_db", 20.0 * std::log10(f.continuous->gdy_peak.gain)},
-           {"modulus_margin", 1.0 / f.continuous->sensitivity_peak.gain},
-           {"closed_loop", closed_loop_json(f.continuous->poles)},
+          {{"margins", margins_json(f.continuous.margins)},
+           {"gdy_peak_db", 20.0 * std::log10(f.continuous.gdy_peak.gain)},
+           {"modulus_margin", 1.0 / f.continuous.sensitivity_peak.gain},
+           {"closed_loop", closed_loop_json(f.continuous.poles)},
            {"constraints", constraints_json(f.continuous_constraints)}}},
          {"requirements_failed", f.degradation.failed},
          {"warnings", f.warnings}};
-  j["continuous_rule_sampling_frequency_hz"] = number_or_null(f.continuous->margins.sampling_frequency_hz.value_or(NAN));
+  j["continuous_rule_sampling_frequency_hz"] = number_or_null(f.continuous.margins.sampling_frequency_hz.value_or(NAN));
   if (f.search) {
     j["minimum_sampling_frequency_hz"] = f.search->found ? json(f.search->sampling_frequency_hz) : json(nullptr);
     j["search"] = {{"found", f.search->found},
@@ -144,14 +147,15 @@ json implementation_json(const ExportFindings& f) {
   return j;
 }
 
-std::string implementation_markdown(const ExportFindings& f) {
-  const Margins& mc = f.continuous->margins;
+std::string implementation_markdown(const workflow::ExportRun& f) {
+  const Margins& mc = f.continuous.margins;
   const Margins& md = f.sampled.analysis.margins;
   std::ostringstream o;
   o << "## Sampled-data loop\n\n"
     << "f_s = " << format_number(*f.options.sampling_frequency_hz, "%.6g") << " Hz (T = "
-    << format_number(f.controller->sample_time, "%.6g") << " s), method `" << implementation::to_string(f.options.method)
-    << "`, computation delay " << f.options.delay_samples << " sample(s), precision `"
+    << format_number(f.controller.sample_time, "%.6g") << " s), method `" << implementation::to_string(f.options.method)
+    << "`, computation delay " << format_number(f.controller.delay_samples + f.controller.delay_fraction, "%.6g")
+    << " sample(s), compensation `" << implementation::to_string(f.controller.compensation) << "`, precision `"
     << implementation::to_string(f.options.precision) << "`.";
   if (f.search && !f.search->found)
     o << " **No f_s up to " << format_number(f.search->sampling_frequency_hz, "%.5g")
@@ -172,9 +176,9 @@ std::string implementation_markdown(const ExportFindings& f) {
     << diff(md.crossover_frequency, mc.crossover_frequency) << " |\n"
     << "| delay margin (ms) | " << fmt(mc.delay_margin_s ? std::optional<double>(1e3 * *mc.delay_margin_s) : std::nullopt)
     << " | " << fmt(md.delay_margin_s ? std::optional<double>(1e3 * *md.delay_margin_s) : std::nullopt) << " | - |\n"
-    << "| ||G_d^y||_inf (dB) | " << fmt(db_of(f.continuous->gdy_peak)) << " | " << fmt(db_of(f.sampled.analysis.gdy_peak))
-    << " | " << diff(db_of(f.sampled.analysis.gdy_peak), db_of(f.continuous->gdy_peak)) << " |\n"
-    << "| stable | " << (f.continuous->poles.stable ? "yes" : "no") << " | " << (f.sampled.stable ? "yes" : "no")
+    << "| ||G_d^y||_inf (dB) | " << fmt(db_of(f.continuous.gdy_peak)) << " | " << fmt(db_of(f.sampled.analysis.gdy_peak))
+    << " | " << diff(db_of(f.sampled.analysis.gdy_peak), db_of(f.continuous.gdy_peak)) << " |\n"
+    << "| stable | " << (f.continuous.poles.stable ? "yes" : "no") << " | " << (f.sampled.stable ? "yes" : "no")
     << " (spectral radius " << format_number(f.sampled.spectral_radius, "%.9g") << ") | |\n";
   for (std::size_t i = 0; i < f.sampled.constraints.size(); ++i) {
     const ConstraintValue& d = f.sampled.constraints[i];
@@ -203,18 +207,20 @@ std::string implementation_markdown(const ExportFindings& f) {
   return o.str();
 }
 
-std::string implementation_summary(const ExportFindings& f) {
+std::string implementation_summary(const workflow::ExportRun& f) {
   const Margins& md = f.sampled.analysis.margins;
   std::ostringstream o;
   o << "export: f_s " << format_number(*f.options.sampling_frequency_hz, "%.6g") << " Hz, "
-    << implementation::to_string(f.options.method) << ", delay " << f.options.delay_samples << ": "
+    << implementation::to_string(f.options.method) << ", delay "
+    << format_number(f.controller.delay_samples + f.controller.delay_fraction, "%.6g") << ", compensation "
+    << implementation::to_string(f.controller.compensation) << ": "
     << (f.sampled.stable ? "stable" : "UNSTABLE") << " (spectral radius " << format_number(f.sampled.spectral_radius, "%.9g")
     << "), GM " << fmt(md.gain_margin_db) << " dB, PM " << fmt(md.phase_margin_deg) << " deg\n";
   if (f.search && !f.search->found)
     o << "no f_s up to " << format_number(f.search->sampling_frequency_hz, "%.5g") << " Hz meets the requirements\n";
   if (f.search && f.search->found)
     o << "lowest f_s meeting the requirements: " << format_number(f.search->sampling_frequency_hz, "%.5g")
-      << " Hz (continuous rule W_c/pi: " << fmt(f.continuous->margins.sampling_frequency_hz, "%.5g") << " Hz)\n";
+      << " Hz (continuous rule W_c/pi: " << fmt(f.continuous.margins.sampling_frequency_hz, "%.5g") << " Hz)\n";
   for (const auto& s : f.degradation.failed) o << "fails (continuous meets it): " << s << "\n";
   for (const auto& w : f.warnings) o << "warning: " << w << "\n";
   return o.str();
@@ -237,6 +243,11 @@ json controller_json(const DiscreteController& c, implementation::Precision prec
   return json{{"sample_time", c.sample_time},
               {"method", implementation::to_string(c.method)},
               {"delay_samples", c.delay_samples},
+              {"delay_fraction", c.delay_fraction},
+              {"delay_taps", c.ua_taps},
+              {"compensation", implementation::to_string(c.compensation)},
+              {"predictor", c.predictor},
+              {"core_u_states", c.core_u_states},
               {"precision", implementation::to_string(precision)},
               {"section_form", implementation::to_string(form)},
               {"measured_inputs", c.q},
@@ -312,7 +323,8 @@ json anf_json(const implementation::AnfExport& a, implementation::Precision prec
     j["levenberg_marquardt"] = {{"delta_0", a.options.delta_0},
                                 {"epsilon", a.options.epsilon},
                                 {"kappa", a.options.kappa},
-                                {"delta_max", number_or_null(std::isinf(a.options.delta_max) ? NAN : a.options.delta_max)}};
+                                {"delta_max", number_or_null(std::isinf(a.options.delta_max) ? NAN : a.options.delta_max)},
+                                {"delta_normalised", a.options.delta_normalised}};
   if (a.method == estimation::Method::cascaded_rpe)
     j["cascaded_gradient"] = estimation::to_string(a.options.cascaded_gradient);
   return j;

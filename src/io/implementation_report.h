@@ -12,35 +12,19 @@
 #include "implementation/export.h"
 #include "implementation/options.h"
 #include "io/json_reader.h"
+#include "workflow/export_run.h"
 
 namespace rgeso::io {
 
-// Everything one export found.
-struct ExportFindings {
-  implementation::ImplementationOptions options;  // sampling_frequency_hz filled in
-  const LoopAnalysis* continuous = nullptr;
-  std::vector<ConstraintValue> continuous_constraints;
-  const implementation::DiscreteController* controller = nullptr;
-  implementation::SampledAnalysis sampled;
-  implementation::Degradation degradation;
-  std::optional<implementation::SearchResult> search;      // --fs auto
-  std::optional<implementation::SampledAnalysis> rounded;  // precision float: coefficients rounded
-  implementation::Degradation rounded_degradation;
-  std::vector<implementation::SectionShift> shifts;  // precision float
-  std::vector<std::string> warnings;
-  implementation::SectionForm section_form = implementation::SectionForm::direct;  // resolved (auto decided)
-  std::optional<implementation::AnfExport> anf;  // the config has an `anf` section: anf.h/.c/.json written
-};
-
 // Warnings where float coefficients move a resonance (centre by > 1e-4 relative) or a
 // margin (> 0.1 dB, 0.1 deg) or a constraint value (> 0.1 dB).
-std::vector<std::string> float_warnings(const ExportFindings& f);
+std::vector<std::string> float_warnings(const workflow::ExportRun& f);
 
 // The key "implementation" of report.json (contract keys plus continuous, degradation,
 // requirements_failed, delta_sections, rounded, section_form, anf, warnings).
-json implementation_json(const ExportFindings& f);
-std::string implementation_markdown(const ExportFindings& f);
-std::string implementation_summary(const ExportFindings& f);
+json implementation_json(const workflow::ExportRun& f);
+std::string implementation_markdown(const workflow::ExportRun& f);
+std::string implementation_summary(const workflow::ExportRun& f);
 
 // controller.json: sample time, method, delay, precision, the core state space, the
 // sections (direct and delta form, with their continuous factors), the reference taps

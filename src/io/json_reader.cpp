@@ -22,11 +22,15 @@ std::string type_name(const json& j) { return j.type_name(); }
 
 namespace {
 
-// The limits of kMaxNestingDepth and kMaxContainerSize, checked by a SAX pass over the
-// text (nlohmann's parser keeps its own stack off the call stack): nothing is built, and
-// the pass stops at the first container that breaks a limit. Syntax errors end the pass
-// quietly; the strict DOM pass after it reports them.
-class LimitsChecker {
+// One SAX pass over the text before any value is built (nlohmann's parser keeps its own
+// stack off the call stack): the limits of kMaxNestingDepth, kMaxContainerSize and
+// kMaxConfigValues, duplicate keys and numbers that overflow a double, each named by its
+// JSON pointer; the pass stops at the first. Its cost is linear in the text (a set of the
+// keys per open object, the path only when an error is named). The DOM is then built by
+// nlohmann's plain parser, also linear: its callback parser searches the parent container
+// for a discarded value after every closed object, quadratic in an array of objects
+// (99 999 empty objects took 10 s).
+class TextChecker {
  public:
   using number_integer_t = json::number_integer_t;
   using number_unsigned_t = json::number_unsigned_t;
@@ -49,17 +53,23 @@ class LimitsChecker {
     if (++f.count > kMaxContainerSize)
       throw ConfigError(pointer(stack_.size()), "an object has more than " + std::to_string(kMaxContainerSize) +
                                                     " keys (the limit of a config)");
+    if (!f.keys.insert(k).second) throw ConfigError(pointer(stack_.size()), "duplicate key");
     return true;
   }
   bool end_object() { return close(); }
   bool end_array() { return close(); }
-  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) { return false; }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception& e) {
+    // 406: a number the lexer read as +-inf.
+    if (e.id == 406) throw ConfigError(next_pointer(), "number is out of the range of a double (overflow)");
+    return false;  // syntax errors: the DOM pass after this one names them
+  }
 
  private:
   struct Frame {
     bool array = false;
-    std::size_t count = 0;  // entries so far (array) or keys so far (object)
-    std::string key;        // the object's current key
+    std::size_t count = 0;       // entries so far (array) or keys so far (object)
+    std::string key;             // the object's current key
+    std::set<std::string> keys;  // the object's keys so far
   };
   // The pointer of the current element of frames [0, levels).
   std::string pointer(std::size_t levels) const {
@@ -70,20 +80,28 @@ class LimitsChecker {
     }
     return p;
   }
-  bool element() {
+  // The pointer of the value being read (the current key's, or the array's next index).
+  std::string next_pointer() const {
+    if (stack_.empty()) return "";
+    if (!stack_.back().array) return pointer(stack_.size());
+    return child_pointer(pointer(stack_.size() - 1), stack_.back().count);
+  }
+  bool value() {
+    if (++values_ > kMaxConfigValues)
+      throw ConfigError(next_pointer(), "the config has more than " + std::to_string(kMaxConfigValues) +
+                            " values in all (the limit of a config)");
     if (stack_.empty() || !stack_.back().array) return true;
     if (++stack_.back().count > kMaxContainerSize)
       throw ConfigError(pointer(stack_.size()), "an array has more than " + std::to_string(kMaxContainerSize) +
                                                         " entries (the limit of a config)");
     return true;
   }
-  bool value() { return element(); }
   bool open(bool array) {
-    element();
+    value();
     if (stack_.size() >= kMaxNestingDepth)
       throw ConfigError(pointer(1), "arrays and objects nested deeper than " + std::to_string(kMaxNestingDepth) +
                                         " levels (the limit of a config)");
-    stack_.push_back(Frame{array, 0, {}});
+    stack_.push_back(Frame{array, 0, {}, {}});
     return true;
   }
   bool close() {
@@ -91,24 +109,59 @@ class LimitsChecker {
     return true;
   }
   std::vector<Frame> stack_;
+  std::size_t values_ = 0;  // values of every kind so far, containers included
 };
 
+}  // namespace
+
+namespace {
+// The length of the well-formed UTF-8 sequence (RFC 3629: no overlong form, no surrogate,
+// nothing above U+10FFFF) at text[i] with a lead byte >= 0x80, or 0 when there is none.
+std::size_t utf8_sequence(const std::string& text, std::size_t i) {
+  const auto at = [&](std::size_t k) { return i + k < text.size() ? static_cast<unsigned char>(text[i + k]) : 0u; };
+  const unsigned lead = at(0);
+  std::size_t n = 0;
+  unsigned lo = 0x80, hi = 0xbf;  // the range of the second byte
+  if (lead >= 0xc2 && lead <= 0xdf) {
+    n = 2;
+  } else if (lead >= 0xe0 && lead <= 0xef) {
+    n = 3;
+    if (lead == 0xe0) lo = 0xa0;  // overlong below U+0800
+    if (lead == 0xed) hi = 0x9f;  // surrogates U+D800..U+DFFF
+  } else if (lead >= 0xf0 && lead <= 0xf4) {
+    n = 4;
+    if (lead == 0xf0) lo = 0x90;  // overlong below U+10000
+    if (lead == 0xf4) hi = 0x8f;  // above U+10FFFF
+  } else {
+    return 0;
+  }
+  if (at(1) < lo || at(1) > hi) return 0;
+  for (std::size_t k = 2; k < n; ++k)
+    if (at(k) < 0x80 || at(k) > 0xbf) return 0;
+  return n;
+}
 }  // namespace
 
 std::string escape_control(const std::string& text) {
   std::string out;
   out.reserve(text.size());
-  for (char ch : text) {
-    const auto c = static_cast<unsigned char>(ch);
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    char buf[8];
     if (c == '\n') out += "\\n";
     else if (c == '\r') out += "\\r";
     else if (c == '\t') out += "\\t";
     else if (c < 0x20 || c == 0x7f) {
-      char buf[8];
       std::snprintf(buf, sizeof buf, "\\u%04x", c);
       out += buf;
+    } else if (c < 0x80) {
+      out += text[i];
+    } else if (const std::size_t n = utf8_sequence(text, i)) {
+      out.append(text, i, n);
+      i += n - 1;
     } else {
-      out += ch;
+      std::snprintf(buf, sizeof buf, "\\x%02x", c);
+      out += buf;
     }
   }
   return out;
@@ -133,79 +186,13 @@ json parse_json_strict(const std::string& text) {
     if (!std::isspace(static_cast<unsigned char>(c))) blank = false;
   if (blank) throw ConfigError("", "the config is empty (expected a JSON object)");
   {
-    LimitsChecker limits;
-    (void)json::sax_parse(text, &limits, json::input_format_t::json, /*strict=*/true, /*ignore_comments=*/false);
+    TextChecker checker;
+    (void)json::sax_parse(text, &checker, json::input_format_t::json, /*strict=*/true, /*ignore_comments=*/false);
   }
-  // Track the path during parsing to name duplicate keys and overflowing numbers.
-  struct Frame {
-    bool array = false;
-    std::size_t index = 0;
-    std::string key;
-    std::set<std::string> keys;
-  };
-  std::vector<Frame> stack;
-  auto path = [&]() {
-    std::string p;
-    for (std::size_t i = 0; i + 1 < stack.size(); ++i) {
-      const Frame& f = stack[i];
-      p = f.array ? child_pointer(p, f.index) : child_pointer(p, f.key);
-    }
-    return p;
-  };
-  auto element_done = [&]() {
-    if (!stack.empty() && stack.back().array) ++stack.back().index;
-  };
-  json::parser_callback_t cb = [&](int, json::parse_event_t ev, json& parsed) -> bool {
-    switch (ev) {
-      case json::parse_event_t::object_start:
-        stack.push_back(Frame{});
-        break;
-      case json::parse_event_t::array_start:
-        stack.push_back(Frame{true, 0, {}, {}});
-        break;
-      case json::parse_event_t::key: {
-        const std::string k = parsed.get<std::string>();
-        Frame& f = stack.back();
-        if (!f.keys.insert(k).second) {
-          std::string p;
-          for (std::size_t i = 0; i + 1 < stack.size(); ++i)
-            p = stack[i].array ? child_pointer(p, stack[i].index) : child_pointer(p, stack[i].key);
-          throw ConfigError(child_pointer(p, k), "duplicate key");
-        }
-        f.key = k;
-        break;
-      }
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        stack.pop_back();
-        element_done();
-        break;
-      case json::parse_event_t::value: {
-        if (parsed.is_number_float() && !std::isfinite(parsed.get<double>())) {
-          stack.push_back(Frame{});
-          const std::string p = path();
-          stack.pop_back();
-          std::string where = p;
-          if (!stack.empty())
-            where = stack.back().array ? child_pointer(p, stack.back().index) : child_pointer(p, stack.back().key);
-          throw ConfigError(where, "number is out of the range of a double (overflow)");
-        }
-        element_done();
-        break;
-      }
-    }
-    return true;
-  };
   try {
-    return json::parse(text, cb, /*allow_exceptions=*/true, /*ignore_comments=*/false);
+    return json::parse(text, nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/false);
   } catch (const json::parse_error& e) {
     throw ConfigError("", std::string("malformed JSON: ") + e.what());
-  } catch (const json::out_of_range&) {
-    // The lexer rejects a number that overflows a double before the callback sees it:
-    // the key being read is the innermost frame's last key (or next array index).
-    std::string p;
-    for (const Frame& f : stack) p = f.array ? child_pointer(p, f.index) : child_pointer(p, f.key);
-    throw ConfigError(p, "number is out of the range of a double (overflow)");
   }
 }
 
@@ -254,7 +241,7 @@ bool ObjectReader::has(const std::string& key) const { return j_.contains(key); 
 const json& ObjectReader::required(const std::string& key) {
   seen_.insert(key);
   auto it = j_.find(key);
-  if (it == j_.end()) throw ConfigError(pointer(key), "required key is missing");
+  if (it == j_.end()) throw missing_key(pointer(key));
   return *it;
 }
 

@@ -29,21 +29,28 @@ class ConfigError : public std::runtime_error {
   std::string rule_;
 };
 
+// The one message of a required key that is absent.
+inline ConfigError missing_key(std::string pointer) { return ConfigError(std::move(pointer), "required key is missing"); }
+
 // Limits on a config's text, checked before any JSON value is built (docs/config.md).
 // A config is a few kilobytes; these only stop hostile or broken input early.
 inline constexpr std::size_t kMaxConfigBytes = 8u << 20;    // 8 MiB
 inline constexpr std::size_t kMaxNestingDepth = 64;         // arrays and objects
 inline constexpr std::size_t kMaxContainerSize = 100000;    // entries of one array or object
+inline constexpr std::size_t kMaxConfigValues = 1000000;    // values in all, containers included
 
 // Parses text as JSON; rejects syntax errors, an empty document, duplicate keys and
 // numbers that overflow a double, naming where. Text longer than kMaxConfigBytes,
-// nesting deeper than kMaxNestingDepth and an array or object with more than
-// kMaxContainerSize entries are rejected before the document is built, in time linear
-// in the text up to the offending byte and in constant memory per level.
+// nesting deeper than kMaxNestingDepth, an array or object with more than
+// kMaxContainerSize entries and more than kMaxConfigValues values in all are rejected
+// before the document is built. The whole parse takes time linear in the text.
 json parse_json_strict(const std::string& text);
 
-// The text of a message as one line: control characters (U+0000..U+001F, U+007F) shown as
-// JSON escapes (\n, \r, \t, \u0001); everything else, UTF-8 included, unchanged.
+// The text of a message as one line of valid UTF-8: control characters (U+0000..U+001F,
+// U+007F) shown as JSON escapes (\n, \r, \t, \u0001), a byte that is not part of
+// well-formed UTF-8 as \xff; everything else, UTF-8 included, unchanged. Paths written
+// into JSON (a report's "config") go through it too, as the file system may hold any
+// bytes and JSON only UTF-8. Its output is a fixed point: escaping it again changes nothing.
 std::string escape_control(const std::string& text);
 
 // A JSON pointer as shown in a message: escape_control, with a backslash doubled first so

@@ -36,29 +36,63 @@ std::vector<BodeLimit> spec_limits(const Config& cfg, double lo, double hi) {
   return limits;
 }
 
-Files analysis_plots(const ClosedLoop& loop, const Config& cfg, const std::vector<double>& grid) {
+BodeMargins bode_margins(const Margins& m) {
+  BodeMargins b;
+  for (const auto& c : m.gain_crossings) b.gain_crossings.push_back({c.frequency, c.phase_margin_deg});
+  for (const auto& c : m.phase_crossings) b.phase_crossings.push_back({c.frequency, c.gain_margin_db});
+  return b;
+}
+
+std::string margins_title(const Margins& m) {
+  std::string t = "GM = ";
+  t += m.gain_margin_db ? format_number(*m.gain_margin_db, "%.4g") + " dB (at " +
+                              format_number(m.gain_margin_frequency.value_or(NAN), "%.4g") + " rad/s)"
+                        : std::string("Inf");
+  t += ", PM = ";
+  t += m.phase_margin_deg ? format_number(*m.phase_margin_deg, "%.4g") + " deg (at " +
+                                format_number(m.crossover_frequency.value_or(NAN), "%.4g") + " rad/s)"
+                          : std::string("Inf");
+  return t;
+}
+
+Files analysis_plots(const ClosedLoop& loop, const Config& cfg, const LoopAnalysis& a) {
   double fmin = INFINITY, fmax = 0.0;
   for (const auto& f : loop.features())
     if (f.omega > 0 && std::isfinite(f.omega)) {
       fmin = std::min(fmin, f.omega);
       fmax = std::max(fmax, f.omega);
     }
-  const double lo = fmin / 10.0, hi = fmax * 10.0;
+  double lo = fmin / 10.0, hi = fmax * 10.0;
+  const BodeMargins marks = bode_margins(a.margins);
+  std::vector<double> crossings;
+  for (const auto* list : {&marks.gain_crossings, &marks.phase_crossings})
+    for (const auto& c : *list)
+      if (c.frequency > 0 && std::isfinite(c.frequency)) crossings.push_back(c.frequency);
+  for (double x : crossings) {
+    lo = std::min(lo, x / 2.0);
+    hi = std::max(hi, x * 2.0);
+  }
   std::vector<double> w;
-  for (double x : grid)
+  for (double x : a.grid)
     if (x >= lo && x <= hi) w.push_back(x);
+  // The loop is sampled at its crossings too, so its curves pass through the marks.
+  std::vector<double> wl = w;
+  wl.insert(wl.end(), crossings.begin(), crossings.end());
+  std::sort(wl.begin(), wl.end());
+  wl.erase(std::unique(wl.begin(), wl.end()), wl.end());
   Files f;
   f["bode_gdy.svg"] = svg_bode("G_d^y: input disturbance to output",
                                {sample("G_d^y", w, [&](double x) { return loop.gdy(x); })}, spec_limits(cfg, lo, hi));
   f["bode_gry.svg"] = svg_bode("G_r^y: reference to output", {sample("G_r^y", w, [&](double x) { return loop.gry(x); })});
   f["bode_gnu.svg"] =
       svg_bode("G_n^u: measurement noise to control input", {sample("G_n^u", w, [&](double x) { return loop.gnu(x); })});
-  f["bode_loop.svg"] =
-      svg_bode("L = C_F G_p (loop broken at the plant input)", {sample("L", w, [&](double x) { return loop.loop(x); })});
+  f["bode_loop.svg"] = svg_bode("L = C_F G_p: " + margins_title(a.margins),
+                                {sample("L (loop broken at the plant input)", wl, [&](double x) { return loop.loop(x); })},
+                                {}, marks);
   return f;
 }
 
-Files comparison_plots(const tuning::CompareResult& c, const Config& cfg) {
+Files comparison_plots(const comparison::CompareResult& c, const Config& cfg) {
   constexpr double lo = 1.0, hi = 1e7;
   std::vector<double> all;
   for (const auto& e : c.entries) all.insert(all.end(), e.analysis.grid.begin(), e.analysis.grid.end());
@@ -247,7 +281,7 @@ Files anf_trace_plots(const estimation::CampaignResult& result) {
   return f;
 }
 
-Files dob_simulation_plots(const dob::SimulationResult& result, double start, double reference) {
+Files dob_time_response_plots(const dob::TimeResponse& result, double start, double reference) {
   auto plot = [&](double lo, double hi, const std::string& title) {
     std::vector<LineSeries> series;
     for (const auto& r : result.runs) {

@@ -8,14 +8,15 @@
 #include <string>
 #include <vector>
 
-#include "dob/simulation.h"
 #include "bsf/analysis.h"
 #include "comparison/comparison.h"
+#include "comparison/geso.h"
+#include "dob/time_response.h"
 #include "estimation/monte_carlo.h"
 #include "io/config.h"
 #include "io/svg.h"
+#include "observer/analysis.h"
 #include "robust/robust_check.h"
-#include "tuning/compare.h"
 #include "tuning/tradeoff.h"
 
 namespace rgeso::io {
@@ -26,16 +27,24 @@ using Files = std::map<std::string, std::string>;
 // w_i (1 -+ gamma_i), M as a dashed line over [lo, hi]. Empty without a spec.
 std::vector<BodeLimit> spec_limits(const Config& cfg, double lo, double hi);
 
+// The margins of `m` as svg_bode draws them (every crossing with its margin).
+BodeMargins bode_margins(const Margins& m);
+
+// "GM = -10.85 dB (at 948.2 rad/s), PM = 81.21 deg (at 5080 rad/s)" of the reported
+// margins (MATLAB's `margin` title; GM = Inf without a phase crossing).
+std::string margins_title(const Margins& m);
+
 // bode_gdy.svg (with spec_limits), bode_gry.svg, bode_gnu.svg, bode_loop.svg, on the
-// points of `grid` within one decade beyond the loop's features on each side (the
+// points of a.grid within one decade beyond the loop's features on each side (the
 // analysis grid holds every resonance and its band, so the notches show at their true
-// depth).
-Files analysis_plots(const ClosedLoop& loop, const Config& cfg, const std::vector<double>& grid);
+// depth), widened to every crossing of a.margins; bode_loop.svg marks the crossings
+// with their margins (bode_margins) and has the margins in its title.
+Files analysis_plots(const ClosedLoop& loop, const Config& cfg, const LoopAnalysis& a);
 
 // compare_gdy.svg (Fig. 6, with spec_limits), compare_gry.svg (Fig. 7), compare_gnu.svg
 // (Fig. 8): every observer of the comparison on the union of their analysis grids
 // within [1, 1e7] rad/s, points closer than 0.1 % merged.
-Files comparison_plots(const tuning::CompareResult& c, const Config& cfg);
+Files comparison_plots(const comparison::CompareResult& c, const Config& cfg);
 
 // compare_methods_output.svg and compare_methods_input.svg: the output and input
 // disturbance responses of every row of `compare --methods`, each up to its top
@@ -66,6 +75,6 @@ Files anf_trace_plots(const estimation::CampaignResult& result);
 // The simulated tracked output of every stable run against time (theta_m(t) of the DOB
 // study): dob_theta.svg over the whole run (Fig. 4) and dob_theta_zoom.svg over
 // [start - 0.05, start + 0.25] s (Fig. 6), with the reference as a dashed series.
-Files dob_simulation_plots(const dob::SimulationResult& result, double start, double reference);
+Files dob_time_response_plots(const dob::TimeResponse& result, double start, double reference);
 
 }  // namespace rgeso::io

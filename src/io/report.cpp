@@ -1,9 +1,11 @@
 #include "io/report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
+#include "io/json_reader.h"
 #include "observer/warnings.h"
 
 namespace rgeso::io {
@@ -18,7 +20,7 @@ json opt(const std::optional<T>& v) {
 json tool_json() { return json{{"name", "rgeso-tune"}, {"version", RGESO_VERSION_STRING}}; }
 
 json report_header(const std::string& command, const std::string& config_path) {
-  return json{{"tool", tool_json()}, {"command", command}, {"config", config_path}};
+  return json{{"tool", tool_json()}, {"command", command}, {"config", escape_control(config_path)}};
 }
 
 json design_json(const ClosedLoop& loop) {
@@ -283,15 +285,29 @@ std::string method_rows_markdown(const std::vector<comparison::Row>& rows, const
 }
 
 std::string method_rows_summary(const std::vector<comparison::Row>& rows) {
-  std::ostringstream o;
-  o << "method   output@w_i (dB)              worst ampl. (dB)  modulus  order\n";
+  // Both responses at each w_i (docs/compare.md): the output-disturbance response (S, S_yp)
+  // and the input-disturbance attenuation (G_d^y, G S_yp) that the RGESO spec constrains.
+  const std::string out_head = "output-disturbance response at w_i (dB)";
+  const std::string in_head = "input-disturbance attenuation at w_i (dB)";
+  auto values = [](const std::vector<double>& v) {
+    std::string s;
+    for (double x : v) s += format_number(x, "%8.2f");
+    return s;
+  };
+  std::size_t out_w = out_head.size(), in_w = in_head.size();
   for (const auto& r : rows) {
-    std::string att;
-    for (double x : r.output_db) att += format_number(x, "%8.2f");
-    char line[256];
-    std::snprintf(line, sizeof line, "%-8s %-28s %8.2f          %6.3f   %d\n", r.method.c_str(), att.c_str(),
-                  r.worst_amplification_db, r.modulus_margin, r.controller_order);
-    o << line;
+    out_w = std::max(out_w, values(r.output_db).size());
+    in_w = std::max(in_w, values(r.input_db).size());
+  }
+  auto pad = [](std::string s, std::size_t w) { return s + std::string(w > s.size() ? w - s.size() : 0, ' '); };
+  std::ostringstream o;
+  o << pad("method", 8) << " " << pad(out_head, out_w) << "  " << pad(in_head, in_w)
+    << "  worst ampl. (dB)  modulus  order\n";
+  for (const auto& r : rows) {
+    char tail[128];
+    std::snprintf(tail, sizeof tail, "  %8.2f          %6.3f   %d\n", r.worst_amplification_db, r.modulus_margin,
+                  r.controller_order);
+    o << pad(r.method, 8) << " " << pad(values(r.output_db), out_w) << "  " << pad(values(r.input_db), in_w) << tail;
   }
   return o.str();
 }

@@ -17,7 +17,7 @@ namespace rgeso::io {
 json tool_json();
 
 // The keys every report starts with: tool (name, version), command, config (the path
-// as given).
+// as given, through escape_control: bytes outside UTF-8 as \xff).
 json report_header(const std::string& command, const std::string& config_path);
 
 json design_json(const ClosedLoop& loop);
@@ -43,6 +43,8 @@ std::string analysis_summary(const ClosedLoop& loop, const LoopAnalysis& a, cons
 json method_rows_json(const std::vector<comparison::Row>& rows, const std::vector<double>& band_fractions);
 std::string method_rows_markdown(const std::vector<comparison::Row>& rows, const std::vector<Disturbance>& d,
                                  const std::vector<double>& band_fractions);
+// The stdout summary: per row both responses at each w_i, the output-disturbance response
+// and the input-disturbance attenuation, each column named in the header.
 std::string method_rows_summary(const std::vector<comparison::Row>& rows);
 
 }  // namespace rgeso::io

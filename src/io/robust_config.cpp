@@ -24,11 +24,11 @@ std::vector<double> sweep_values(double from, double to, double step) {
 
 }  // namespace
 
-RobustSettings parse_robust_settings(const json& j) {
-  RobustSettings s;
+workflow::RobustRunOptions parse_robust_options(const json& j) {
+  workflow::RobustRunOptions s;
   read_fields(j, "/robust", s);
   if (s.sweep_range) {
-    const SweepRange& w = *s.sweep_range;
+    const workflow::SweepRange& w = *s.sweep_range;
     if (w.to < w.from) throw ConfigError("/robust/sweep/to", "must be at least from");
     if ((w.to - w.from) / w.step > 1000) throw ConfigError("/robust/sweep/step", "gives more than 1000 sweep points");
     s.sweep = sweep_values(w.from, w.to, w.step);
@@ -36,7 +36,7 @@ RobustSettings parse_robust_settings(const json& j) {
   return s;
 }
 
-json robust_settings_json(const RobustSettings& s) { return write_fields(s); }
+json robust_options_json(const workflow::RobustRunOptions& s) { return write_fields(s); }
 
 std::vector<double> parse_sweep(const std::string& text) {
   const std::string option = "robust.sweep";

@@ -184,4 +184,15 @@ std::string robust_markdown(const RobustResult& r, const std::vector<RobustResul
   return o.str();
 }
 
+json robust_run_json(const workflow::RobustRun& run) {
+  json j = robust_json(run.result);
+  if (!run.sweep.empty()) {
+    j["sweep"] = json::array();
+    for (const auto& e : run.sweep) j["sweep"].push_back(robust_json(e));
+  }
+  if (run.monte_carlo) j["plant_monte_carlo"] = plant_perturbation_json(*run.monte_carlo);
+  if (run.delay) j["delay"] = delay_json(*run.delay);
+  return j;
+}
+
 }  // namespace rgeso::io

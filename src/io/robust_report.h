@@ -13,6 +13,7 @@
 #include "io/json_reader.h"
 #include "robust/plant_robustness.h"
 #include "robust/robust_check.h"
+#include "workflow/robust_run.h"
 
 namespace rgeso::io {
 
@@ -21,6 +22,9 @@ namespace rgeso::io {
 json robust_json(const robust::RobustResult& r);
 json plant_perturbation_json(const robust::PlantPerturbationResult& r);
 json delay_json(const robust::DelayResult& r);
+// The report key "robust" of `robust-check`: robust_json of the main check with "sweep"
+// (when swept), "plant_monte_carlo" and "delay" (when run).
+json robust_run_json(const workflow::RobustRun& run);
 
 // CSV: frequency,kind,index,re,im,margin,tolerance with kind = hull (hull vertices in
 // counter-clockwise order) or vertex (the 2^N vertex values), one block per frequency.

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "estimation/anf.h"
+#include "io/bsf_config.h"
 #include "implementation/controller.h"
 #include "io/config.h"
 #include "io/json_reader.h"
@@ -36,5 +37,18 @@ struct SimulationSetup {
 // no sampling frequency, and every rule of simulation::check (the duration cap at
 // /simulation/duration_s, a schedule frequency outside its range, ...).
 SimulationSetup simulation_setup(const Config& cfg);
+
+// simulation.controller: bsf (Landau's indirect adaptive BSF loop): the bsf section's design
+// (plant and f_s), the options, the ANF's parameters (sample time = the BSF's T). Throws
+// ConfigError: no bsf section, the schedules' rules, the duration cap at the BSF's T.
+struct BsfSimulationSetup {
+  BsfSetup bsf;
+  simulation::SimulationOptions options;
+  estimation::AnfOptions anf;
+};
+BsfSimulationSetup bsf_simulation_setup(const Config& cfg);
+
+// What simulate needs of a config: the setup of the controller its simulation section names.
+void check_simulation(const Config& cfg);
 
 }  // namespace rgeso::io

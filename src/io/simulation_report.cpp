@@ -16,6 +16,22 @@ using simulation::Run;
 
 json optional_json(const std::optional<double>& v) { return v ? number_or_null(*v) : json(nullptr); }
 
+json changes_json(const std::vector<simulation::ChangeFigures>& cs) {
+  json changes = json::array();
+  for (const simulation::ChangeFigures& c : cs)
+    changes.push_back({{"time_s", c.change.time_s},
+                       {"end_s", c.change.end_s},
+                       {"from", c.change.from},
+                       {"to", c.change.to},
+                       {"kind", simulation::to_string(c.change.kind)},
+                       {"settling_time_s", optional_json(c.settling_time_s)},
+                       {"settled", c.settled},
+                       {"max_lag", optional_json(c.max_lag)},
+                       {"attenuation_db", optional_json(c.attenuation_db)}});
+  return changes;
+}
+
+
 double max_abs(const std::vector<double>& v) {
   double m = 0.0;
   for (double x : v) m = std::max(m, std::abs(x));
@@ -81,12 +97,15 @@ json simulation_json(const SimulationSetup& s, const Result& r) {
     if (r.adaptive) {
       d["settling_time_s"] = optional_json(r.adaptive->settling_time[i]);
       d["final_estimate"] = r.adaptive->final_frequency[i];
+      d["changes"] = changes_json(r.changes[i]);
     }
     dist.push_back(d);
   }
-  json j{{"sampling_frequency_hz", *s.implementation.sampling_frequency_hz},
+  json j{{"controller", "rgeso"},
+         {"sampling_frequency_hz", *s.implementation.sampling_frequency_hz},
          {"method", implementation::to_string(s.implementation.method)},
-         {"delay_samples", s.implementation.delay_samples},
+         {"delay_samples", s.controller.delay_samples},
+         {"compensation", implementation::to_string(s.controller.compensation)},
          {"duration_s", o.duration_s},
          {"samples", r.samples},
          {"plant", simulation::to_string(o.plant)},
@@ -115,7 +134,8 @@ std::string simulation_markdown(const SimulationSetup& s, const Result& r) {
   std::ostringstream m;
   m << "## The adaptive loop in simulation\n\n"
     << "f_s " << fmt(*s.implementation.sampling_frequency_hz) << " Hz (" << implementation::to_string(s.implementation.method)
-    << ", delay " << s.implementation.delay_samples << " sample(s)), " << r.samples << " samples over "
+    << ", delay " << s.controller.delay_samples << " sample(s), compensation "
+    << implementation::to_string(s.controller.compensation) << "), " << r.samples << " samples over "
     << fmt(o.duration_s) << " s, plant " << simulation::to_string(o.plant)
     << (o.plant == simulation::PlantMode::continuous ? " (" + std::to_string(o.substeps) + " sub-steps)" : "") << ", ANF "
     << (o.anf ? estimation::to_string(o.anf_method) : std::string("off")) << ".\n\n"
@@ -141,7 +161,20 @@ std::string simulation_markdown(const SimulationSetup& s, const Result& r) {
       m << "| " << i << " | " << fmt(r.change_time[i]) << " | " << fmt(r.true_frequency[i].back(), "%.6g") << " | "
         << fmt(r.adaptive->final_frequency[i], "%.6g") << " | "
         << (r.adaptive->settling_time[i] ? fmt(*r.adaptive->settling_time[i]) : std::string("not settled")) << " |\n";
-    m << "\nEvery estimate settled before the window: " << (r.settled_before_window ? "yes" : "no") << ".\n";
+    m << "\nEvery change (settled: within " << fmt(100 * o.settling_tolerance)
+      << " % of the true frequency from the settling time to the next change; max lag: worst relative error over a "
+         "ramp; attenuation: from settling to the next change):\n\n"
+      << "| disturbance | kind | time s | from rad/s | to rad/s | settling time s | max lag % | attenuation dB |\n"
+         "|---|---|---|---|---|---|---|---|\n";
+    for (std::size_t i = 0; i < r.changes.size(); ++i)
+      for (const simulation::ChangeFigures& c : r.changes[i])
+        m << "| " << i << " | " << simulation::to_string(c.change.kind) << " | " << fmt(c.change.time_s) << " | "
+          << fmt(c.change.from, "%.6g") << " | " << fmt(c.change.to, "%.6g") << " | "
+          << (c.settling_time_s ? fmt(*c.settling_time_s) : std::string("not settled")) << " | "
+          << (c.max_lag ? fmt(100 * *c.max_lag, "%.3g") : std::string("-")) << " | "
+          << (c.attenuation_db ? fmt(*c.attenuation_db, "%.2f") : std::string("-")) << " |\n";
+    m << "\nEvery estimate and every change settled before the window: " << (r.settled_before_window ? "yes" : "no")
+      << ".\n";
   }
   m << "\nFiles: simulation.csv (one row per " << csv_stride(r)
     << " sample(s)), sim_output.svg, sim_input.svg, sim_frequencies.svg, sim_residual.svg, sim_disturbance.svg.\n";
@@ -160,6 +193,144 @@ std::string simulation_summary(const Result& r) {
   }
   m << "\n";
   return m.str();
+}
+
+namespace {
+
+json distribution_json(const simulation::Distribution& d) {
+  if (d.count == 0) return json{{"count", 0}, {"min", nullptr}, {"median", nullptr}, {"p90", nullptr}, {"max", nullptr}};
+  return json{{"count", d.count}, {"min", d.min}, {"median", d.median}, {"p90", d.p90}, {"max", d.max}};
+}
+
+std::string distribution_cell(const simulation::Distribution& d, double scale, const char* f) {
+  if (d.count == 0) return "-";
+  return fmt(scale * d.min, f) + " / " + fmt(scale * d.median, f) + " / " + fmt(scale * d.p90, f) + " / " +
+         fmt(scale * d.max, f);
+}
+
+}  // namespace
+
+json campaign_json(const simulation::CampaignOptions& o, const simulation::CampaignResult& r) {
+  json levels = json::array();
+  for (const simulation::CampaignLevel& l : r.levels)
+    levels.push_back({{"noise_std", l.noise_std},
+                      {"runs", l.runs},
+                      {"settled", l.settled},
+                      {"step_settling_s", distribution_json(l.step_settling_s)},
+                      {"ramp_max_lag", distribution_json(l.ramp_max_lag)},
+                      {"attenuation_lost_db", distribution_json(l.lost_db)}});
+  return json{{"runs_per_level", o.runs},        {"seed", o.seed},         {"step_fraction", o.step_fraction},
+              {"ramp_rate", o.ramp_rate},        {"hold_s", o.hold_s},     {"levels", levels}};
+}
+
+std::string campaign_markdown(const simulation::CampaignResult& r) {
+  std::ostringstream m;
+  m << "\n## Tracking campaign\n\n"
+    << "Seeded random steps and ramps of one disturbance inside its range per run; settling within the settling "
+       "band; attenuation lost = attenuation after settling minus that of the fixed design placed at the final true "
+       "frequencies. Distributions: min / median / 90th percentile / max.\n\n"
+    << "| noise | runs | settled | step settling s | ramp max lag % | attenuation lost dB |\n|---|---|---|---|---|---|\n";
+  for (const simulation::CampaignLevel& l : r.levels)
+    m << "| " << fmt(l.noise_std) << " | " << l.runs << " | " << l.settled << " | "
+      << distribution_cell(l.step_settling_s, 1.0, "%.3g") << " | " << distribution_cell(l.ramp_max_lag, 100.0, "%.3g")
+      << " | " << distribution_cell(l.lost_db, 1.0, "%.2f") << " |\n";
+  m << "\nFile: campaign.csv (one row per run).\n";
+  return m.str();
+}
+
+std::string campaign_csv(const simulation::CampaignResult& r) {
+  std::ostringstream o;
+  o << "noise_std,disturbance,kind,time_s,end_s,from,to,settled,settling_time_s,max_lag,attenuation_db,fixed_true_db,"
+       "attenuation_lost_db\n";
+  auto opt = [](const std::optional<double>& v) { return v ? csv_number(*v) : std::string(); };
+  for (const simulation::CampaignRun& run : r.runs) {
+    const simulation::ChangeFigures& f = run.figures;
+    o << csv_number(run.noise_std) << "," << run.disturbance << "," << simulation::to_string(f.change.kind) << ","
+      << csv_number(f.change.time_s) << "," << csv_number(f.change.end_s) << "," << csv_number(f.change.from) << ","
+      << csv_number(f.change.to) << "," << (f.settled ? 1 : 0) << "," << opt(f.settling_time_s) << "," << opt(f.max_lag)
+      << "," << opt(f.attenuation_db) << "," << opt(run.fixed_true_db) << "," << opt(run.lost_db) << "\n";
+  }
+  return o.str();
+}
+
+json bsf_simulation_json(const BsfSimulationSetup& s, const simulation::BsfLoopResult& r) {
+  const simulation::SimulationOptions& o = s.options;
+  json dist = json::array();
+  bool settled = true;
+  for (std::size_t i = 0; i < r.true_frequency.size(); ++i) {
+    dist.push_back({{"final_true_frequency", r.true_frequency[i].back()},
+                    {"final_estimate", r.adaptive.final_frequency[i]},
+                    {"changes", changes_json(r.changes[i])}});
+    for (const auto& c : r.changes[i])
+      if (!c.settled || c.change.time_s + c.settling_time_s.value_or(0.0) > r.window_start) settled = false;
+  }
+  auto run = [](const simulation::BsfLoopRun& x, bool adaptive) {
+    json j{{"attenuation_db", number_or_null(x.attenuation_db)}, {"final_frequencies", x.final_frequency}};
+    if (adaptive) {
+      j["redesigns"] = x.redesigns;
+      j["redesign_time_us"] = x.redesign_time_us;
+    }
+    return j;
+  };
+  return json{{"controller", "bsf"},
+              {"sampling_frequency_hz", 1.0 / r.sample_time},
+              {"duration_s", o.duration_s},
+              {"samples", r.t.size()},
+              {"anf",
+               {{"method", estimation::to_string(o.anf_method)},
+                {"supervision", o.supervision},
+                {"sample_time", r.sample_time},
+                {"redesign", simulation::to_string(o.redesign)},
+                {"redesign_threshold", o.redesign_threshold}}},
+              {"settling_tolerance", o.settling_tolerance},
+              {"window", {{"start_s", r.window_start}, {"end_s", r.t.back()}}},
+              {"attenuation_definition", "10 log10(sum |y at w_i|^2 / sum |d at w_i|^2) over the window"},
+              {"disturbances", dist},
+              {"adaptive", run(r.adaptive, true)},
+              {"fixed", run(r.fixed, false)},
+              {"settled_before_window", settled}};
+}
+
+std::string bsf_simulation_markdown(const BsfSimulationSetup& s, const simulation::BsfLoopResult& r) {
+  std::ostringstream m;
+  m << "## Landau's indirect adaptive BSF loop in simulation\n\n"
+    << "f_s " << fmt(1.0 / r.sample_time) << " Hz, " << r.t.size() << " samples over " << fmt(s.options.duration_s)
+    << " s, ANF " << estimation::to_string(s.options.anf_method) << ", YK redesign "
+    << simulation::to_string(s.options.redesign) << ".\n\n"
+    << "Attenuation: 10 log10(sum_i |y at w_i|^2 / sum_i |d at w_i|^2) over [" << fmt(r.window_start) << ", "
+    << fmt(r.t.back()) << "] s (least-squares amplitudes at the final true frequencies).\n\n"
+    << "| run | attenuation dB | redesigns | time per redesign us |\n|---|---|---|---|\n"
+    << "| adaptive (ANF + YK) | " << fmt(r.adaptive.attenuation_db, "%.2f") << " | " << r.adaptive.redesigns << " | "
+    << fmt(r.adaptive.redesign_time_us, "%.3g") << " |\n"
+    << "| fixed BSF | " << fmt(r.fixed.attenuation_db, "%.2f") << " | - | - |\n\n"
+    << "| disturbance | kind | time s | from rad/s | to rad/s | settling time s | max lag % |\n|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < r.changes.size(); ++i)
+    for (const simulation::ChangeFigures& c : r.changes[i])
+      m << "| " << i << " | " << simulation::to_string(c.change.kind) << " | " << fmt(c.change.time_s) << " | "
+        << fmt(c.change.from, "%.6g") << " | " << fmt(c.change.to, "%.6g") << " | "
+        << (c.settling_time_s ? fmt(*c.settling_time_s) : std::string("not settled")) << " | "
+        << (c.max_lag ? fmt(100 * *c.max_lag, "%.3g") : std::string("-")) << " |\n";
+  m << "\nFiles: simulation.csv.\n";
+  return m.str();
+}
+
+std::string bsf_simulation_csv(const simulation::BsfLoopResult& r) {
+  std::ostringstream o;
+  const std::size_t N = r.true_frequency.size();
+  o << "t,d";
+  for (std::size_t i = 0; i < N; ++i) o << ",w_true_" << i;
+  o << ",y_adaptive,u_adaptive";
+  for (std::size_t i = 0; i < N; ++i) o << ",w_adaptive_" << i;
+  o << ",y_fixed,u_fixed\n";
+  const std::size_t every = std::max<std::size_t>(1, (r.t.size() - 1 + kCsvRows - 2) / (kCsvRows - 1));
+  for (std::size_t k = 0; k < r.t.size(); k += every) {
+    o << csv_number(r.t[k]) << "," << csv_number(r.disturbance[k]);
+    for (std::size_t i = 0; i < N; ++i) o << "," << csv_number(r.true_frequency[i][k]);
+    o << "," << csv_number(r.adaptive.y[k]) << "," << csv_number(r.adaptive.u[k]);
+    for (std::size_t i = 0; i < N; ++i) o << "," << csv_number(r.adaptive.frequency[i][k]);
+    o << "," << csv_number(r.fixed.y[k]) << "," << csv_number(r.fixed.u[k]) << "\n";
+  }
+  return o.str();
 }
 
 std::string simulation_csv(const Result& r, std::size_t every) {

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
+#include "algebra/errors.h"
 #include "io/format.h"
 
 namespace rgeso::io {
@@ -23,6 +25,24 @@ double tick_step(double span) {
   if (span / step > 10) step *= 2;
   if (span / step > 10) step *= 2.5;
   return step;
+}
+
+// The ticks of [lo, hi]: multiples of tick_step, at most kMaxTicks of them, each computed
+// from its index (an increment below the spacing of the doubles near lo would not move,
+// and an absolute tolerance would add ticks past a tiny hi: 1e-14 s long traces drew half
+// a million).
+constexpr int kMaxTicks = 12;
+std::vector<double> ticks(double lo, double hi) {
+  std::vector<double> v;
+  const double span = hi - lo, step = tick_step(span);
+  if (!(std::isfinite(span) && span > 0 && std::isfinite(step) && step > 0)) return v;
+  const double first = std::ceil(lo / step);
+  for (int i = 0; i < kMaxTicks; ++i) {
+    const double t = (first + i) * step;
+    if (t > hi + 1e-9 * span) break;
+    if (v.empty() || t > v.back()) v.push_back(t);
+  }
+  return v;
 }
 
 }  // namespace
@@ -94,8 +114,7 @@ void Document::frame(const Panel& p, const char* fill) {
 
 void Document::axes(const Panel& p, const std::string& ylabel, const std::string& xlabel) {
   frame(p);
-  const double ys = tick_step(p.ymax - p.ymin);
-  for (double v = std::ceil(p.ymin / ys) * ys; v <= p.ymax + 1e-9; v += ys) {
+  for (double v : ticks(p.ymin, p.ymax)) {
     line(p.x0, p.y(v), p.x0 + p.w, p.y(v), "#ddd");
     text(p.x0 - 6, p.y(v) + 4, tick_label(v), 11, "end");
   }
@@ -107,8 +126,7 @@ void Document::axes(const Panel& p, const std::string& ylabel, const std::string
     for (int e = static_cast<int>(std::ceil(std::log10(p.xmin))); e <= static_cast<int>(std::floor(std::log10(p.xmax))); ++e)
       xtick(std::pow(10.0, e), "1e" + std::to_string(e));
   } else {
-    const double xs = tick_step(p.xmax - p.xmin);
-    for (double v = std::ceil(p.xmin / xs) * xs; v <= p.xmax + 1e-9; v += xs) xtick(v, tick_label(v));
+    for (double v : ticks(p.xmin, p.xmax)) xtick(v, tick_label(v));
   }
   const double lx = p.x0 - 45, ly = p.y0 + p.h / 2;
   o_ << "<text x='" << px(lx) << "' y='" << px(ly) << "' font-size='12' transform='rotate(-90 " << px(lx) << " "
@@ -118,12 +136,41 @@ void Document::axes(const Panel& p, const std::string& ylabel, const std::string
 
 void Document::polyline(const Panel& p, const std::vector<double>& x, const std::vector<double>& y,
                         const std::string& colour, double width) {
+  std::vector<std::pair<double, double>> pts;  // pixels
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (std::isfinite(y[i])) pts.push_back({p.x(x[i]), p.y(std::clamp(y[i], p.ymin, p.ymax))});
+  if (pts.size() > kMaxPolylinePoints) pts = thin_polyline(pts);
   o_ << "<polyline fill='none' stroke='" << colour << "' stroke-width='" << width << "' points='";
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    if (!std::isfinite(y[i])) continue;
-    o_ << px(p.x(x[i])) << "," << px(p.y(std::clamp(y[i], p.ymin, p.ymax))) << " ";
-  }
+  for (const auto& [px_x, px_y] : pts) o_ << px(px_x) << "," << px(px_y) << " ";
   o_ << "'/>\n";
+}
+
+std::vector<std::pair<double, double>> thin_polyline(const std::vector<std::pair<double, double>>& pts) {
+  if (pts.size() <= kMaxPolylinePoints) return pts;
+  // Of each run of consecutive points in one pixel column: the first, the lowest, the
+  // highest and the last, in their order (the drawn shape at pixel resolution).
+  std::vector<std::pair<double, double>> out;
+  for (std::size_t i = 0; i < pts.size();) {
+    const double column = std::floor(pts[i].first);
+    std::size_t j = i, lo = i, hi = i;
+    while (j + 1 < pts.size() && std::floor(pts[j + 1].first) == column) {
+      ++j;
+      if (pts[j].second < pts[lo].second) lo = j;
+      if (pts[j].second > pts[hi].second) hi = j;
+    }
+    std::size_t keep[4] = {i, std::min(lo, hi), std::max(lo, hi), j};
+    for (std::size_t k = 0; k < 4; ++k)
+      if (k == 0 || keep[k] != keep[k - 1]) out.push_back(pts[keep[k]]);
+    i = j + 1;
+  }
+  if (out.size() <= kMaxPolylinePoints) return out;
+  // Still too many (a curve that does not advance along x): every d-th point and the
+  // last; the multiples of d in [0, n - 1] are at most kMaxPolylinePoints - 1.
+  const std::size_t n = out.size(), d = (n - 1 + kMaxPolylinePoints - 3) / (kMaxPolylinePoints - 2);
+  std::vector<std::pair<double, double>> every;
+  for (std::size_t k = 0; k < n; k += d) every.push_back(out[k]);
+  if ((n - 1) % d != 0) every.push_back(out.back());
+  return every;
 }
 
 void Document::polygon(const Panel& p, const std::vector<cplx>& z, const std::string& colour, const std::string& tooltip) {
@@ -158,9 +205,33 @@ void Document::legend(double x, double y0, std::size_t k, const std::string& col
   text(x + 25, y + 4, label, 11);
 }
 
+void Document::group_begin(const std::string& cls, const std::vector<std::pair<std::string, std::string>>& data) {
+  o_ << "<g class='" << escape(cls) << "'";
+  for (const auto& [key, value] : data) o_ << " data-" << escape(key) << "='" << escape(value) << "'";
+  o_ << ">\n";
+}
+
+void Document::group_end() { o_ << "</g>\n"; }
+
 }  // namespace svg
 
-std::string svg_bode(const std::string& title, const std::vector<BodeSeries>& series, const std::vector<BodeLimit>& limits) {
+namespace {
+
+// v at x by linear interpolation in log w between the samples around x (w increasing).
+double interpolate_log(const std::vector<double>& w, const std::vector<double>& v, double x) {
+  const auto it = std::lower_bound(w.begin(), w.end(), x);
+  if (it == w.begin()) return v.front();
+  if (it == w.end()) return v.back();
+  const std::size_t i = static_cast<std::size_t>(it - w.begin());
+  if (w[i] == x || w[i] == w[i - 1]) return v[i];
+  const double t = (std::log(x) - std::log(w[i - 1])) / (std::log(w[i]) - std::log(w[i - 1]));
+  return v[i - 1] + t * (v[i] - v[i - 1]);
+}
+
+}  // namespace
+
+std::string svg_bode(const std::string& title, const std::vector<BodeSeries>& series, const std::vector<BodeLimit>& limits,
+                     const BodeMargins& margins) {
   double xmin = INFINITY, xmax = 0, mmin = INFINITY, mmax = -INFINITY, pmin = INFINITY, pmax = -INFINITY;
   std::vector<std::vector<double>> mags, phases;
   for (const auto& s : series) {
@@ -177,19 +248,69 @@ std::string svg_bode(const std::string& title, const std::vector<BodeSeries>& se
       ph.push_back(a);
       xmin = std::min(xmin, s.w[i]);
       xmax = std::max(xmax, s.w[i]);
-      if (std::isfinite(m.back())) {
-        mmin = std::min(mmin, m.back());
-        mmax = std::max(mmax, m.back());
-      }
       pmin = std::min(pmin, a);
       pmax = std::max(pmax, a);
     }
     mags.push_back(m);
     phases.push_back(ph);
   }
+  // Exact zeros go to a floor below the curves without any: those keep their scale, and
+  // the series with zeros are drawn down to the floor.
+  std::vector<std::vector<bool>> zero(series.size());
+  std::vector<bool> has_zero(series.size(), false);
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    double peak = -INFINITY;
+    for (double x : mags[k])
+      if (std::isfinite(x)) peak = std::max(peak, x);
+    for (double x : mags[k]) {
+      const bool z = x == -INFINITY || (std::isfinite(x) && x < peak - kExactZeroBelowPeakDb);
+      zero[k].push_back(z);
+      if (z) has_zero[k] = true;
+    }
+  }
+  const bool any_zero = std::find(has_zero.begin(), has_zero.end(), true) != has_zero.end();
+  const bool every_zero = std::find(has_zero.begin(), has_zero.end(), false) == has_zero.end();
+  double lowest = INFINITY;
+  for (std::size_t k = 0; k < series.size(); ++k)
+    for (std::size_t i = 0; i < mags[k].size(); ++i)
+      if (std::isfinite(mags[k][i]) && !zero[k][i] && (every_zero || !has_zero[k])) lowest = std::min(lowest, mags[k][i]);
+  const double floor_db = (std::isfinite(lowest) ? lowest : 0.0) - kZeroFloorGapDb;
+  for (std::size_t k = 0; k < series.size(); ++k)
+    for (std::size_t i = 0; i < mags[k].size(); ++i) {
+      double& x = mags[k][i];
+      if (any_zero && (zero[k][i] || x < floor_db)) x = floor_db;
+      if (std::isfinite(x)) {
+        mmin = std::min(mmin, x);
+        mmax = std::max(mmax, x);
+      }
+    }
   for (const auto& l : limits) {
     mmin = std::min(mmin, l.db);
     mmax = std::max(mmax, l.db);
+  }
+  // The margins' reference lines and segments lie in the windows.
+  struct GainMark {
+    double w, pm, phase, reference;
+  };
+  std::vector<GainMark> gain_marks;
+  std::vector<std::pair<double, double>> phase_marks;  // (w, GM)
+  if (!margins.empty() && !series.empty() && !series[0].w.empty()) {
+    mmin = std::min(mmin, 0.0);
+    mmax = std::max(mmax, 0.0);
+    for (const auto& c : margins.gain_crossings) {
+      if (!(c.frequency >= xmin && c.frequency <= xmax)) continue;
+      const double phi = interpolate_log(series[0].w, phases[0], c.frequency);
+      const double ref = -180.0 + 360.0 * std::round((phi - c.margin + 180.0) / 360.0);
+      gain_marks.push_back({c.frequency, c.margin, phi, ref});
+      pmin = std::min(pmin, ref);
+      pmax = std::max(pmax, ref);
+    }
+    for (const auto& c : margins.phase_crossings) {
+      if (!(c.frequency >= xmin && c.frequency <= xmax)) continue;
+      phase_marks.push_back({c.frequency, c.margin});
+      mmin = std::min(mmin, -c.margin);
+      mmax = std::max(mmax, -c.margin);
+    }
   }
   svg::nice_range(mmin, mmax);
   svg::nice_range(pmin, pmax);
@@ -198,6 +319,14 @@ std::string svg_bode(const std::string& title, const std::vector<BodeSeries>& se
   const svg::Panel pp{70, 300, 560, 200, xmin, xmax, pmin, pmax, true};
   d.axes(pm, "magnitude (dB)", "");
   d.axes(pp, "phase (deg)", "frequency (rad/s)");
+  if (!margins.empty()) {
+    d.group_begin("margin-reference");
+    d.line(pm.x0, pm.y(0.0), pm.x0 + pm.w, pm.y(0.0), "#555", 1);
+    const double k0 = std::ceil((pmin + 180.0) / 360.0), k1 = std::floor((pmax + 180.0) / 360.0);
+    for (double k = k0; k <= k1 && k - k0 < 12; ++k)
+      d.line(pp.x0, pp.y(-180.0 + 360.0 * k), pp.x0 + pp.w, pp.y(-180.0 + 360.0 * k), "#555", 1);
+    d.group_end();
+  }
   for (std::size_t k = 0; k < series.size(); ++k) {
     const char* c = svg::series_colour(k);
     d.polyline(pm, series[k].w, mags[k], c);
@@ -209,7 +338,47 @@ std::string svg_bode(const std::string& title, const std::vector<BodeSeries>& se
     if (l.w_lo == l.w_hi) d.cross(x1, y, 4, "#000", 1.5);
     else d.line(x1, y, x2, y, "#000", 1.5, "5,3");
   }
-  if (!limits.empty()) d.text(645, 60 + 18.0 * static_cast<double>(series.size()), "- - / x : spec limits");
+  double note_y = 60 + 18.0 * static_cast<double>(series.size());
+  if (!limits.empty()) {
+    d.text(645, note_y, "- - / x : spec limits");
+    note_y += 18;
+  }
+  if (any_zero) {
+    d.group_begin("zero-floor", {{"floor-db", format_value(floor_db)}});
+    d.line(pm.x0, pm.y(floor_db), pm.x0 + pm.w, pm.y(floor_db), "#999", 1, "1,3");
+    d.text(645, note_y, "exact zeros: curves cut", 11);
+    d.text(645, note_y + 14, "at " + format_number(floor_db, "%.4g") + " dB (dotted)", 11);
+    d.group_end();
+  }
+  // The marks of `margin`: dashed verticals at the crossings, the margins as segments.
+  auto vertical = [&](double x) {
+    d.line(x, pm.y0, x, pm.y0 + pm.h, "#333", 1, "4,3");
+    d.line(x, pp.y0, x, pp.y0 + pp.h, "#333", 1, "4,3");
+  };
+  auto label = [&](double x, double y, const std::string& text) {
+    const bool right = x > pm.x0 + pm.w / 2;
+    d.text(right ? x - 4 : x + 4, y, text, 10, right ? "end" : "start");
+  };
+  for (std::size_t k = 0; k < gain_marks.size(); ++k) {
+    const GainMark& g = gain_marks[k];
+    const double x = pp.x(g.w);
+    d.group_begin("gain-crossing", {{"frequency", format_value(g.w)}, {"margin", format_value(g.pm)}});
+    vertical(x);
+    d.line(x, pp.y(g.reference), x, pp.y(g.phase), "#000", 2.5);
+    label(x, pp.y0 + 12 + 12.0 * static_cast<double>(k),
+          "PM = " + format_number(g.pm, "%.4g") + " deg (at " + format_number(g.w, "%.4g") + " rad/s)");
+    d.group_end();
+  }
+  for (std::size_t k = 0; k < phase_marks.size(); ++k) {
+    const auto& [w, gm] = phase_marks[k];
+    const double x = pm.x(w);
+    d.group_begin("phase-crossing", {{"frequency", format_value(w)}, {"margin", format_value(gm)}});
+    vertical(x);
+    d.line(x, pm.y(0.0), x, pm.y(-gm), "#000", 2.5);
+    label(x, pm.y0 + 12 + 12.0 * static_cast<double>(k),
+          "GM = " + format_number(gm, "%.4g") + " dB (at " + format_number(w, "%.4g") + " rad/s)");
+    d.group_end();
+  }
   return d.finish();
 }
 

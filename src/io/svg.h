@@ -6,8 +6,10 @@
 // as a string; pixel coordinates are written with two decimals.
 #pragma once
 
+#include <cstddef>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "algebra/polynomial.h"
@@ -37,6 +39,15 @@ struct Panel {
   double y(double data_y) const;  // pixel of a data y
 };
 
+// The most points a drawn line holds, whatever the length of its data (a plot of 2e7
+// samples would be a gigabyte): about four per pixel column of the widest panel.
+inline constexpr std::size_t kMaxPolylinePoints = 4000;
+
+// A line of pixel points reduced to at most kMaxPolylinePoints (unchanged when within):
+// of each run of consecutive points in one pixel column its first, lowest, highest and
+// last point, then, if still too many, every d-th point and the last.
+std::vector<std::pair<double, double>> thin_polyline(const std::vector<std::pair<double, double>>& pixels);
+
 class Document {
  public:
   // An SVG of width x height pixels, white background, `title` centred at the top.
@@ -52,7 +63,8 @@ class Document {
   void frame(const Panel& p, const char* fill = "none");
   // Grid lines, tick labels (log x: decades 1eK) and the axis labels.
   void axes(const Panel& p, const std::string& ylabel, const std::string& xlabel);
-  // Data polyline; non-finite y are skipped, y clamped to the window.
+  // Data polyline; non-finite y are skipped, y clamped to the window; at most
+  // kMaxPolylinePoints points (thin_polyline).
   void polyline(const Panel& p, const std::vector<double>& x, const std::vector<double>& y, const std::string& colour,
                 double width = 1.5);
   // Closed data polygon (not clamped) with an optional tooltip.
@@ -65,6 +77,10 @@ class Document {
   void clip_end();
   // Legend row k at pixel (x, y0 + 18 k): a short line in `colour` and the label.
   void legend(double x, double y0, std::size_t k, const std::string& colour, const std::string& label);
+  // A group <g class='cls' data-KEY='VALUE' ...> of the elements drawn until group_end:
+  // a mark that a reader of the SVG finds by its class and data (values escaped).
+  void group_begin(const std::string& cls, const std::vector<std::pair<std::string, std::string>>& data = {});
+  void group_end();
 
  private:
   std::ostringstream o_;
@@ -86,9 +102,36 @@ struct BodeLimit {
   double w_lo, w_hi, db;
 };
 
-// Magnitude (dB) over phase (deg, unwrapped) against log10 w.
+// The crossings of a loop response, marked on its Bode plot as MATLAB's `margin` and
+// python-control's bode_plot(display_margins=True) mark them (the loop is series[0]).
+struct BodeMargins {
+  struct Crossing {
+    double frequency;  // rad/s
+    double margin;     // PM_k in deg (gain crossing) or GM_k in dB (phase crossing)
+  };
+  std::vector<Crossing> gain_crossings;   // |L| = 1
+  std::vector<Crossing> phase_crossings;  // arg L = -180 deg (mod 360)
+  bool empty() const { return gain_crossings.empty() && phase_crossings.empty(); }
+};
+
+// A magnitude more than this far below its series' peak is an exact zero rounded
+// (double precision resolves about 313 dB): drawn at a floor (svg_bode).
+inline constexpr double kExactZeroBelowPeakDb = 300.0;
+// How far below the lowest other magnitude the floor of exact zeros lies.
+inline constexpr double kZeroFloorGapDb = 20.0;
+
+// Magnitude (dB) over phase (deg, unwrapped) against log10 w. Exact zeros (|G| = 0, or
+// more than kExactZeroBelowPeakDb below the series' peak: the -400 to -600 dB of a DOB's
+// internal model) set a floor kZeroFloorGapDb below the lowest magnitude of the series
+// without exact zeros (of all series when each has some); a series with exact zeros is
+// drawn down to the floor (its zeros and whatever else lies below it), said in a note
+// (group class 'zero-floor', data-floor-db), so the other curves keep their scale. With `margins`: a line at 0 dB and at every -180 + 360 k deg in the
+// phase window; at each crossing a dashed vertical line through both panels and the
+// margin as a solid segment (PM from -180 to the phase, GM from |L| to 0 dB) labelled
+// with its value, each in a group of class 'gain-crossing' or 'phase-crossing' with
+// data-frequency (rad/s) and data-margin (deg or dB), written with 12 significant digits.
 std::string svg_bode(const std::string& title, const std::vector<BodeSeries>& series,
-                     const std::vector<BodeLimit>& limits = {});
+                     const std::vector<BodeLimit>& limits = {}, const BodeMargins& margins = {});
 
 struct LineSeries {
   std::string label;

@@ -82,6 +82,7 @@ TablePlan plan_table(const json& config) {
   read_fields(config.at("table"), "/table", plan.settings);
   std::vector<std::vector<double>> axes;
   std::set<std::string> set_keys;
+  double points = 1.0;  // of the axes so far
   for (std::size_t k = 0; k < plan.settings.axes.size(); ++k) {
     const table::Axis& a = plan.settings.axes[k];
     const std::string ptr = child_pointer("/table/axes", k);
@@ -94,6 +95,10 @@ TablePlan plan_table(const json& config) {
         throw ConfigError(fp, "\"" + a.follow[f].pointer + "\" is set by an earlier axis or follow key");
     }
     std::vector<double> v = axis_values(a, ptr);
+    points *= static_cast<double>(v.size());
+    if (points > kMaxTablePoints)
+      throw ConfigError(ptr, "the grid has " + format_value(points) + " points up to this axis (the product of the axes' sizes), more than the budget of " +
+                                 format_value(kMaxTablePoints) + " points of a table");
     for (std::size_t j = 1; j < v.size(); ++j)
       if (!(v[j] > v[j - 1]))
         throw ConfigError(a.values ? child_pointer(child_pointer(ptr, "values"), j) : ptr,
@@ -130,7 +135,7 @@ PointConfig parse_point_config(const TablePlan& plan, const std::vector<double>&
   try {
     PointConfig pc{parse_config(point_config_json(plan, x).dump()), {}, {}};
     pc.tuning = parse_tuning_options(pc.config.tuning);
-    pc.robust = parse_robust_settings(pc.config.robust);
+    pc.robust = parse_robust_options(pc.config.robust);
     if (plan.settings.mode == table::Mode::margins && !pc.config.design)
       throw ConfigError("/design", "table mode margins analyses the config's design: give one");
     if (plan.settings.mode == table::Mode::tune && !pc.config.spec)
@@ -168,7 +173,7 @@ table::PointProblem point_problem(const TablePlan& plan, const PointConfig& pc) 
   p.resonance_omegas = c.resonance_frequencies();
   if (c.design) p.design = c.closed_loop(*c.design).design();
   p.tuning = pc.tuning;
-  p.robust_ranges = pc.robust.variation ? robust::with_variation(c.disturbances, *pc.robust.variation) : c.disturbances;
+  p.robust_ranges = workflow::robust_ranges(c.disturbances, pc.robust.variation);
   p.robust = pc.robust.options;
   return p;
 }

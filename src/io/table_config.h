@@ -19,6 +19,11 @@
 
 namespace rgeso::io {
 
+// The work budget of a table: at most this many grid points (the product of the axes'
+// sizes), checked axis by axis before the grid is built; every point's config is parsed
+// up front (check_points), a few kilobytes each.
+inline constexpr double kMaxTablePoints = 100000;
+
 // A table to compute: the config as written, its hash, the settings and the grid.
 struct TablePlan {
   json base;         // the whole config as written (with its table section)
@@ -39,8 +44,8 @@ std::vector<double> axis_values(const table::Axis& axis, const std::string& poin
 
 // Parses the config text and its table section: every axis has exactly one of values,
 // linspace, logspace with at least one value, strictly increasing; every axis and
-// follow pointer resolves to a number of the config, outside /table, and no key is set
-// twice. Does not check the point configs (check_points does).
+// follow pointer resolves to a number of the config, outside /table, no key is set
+// twice, and the grid has at most kMaxTablePoints points. Does not check the point configs (check_points does).
 TablePlan plan_table(const std::string& config_text);
 TablePlan plan_table(const json& config);
 
@@ -57,7 +62,7 @@ std::string point_label(const TablePlan& plan, const std::string& what, const st
 struct PointConfig {
   Config config;
   tuning::TuningOptions tuning;
-  RobustSettings robust;
+  workflow::RobustRunOptions robust;
 };
 PointConfig parse_point_config(const TablePlan& plan, const std::vector<double>& x, const std::string& label);
 

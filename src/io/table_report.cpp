@@ -8,10 +8,12 @@
 #include <sstream>
 
 #include "io/format.h"
+#include "io/json_reader.h"
 #include "io/report.h"
 #include "io/robust_report.h"
 #include "io/svg.h"
 #include "io/tuning_report.h"
+#include "table/cell.h"
 #include "tuning/realisation.h"
 
 namespace rgeso::io {
@@ -34,9 +36,7 @@ double num(const json& j, const json::json_pointer& p) {
 // The values of one point that the table lists (NaN when absent).
 struct Row {
   std::string status = "error";
-  bool has_design = false;
-  double omega_o = kNaN;
-  std::vector<double> zeta_n, zeta_d;
+  table::PointDesign design;  // NaN without a design
   double gm = kNaN, pm = kNaN, dm = kNaN, mm = kNaN;
   std::string robust;  // verdict, "" when not checked
 };
@@ -44,14 +44,16 @@ struct Row {
 Row row_of(const json& r, std::size_t N) {
   Row w;
   w.status = r.at("point").at("status").get<std::string>();
-  w.zeta_n.assign(N, kNaN);
-  w.zeta_d.assign(N, kNaN);
+  table::PointDesign& d = w.design;
+  d.omega_o = kNaN;
+  d.zeta_n.assign(N, kNaN);
+  d.zeta_d.assign(N, kNaN);
   if (r.contains("design")) {
-    w.has_design = true;
-    w.omega_o = num(r, "/design/omega_o"_json_pointer);
+    d.has_design = true;
+    d.omega_o = num(r, "/design/omega_o"_json_pointer);
     for (std::size_t i = 0; i < N; ++i) {
-      w.zeta_n[i] = num(r, json::json_pointer("/design/zeta_n/" + std::to_string(i)));
-      w.zeta_d[i] = num(r, json::json_pointer("/design/zeta_d/" + std::to_string(i)));
+      d.zeta_n[i] = num(r, json::json_pointer("/design/zeta_n/" + std::to_string(i)));
+      d.zeta_d[i] = num(r, json::json_pointer("/design/zeta_d/" + std::to_string(i)));
     }
     w.gm = num(r, "/margins/gain_margin_db"_json_pointer);
     w.pm = num(r, "/margins/phase_margin_deg"_json_pointer);
@@ -71,22 +73,6 @@ std::string csv_field(const std::string& s) {
 
 std::string csv_or_empty(double x) { return std::isnan(x) ? "" : csv_number(x); }
 
-// Tuned quantities in table order: omega_o, zeta_n_1.., zeta_d_1..
-struct Quantity {
-  std::string name, unit;
-  double Row::*scalar = nullptr;
-  std::vector<double> Row::*list = nullptr;
-  std::size_t i = 0;
-  double of(const Row& r) const { return scalar ? r.*scalar : (r.*list)[i]; }
-};
-
-std::vector<Quantity> quantities(std::size_t N) {
-  std::vector<Quantity> q{{"omega_o", "rad/s", &Row::omega_o, nullptr, 0}};
-  for (std::size_t i = 0; i < N; ++i) q.push_back({"zeta_n_" + std::to_string(i + 1), "rad/s", nullptr, &Row::zeta_n, i});
-  for (std::size_t i = 0; i < N; ++i) q.push_back({"zeta_d_" + std::to_string(i + 1), "rad/s", nullptr, &Row::zeta_d, i});
-  return q;
-}
-
 std::string c_number(double x) {
   if (std::isnan(x)) return "NAN";
   char b[40];
@@ -100,7 +86,7 @@ std::string c_number(double x) {
 std::string gain_table_h(const TablePlan& plan, const std::string& config_path, const std::vector<Row>& rows) {
   const std::size_t N = plan.disturbances, P = rows.size(), d = plan.grid.dimensions();
   std::ostringstream o;
-  o << "/* Gain table of rgeso-tune " << tool_json()["version"].get<std::string>() << " for " << config_path
+  o << "/* Gain table of rgeso-tune " << tool_json()["version"].get<std::string>() << " for " << escape_control(config_path)
     << " (config hash " << plan.hash << ").\n"
     << " *\n * Axes (breakpoints, strictly increasing; units of the config key):\n";
   for (std::size_t k = 0; k < d; ++k)
@@ -131,13 +117,13 @@ std::string gain_table_h(const TablePlan& plan, const std::string& config_path, 
     o << "static const double rgeso_table_axis" << k << "[" << plan.grid.axes()[k].size() << "] = {"
       << list(plan.grid.axes()[k]) << "};\n";
   std::vector<double> w(P);
-  for (std::size_t i = 0; i < P; ++i) w[i] = rows[i].omega_o;
+  for (std::size_t i = 0; i < P; ++i) w[i] = rows[i].design.omega_o;
   o << "static const double rgeso_table_omega_o[" << P << "] = {" << list(w) << "};\n";
   if (N) {
     for (const char* which : {"zeta_n", "zeta_d"}) {
       o << "static const double rgeso_table_" << which << "[" << P << "][" << N << "] = {\n";
       for (std::size_t i = 0; i < P; ++i)
-        o << "  {" << list(std::string(which) == "zeta_n" ? rows[i].zeta_n : rows[i].zeta_d) << "}" << (i + 1 < P ? "," : "") << "\n";
+        o << "  {" << list(std::string(which) == "zeta_n" ? rows[i].design.zeta_n : rows[i].design.zeta_d) << "}" << (i + 1 < P ? "," : "") << "\n";
       o << "};\n";
     }
   }
@@ -148,66 +134,43 @@ std::string gain_table_h(const TablePlan& plan, const std::string& config_path, 
 }
 
 // One cell's validation at its midpoint.
+// A cell's check (table::check_cell) and its entry of table.json's cells[].
 struct CellCheck {
-  std::size_t id = 0;  // lower-corner point index
-  std::vector<std::size_t> corners;
-  std::vector<double> midpoint;
-  std::string status;              // ok, unstable, spec_violated, corner_failed
+  std::size_t id = 0;              // lower-corner point index
+  std::vector<double> midpoint;    // axis values
+  std::string status;              // ok, unstable, spec_violated, corner_failed, not_checked, ...
   std::vector<std::string> basin;  // quantities whose corner values jump basins
   json report;
 };
 
 CellCheck check_cell(const TablePlan& plan, const std::vector<std::size_t>& cell, const std::vector<Row>& rows) {
+  std::vector<table::PointDesign> designs;
+  designs.reserve(rows.size());
+  for (const Row& r : rows) designs.push_back(r.design);
+  const auto midpoint_problem = [&](const std::vector<double>& x) {
+    const std::size_t id = plan.grid.index(cell);
+    return point_problem(plan, parse_point_config(plan, x, point_label(plan, "midpoint of the cell at point " + std::to_string(id), x)));
+  };
+  const table::CellCheck t = table::check_cell(plan.grid, cell, designs, plan.settings.basin_ratio,
+                                               plan.settings.validate_between, midpoint_problem);
   CellCheck c;
-  c.id = plan.grid.index(cell);
-  c.corners = plan.grid.corners(cell);
-  c.midpoint = plan.grid.midpoint(cell);
-  const std::size_t N = plan.disturbances;
+  c.id = t.id;
+  c.midpoint = t.midpoint;
+  c.status = t.status_name();
+  c.basin = t.basin;
   json mid = json::array();
-  for (std::size_t k = 0; k < c.midpoint.size(); ++k) mid.push_back({{"pointer", plan.pointers[k]}, {"value", c.midpoint[k]}});
-  c.report = json{{"cell", c.id}, {"corners", c.corners}, {"midpoint", mid}};
-  for (std::size_t i : c.corners)
-    if (!rows[i].has_design) {
-      c.status = "corner_failed";
-      c.report["status"] = c.status;
-      return c;
-    }
-  const auto qs = quantities(N);
-  for (std::size_t q = 1; q < qs.size(); ++q) {
-    std::vector<double> v;
-    for (std::size_t i : c.corners) v.push_back(qs[q].of(rows[i]));
-    if (table::basin_jump(v, plan.settings.basin_ratio)) c.basin.push_back(qs[q].name);
-  }
-  c.report["basin_jump"] = !c.basin.empty();
-  c.report["basin_quantities"] = c.basin;
-  if (!plan.settings.validate_between) {
-    c.status = "not_checked";
+  for (std::size_t k = 0; k < t.midpoint.size(); ++k) mid.push_back({{"pointer", plan.pointers[k]}, {"value", t.midpoint[k]}});
+  c.report = json{{"cell", c.id}, {"corners", t.corners}, {"midpoint", mid}};
+  if (t.status == table::CellStatus::corner_failed) {
     c.report["status"] = c.status;
     return c;
   }
-  // The design firmware would use at the midpoint: each quantity interpolated.
-  std::vector<double> interp(qs.size());
-  for (std::size_t q = 0; q < qs.size(); ++q) {
-    std::vector<double> v(rows.size());
-    for (std::size_t i = 0; i < rows.size(); ++i) v[i] = qs[q].of(rows[i]);
-    // Points outside the cell do not enter the interpolation at its midpoint; NaN there
-    // would still poison the weighted sum only with weight 0, so zero them.
-    for (std::size_t i = 0; i < rows.size(); ++i)
-      if (std::find(c.corners.begin(), c.corners.end(), i) == c.corners.end()) v[i] = 0.0;
-    interp[q] = plan.grid.interpolate(v, c.midpoint);
-  }
-  const PointConfig pc = parse_point_config(plan, c.midpoint, point_label(plan, "midpoint of the cell at point " + std::to_string(c.id), c.midpoint));
-  table::PointProblem p = point_problem(plan, pc);
-  p.mode = table::Mode::margins;
-  ObserverDesign d;
-  d.omega_o = interp[0];
-  for (std::size_t i = 0; i < N; ++i) d.resonances.push_back({p.resonance_omegas.at(i), interp[1 + i], interp[1 + N + i]});
-  p.design = d;
-  const table::PointResult r = table::evaluate_point(p);
-  c.status = r.status == table::PointStatus::ok ? "ok" : table::to_string(r.status);
-  const ClosedLoop& loop = *r.loop;
+  c.report["basin_jump"] = !c.basin.empty();
+  c.report["basin_quantities"] = c.basin;
   c.report["status"] = c.status;
-  c.report["design"] = design_json(loop);
+  if (t.status != table::CellStatus::checked) return c;
+  const table::PointResult& r = *t.result;
+  c.report["design"] = design_json(*r.loop);
   c.report["closed_loop"] = {{"stable", r.analysis->poles.stable}, {"spectral_abscissa", r.analysis->poles.spectral_abscissa}};
   json m = margins_json(r.analysis->margins);
   m.erase("gain_crossings");
@@ -258,7 +221,8 @@ json worst_constraint(const std::vector<CellCheck>& cells) {
 std::string plot_name(const std::string& q, std::size_t axis) { return "table_" + q + "_axis" + std::to_string(axis) + ".svg"; }
 
 // quantity q against axis k: one series per combination of the other axes' breakpoints.
-std::string quantity_plot(const TablePlan& plan, const Quantity& q, std::size_t k, const std::vector<Row>& rows) {
+std::string quantity_plot(const TablePlan& plan, const std::string& name, std::size_t q, std::size_t k,
+                          const std::vector<Row>& rows) {
   std::map<std::vector<std::size_t>, LineSeries> series;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     auto j = plan.grid.multi_index(i);
@@ -269,17 +233,17 @@ std::string quantity_plot(const TablePlan& plan, const Quantity& q, std::size_t 
       std::string label;
       for (std::size_t a = 0; a < j.size(); ++a)
         if (a != k) label += (label.empty() ? "" : ", ") + plan.pointers[a] + " = " + format_number(plan.grid.axes()[a][j[a]]);
-      s.label = label.empty() ? q.name : label;
+      s.label = label.empty() ? name : label;
     }
     s.x.push_back(plan.grid.axes()[k][jk]);
-    s.y.push_back(q.of(rows[i]));
+    s.y.push_back(table::quantity(rows[i].design, q));
   }
   std::vector<LineSeries> list;
   for (auto& [key, s] : series) list.push_back(s);
   PlotAxes ax;
-  ax.title = q.name + " against " + plan.pointers[k];
+  ax.title = name + " against " + plan.pointers[k];
   ax.xlabel = plan.pointers[k];
-  ax.ylabel = q.name + " (" + q.unit + ")";
+  ax.ylabel = name + " (rad/s)";  // every tuned quantity (w_o, zeta_n, zeta_d) is in rad/s
   return svg_lines(ax, list);
 }
 
@@ -319,7 +283,7 @@ bool is_point_of(const json& j, const TablePlan& plan, std::size_t index) {
 
 json shard_manifest(const TablePlan& plan, const std::string& config_path, int k, int n) {
   return json{{"tool", tool_json()},
-              {"config", config_path},
+              {"config", escape_control(config_path)},
               {"config_hash", plan.hash},
               {"shard", {{"k", k}, {"n", n}}},
               {"points", plan.grid.size()},
@@ -337,21 +301,21 @@ TableOutputs table_outputs(const TablePlan& plan, const std::string& config_path
     if (s == "error" || s == "failed") t.errors.push_back(i);
     else if (s != "ok") t.not_ok.push_back(i);
   }
-  const auto qs = quantities(N);
+  const std::vector<std::string> qs = table::quantity_names(N);
 
   // table.csv
   std::ostringstream csv;
   csv << "index";
   for (const auto& p : plan.pointers) csv << "," << csv_field(p);
   csv << ",status";
-  for (const auto& q : qs) csv << "," << q.name;
+  for (const auto& q : qs) csv << "," << q;
   csv << ",gain_margin_db,phase_margin_deg,delay_margin_s,modulus_margin,robust_verdict\n";
   for (std::size_t i = 0; i < P; ++i) {
     const Row& r = rows[i];
     csv << i;
     for (double x : plan.grid.point(i)) csv << "," << csv_number(x);
     csv << "," << r.status;
-    for (const auto& q : qs) csv << "," << csv_or_empty(q.of(r));
+    for (std::size_t q = 0; q < qs.size(); ++q) csv << "," << csv_or_empty(table::quantity(r.design, q));
     csv << "," << csv_or_empty(r.gm) << "," << csv_or_empty(r.pm) << "," << csv_or_empty(r.dm) << "," << csv_or_empty(r.mm)
         << "," << r.robust << "\n";
   }
@@ -379,8 +343,8 @@ TableOutputs table_outputs(const TablePlan& plan, const std::string& config_path
     json p = points[i]["point"];
     p.erase("config_hash");
     p.erase("mode");
-    if (r.has_design) {
-      p["design"] = {{"omega_o", number_or_null(r.omega_o)}, {"zeta_n", points[i]["design"]["zeta_n"]}, {"zeta_d", points[i]["design"]["zeta_d"]}, {"observer_gains", points[i]["design"]["observer_gains"]}, {"controller_gains", points[i]["design"]["controller_gains"]}};
+    if (r.design.has_design) {
+      p["design"] = {{"omega_o", number_or_null(r.design.omega_o)}, {"zeta_n", points[i]["design"]["zeta_n"]}, {"zeta_d", points[i]["design"]["zeta_d"]}, {"observer_gains", points[i]["design"]["observer_gains"]}, {"controller_gains", points[i]["design"]["controller_gains"]}};
       p["margins"] = {{"gain_margin_db", number_or_null(r.gm)}, {"phase_margin_deg", number_or_null(r.pm)}, {"delay_margin_s", number_or_null(r.dm)}, {"modulus_margin", number_or_null(r.mm)}};
       p["spec_met"] = points[i].value("spec_met", true);
     }
@@ -404,20 +368,20 @@ TableOutputs table_outputs(const TablePlan& plan, const std::string& config_path
                {"basin_jumps", t.basin_jumps},
                {"worst", validation["worst"]},
                {"ok", t.ok()}};
-  json tj = {{"tool", tool_json()}, {"command", "table"}, {"config", config_path}, {"config_hash", plan.hash}, {"mode", table::to_string(plan.settings.mode)}, {"axes", axes}, {"points", pts}, {"validation", validation}, {"cells", cj}, {"ok", t.ok()}};
+  json tj = {{"tool", tool_json()}, {"command", "table"}, {"config", escape_control(config_path)}, {"config_hash", plan.hash}, {"mode", table::to_string(plan.settings.mode)}, {"axes", axes}, {"points", pts}, {"validation", validation}, {"cells", cj}, {"ok", t.ok()}};
   t.files["table.json"] = tj.dump(2) + "\n";
   t.files["gain_table.h"] = gain_table_h(plan, config_path, rows);
 
   // table.md and its plots.
   std::ostringstream md;
-  const std::string name = plan.base.value("name", config_path);
+  const std::string name = plan.base.value("name", escape_control(config_path));
   md << "# " << name << ": gain table\n\n"
-     << "Config `" << config_path << "` (hash `" << plan.hash << "`), mode " << table::to_string(plan.settings.mode) << ", "
+     << "Config `" << escape_control(config_path) << "` (hash `" << plan.hash << "`), mode " << table::to_string(plan.settings.mode) << ", "
      << P << " points over " << d << " axes (row-major, last axis fastest).\n\n"
      << "| index";
   for (const auto& p : plan.pointers) md << " | " << p;
   md << " | status";
-  for (const auto& q : qs) md << " | " << q.name;
+  for (const auto& q : qs) md << " | " << q;
   md << " | GM (dB) | PM (deg) | modulus margin | robust |\n|---";
   for (std::size_t k = 0; k < d + qs.size() + 5; ++k) md << "|---";
   md << "|\n";
@@ -426,7 +390,7 @@ TableOutputs table_outputs(const TablePlan& plan, const std::string& config_path
     md << "| " << i;
     for (double x : plan.grid.point(i)) md << " | " << format_number(x);
     md << " | " << (r.status == "ok" ? "ok" : "**" + r.status + "**");
-    for (const auto& q : qs) md << " | " << format_number(q.of(r), "%.5g");
+    for (std::size_t q = 0; q < qs.size(); ++q) md << " | " << format_number(table::quantity(r.design, q), "%.5g");
     md << " | " << format_number(r.gm, "%.2f") << " | " << format_number(r.pm, "%.2f") << " | " << format_number(r.mm, "%.3f")
        << " | " << (r.robust.empty() ? "-" : r.robust) << " |\n";
   }
@@ -452,11 +416,11 @@ TableOutputs table_outputs(const TablePlan& plan, const std::string& config_path
        << format_number(plan.settings.basin_ratio) << ".\n";
   }
   md << "\n## Plots\n\n";
-  for (const auto& q : qs)
+  for (std::size_t q = 0; q < qs.size(); ++q)
     for (std::size_t k = 0; k < d; ++k) {
-      const std::string f = plot_name(q.name, k);
-      t.files[f] = quantity_plot(plan, q, k, rows);
-      md << "![" << q.name << " against " << plan.pointers[k] << "](" << f << ")\n";
+      const std::string f = plot_name(qs[q], k);
+      t.files[f] = quantity_plot(plan, qs[q], q, k, rows);
+      md << "![" << qs[q] << " against " << plan.pointers[k] << "](" << f << ")\n";
     }
   t.files["table.md"] = md.str();
   return t;

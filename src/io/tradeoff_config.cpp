@@ -13,8 +13,8 @@ namespace {
 constexpr std::size_t kMaxValues = 1000;
 }
 
-TradeoffSettings parse_tradeoff_settings(const json& section) {
-  TradeoffSettings s;
+workflow::TradeoffOptions parse_tradeoff_options(const json& section) {
+  workflow::TradeoffOptions s;
   if (section.is_null()) return s;
   read_fields(section, "/tradeoff", s);
   try {
@@ -27,7 +27,7 @@ TradeoffSettings parse_tradeoff_settings(const json& section) {
   return s;
 }
 
-json tradeoff_settings_json(const TradeoffSettings& s) { return write_fields(s); }
+json tradeoff_options_json(const workflow::TradeoffOptions& s) { return write_fields(s); }
 
 std::vector<double> parse_tradeoff_values(const std::string& text) {
   const std::string field = "tradeoff.values";

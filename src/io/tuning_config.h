@@ -5,7 +5,6 @@
 #include <string>
 
 #include "io/json_reader.h"
-#include "robust/robust_check.h"
 #include "tuning/options.h"
 #include "tuning/tune.h"
 
@@ -18,14 +17,5 @@ tuning::TuningOptions parse_tuning_options(const json& section, const std::strin
 
 // Every field of `o` (the section as parse_tuning_options reads it back).
 json tuning_options_json(const tuning::TuningOptions& o);
-
-// The box of the spec's robust goal: the disturbances' ranges ("ranges") or +-F about
-// their frequencies (spec.robust_variation = F).
-std::vector<Disturbance> robust_goal_box(const Spec& spec, const std::vector<Disturbance>& disturbances);
-
-// The robust goal's certificate for tuning::tune: robust::check_family over `box` with
-// `options` (without the certified-variation bisection); the critical member is the
-// check's worst-case member.
-tuning::Certifier robust_goal_certifier(const std::vector<Disturbance>& box, const robust::RobustOptions& options);
 
 }  // namespace rgeso::io

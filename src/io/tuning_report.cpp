@@ -87,7 +87,7 @@ json realisation_json(const RgesoRealisation& r) {
   return j;
 }
 
-json comparison_json(const tuning::CompareResult& c) {
+json comparison_json(const comparison::CompareResult& c) {
   json list = json::array();
   for (const auto& e : c.entries) {
     json gains = json::array();
@@ -107,7 +107,7 @@ json comparison_json(const tuning::CompareResult& c) {
                      {{"gain_db", gains},
                       {"peak_db", number_or_null(e.noise_peak_db)},
                       {"peak_frequency", number_or_null(e.noise_peak_frequency)},
-                      {"band_max", tuning::kNoiseBandMax},
+                      {"band_max", comparison::kNoiseBandMax},
                       {"derivative_gain_db", number_or_null(e.noise_derivative_gain_db)}}}});
   }
   return list;
@@ -145,7 +145,7 @@ std::string tuning_markdown(const tuning::Result& r) {
   return o.str();
 }
 
-std::string comparison_markdown(const tuning::CompareResult& c) {
+std::string comparison_markdown(const comparison::CompareResult& c) {
   std::ostringstream o;
   o << "## GESO_1..4 against the RGESO (Tables 4, 6; Figs 6-8)\n\n"
     << "GESO bandwidths from (66): |G_d^y(j w)| = " << format_number(c.compare_limit_db) << " dB at w = " << format_number(c.compare_frequency)
@@ -167,7 +167,7 @@ std::string comparison_markdown(const tuning::CompareResult& c) {
   return o.str();
 }
 
-std::string comparison_summary(const tuning::CompareResult& c) {
+std::string comparison_summary(const comparison::CompareResult& c) {
   std::string summary = "observer   omega_o     GM(dB)   PM(deg)  t_m(ms)   W_c(rad/s)  f_s(Hz)    noise@1e4(dB)\n";
   for (const auto& e : c.entries) {
     const Margins& m = e.analysis.margins;

@@ -4,8 +4,8 @@
 
 #include <string>
 
+#include "comparison/geso.h"
 #include "io/json_reader.h"
-#include "tuning/compare.h"
 #include "tuning/options.h"
 #include "tuning/realisation.h"
 #include "tuning/tune.h"
@@ -21,7 +21,7 @@ json tuning_json(const tuning::Result& r, const tuning::TuningOptions& o);
 json realisation_json(const RgesoRealisation& r);
 
 // Report key `comparison`: one object per observer (GESO_1..4, RGESO).
-json comparison_json(const tuning::CompareResult& c);
+json comparison_json(const comparison::CompareResult& c);
 
 // What the tuner's message says beyond its status: tuning::Result::message without a
 // leading "<status>: " (the message names the status itself, and people should read
@@ -33,10 +33,10 @@ std::string tuning_summary(const tuning::Result& r);
 
 // Markdown sections for report.md ("Status: **<status>**: <outcome>.").
 std::string tuning_markdown(const tuning::Result& r);
-std::string comparison_markdown(const tuning::CompareResult& c);
+std::string comparison_markdown(const comparison::CompareResult& c);
 
 // The stdout table of `compare`: one line per observer (omega_o, GM, PM, t_m, W_c,
 // f_s, |G_n^u| at 1e4 rad/s).
-std::string comparison_summary(const tuning::CompareResult& c);
+std::string comparison_summary(const comparison::CompareResult& c);
 
 }  // namespace rgeso::io

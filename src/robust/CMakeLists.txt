@@ -15,7 +15,6 @@ rgeso_add_area(robust
     factor_bound.h
     hull.h
     joint_bound.h
-    parallel.h
     plant_robustness.h
     robust_check.h
     value_set.h

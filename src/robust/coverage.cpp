@@ -8,7 +8,7 @@
 #include "robust/joint_bound.h"
 #include "lti/log_grid.h"
 #include "observer/analysis.h"
-#include "robust/parallel.h"
+#include "algebra/parallel.h"
 #include "robust/witness.h"
 
 namespace rgeso::robust {
@@ -397,7 +397,7 @@ CoverResult cover(const CoverInputs& in) {
   std::vector<char> done(n, 0);
   std::vector<std::atomic<long long>> used(n);
   for (auto& u : used) u = -1;
-  parallel_for(n, opt.jobs, [&](std::size_t i) {
+  parallel_for(n, static_cast<std::size_t>(std::max(0, opt.jobs)), "robust.jobs", [&](std::size_t i) {
     long long before = 0;
     for (std::size_t j = 0; j < i; ++j) {
       const long long u = used[j].load();

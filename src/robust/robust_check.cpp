@@ -11,7 +11,7 @@
 #include "algebra/scalar_solvers.h"
 #include "robust/coverage.h"
 #include "robust/factor_bound.h"
-#include "robust/parallel.h"
+#include "algebra/parallel.h"
 #include "robust/witness.h"
 
 namespace rgeso::robust {
@@ -68,7 +68,7 @@ class Members {
     for (std::size_t i = 0; i < ws.size(); ++i)
       if (!known_.count(ws[i])) todo.push_back(i);
     std::vector<Member> m(todo.size());
-    parallel_for(todo.size(), opt_.jobs, [&](std::size_t i) { m[i] = compute(ws[todo[i]]); });
+    parallel_for(todo.size(), static_cast<std::size_t>(std::max(0, opt_.jobs)), "robust.jobs", [&](std::size_t i) { m[i] = compute(ws[todo[i]]); });
     for (std::size_t i = 0; i < todo.size() && !cex_; ++i) record(ws[todo[i]], std::move(m[i]), source);
   }
 

@@ -75,13 +75,14 @@ double second_log_derivative_bound(const std::vector<cplx>& roots, double a, dou
 // Returns v_lo (0 when the constant terms do not share a sign or vanish).
 double constant_term_bound(const std::vector<Polynomial>& vertex_polys, double safety = 0.5);
 
-// High-frequency certificate from the leading terms: with Delta_k = Gc_k - Gc_0,
+// High-frequency certificate from the leading terms (g0 = Gc_0, the nominal member's
+// polynomial; polys = the vertices' Gc_k): with Delta_k = Gc_k - Gc_0,
 // |Gc(jv, w)/Gc(jv, w0) - 1| <= [sum_j max_k |Delta_k,j| v^(j-D)] / [|c0_D| - sum_{j<D} |c0_j| v^(j-D)]
 // for every member (|multilinear| peaks at a vertex), and the right side decreases in
 // v, so the family's values stay in a disc of radius < 1 about 1 for every v >= v_hi.
 // Returns the smallest v_hi found (doubling from `start`) at which the bound is <= `bound`,
 // or +inf when none up to 1e15.
-double leading_term_bound(const Polynomial& nominal_poly, const std::vector<Polynomial>& vertex_polys, double start,
+double leading_term_bound(const Polynomial& g0, const std::vector<Polynomial>& polys, double start,
                           double bound = 0.5);
 
 }  // namespace rgeso::robust

@@ -28,6 +28,18 @@ enum class Interpolation { step,
                            linear };
 std::string to_string(Interpolation m);
 
+// The controller of the loop: the discrete RGESO controller of the implementation section,
+// or Landau's indirect adaptive BSF loop on the bsf section's design (bsf_loop.h).
+enum class LoopController { rgeso,
+                            bsf };
+std::string to_string(LoopController c);
+
+// The BSF loop's redesigns: at every ANF sample whose estimate moved (adaptive), or when an
+// estimate moved by more than the threshold from the last design's (self-tuning).
+enum class BsfRedesign { adaptive,
+                         self_tuning };
+std::string to_string(BsfRedesign m);
+
 // Above this many samples (duration_s / T) a simulation is refused (bad input): 10^7
 // samples of a few doubles each are already ~1 GB of time series.
 inline constexpr double kMaxSamples = 1e7;
@@ -52,6 +64,7 @@ struct DisturbanceSignal {
 };
 
 struct SimulationOptions {
+  LoopController controller = LoopController::rgeso;  // the loop simulated
   double duration_s = 1.0;                    // s; simulated time
   PlantMode plant = PlantMode::zoh;           // plant integration
   int substeps = 20;                          // continuous: sub-steps per sample
@@ -64,12 +77,17 @@ struct SimulationOptions {
   estimation::Method anf_method = estimation::Method::rlm;  // estimator (parameters: the `anf` section)
   bool supervision = true;                    // clamp the estimates into [min, max] (46)
   double retune_threshold = 1e-6;             // relative change of an estimate that calls set_frequency
+  BsfRedesign redesign = BsfRedesign::adaptive;  // controller bsf: when the YK redesign runs
+  double redesign_threshold = 0.002;          // 1; controller bsf, self_tuning: relative move that redesigns
   bool fixed_comparison = true;               // also run the fixed (design-frequency) controller
   double window_s = 0.0;                      // s; attenuation window at the end (0: the last 20 % of the run)
-  double settling_tolerance = 0.005;          // 1; settling band: |w_hat - w| <= tolerance w
+  double settling_tolerance = 0.01;           // 1; settling band: |w_in_use - w| <= tolerance w
 
   template <class Archive>
   void visit(Archive& a) {
+    a("controller", controller,
+      "rgeso: the discrete controller of the implementation section; bsf: Landau's indirect adaptive BSF loop on "
+      "the bsf section's design (its f_s)");
     a("duration_s", duration_s, "simulated time; at most 1e7 samples of the controller's T", "s",
       above(0).required());
     a("plant", plant, "zoh: exact ZOH at T; continuous: matrix-exponential sub-steps with the input held");
@@ -88,6 +106,11 @@ struct SimulationOptions {
         "the ANF's supervision (46) inside [min, max]; the frequency applied to the controller is clamped to it always");
       g("retune_threshold", retune_threshold, "relative change of an estimate that calls set_frequency", "1",
         at_least(0));
+      g("redesign", redesign,
+        "controller bsf: adaptive = a YK redesign at every ANF sample whose estimate moved; self_tuning = when one "
+        "moved by more than redesign_threshold");
+      g("redesign_threshold", redesign_threshold, "controller bsf, self_tuning: relative move of an estimate that "
+        "redesigns", "1", above(0));
     });
     a("fixed_comparison", fixed_comparison, "also run the controller fixed at the design frequencies");
     a("window_s", window_s, "attenuation window at the end of the run; 0: the last 20 %", "s", at_least(0));

@@ -33,14 +33,33 @@ struct Schedule {
 };
 
 struct Plant {
-  DiscreteStateSpace ss;  // at T / sub
+  DiscreteStateSpace ss;  // at T / sub; zoh with a fraction f of delay: the augmented map at T
   int sub = 1;
+  // continuous with a fraction f: the sub-steps of [kT, kT + fT) (input u[k-K-1]) and of
+  // [kT + fT, (k+1)T) (input u[k-K]), n_first and n_rest of them, in ss's coordinates.
+  bool split = false;
+  DiscreteStateSpace first, rest;
+  int n_first = 0, n_rest = 0;
+  double f = 0.0;
 };
 
-Plant make_plant(const LoopStructure& st, double T, const SimulationOptions& o) {
+Plant make_plant(const LoopStructure& st, double T, const SimulationOptions& o, double fraction) {
   Plant p;
   p.sub = o.plant == PlantMode::continuous ? o.substeps : 1;
-  p.ss = implementation::plant_zoh(st, T / p.sub);
+  p.f = fraction;
+  if (fraction > 0 && o.plant == PlantMode::continuous) {
+    // The switch at kT + fT a sub-step boundary: the sub-steps split in proportion.
+    const StateSpace pc = implementation::plant_continuous(st, T);
+    p.split = true;
+    p.n_first = std::max(1, static_cast<int>(std::lround(fraction * p.sub)));
+    p.n_rest = std::max(1, p.sub - p.n_first);
+    p.first = zoh(pc, fraction / p.n_first);
+    p.rest = zoh(pc, (1 - fraction) / p.n_rest);
+    p.ss = p.rest;
+  } else {
+    // zoh: the input v[k] = u[k-K] + d(kT) held, switching at kT + fT (the augmented map).
+    p.ss = fraction > 0 ? implementation::plant_zoh(st, T, fraction) : implementation::plant_zoh(st, T / p.sub);
+  }
   for (Eigen::Index j = 0; j < p.ss.D.rows(); ++j)
     if (p.ss.D(j, 0) != 0.0)
       throw InvalidArgument("measured_derivatives", "y^(" + std::to_string(j) +
@@ -66,7 +85,7 @@ Run run_loop(const ClosedLoop& loop, const implementation::DiscreteController& c
   const LoopStructure& st = loop.structure();
   const double T = controller.sample_time;
   const std::size_t n = frame.samples, N = controller.sections.size();
-  const Plant plant = make_plant(st, T, o);
+  const Plant plant = make_plant(st, T, o, controller.delay_fraction);
   const double h = T / plant.sub;
   ControllerStepper ctl(loop, controller);
   std::unique_ptr<estimation::FrequencyEstimator> est;
@@ -75,15 +94,7 @@ Run run_loop(const ClosedLoop& loop, const implementation::DiscreteController& c
   const std::size_t decimation = anf_decimation(anf, T);
   double fhat_sum = 0.0;
   if (setup.adaptive) {
-    estimation::AnfOptions a = anf;
-    a.sample_time = static_cast<double>(decimation) * T;
-    a.supervision = o.supervision;
-    estimation::FrequencyBounds b;
-    for (const Disturbance& d : ranges) {
-      b.omega_min.push_back(d.min);
-      b.omega_max.push_back(d.max);
-    }
-    est = estimation::make_estimator(o.anf_method, a, in_use, b);
+    est = loop_estimator(o.anf_method, anf, static_cast<double>(decimation) * T, o.supervision, in_use, ranges);
   }
   estimation::NoiseGenerator noise(o.seed);
   Run run;
@@ -94,6 +105,7 @@ Run run_loop(const ClosedLoop& loop, const implementation::DiscreteController& c
   Eigen::VectorXd x = Eigen::VectorXd::Zero(plant.ss.A.rows()), xn = x;
   std::vector<double> meas(static_cast<std::size_t>(st.q));
   std::vector<double> u_past(static_cast<std::size_t>(controller.delay_samples), 0.0);
+  double ua_prev = 0.0;  // u[k - K - 1] (the fractional delay's first part)
   for (std::size_t k = 0; k < n; ++k) {
     const double t = frame.t[k];
     for (int j = 0; j < st.q; ++j) meas[static_cast<std::size_t>(j)] = plant.ss.C.row(j).dot(x);
@@ -117,12 +129,33 @@ Run run_loop(const ClosedLoop& loop, const implementation::DiscreteController& c
       }
     }
     for (std::size_t i = 0; i < N; ++i) run.frequency[i][k] = in_use[i];
-    // The plant input over [kT, (k+1)T): u[k - K], plus the disturbance.
+    // The plant input over [kT, (k+1)T): u[k - K], plus the disturbance (with a fraction f of
+    // delay: u[k - K - 1] over [kT, kT + fT)).
     double ua = u;
     if (!u_past.empty()) {
       ua = u_past.back();
       for (std::size_t j = u_past.size(); j-- > 1;) u_past[j] = u_past[j - 1];
       u_past[0] = u;
+    }
+    if (plant.split) {
+      const double h1 = plant.f * T / plant.n_first, h2 = (1 - plant.f) * T / plant.n_rest;
+      for (int part = 0; part < 2; ++part) {
+        const DiscreteStateSpace& map = part == 0 ? plant.first : plant.rest;
+        const int count = part == 0 ? plant.n_first : plant.n_rest;
+        const double t0 = part == 0 ? t : t + plant.f * T, hs = part == 0 ? h1 : h2, in = part == 0 ? ua_prev : ua;
+        for (int m = 0; m < count; ++m) {
+          double d = 0.0;
+          if (setup.disturbed)
+            for (const Schedule& s : sched) d += s.value(t0 + (m + 0.5) * hs);
+          xn.noalias() = map.A * x + map.B.col(0) * (in + d);
+          x.swap(xn);
+        }
+      }
+      ua_prev = ua;
+      if (!x.allFinite())
+        throw NumericalError("simulation: the closed loop diverged at t = " + format_value(t) +
+                             " s (the state is no longer finite)");
+      continue;
     }
     for (int m = 0; m < plant.sub; ++m) {
       double d = 0.0;
@@ -155,7 +188,44 @@ std::size_t anf_decimation(const estimation::AnfOptions& anf, double T) {
   return static_cast<std::size_t>(std::max(1.0, std::round(anf.sample_time / T)));
 }
 
+void sample_disturbances(const std::vector<DisturbanceSignal>& signals, const std::vector<Disturbance>& ranges,
+                         double T, std::size_t n, std::vector<double>& t, std::vector<double>& d,
+                         std::vector<std::vector<double>>& true_frequency) {
+  t.resize(n);
+  d.assign(n, 0.0);
+  true_frequency.assign(ranges.size(), std::vector<double>(n));
+  for (std::size_t k = 0; k < n; ++k) {
+    t[k] = static_cast<double>(k) * T;
+    for (std::size_t i = 0; i < ranges.size(); ++i) {
+      const Schedule s{&signals[i], ranges[i].frequency};
+      true_frequency[i][k] = s.frequency(t[k]);
+      d[k] += s.value(t[k]);
+    }
+  }
+}
+
+std::size_t window_first_sample(std::size_t n, double window_s, double duration_s, double T) {
+  const double W = window_s > 0 ? window_s : 0.2 * duration_s;
+  return n - std::min(n, std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(W / T))));
+}
+
+std::unique_ptr<estimation::FrequencyEstimator> loop_estimator(estimation::Method method, estimation::AnfOptions anf,
+                                                               double sample_time, bool supervision,
+                                                               const std::vector<double>& start,
+                                                               const std::vector<Disturbance>& ranges) {
+  anf.sample_time = sample_time;
+  anf.supervision = supervision;
+  estimation::FrequencyBounds b;
+  for (const Disturbance& d : ranges) {
+    b.omega_min.push_back(d.min);
+    b.omega_max.push_back(d.max);
+  }
+  return estimation::make_estimator(method, anf, start, b);
+}
+
 std::string to_string(PlantMode m) { return m == PlantMode::zoh ? "zoh" : "continuous"; }
+std::string to_string(LoopController c) { return c == LoopController::rgeso ? "rgeso" : "bsf"; }
+std::string to_string(BsfRedesign m) { return m == BsfRedesign::adaptive ? "adaptive" : "self_tuning"; }
 std::string to_string(Interpolation m) { return m == Interpolation::step ? "step" : "linear"; }
 
 double schedule_frequency(const DisturbanceSignal& s, double nominal, double t) {
@@ -191,26 +261,11 @@ double last_change(const DisturbanceSignal& s) {
   return 0.0;
 }
 
-void check(const SimulationOptions& o, const std::vector<Disturbance>& ranges, const ClosedLoop& loop, double T,
-           const estimation::AnfOptions& anf) {
-  o.validate();
-  const double samples = o.duration_s / T;
-  if (!(samples <= kMaxSamples))
-    throw InvalidArgument("simulation.duration_s",
-                          "at most " + format_value(kMaxSamples) + " samples of T = " + format_value(T) + " s, i.e. " +
-                              format_value(kMaxSamples * T) + " s; got " + format_value(o.duration_s) + " s (" +
-                              format_value(std::ceil(samples)) + " samples)");
-  if (o.window_s > o.duration_s)
-    throw InvalidArgument("simulation.window_s", "must not exceed duration_s = " + format_value(o.duration_s) + " s");
+void check_schedules(const SimulationOptions& o, const std::vector<Disturbance>& ranges) {
   if (!o.disturbances.empty() && o.disturbances.size() != ranges.size())
     throw InvalidArgument("simulation.disturbances", "one signal per disturbance of the config (" +
                                                          std::to_string(ranges.size()) + "), got " +
                                                          std::to_string(o.disturbances.size()));
-  for (const Disturbance& d : ranges)
-    if (!(kPi / T > d.max))
-      throw InvalidArgument("implementation.sampling_frequency_hz",
-                            "the Nyquist frequency pi f_s = " + format_value(kPi / T) +
-                                " rad/s must lie above every disturbance's max (" + format_value(d.max) + " rad/s)");
   for (std::size_t i = 0; i < o.disturbances.size(); ++i) {
     const DisturbanceSignal& s = o.disturbances[i];
     if (s.times.size() != s.frequencies.size())
@@ -231,6 +286,25 @@ void check(const SimulationOptions& o, const std::vector<Disturbance>& ranges, c
                                   format_value(ranges[i].max) + "] rad/s of disturbances." + std::to_string(i) +
                                   ", got " + format_value(s.frequencies[j]));
   }
+}
+
+void check(const SimulationOptions& o, const std::vector<Disturbance>& ranges, const ClosedLoop& loop, double T,
+           const estimation::AnfOptions& anf) {
+  o.validate();
+  const double samples = o.duration_s / T;
+  if (!(samples <= kMaxSamples))
+    throw InvalidArgument("simulation.duration_s",
+                          "at most " + format_value(kMaxSamples) + " samples of T = " + format_value(T) + " s, i.e. " +
+                              format_value(kMaxSamples * T) + " s; got " + format_value(o.duration_s) + " s (" +
+                              format_value(std::ceil(samples)) + " samples)");
+  if (o.window_s > o.duration_s)
+    throw InvalidArgument("simulation.window_s", "must not exceed duration_s = " + format_value(o.duration_s) + " s");
+  check_schedules(o, ranges);
+  for (const Disturbance& d : ranges)
+    if (!(kPi / T > d.max))
+      throw InvalidArgument("implementation.sampling_frequency_hz",
+                            "the Nyquist frequency pi f_s = " + format_value(kPi / T) +
+                                " rad/s must lie above every disturbance's max (" + format_value(d.max) + " rad/s)");
   if (o.anf) {
     const double Ta = static_cast<double>(anf_decimation(anf, T)) * T;
     for (const Disturbance& d : ranges)
@@ -263,22 +337,10 @@ Result simulate(const ClosedLoop& loop, const implementation::DiscreteController
     sched.push_back({&signals[i], ranges[i].frequency});
     res.change_time.push_back(last_change(signals[i]));
   }
-  res.t.resize(n);
+  sample_disturbances(signals, ranges, T, n, res.t, res.disturbance, res.true_frequency);
   res.r.resize(n);
-  res.disturbance.assign(n, 0.0);
-  res.true_frequency.assign(ranges.size(), std::vector<double>(n));
-  for (std::size_t k = 0; k < n; ++k) {
-    const double t = static_cast<double>(k) * T;
-    res.t[k] = t;
-    res.r[k] = t >= o.reference_time ? o.reference_value : 0.0;
-    for (std::size_t i = 0; i < sched.size(); ++i) {
-      res.true_frequency[i][k] = sched[i].frequency(t);
-      res.disturbance[k] += sched[i].value(t);
-    }
-  }
-  const double W = o.window_s > 0 ? o.window_s : 0.2 * o.duration_s;
-  const std::size_t wn = std::min(n, std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(W / T))));
-  const std::size_t from = n - wn;
+  for (std::size_t k = 0; k < n; ++k) res.r[k] = res.t[k] >= o.reference_time ? o.reference_value : 0.0;
+  const std::size_t from = window_first_sample(n, o.window_s, o.duration_s, T);
   res.window_start = res.t[from];
   res.window_end = res.t[n - 1];
   res.rms_disturbance = rms(res.disturbance, from);
@@ -307,6 +369,11 @@ Result simulate(const ClosedLoop& loop, const implementation::DiscreteController
       }
       a.settling_time.push_back(ts);
       if (!ts || res.change_time[i] + *ts > res.window_start) res.settled_before_window = false;
+      res.changes.push_back(measure_changes(schedule_changes(signals[i], controller.resonances[i].omega), res.t,
+                                            res.true_frequency[i], a.frequency[i], a.residual, res.disturbance,
+                                            o.settling_tolerance));
+      for (const ChangeFigures& c : res.changes.back())
+        if (!c.settled) res.settled_before_window = false;
     }
   }
   if (o.fixed_comparison || !o.anf) {

@@ -14,9 +14,11 @@
 //   schedule time) to the first sample after which the frequency in use stays within
 //   settling_tolerance * w_i(t) of the true one until the end; none when the last sample
 //   is outside the band.
+// - every change (step or ramp) of each true frequency: simulation/changes.h.
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -24,6 +26,7 @@
 #include "implementation/controller.h"
 #include "observer/loop.h"
 #include "observer/spec.h"
+#include "simulation/changes.h"
 #include "simulation/options.h"
 
 namespace rgeso::simulation {
@@ -34,6 +37,11 @@ double schedule_frequency(const DisturbanceSignal& s, double nominal, double t);
 double schedule_phase(const DisturbanceSignal& s, double nominal, double t);
 // The time of the last change of w_i (0 for a constant frequency).
 double last_change(const DisturbanceSignal& s);
+
+// The disturbances' schedules (both controllers): a list of the wrong length, times and
+// frequencies of different lengths, not increasing, not from 0, a frequency outside
+// [min, max] of its disturbance. Throws InvalidArgument naming simulation.disturbances.<i>.
+void check_schedules(const SimulationOptions& o, const std::vector<Disturbance>& ranges);
 
 // Throws InvalidArgument naming simulation.<key> (or implementation.sampling_frequency_hz)
 // for: more than kMaxSamples samples (duration_s), a disturbance list of the wrong length,
@@ -50,6 +58,25 @@ void check(const SimulationOptions& o, const std::vector<Disturbance>& ranges, c
 // integrate-and-dump: the notch widths (1 - gamma) / dT of Table 1 need a dT far above a
 // servo's T); the sections are retuned after each of its updates.
 std::size_t anf_decimation(const estimation::AnfOptions& anf, double sample_time);
+
+// The disturbances at the samples t_k = k T, k = 0 .. n - 1: t, their sum d and the true
+// frequency of each (true_frequency[i][k]) from the signals' schedules about the ranges'
+// nominal frequencies.
+void sample_disturbances(const std::vector<DisturbanceSignal>& signals, const std::vector<Disturbance>& ranges,
+                         double T, std::size_t n, std::vector<double>& t, std::vector<double>& d,
+                         std::vector<std::vector<double>>& true_frequency);
+
+// The first sample of the measuring window: the last window_s seconds (0: the last fifth
+// of duration_s), at least one sample, of n samples at T.
+std::size_t window_first_sample(std::size_t n, double window_s, double duration_s, double T);
+
+// The loop's frequency estimator: `method` with `anf` run at `sample_time` (its own
+// supervision flag replaced by `supervision`), started at `start` [rad/s] and supervised
+// within the ranges' [min, max].
+std::unique_ptr<estimation::FrequencyEstimator> loop_estimator(estimation::Method method, estimation::AnfOptions anf,
+                                                               double sample_time, bool supervision,
+                                                               const std::vector<double>& start,
+                                                               const std::vector<Disturbance>& ranges);
 
 struct Run {
   std::vector<double> y, u;                     // true y[k] (no noise), u[k]
@@ -75,7 +102,10 @@ struct Result {
   std::optional<Run> fixed;                     // the design's frequencies throughout
   // rms_residual(adaptive) / rms_residual(fixed), when both ran.
   std::optional<double> residual_ratio;
-  // Every estimate settled before window_start (adaptive run).
+  // Per disturbance, every change of its frequency and how the adaptive run followed it
+  // (simulation/changes.h; empty without the adaptive run).
+  std::vector<std::vector<ChangeFigures>> changes;
+  // Every estimate settled before window_start and every change settled (adaptive run).
   bool settled_before_window = false;
 };
 

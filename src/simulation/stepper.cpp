@@ -41,7 +41,8 @@ ControllerStepper::ControllerStepper(const ClosedLoop& loop, implementation::Dis
   s1_.assign(c_.sections.size(), 0.0);
   s2_.assign(c_.sections.size(), 0.0);
   r_past_.assign(c_.reference.empty() ? 0 : c_.reference.size() - 1, 0.0);
-  u_past_.assign(static_cast<std::size_t>(c_.delay_samples), 0.0);
+  u_past_.assign(c_.ua_taps.size() - 1, 0.0);
+  v_past_.assign(c_.predictor.empty() ? 0 : c_.predictor.size() - 1, 0.0);
   loop_coefficients();
 }
 
@@ -52,6 +53,7 @@ void ControllerStepper::reset() {
   std::fill(s2_.begin(), s2_.end(), 0.0);
   std::fill(r_past_.begin(), r_past_.end(), 0.0);
   std::fill(u_past_.begin(), u_past_.end(), 0.0);
+  std::fill(v_past_.begin(), v_past_.end(), 0.0);
   fhat_ = 0.0;
 }
 
@@ -60,29 +62,27 @@ void ControllerStepper::loop_coefficients() {
   dR_ = c_.sections.empty() ? 0.0 : 1.0;
   for (const Section& s : c_.sections) dR_ *= s.b0;
   const Eigen::MatrixXd& D = c_.core.D;
+  const bool pred = !c_.predictor.empty();
+  const double a0 = c_.ua_taps[0], p0 = pred ? c_.predictor[0] : 1.0;
+  // implementation::assemble's per-sample system.
   m11_ = 1 - D(1, q + 1) * dR_;
-  m12_ = c_.delay_samples == 0 ? -D(1, q) : 0.0;
-  m21_ = -D(0, q + 1) * dR_;
-  m22_ = c_.delay_samples == 0 ? 1 - D(0, q) : 1.0;
+  m12_ = -D(1, q) * a0;
+  m21_ = -D(0, q + 1) * (pred ? 1 + p0 * (dR_ - 1) : dR_);
+  m22_ = 1 - D(0, q) * (pred ? 1.0 : a0);
   det_ = m11_ * m22_ - m12_ * m21_;
   if (!(std::abs(det_) > 1e-12 * (std::abs(m11_ * m22_) + std::abs(m12_ * m21_))))
     throw NumericalError("discrete controller: the per-sample loop (u, eta, rho) is singular");
 }
 
 void ControllerStepper::set_frequency(std::size_t i, double w) {
-  if (i >= c_.sections.size())
-    throw InvalidArgument("design.omega", "no resonance " + std::to_string(i) + " (the controller has " +
-                                              std::to_string(c_.sections.size()) + ")");
-  Resonance r = c_.resonances[i];
-  r.omega = w;
-  c_.sections[i] = implementation::resonant_section(c_.method, c_.sample_time, r);
-  c_.resonances[i] = r;
+  implementation::set_frequency(c_, i, w);
   loop_coefficients();
 }
 
 double ControllerStepper::step(double r, const double* y) {
-  const int q = c_.q, K = c_.delay_samples;
+  const int q = c_.q;
   const Eigen::MatrixXd &C = c_.core.C, &D = c_.core.D;
+  const bool pred = !c_.predictor.empty();
   double eta0 = C.row(1).dot(x_), u0 = C.row(0).dot(x_);
   for (int j = 0; j < q; ++j) {
     eta0 += D(1, j) * y[j];
@@ -90,23 +90,26 @@ double ControllerStepper::step(double r, const double* y) {
   }
   u0 += c_.reference[0] * r;
   for (std::size_t j = 1; j < c_.reference.size(); ++j) u0 += c_.reference[j] * r_past_[j - 1];
-  double ua = 0.0;
-  if (K > 0) {
-    ua = u_past_[static_cast<std::size_t>(K - 1)];
-    eta0 += D(1, q) * ua;
-    u0 += D(0, q) * ua;
-  }
+  double ua_past = 0.0, v_past = 0.0;
+  for (std::size_t j = 1; j < c_.ua_taps.size(); ++j) ua_past += c_.ua_taps[j] * u_past_[j - 1];
+  for (std::size_t j = 1; j < c_.predictor.size(); ++j) v_past += c_.predictor[j] * v_past_[j - 1];
   double rho0 = 0.0;
   for (std::size_t i = 0; i < c_.sections.size(); ++i) rho0 = c_.sections[i].b0 * rho0 + s1_[i];
-  const double rhs1 = eta0 + D(1, q + 1) * rho0, rhs2 = u0 + D(0, q + 1) * rho0;
+  const double p0 = pred ? c_.predictor[0] : 1.0;
+  const double rhs1 = eta0 + D(1, q) * ua_past + D(1, q + 1) * rho0;
+  const double rhs2 = pred ? u0 + D(0, q + 1) * (p0 * rho0 + v_past) : u0 + D(0, q) * ua_past + D(0, q + 1) * rho0;
   const double eta = (m22_ * rhs1 - m12_ * rhs2) / det_;
   const double u = (m11_ * rhs2 - m21_ * rhs1) / det_;
   const double rho = rho0 + dR_ * eta;
-  if (K == 0) ua = u;
+  const double ua = c_.ua_taps[0] * u + ua_past;
+  const double u_in = pred ? u : ua, rho_in = pred ? p0 * rho + (1 - p0) * eta + v_past : rho;
   for (int j = 0; j < q; ++j) w_(j) = y[j];
   w_(q) = ua;
   w_(q + 1) = rho;
+  // The control law's states take (u_in, rho_in), the observer's (u_a, rho).
+  const Eigen::Index ncu = c_.core_u_states;
   xn_.noalias() = c_.core.A * x_ + c_.core.B * w_;
+  xn_.head(ncu) += c_.core.B.block(0, q, ncu, 1) * (u_in - ua) + c_.core.B.block(0, q + 1, ncu, 1) * (rho_in - rho);
   x_.swap(xn_);
   fhat_ = nl_.C.row(0).dot(xf_) + nl_.D.row(0).dot(w_) + rho;
   xf_ = nl_.A * xf_ + nl_.B * w_;
@@ -122,6 +125,8 @@ double ControllerStepper::step(double r, const double* y) {
   if (!r_past_.empty()) r_past_[0] = r;
   for (std::size_t j = u_past_.size(); j-- > 1;) u_past_[j] = u_past_[j - 1];
   if (!u_past_.empty()) u_past_[0] = u;
+  for (std::size_t j = v_past_.size(); j-- > 1;) v_past_[j] = v_past_[j - 1];
+  if (!v_past_.empty()) v_past_[0] = rho - eta;
   return u;
 }
 

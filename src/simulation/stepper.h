@@ -28,8 +28,9 @@ class ControllerStepper {
 
   // One sample: r[k] and y[k], ..., y^(q-1)[k] (q values); returns u[k].
   double step(double r, const double* y);
-  // Moves resonance i to w (rad/s), zeta_n and zeta_d kept: section i recomputed by
-  // resonant_section (the closed form of the generated set_frequency), the state kept.
+  // Moves resonance i to w (rad/s), zeta_n and zeta_d kept: section i (and the predictor's
+  // taps) recomputed by implementation::set_frequency (the closed forms of the generated
+  // set_frequency), the state kept.
   // Throws InvalidArgument for i or w out of range.
   void set_frequency(std::size_t i, double w);
 
@@ -47,7 +48,7 @@ class ControllerStepper {
   double dR_ = 0, m11_ = 1, m12_ = 0, m21_ = 0, m22_ = 1, det_ = 1;
   Eigen::VectorXd x_, xn_, w_;  // core state, scratch, core input
   Eigen::VectorXd xf_;          // state of nl_
-  std::vector<double> s1_, s2_, r_past_, u_past_;
+  std::vector<double> s1_, s2_, r_past_, u_past_, v_past_;
   double fhat_ = 0.0;
 };
 

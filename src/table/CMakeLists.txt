@@ -4,9 +4,11 @@
 # axes on the config text). Depends on tuning and robust.
 rgeso_add_area(table
   SOURCES
+    cell.cpp
     grid.cpp
     point.cpp
   HEADERS
+    cell.h
     grid.h
     options.h
     point.h

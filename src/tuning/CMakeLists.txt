@@ -3,7 +3,6 @@
 # link of whatever uses it).
 rgeso_add_area(tuning
   SOURCES
-    compare.cpp
     continuation.cpp
     design_choice.cpp
     exchange.cpp
@@ -19,7 +18,6 @@ rgeso_add_area(tuning
     # internal to the area (the steps of tune.cpp's run): built, not installed
     tune_steps.h
   HEADERS
-    compare.h
     global_phase.h
     local_solver.h
     options.h

@@ -34,8 +34,10 @@ void BM_VcmMinimumSamplingFrequency(benchmark::State& state) {
   const std::vector<ConstraintValue> cc = evaluate_constraints(loop, cont, spec, req.design_frequencies);
   for (auto _ : state) {
     // delay 0: found at 4928 Hz; delay 1: nothing passes, the whole scan to its top.
-    SearchResult r = minimum_sampling_frequency(loop, cont, cc, test::vcm_disturbances(), DiscretisationMethod::tustin,
-                                                static_cast<int>(state.range(0)), req);
+    ImplementationOptions o;
+    o.delay_samples = static_cast<int>(state.range(0));
+    o.compensation = Compensation::none;
+    SearchResult r = minimum_sampling_frequency(loop, cont, cc, test::vcm_disturbances(), o, req);
     benchmark::DoNotOptimize(r);
   }
 }

@@ -12,10 +12,11 @@
 
 #include "vcm_fixture.h"
 
+#include "comparison/geso.h"
 #include "io/config.h"
 #include "io/tuning_config.h"
-#include "tuning/compare.h"
 #include "tuning/tune.h"
+#include "workflow/robust_goal.h"
 
 namespace {
 
@@ -65,7 +66,7 @@ void BM_TuneVcmGoals(benchmark::State& state) {
   sp.modulus_margin_min = 0.5;
   if (state.range(0) != 0) sp.robust_variation = 0.1;
   const tuning::Certifier certify =
-      sp.has_robust_goal() ? io::robust_goal_certifier(io::robust_goal_box(sp, vcm_disturbances()), {}) : tuning::Certifier{};
+      workflow::certifier_of(sp, vcm_disturbances(), {});
   tuning::TuningOptions opt;
   opt.max_iterations = 400;  // as the shipped configs
   tuning::Result r;
@@ -143,7 +144,7 @@ void BM_TuneShippedConfig(benchmark::State& state) {
   const Spec& sp = *cfg.spec;
   const tuning::TuningOptions opt = io::parse_tuning_options(cfg.tuning);
   const tuning::Certifier certify =
-      sp.has_robust_goal() ? io::robust_goal_certifier(io::robust_goal_box(sp, cfg.disturbances), {}) : tuning::Certifier{};
+      workflow::certifier_of(sp, cfg.disturbances, {});
   tuning::Result r;
   for (auto _ : state) {
     r = tuning::tune(cfg.loop, cfg.disturbances, sp, std::nullopt, opt, certify);
@@ -157,7 +158,7 @@ BENCHMARK(BM_TuneShippedConfig)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)
 void BM_CompareTable4(benchmark::State& state) {
   const ClosedLoop loop = test::vcm_loop();
   for (auto _ : state) {
-    const tuning::CompareResult c = tuning::compare_observers(loop, vcm_disturbances(), vcm_spec(true));
+    const comparison::CompareResult c = comparison::compare_observers(loop, vcm_disturbances(), vcm_spec(true));
     benchmark::DoNotOptimize(c.entries.size());
   }
 }

@@ -1,6 +1,9 @@
 // Runs the rgeso-tune binary for end-to-end tests.
 #pragma once
 
+#include <gtest/gtest.h>
+
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -79,5 +82,15 @@ inline std::string write_temp_config(const std::string& name, const std::string&
   std::ofstream(p) << text;
   return p;
 }
+
+// The exit code `code` with one line on stderr, prefixed `rgeso-tune: `, containing `needle`.
+inline void expect_one_line(const CliResult& r, int code, const std::string& needle) {
+  EXPECT_EQ(r.code, code) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("rgeso-tune: ", 0), 0u) << r.err;
+  EXPECT_EQ(r.err.find('\r'), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+}
+inline void expect_one_line_exit_2(const CliResult& r, const std::string& needle) { expect_one_line(r, 2, needle); }
 
 }  // namespace rgeso::test

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,7 @@ json compare_config() { return read_json(source_path("configs/vcm_compare_dob.js
 TEST(CompareDobCli, FourMethodsSideBySide) {
   const std::string out = temp_dir("compare_dob");
   const CliResult r = run_cli("compare " + source_path("configs/vcm_compare_dob.json") +
-                              " --methods rgeso,geso,bsf,dob -o " + out + " --quiet");
+                              " --methods rgeso,geso,bsf,dob -o " + out);
   ASSERT_EQ(r.code, 0) << r.err;  // every loop stable, the Table 4 RGESO meets the spec
   const json rep = read_json(out + "/report.json");
   const json& rows = rep["comparison"];
@@ -67,6 +68,40 @@ TEST(CompareDobCli, FourMethodsSideBySide) {
   }
   EXPECT_NE(slurp(out + "/report.md").find("| DOB | continuous |"), std::string::npos);
   EXPECT_TRUE(fs::exists(out + "/compare_methods_input.svg"));
+
+  // The stdout summary: both responses at each w_i, named in the header; each row's
+  // numbers are the report's output_db then input_db (two decimals).
+  const std::size_t h = r.out.rfind('\n', r.out.find("output-disturbance"));
+  const std::size_t h0 = h == std::string::npos ? 0 : h + 1;
+  const std::string header = r.out.substr(h0, r.out.find('\n', h0) - h0);
+  EXPECT_NE(header.find("output-disturbance response at w_i (dB)"), std::string::npos) << header;
+  EXPECT_NE(header.find("input-disturbance attenuation at w_i (dB)"), std::string::npos) << header;
+  for (const json& row : rows) {
+    std::string expected = row["method"].get<std::string>();
+    const std::size_t at = r.out.find("\n" + expected + " ");
+    ASSERT_NE(at, std::string::npos) << expected << "\n" << r.out;
+    std::istringstream line(r.out.substr(at + 1 + expected.size(), r.out.find('\n', at + 1) - at - 1 - expected.size()));
+    for (const char* key : {"output_db", "input_db"})
+      for (const json& v : row[key]) {
+        double printed = 0;
+        line >> printed;
+        EXPECT_NEAR(printed, v.get<double>(), 0.005 + 1e-12) << expected << " " << key;
+      }
+  }
+
+  // compare_methods_input.svg: the DOB's exact zeros drawn at a floor 20 dB below the
+  // lowest other magnitude, which is at most the RGESO's -100 dB at w_i (plotted there).
+  const std::string svg = slurp(out + "/compare_methods_input.svg");
+  const std::string open = "<g class='zero-floor' data-floor-db='";
+  const std::size_t g = svg.find(open);
+  ASSERT_NE(g, std::string::npos) << "no floor for the DOB's exact zeros";
+  const double floor_db = std::stod(svg.substr(g + open.size()));
+  double lowest_other = 0;
+  for (const json& row : rows)
+    if (row["method"] != "DOB")
+      for (const json& v : row["input_db"]) lowest_other = std::min(lowest_other, v.get<double>());
+  EXPECT_LE(floor_db, lowest_other - 20.0 + 1e-9);
+  EXPECT_GT(floor_db, -250.0);  // far above the -600 dB of the zeros
 }
 
 // Exit 2 naming `pointer` (and `what` in the message), no report written.

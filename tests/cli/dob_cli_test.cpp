@@ -134,5 +134,55 @@ TEST(DobCli, BadInput) {
   EXPECT_NE(r.err.find("no low-order DOB of this form exists"), std::string::npos) << r.err;
 }
 
+// `rgeso-tune CONFIG` without a command runs the one command the config's form allows:
+// dob for a dob config (it has no b0, no spec: tune would refuse it). Oracle: the same
+// report as `rgeso-tune dob CONFIG`.
+TEST(DobCli, NoCommandRunsDob) {
+  const std::string with = temp_dir("dob_cmd"), without = temp_dir("dob_nocmd");
+  const CliResult a = run_cli("dob " + source_path("configs/dc_motor_dob.json") + " -o " + with + " --quiet");
+  const CliResult b = run_cli(source_path("configs/dc_motor_dob.json") + " -o " + without + " --quiet");
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  const json ra = read_json(with + "/report.json"), rb = read_json(without + "/report.json");
+  EXPECT_EQ(rb["command"], "dob");
+  EXPECT_EQ(rb["dob"], ra["dob"]);
+  const CliResult v = run_cli(source_path("configs/vcm_dob.json") + " --json");
+  EXPECT_EQ(v.code, 0) << v.err;
+  EXPECT_EQ(json::parse(v.out)["command"], "dob");
+  // An RGESO config still means tune (docs/report.md): without a spec, tune's own refusal.
+  json rgeso = shipped("vcm_paper.json");
+  rgeso.erase("spec");
+  const CliResult t = run_cli(write_temp_config("rgeso_no_spec", rgeso.dump()) + " --quiet -o " + temp_dir("nospec"));
+  EXPECT_EQ(t.code, 2) << t.err;
+  EXPECT_NE(t.err.find("tune needs a spec"), std::string::npos) << t.err;
+}
+
+// F as an n x 1 matrix and R as R I_w (the forms of the paper and of MATLAB) give the
+// report of the flat forms; a matrix of another form is exit 2 at its pointer.
+TEST(DobCli, MatrixFormsOfFAndR) {
+  json c = shipped("dc_motor_dob.json");
+  const std::string flat_out = temp_dir("dob_flat");
+  ASSERT_EQ(run_cli("dob " + source_path("configs/dc_motor_dob.json") + " -o " + flat_out + " --quiet").code, 0);
+  json rows = json::array();
+  for (const json& x : c["plant"]["state_space"]["F"]) rows.push_back(json::array({x}));
+  c["plant"]["state_space"]["F"] = rows;
+  c["dob"]["R"] = json::array({json::array({c["dob"]["R"]})});  // w = 1 (Table 2)
+  const std::string path = write_temp_config("dob_matrix_forms", c.dump());
+  const std::string out = temp_dir("dob_matrix_out");
+  const CliResult r = run_cli("dob " + path + " -o " + out + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(read_json(out + "/report.json")["dob"], read_json(flat_out + "/report.json")["dob"]);
+
+  json bad = c;
+  bad["plant"]["state_space"]["F"][1] = {0, 0};
+  expect_rejected(bad, "/plant/state_space/F/1", "a row of F with two numbers");
+  bad = c;
+  bad["dob"]["R"] = {{-1000, 0}, {0, -1000}};
+  expect_rejected(bad, "/dob/R", "R of 2 x 2 for w = 1");
+  bad = c;
+  bad["dob"]["R"] = {{-1000, 0.5}, {0, -1000}};
+  expect_rejected(bad, "/dob/R/0/1", "R not a multiple of the identity");
+}
+
 }  // namespace
 }  // namespace rgeso::test

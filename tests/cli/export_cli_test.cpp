@@ -13,6 +13,9 @@
 #include <map>
 #include <sstream>
 
+#include <Eigen/Dense>
+#include <complex>
+
 #include "cli/cli_util.h"
 #include "test_util.h"
 
@@ -137,7 +140,8 @@ TEST(ExportCli, SetFrequencyEqualsAFreshExport) {
     const std::string exe = compile(dir);
     const double w_new = 437.5;
     const std::vector<double> retuned = run_driver(exe, "retune 1 437.5", dir);
-    ASSERT_EQ(retuned.size(), 7u);
+    // Default compensation with one sample of delay: the predictor (6 taps for 3 resonances).
+    ASSERT_EQ(retuned.size(), 7u + 6u);
     const std::string cfg = write_temp_config("retuned", vcm_with([&](json& j) {
                                                            j["disturbances"][1] = {{"frequency", w_new}, {"min", 400}, {"max", 480}};
                                                          }).dump());
@@ -147,6 +151,12 @@ TEST(ExportCli, SetFrequencyEqualsAFreshExport) {
     EXPECT_EQ(sec["omega"], w_new);
     for (int k = 0; k < 5; ++k)  // the same closed form in C and C++ (libm's tan, exp, sin): 4 ulp
       EXPECT_TRUE(Close(retuned[static_cast<std::size_t>(k)], sec["direct"][k].get<double>(), 1e-15, 1e-16)) << method << " " << k;
+    // The predictor's taps recomputed by the generated set_frequency (the same operations as
+    // predictor_taps in C++, libm's sin and cos): those of the fresh export.
+    const json p = read_json(fresh + "/controller.json")["predictor"];
+    ASSERT_EQ(p.size(), 6u);
+    for (std::size_t k = 0; k < 6; ++k)
+      EXPECT_TRUE(Close(retuned[7 + k], p[k].get<double>(), 1e-13, 1e-13)) << method << " tap " << k;
     EXPECT_TRUE(std::isnan(run_driver(exe, "retune 1 16000", dir)[0]));  // above pi f_s = 15708 rad/s: rejected
     EXPECT_TRUE(std::isnan(run_driver(exe, "retune 3 400", dir)[0]));    // no resonance 3
   }
@@ -257,6 +267,210 @@ TEST(ExportCli, BadInputNamesTheKeyAndWritesNothing) {
   }
 }
 
+// implementation.delay_s and implementation.compensation: the report gives the whole delay
+// and its whole samples, the default compensation follows the delay, --delay-samples
+// replaces delay_s; the generated C with a fractional delay and the predictor reproduces
+// the tool's vectors and its set_frequency the taps of a fresh export; bad values exit 2
+// naming the key.
+TEST(ExportCli, FractionalDelayAndCompensationKeys) {
+  const double fs = 5000, delay = 1.4 / fs;
+  auto exported = [&](const std::string& name, const json& impl, const std::string& flags) {
+    const std::string cfg = write_temp_config(name, vcm_with([&](json& j) { j["implementation"] = impl; }).dump());
+    const std::string dir = temp_dir("export_" + name);
+    const CliResult r = run_cli("export " + cfg + " --fs 5000 " + flags + " -o '" + dir + "' --quiet", dir + "_run");
+    EXPECT_LE(r.code, 1) << name << " " << r.err;
+    return dir;
+  };
+  {
+    const std::string dir = exported("frac", {{"delay_s", delay}}, "");
+    const json im = read_json(dir + "/report.json")["implementation"];
+    EXPECT_EQ(im["delay_samples"], 1);
+    EXPECT_TRUE(Close(im["delay_s"].get<double>(), delay, 1e-12));
+    EXPECT_EQ(im["compensation"], "predictor");
+    EXPECT_EQ(im["predictor"].size(), 6u);
+    const json cj = read_json(dir + "/controller.json");
+    EXPECT_TRUE(Close(cj["delay_fraction"].get<double>(), 0.4, 1e-9));
+    ASSERT_EQ(cj["delay_taps"].size(), 3u);  // u_a = 0.6 u[k-1] + 0.4 u[k-2]
+    const std::string exe = compile(dir);
+    const Vectors v = read_vectors(dir + "/test_vectors.csv");
+    const DriverRun c = run_vectors(exe, dir);
+    // The blocks (C) against the assembled state space (the vectors): the same arithmetic in
+    // another order; the predictor's taps (up to 20) and the delay line's two taps add a
+    // little rounding: measured u 9.4e-13, f_hat 1.1e-12 of the peak; bound 1e-11.
+    const double eu = vector_error(v, c.u), ef = vector_error(v, c.f_hat, true);
+    std::cout << "[ MEASURED ] fractional delay, predictor: C vs vectors u " << eu << ", f_hat " << ef << "\n";
+    EXPECT_LT(eu, 1e-11);
+    EXPECT_LT(ef, 1e-11);
+    const std::vector<double> retuned = run_driver(exe, "retune 1 437.5", dir);
+    ASSERT_EQ(retuned.size(), 13u);
+    const std::string fresh_cfg = write_temp_config("frac_fresh", vcm_with([&](json& j) {
+                                                                    j["implementation"] = {{"delay_s", delay}};
+                                                                    j["disturbances"][1] = {{"frequency", 437.5}, {"min", 400}, {"max", 480}};
+                                                                  }).dump());
+    const std::string fresh = temp_dir("export_frac_fresh");
+    ASSERT_LE(run_cli("export " + fresh_cfg + " --fs 5000 -o '" + fresh + "' --quiet", fresh + "_run").code, 1);
+    const json p = read_json(fresh + "/controller.json")["predictor"];
+    for (std::size_t k = 0; k < 6; ++k) EXPECT_TRUE(Close(retuned[7 + k], p[k].get<double>(), 1e-13, 1e-13)) << k;
+  }
+  {  // the delta section form with the predictor: the direct form's vectors to 1e-9 of the peak
+    const std::string dir = exported("frac_delta", {{"delay_s", delay}, {"section_form", "delta"}}, "");
+    const std::string exe = compile(dir);
+    const Vectors v = read_vectors(dir + "/test_vectors.csv");
+    const DriverRun c = run_vectors(exe, dir);
+    EXPECT_LT(vector_error(v, c.u), 1e-9);
+    EXPECT_LT(vector_error(v, c.f_hat, true), 1e-9);
+    EXPECT_EQ(run_driver(exe, "retune 1 437.5", dir).size(), 13u);
+  }
+  {  // --fs auto with a delay in seconds: the scan stops where the delay is 100 samples
+    const std::string cfg = write_temp_config("frac_auto", vcm_with([&](json& j) { j["implementation"] = {{"delay_s", 1e-3}}; }).dump());
+    const std::string dir = temp_dir("export_frac_auto");
+    const CliResult r = run_cli("export " + cfg + " --fs auto -o '" + dir + "' --quiet", dir + "_run");
+    EXPECT_EQ(r.code, 1) << r.err;
+    const json im = read_json(dir + "/report.json")["implementation"];
+    EXPECT_FALSE(im["search"]["found"].get<bool>());
+    EXPECT_LE(im["search"]["highest_tried_hz"].get<double>(), 1e5);
+    EXPECT_LE(im["delay_samples"].get<int>(), 100);
+  }
+  {  // --delay-samples is the whole delay: it replaces delay_s
+    const json im = read_json(exported("flag", {{"delay_s", delay}}, "--delay-samples 2") + "/report.json")["implementation"];
+    EXPECT_EQ(im["delay_samples"], 2);
+    EXPECT_TRUE(Close(im["delay_s"].get<double>(), 2 / fs, 1e-12));
+  }
+  {  // no delay: no predictor; an explicit none with a delay
+    EXPECT_EQ(read_json(exported("k0", json::object(), "--delay-samples 0") + "/report.json")["implementation"]["compensation"],
+              "none");
+    const json im = read_json(exported("none", {{"compensation", "none"}}, "") + "/report.json")["implementation"];
+    EXPECT_EQ(im["compensation"], "none");
+    EXPECT_TRUE(im["predictor"].empty());
+  }
+  for (const auto& [value, pointer] : std::vector<std::pair<json, std::string>>{
+           {{{"delay_s", -1e-4}}, "/implementation/delay_s"},
+           {{{"delay_s", 1.0}}, "/implementation/delay_s"},  // 5000 samples > 100
+           {{{"compensation", "smith"}}, "/implementation/compensation"}}) {
+    const std::string cfg = write_temp_config("bad_delay", vcm_with([&](json& j) { j["implementation"] = value; }).dump());
+    const std::string dir = temp_dir("export_bad_delay");
+    const CliResult r = run_cli("export " + cfg + " --fs 5000 -o '" + dir + "/out'", dir);
+    EXPECT_EQ(r.code, 2) << value.dump() << " " << r.err;
+    EXPECT_NE(r.err.find(pointer), std::string::npos) << value.dump() << " " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/out/report.json"));
+  }
+}
+
+Eigen::MatrixXd matrix_of(const json& j) {
+  Eigen::MatrixXd M(static_cast<Eigen::Index>(j.size()), j.empty() ? 0 : static_cast<Eigen::Index>(j[0].size()));
+  for (Eigen::Index i = 0; i < M.rows(); ++i)
+    for (Eigen::Index k = 0; k < M.cols(); ++k) M(i, k) = j[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)].get<double>();
+  return M;
+}
+
+// The exported state space (report.json `implementation.state_space`: inputs r, y, y',
+// output u at sample k, the plant-side delay outside) in a sampled-data model built here
+// from nothing of the tool: the VCM plant 22390 / (s^2 + 131.5 s + 84.9) with x = (y, y'),
+// its sample map integrated by classical RK4 (2000 steps per sub-interval), the held input
+// switching at k T + f T, its own delay line u[k-1..k-K]; the closed loop's spectral radius
+// and |y/d| at the disturbance frequencies (d added to the held input) against the report's
+// `closed_loop.spectral_radius` and `constraints` (attenuation). Fractional with the
+// predictor, whole with none.
+TEST(ExportCli, StateSpaceInAnIndependentSampledDataModel) {
+  struct Case {
+    std::string name;
+    json impl;
+  };
+  const double fs = 20000, T = 1 / fs;
+  for (const Case& c : {Case{"frac_pred", {{"delay_s", 1.3 * T}}}, Case{"two_none", {{"delay_samples", 2}, {"compensation", "none"}}}}) {
+    const std::string cfg = write_temp_config("indep_" + c.name, vcm_with([&](json& j) { j["implementation"] = c.impl; }).dump());
+    const std::string dir = temp_dir("export_indep_" + c.name);
+    ASSERT_LE(run_cli("export " + cfg + " --fs 20000 -o '" + dir + "' --quiet", dir + "_run").code, 1);
+    const json im = read_json(dir + "/report.json")["implementation"];
+    const int K = im["delay_samples"].get<int>();
+    const double f = im["delay_s"].get<double>() / T - K;
+    const Eigen::MatrixXd Ac = matrix_of(im["state_space"]["A"]), Bc = matrix_of(im["state_space"]["B"]),
+                          Cc = matrix_of(im["state_space"]["C"]), Dc = matrix_of(im["state_space"]["D"]);
+    // The plant's map over h: Phi = e^{A h}, G = int_0^h e^{A s} ds B, by RK4 on [Phi G]' = A [Phi G] + [0 B].
+    Eigen::Matrix2d A;
+    A << 0, 1, -84.9, -131.5;
+    const Eigen::Vector2d B(0, 22390);
+    auto sample_map = [&](double h, Eigen::Matrix2d& Phi, Eigen::Vector2d& G) {
+      Eigen::Matrix<double, 2, 3> X = Eigen::Matrix<double, 2, 3>::Zero();
+      X.leftCols(2).setIdentity();
+      Eigen::Matrix<double, 2, 3> F0 = Eigen::Matrix<double, 2, 3>::Zero();
+      F0.col(2) = B;
+      auto rhs = [&](const Eigen::Matrix<double, 2, 3>& Y) { return Eigen::Matrix<double, 2, 3>(A * Y + F0); };
+      const int n = 2000;
+      const double dt = h / n;
+      for (int i = 0; i < n; ++i) {
+        const auto k1 = rhs(X), k2 = rhs(X + 0.5 * dt * k1), k3 = rhs(X + 0.5 * dt * k2), k4 = rhs(X + dt * k3);
+        X += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+      }
+      Phi = X.leftCols(2);
+      G = X.col(2);
+    };
+    Eigen::Matrix2d Pf, Pr;
+    Eigen::Vector2d Gf, Gr;
+    sample_map(f * T, Pf, Gf);
+    sample_map((1 - f) * T, Pr, Gr);
+    // States: controller X, plant x, p[k-1] (the plant input of the previous sample),
+    // u[k-1..k-K]; p[k] = u[k-K] + d[k].
+    const Eigen::Index nc = Ac.rows(), n = nc + 2 + 1 + K;
+    const Eigen::Index ox = nc, op = nc + 2, ol = nc + 3;
+    Eigen::RowVectorXd u = Eigen::RowVectorXd::Zero(n);  // u[k] (r = 0)
+    u.head(nc) = Cc;
+    u(ox) = Dc(0, 1);
+    u(ox + 1) = Dc(0, 2);
+    Eigen::RowVectorXd p = K > 0 ? Eigen::RowVectorXd(Eigen::RowVectorXd::Unit(n, ol + K - 1)) : u;  // + d
+    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
+    Eigen::VectorXd N = Eigen::VectorXd::Zero(n);
+    M.topLeftCorner(nc, nc) = Ac;
+    M.block(0, ox, nc, 2) = Bc.rightCols(2);
+    M.block(ox, ox, 2, 2) = Pr * Pf;
+    M.block(ox, op, 2, 1) = Pr * Gf;
+    M.middleRows(ox, 2) += Gr * p;
+    N.segment(ox, 2) = Gr;
+    M.row(op) = p;
+    N(op) = 1;
+    for (int j = 0; j < K; ++j) M.row(ol + j) = j == 0 ? u : Eigen::RowVectorXd(Eigen::RowVectorXd::Unit(n, ol + j - 1));
+    const Eigen::VectorXcd ev = M.eigenvalues();
+    EXPECT_TRUE(Close(ev.cwiseAbs().maxCoeff(), im["closed_loop"]["spectral_radius"].get<double>(), 1e-6)) << c.name;
+    for (const json& con : im["constraints"]) {
+      if (con["name"] != "attenuation") continue;
+      const double w = con["frequency"].get<double>();
+      const std::complex<double> z = std::polar(1.0, w * T);
+      const Eigen::MatrixXcd Z = z * Eigen::MatrixXcd::Identity(n, n) - M.cast<std::complex<double>>();
+      const Eigen::VectorXcd xs = Z.partialPivLu().solve(N.cast<std::complex<double>>());
+      const double db = 20 * std::log10(std::abs(xs(ox)));  // y = x_1
+      EXPECT_NEAR(db, con["value_db"].get<double>(), 0.01) << c.name << " w " << w;
+      std::cout << "[ MEASURED ] " << c.name << " |y/d| at " << w << ": " << db << " dB (report " << con["value_db"].get<double>() << ")\n";
+    }
+  }
+}
+
+// A goal with no frequency of its own (here the modulus margin of a loop whose |S| peaks
+// at infinity, reported with a null frequency; likewise a gain margin with no phase
+// crossing) bounds no Nyquist frequency. Reproduction of the bug of issue 23: the VCM
+// plant with one disturbance at 680 rad/s tuned with the goals of vcm_tune_margins.json,
+// then exported at 20 kHz: exit 2 at /implementation/sampling_frequency_hz ("... inf
+// rad/s") before the fix.
+TEST(ExportCli, AGoalWithoutAFrequencyIsNoNyquistBound) {
+  json j = read_json(source_path("configs/vcm_tune_margins.json"));
+  j["disturbances"] = json::array({{{"frequency", 680}, {"min", 612}, {"max", 748}}});
+  for (const char* k : {"attenuation_db", "band_db", "band_fraction"}) j["spec"][k] = json::array({j["spec"][k][0]});
+  const std::string dir = temp_dir("export_gm_inf");
+  const CliResult t = run_cli("tune " + write_temp_config("gm_inf_tune", j.dump()) + " -o '" + dir + "/tune' --quiet", dir);
+  ASSERT_EQ(t.code, 0) << t.err;
+  const json tuned = read_json(dir + "/tune/report.json");
+  bool unbounded_goal = false;  // the reproduction holds only with a goal at no finite frequency
+  for (const json& c : tuned["constraints"])
+    if (c.contains("frequency") && c["frequency"].is_null()) unbounded_goal = true;
+  ASSERT_TRUE(unbounded_goal) << tuned["constraints"].dump();
+  const json& d = tuned["design"];
+  j["design"] = {{"omega_o", d["omega_o"]}, {"zeta_n", d["zeta_n"]}, {"zeta_d", d["zeta_d"]}};
+  j.erase("tuning");
+  const CliResult r =
+      run_cli("export " + write_temp_config("gm_inf_export", j.dump()) + " --fs 20000 -o '" + dir + "/export' --quiet", dir);
+  EXPECT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/export/report.json"));
+}
+
 }  // namespace
 }  // namespace rgeso::test
 
@@ -349,14 +563,58 @@ TEST(ExportCli, AnfReproducesTheEstimatorSampleForSample) {
   }
 }
 
+// anf.delta_normalised (delta relative to the running power of psi_theta, docs/anf.md):
+// the shipped configs/vcm_simulate.json (RLM, delta_normalised with delta_max 1, the
+// prefilter, P(0) = 0.01 I) exports, and its anf.c reproduces the C++ estimator of its
+// anf_vectors.csv within 1e-12 (the same operations in the same order: bit-identical,
+// measured 0). The oracle that the option is on in the C code: the same config with
+// delta_normalised false gives other C++ estimates, and the C build of the normalised
+// export does not reproduce those.
+TEST(ExportCli, AnfDeltaNormalisedReproducesTheEstimator) {
+  json j;
+  {
+    std::ifstream f(source_path("configs/vcm_simulate.json"));
+    j = json::parse(f);
+  }
+  auto run = [&](bool normalised, const std::string& tag) {
+    json k = j;
+    k["anf"]["delta_normalised"] = normalised;
+    const std::string dir = temp_dir("export_anf_dn_" + tag);
+    const CliResult r = run_cli("export " + write_temp_config("anf_dn_" + tag, k.dump()) + " -o '" + dir + "' --quiet",
+                                dir + "_run");
+    EXPECT_LE(r.code, 1) << r.err;
+    return dir;
+  };
+  const std::string dir = run(true, "on"), off = run(false, "off");
+  const json lm = read_json(dir + "/anf.json")["levenberg_marquardt"];
+  EXPECT_EQ(lm["delta_normalised"], true);
+  EXPECT_EQ(lm["delta_max"], 1.0);
+  EXPECT_EQ(read_json(off + "/anf.json")["levenberg_marquardt"]["delta_normalised"], false);
+  const AnfRows cpp = read_anf_vectors(dir + "/anf_vectors.csv", 3), cpp_off = read_anf_vectors(off + "/anf_vectors.csv", 3);
+  const std::vector<double> c = run_driver(compile(dir, "anf_driver.c", "anf.c"), "'" + dir + "/anf_vectors.csv'", dir);
+  ASSERT_EQ(c.size(), cpp.estimates.size() * 3);
+  ASSERT_EQ(cpp_off.estimates.size(), cpp.estimates.size());
+  double worst = 0.0, apart = 0.0;
+  for (std::size_t k = 0; k < cpp.estimates.size(); ++k)
+    for (std::size_t i = 0; i < 3; ++i) {
+      worst = std::max(worst, std::abs(c[k * 3 + i] - cpp.estimates[k][i]) / cpp.estimates[k][i]);
+      apart = std::max(apart, std::abs(c[k * 3 + i] - cpp_off.estimates[k][i]) / cpp_off.estimates[k][i]);
+    }
+  std::cout << "[ MEASURED ] rlm delta_normalised ANF C vs C++: " << worst << ", vs the absolute delta's C++ run: " << apart
+            << "\n";
+  EXPECT_LE(worst, 1e-12);
+  EXPECT_GT(apart, 1e-6);  // the option changes the estimates, so the match above is a witness
+}
+
 // precision float: the ANF in float against the double C++ run. The recursions differ
 // from the first rounding on, so the bound is on the estimates, not the bits. The
 // cascaded RPE stays within 1e-3 of each estimate (measured in docs/implementation.md);
-// the direct RLM does not (its float run ends in NaN on this signal), which the export
-// states as a warning.
+// the direct RLM does not (its float run ends in NaN on this signal; with
+// delta_normalised it stays finite but leaves the double run, docs/implementation.md),
+// which the export states as a warning, with either delta.
 TEST(ExportCli, AnfFloatStaysNearTheDoubleEstimator) {
-  {
-    const json anf = {{"methods", {"rlm"}}, {"supervision", true}};
+  for (const bool normalised : {false, true}) {
+    const json anf = {{"methods", {"rlm"}}, {"supervision", true}, {"delta_normalised", normalised}};
     const std::string dir = temp_dir("export_anf_float_rlm");
     const CliResult r = run_cli("export " + write_temp_config("anf_float_rlm", vcm_with_anf(anf, "float").dump()) +
                                     " --fs 5000 -o '" + dir + "' --quiet",
@@ -364,7 +622,7 @@ TEST(ExportCli, AnfFloatStaysNearTheDoubleEstimator) {
     ASSERT_LE(r.code, 1);
     const json w = read_json(dir + "/report.json")["implementation"]["warnings"];
     EXPECT_TRUE(std::any_of(w.begin(), w.end(), [](const json& x) { return x.get<std::string>().find("ANF") != std::string::npos; }))
-        << w.dump();
+        << normalised << " " << w.dump();
   }
   const json anf = {{"methods", {"cascaded_rpe"}}, {"supervision", true}};
   const std::string cfg = write_temp_config("anf_float", vcm_with_anf(anf, "float").dump());
@@ -407,7 +665,7 @@ TEST(ExportCli, DeltaFormReproducesTheVectorsAndRetunes) {
     EXPECT_LT(e, 1e-9) << method;
     EXPECT_LT(ef, 1e-9) << method;
     const std::vector<double> retuned = run_driver(exe, "retune 1 437.5", dir);
-    ASSERT_EQ(retuned.size(), 7u);
+    ASSERT_EQ(retuned.size(), 7u);  // K = 0: no predictor
     const std::string fresh = temp_dir(std::string("export_delta_fresh_") + method);
     ASSERT_LE(run_cli("export " + write_temp_config("delta_fresh", vcm_delta(437.5).dump()) + " --fs 20000 -o '" + fresh +
                           "' --quiet",
@@ -466,6 +724,7 @@ TEST(ExportCli, BadSectionFormAndAnfNameTheKey) {
       {vcm_with([](json& j) { j["implementation"] = {{"section_form", 1}}; }), "/implementation/section_form"},
       {vcm_with([](json& j) { j["anf"] = {{"methods", {"lms"}}}; }), "/anf/methods"},
       {vcm_with([](json& j) { j["anf"] = {{"lambda_0", 2}}; }), "/anf/lambda_0"},
+      {vcm_with([](json& j) { j["anf"] = {{"delta_normalised", 1}}; }), "/anf/delta_normalised"},
   };
   for (const auto& [cfg, names] : cases) {
     const std::string dir = temp_dir("export_bad_form");

@@ -4,7 +4,8 @@
  *   driver section I W N          -> section I alone on x = sin(W k T), k = 0..N-1
  *   driver retune I W             -> section I's b0 b1 b2 a1 a2 and dR det after
  *                                     set_frequency(I, W) (%.17g), or "rejected"; in the
- *                                     delta form g0 d1 d2 e1 e2 and dR det */
+ *                                     delta form g0 d1 d2 e1 e2 and dR det; then the
+ *                                     predictor's taps p[0..PREDICTOR_TAPS-1] */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -54,6 +55,10 @@ int main(int argc, char** argv) {
            (double)ctx.section[i].b2, (double)ctx.section[i].a1, (double)ctx.section[i].a2, (double)ctx.dR,
            (double)ctx.det);
 #endif
+    {
+      int j;
+      for (j = 0; j < RGESO_PREDICTOR_TAPS; ++j) printf("%.17g\n", (double)ctx.p[j]);
+    }
     return 0;
   }
   if (argc == 5 && strcmp(argv[1], "section") == 0) {

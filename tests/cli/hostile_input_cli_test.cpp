@@ -17,13 +17,6 @@ using nlohmann::json;
 
 const std::string kPaper = source_path("configs/vcm_paper.json");
 
-void expect_one_line_exit_2(const CliResult& r, const std::string& needle) {
-  EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_EQ(r.err.find('\r'), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
-}
-
 TEST(HostileInput, A50MegabyteConfigIsRejectedUnread) {
   const fs::path root = temp_dir("huge");
   const fs::path cfg = root / "huge.json";

@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "cli/cli_util.h"
+#include "svg_marks.h"
 
 namespace rgeso::test {
 namespace {
@@ -22,6 +24,56 @@ json margins_report(const std::string& config, int expected_code) {
   for (const char* f : {"report.md", "bode_gdy.svg", "bode_gry.svg", "bode_gnu.svg", "bode_loop.svg"})
     EXPECT_TRUE(fs::exists(out + "/" + f)) << config << " " << f;
   return read_json(out + "/report.json");
+}
+
+// bode_loop.svg marks every crossing of report.json's margins as MATLAB's `margin` does:
+// a group per crossing with its frequency and margin, whose dashed lines stand at that
+// frequency on the plot's own log axis (read from its decade tick labels), and the
+// reported margins in the title. Oracle: report.json and the axis labels of the SVG.
+TEST(MarginsCli, BodeLoopMarksTheReportedCrossings) {
+  const std::string out = temp_dir("m_bode_loop");
+  const CliResult r = run_cli("margins " + source_path("configs/vcm_paper.json") + " -o " + out + " --quiet");
+  ASSERT_EQ(r.code, 1) << r.err;  // the published RGESO misses P_2, P_3
+  const json m = read_json(out + "/report.json")["margins"];
+  const std::string svg = slurp(out + "/bode_loop.svg");
+  const auto ticks = svg_decade_ticks(svg);
+  ASSERT_GE(ticks.size(), 2u);
+  struct Kind {
+    const char* cls;
+    const char* list;
+    const char* margin;
+  };
+  for (const Kind& k : {Kind{"gain-crossing", "gain_crossings", "phase_margin_deg"},
+                        Kind{"phase-crossing", "phase_crossings", "gain_margin_db"}}) {
+    const auto groups = svg_groups(svg, k.cls);
+    ASSERT_EQ(groups.size(), m[k.list].size()) << k.cls;
+    ASSERT_FALSE(groups.empty()) << k.cls;
+    for (const json& c : m[k.list]) {
+      const double w = c["frequency"].get<double>();
+      bool found = false;
+      for (const auto& g : groups) {
+        if (std::abs(std::stod(g.data.at("frequency")) / w - 1.0) > 1e-9) continue;
+        found = true;
+        EXPECT_NEAR(std::stod(g.data.at("margin")), c[k.margin].get<double>(), 1e-9 * std::abs(c[k.margin].get<double>()));
+        int dashed = 0;
+        for (const auto& l : g.lines) {
+          EXPECT_NEAR(l.x1, svg_log_x(ticks, w), 0.05) << k.cls << " at " << w;  // pixels to 2 decimals
+          dashed += l.dashed;
+        }
+        EXPECT_EQ(dashed, 2) << k.cls << " at " << w;  // through both panels
+      }
+      EXPECT_TRUE(found) << k.cls << " at " << w << " not marked";
+    }
+  }
+  // The title (the document's first text) names the reported margins, as `margin` does.
+  char title[160];
+  std::snprintf(title, sizeof title, "GM = %.4g dB (at %.4g rad/s), PM = %.4g deg (at %.4g rad/s)",
+                m["gain_margin_db"].get<double>(), m["gain_margin_frequency"].get<double>(),
+                m["phase_margin_deg"].get<double>(), m["crossover_frequency"].get<double>());
+  const std::size_t first_text = svg.find("<text ");
+  const std::size_t b = svg.find('>', first_text) + 1;
+  EXPECT_NE(svg.substr(b, svg.find('<', b) - b).find(title), std::string::npos) << title;
+  EXPECT_EQ(svg_groups(svg, "margin-reference").size(), 1u);  // 0 dB and -180 deg
 }
 
 // One unit in the last printed digit (the paper's rounding of the last digit is not

@@ -146,8 +146,10 @@ TEST(OutputDir, ASignalBeforeTheSwapKeepsThePreviousOutput) {
   }
 }
 
-// A running `tune` (a couple of seconds of solver work) stopped by SIGTERM or SIGINT:
-// exit 143 / 130, the previous output untouched, no temporary left.
+// A running `tune` stopped by SIGTERM or SIGINT: exit 143 / 130, the previous output
+// untouched, no temporary left. The signal comes 0.1 s after the start: vcm_tune.json's
+// tune takes about 0.8 s on an idle machine, so a later signal can miss it (a signal
+// that arrives before the handler is installed ends the process with the same status).
 TEST(OutputDir, ASignalDuringTuneKeepsThePreviousOutput) {
   const fs::path root = temp_dir("signal_tune");
   const fs::path dir = root / "out";
@@ -156,7 +158,7 @@ TEST(OutputDir, ASignalDuringTuneKeepsThePreviousOutput) {
   const std::string cli = std::string("'") + RGESO_CLI + "'";
   for (const auto& [sig, code] : {std::pair{"TERM", 143}, std::pair{"INT", 130}}) {
     const std::string cmd = "cd '" + root.string() + "'; " + cli + " tune " + source_path("configs/vcm_tune.json") +
-                            " -o out --quiet & pid=$!; sleep 0.5; kill -" + sig + " $pid; wait $pid; echo $? > rc";
+                            " -o out --quiet & pid=$!; sleep 0.1; kill -" + sig + " $pid; wait $pid; echo $? > rc";
     ASSERT_EQ(std::system(cmd.c_str()), 0);
     EXPECT_EQ(slurp((root / "rc").string()), std::to_string(code) + "\n") << sig;
     EXPECT_EQ(contents(dir), before) << sig;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "cli/cli_util.h"
@@ -92,8 +93,52 @@ TEST(SimulateCli, ShippedConfigWritesItsFilesAndFigures) {
     EXPECT_TRUE(Close(s.at("disturbances").at(i).at("final_estimate").get<double>(), expected[i], 0.005)) << i;
     EXPECT_FALSE(s.at("disturbances").at(i).at("settling_time_s").is_null()) << i;
   }
-  EXPECT_TRUE(s.at("settled_before_window").get<bool>());
   EXPECT_LT(s.at("residual_ratio").get<double>(), 0.5);
+  // Every change measured again from the CSV (its own rows, one per stride): a row is in
+  // band when |w_adaptive_i - w_true_i| <= tolerance w_true_i; the settling instant is the
+  // first row of the change's interval from which every row to the interval's end is in
+  // band. Agreement to a CSV stride (plus a sample).
+  const double tol = s.at("settling_tolerance").get<double>();
+  const double stride = csv.rows[1][ct] - csv.rows[0][ct];
+  bool all_settled = true;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const json& changes = s.at("disturbances").at(i).at("changes");
+    const std::size_t cw = csv.column("w_true_" + std::to_string(i)), cu = csv.column("w_adaptive_" + std::to_string(i));
+    for (std::size_t c = 0; c < changes.size(); ++c) {
+      const double a = changes[c].at("time_s").get<double>();
+      const double b = c + 1 < changes.size() ? changes[c + 1].at("time_s").get<double>() : 1e300;
+      std::optional<double> settle;
+      for (const auto& row : csv.rows) {
+        if (row[ct] < a - 1e-12 || row[ct] >= b - 1e-12) continue;
+        const bool in = std::abs(row[cu] - row[cw]) <= tol * row[cw];
+        if (!in) settle.reset();
+        else if (!settle) settle = row[ct] - a;
+      }
+      EXPECT_EQ(changes[c].at("settled").get<bool>(), settle.has_value()) << i << " " << c;
+      if (settle && changes[c].at("settled").get<bool>()) {
+        EXPECT_NEAR(changes[c].at("settling_time_s").get<double>(), *settle, stride + 1e-9) << i << " " << c;
+      }
+      if (!settle) all_settled = false;
+    }
+  }
+  EXPECT_EQ(s.at("disturbances").at(0).at("changes").size(), 2u);  // steps at 1 and 2 s
+  EXPECT_EQ(s.at("disturbances").at(1).at("changes").at(0).at("kind"), "ramp");
+  EXPECT_TRUE(s.at("disturbances").at(2).at("changes").empty());
+  if (!all_settled) {
+    EXPECT_FALSE(s.at("settled_before_window").get<bool>());
+  }
+  // The issue's requirement on the shipped schedule (issue 24): every change settled, each
+  // step within 0.3 s, the ramp followed within 1 %.
+  EXPECT_TRUE(all_settled);
+  EXPECT_TRUE(s.at("settled_before_window").get<bool>());
+  for (std::size_t i = 0; i < 2; ++i)
+    for (const json& c : s.at("disturbances").at(i).at("changes")) {
+      if (c.at("kind") == "step") {
+        EXPECT_LE(c.at("settling_time_s").get<double>(), 0.3) << i;
+      } else {
+        EXPECT_LE(c.at("max_lag").get<double>(), 0.01) << i;
+      }
+    }
 }
 
 // Runs simulate on the shipped config with `edit` applied; expects exit 2 naming `pointer`.
@@ -127,10 +172,87 @@ TEST(SimulateCli, BadInputExits2NamingTheKey) {
   expect_bad("noise", [](json& c) { c["simulation"]["noise_std"] = -1.0; }, "/simulation/noise_std");
   expect_bad("plant", [](json& c) { c["simulation"]["plant"] = "rk45"; }, "/simulation/plant");
   expect_bad("unknown", [](json& c) { c["simulation"]["durations"] = 1.0; }, "/simulation/durations");
+  expect_bad(
+      "delay_s", [](json& c) { c["implementation"]["delay_s"] = -1e-5; }, "/implementation/delay_s");
   expect_bad("fs", [](json& c) { c["implementation"].erase("sampling_frequency_hz"); },
              "/implementation/sampling_frequency_hz");
   expect_bad("times", [](json& c) { c["simulation"]["disturbances"][1]["times"] = json::array({0.0, 2.0, 1.0}); },
              "/simulation/disturbances/1/times/2");
+}
+
+}  // namespace
+}  // namespace rgeso::test
+
+namespace rgeso::test {
+namespace {
+
+TEST(SimulateCli, CampaignReportsItsDistributionsAndCsv) {
+  // simulate --campaign: report key simulation.campaign, one level per noise level with
+  // the run count, campaign.csv with one row per run whose figures give the level's
+  // counts again (an independent count from the file); bad run count: exit 2 naming the flag.
+  const std::string out = temp_dir("simulate_campaign");
+  const CliResult r = run_cli("simulate " + source_path("configs/vcm_simulate.json") + " --campaign --campaign-runs 3 -o " +
+                              out + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json c = read_json(out + "/report.json").at("simulation").at("campaign");
+  ASSERT_EQ(c.at("levels").size(), 3u);
+  std::size_t settled = 0;
+  for (const json& l : c.at("levels")) {
+    EXPECT_EQ(l.at("runs"), 3);
+    settled += l.at("settled").get<std::size_t>();
+    for (const char* k : {"step_settling_s", "ramp_max_lag", "attenuation_lost_db"}) EXPECT_TRUE(l.contains(k)) << k;
+  }
+  std::ifstream f(out + "/campaign.csv");
+  std::string line;
+  std::getline(f, line);
+  EXPECT_EQ(line.rfind("noise_std,disturbance,kind,", 0), 0u);
+  std::size_t rows = 0, settled_rows = 0;
+  while (std::getline(f, line)) {
+    ++rows;
+    std::stringstream s(line);
+    std::string cell;
+    for (int k = 0; k < 8; ++k) std::getline(s, cell, ',');
+    if (cell == "1") ++settled_rows;
+  }
+  EXPECT_EQ(rows, 9u);
+  EXPECT_EQ(settled_rows, settled);
+  const std::string bad = temp_dir("simulate_campaign_bad") + "/out";
+  const CliResult b = run_cli("simulate " + source_path("configs/vcm_simulate.json") + " --campaign --campaign-runs 0 -o " + bad);
+  EXPECT_EQ(b.code, 2) << b.err;
+  EXPECT_NE(b.err.find("--campaign-runs"), std::string::npos) << b.err;
+  EXPECT_FALSE(std::filesystem::exists(bad + "/report.json"));
+}
+
+}  // namespace
+}  // namespace rgeso::test
+
+namespace rgeso::test {
+namespace {
+
+TEST(SimulateCli, BsfControllerRunsLandausIndirectAdaptiveLoop) {
+  // configs/vcm_simulate_bsf.json: simulation.controller bsf. The report's keys
+  // (controller, adaptive.redesigns, redesign_time_us), the step tracked and the adaptive
+  // attenuation far below the fixed BSF's (which keeps its notch at 200 rad/s); the CSV's
+  // final estimate is the report's. A bsf controller without a bsf section: exit 2 at /bsf.
+  const std::string out = temp_dir("simulate_bsf");
+  const CliResult r = run_cli("simulate " + source_path("configs/vcm_simulate_bsf.json") + " -o " + out + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json s = read_json(out + "/report.json").at("simulation");
+  EXPECT_EQ(s.at("controller"), "bsf");
+  EXPECT_GT(s.at("adaptive").at("redesigns").get<int>(), 0);
+  EXPECT_GT(s.at("adaptive").at("redesign_time_us").get<double>(), 0.0);
+  EXPECT_TRUE(s.at("disturbances").at(0).at("changes").at(0).at("settled").get<bool>());
+  EXPECT_LT(s.at("adaptive").at("attenuation_db").get<double>(), s.at("fixed").at("attenuation_db").get<double>() - 40);
+  const Csv csv = read_csv(out + "/simulation.csv");
+  EXPECT_TRUE(Close(csv.rows.back()[csv.column("w_adaptive_0")],
+                    s.at("disturbances").at(0).at("final_estimate").get<double>(), 1e-9));
+  std::ifstream f(source_path("configs/vcm_simulate_bsf.json"));
+  json cfg = json::parse(f);
+  cfg.erase("bsf");
+  const std::string path = write_temp_config("simulate_bsf_no_section", cfg.dump());
+  const CliResult b = run_cli("simulate " + path + " -o " + temp_dir("simulate_bsf_bad") + "/out");
+  EXPECT_EQ(b.code, 2) << b.err;
+  EXPECT_NE(b.err.find("/bsf"), std::string::npos) << b.err;
 }
 
 }  // namespace

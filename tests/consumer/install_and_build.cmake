@@ -49,6 +49,15 @@ set(configure_args -S ${SOURCE_DIR}/tests/consumer -B ${consumer_build}
     -DCMAKE_PREFIX_PATH=${prefix}
     -DCMAKE_FIND_PACKAGE_NO_PACKAGE_REGISTRY=ON
     -DCMAKE_FIND_PACKAGE_NO_SYSTEM_PACKAGE_REGISTRY=ON)
+# The areas the package must export: every directory of src/ with a CMakeLists.txt.
+file(GLOB _area_lists RELATIVE ${SOURCE_DIR}/src ${SOURCE_DIR}/src/*/CMakeLists.txt)
+set(expected_areas)
+foreach(f IN LISTS _area_lists)
+  get_filename_component(_area ${f} DIRECTORY)
+  list(APPEND expected_areas ${_area})
+endforeach()
+string(REPLACE ";" "," _expected_arg "${expected_areas}")
+list(APPEND configure_args "-DEXPECTED_AREAS=${_expected_arg}")
 if(BUILD_TYPE)
   list(APPEND configure_args -DCMAKE_BUILD_TYPE=${BUILD_TYPE})
 endif()

@@ -11,7 +11,7 @@
 #include "dob/dob_util.h"
 #include "dob/loop_analysis.h"
 #include "dob/robustness.h"
-#include "dob/simulation.h"
+#include "dob/time_response.h"
 #include "lti/state_space.h"
 #include "test_util.h"
 
@@ -36,8 +36,8 @@ dob::ControllerOptions motor_controller() {
   return c;
 }
 
-dob::DobSimulationOptions motor_simulation(double duration = 1.2, double step = 1e-5) {
-  dob::DobSimulationOptions s;
+dob::TimeResponseOptions motor_simulation(double duration = 1.2, double step = 1e-5) {
+  dob::TimeResponseOptions s;
   const dob::Plant real = motor_physical(table1_real());
   s.plant = dob::plant_form(real);
   s.velocity_true = {0, 1, 0};
@@ -147,9 +147,9 @@ constexpr double kResidualRatio = 100.0;
 
 TEST(DcMotor, SimulationOfTheRealMotor) {
   const dob::DobDesign d = motor_design();
-  const dob::SimulationResult r = dob::simulate(d, motor_controller(), motor_simulation());
+  const dob::TimeResponse r = dob::time_response(d, motor_controller(), motor_simulation());
   ASSERT_EQ(r.runs.size(), 3u);
-  const dob::SimulationRun &prop = r.runs[0], &pio = r.runs[1], &fm = r.runs[2];
+  const dob::TimeResponseRun &prop = r.runs[0], &pio = r.runs[1], &fm = r.runs[2];
   EXPECT_EQ(prop.method, dob::Method::prop);
   EXPECT_EQ(pio.observer_order, 4);  // Table 2
   EXPECT_EQ(fm.observer_order, 6);
@@ -160,7 +160,7 @@ TEST(DcMotor, SimulationOfTheRealMotor) {
   ASSERT_TRUE(prop.stable);
   ASSERT_TRUE(pio.stable);
   // Before the disturbance both hold theta* = 5 (Fig. 4).
-  for (const dob::SimulationRun* run : {&prop, &pio}) {
+  for (const dob::TimeResponseRun* run : {&prop, &pio}) {
     std::size_t i = 0;
     while (run->t[i + 1] < 0.6) ++i;
     EXPECT_LT(std::abs(run->y[i] - 5.0), 1e-3) << dob::to_string(run->method);
@@ -213,10 +213,10 @@ TEST(DcMotor, SimulationOfTheNominalMotor) {
   // The true plant is the nominal one in physical form (35): every loop is stable by
   // separation, and the comparison of the three observers is the one of Fig. 6.
   const dob::DobDesign d = motor_design();
-  dob::DobSimulationOptions o = motor_simulation();
+  dob::TimeResponseOptions o = motor_simulation();
   o.plant = dob::plant_form(motor_physical(table1_nominal()));
-  const dob::SimulationResult r = dob::simulate(d, motor_controller(), o);
-  const dob::SimulationRun &prop = r.runs[0], &pio = r.runs[1], &fm = r.runs[2];
+  const dob::TimeResponse r = dob::time_response(d, motor_controller(), o);
+  const dob::TimeResponseRun &prop = r.runs[0], &pio = r.runs[1], &fm = r.runs[2];
   for (const auto& run : r.runs) ASSERT_TRUE(run.stable) << dob::to_string(run.method);
   EXPECT_TRUE(Close(r.true_b_ratio, 1.0, 1e-12));
   EXPECT_GT(pio.harmonic_residual[0], kResidualRatio * prop.harmonic_residual[0]);
@@ -231,11 +231,11 @@ TEST(DcMotor, TheDiscretisationIsExact) {
   // The autonomous closed loop is stepped by its matrix exponential: two steps give the
   // same samples up to rounding (no integration error), at the recorded times in common.
   const dob::DobDesign d = motor_design();
-  dob::DobSimulationOptions fine = motor_simulation(0.7, 1e-5), coarse = motor_simulation(0.7, 1e-4);
+  dob::TimeResponseOptions fine = motor_simulation(0.7, 1e-5), coarse = motor_simulation(0.7, 1e-4);
   fine.record_every = 100;
   coarse.record_every = 10;
-  const dob::SimulationResult a = dob::simulate(d, motor_controller(), fine);
-  const dob::SimulationResult b = dob::simulate(d, motor_controller(), coarse);
+  const dob::TimeResponse a = dob::time_response(d, motor_controller(), fine);
+  const dob::TimeResponse b = dob::time_response(d, motor_controller(), coarse);
   for (std::size_t m = 0; m < 3; ++m) {
     if (!a.runs[m].stable) continue;
     ASSERT_EQ(a.runs[m].t.size(), b.runs[m].t.size());

@@ -74,7 +74,7 @@ TEST(Campaign, CasesCountsAndTraceShape) {
     EXPECT_LE(c.converged, c.runs);
   }
   for (const auto& t : r.traces) {
-    EXPECT_LE(t.time.size(), o.trace_points + 1);
+    EXPECT_LE(t.time.size(), o.trace_points);
     ASSERT_EQ(t.estimates.size(), t.time.size());
     EXPECT_EQ(t.estimates.front().size(), 3u);
     EXPECT_DOUBLE_EQ(t.time.back(), (o.samples - 1) * o.anf.sample_time);
@@ -192,11 +192,105 @@ TEST(Campaign, ValidateNamesTheField) {
   o.snr_db = {NAN};
   EXPECT_EQ(field_of(o), "anf.snr_db.0");
   o = small_campaign();
-  o.ramp_rates = {1000.0};  // 200 - 1000 * 1 s < 0
-  EXPECT_EQ(field_of(o), "anf.tracking.rates");
+  o.ramp_rates = {5.0, 1000.0};  // 200 - 1000 * 1 s < 0
+  EXPECT_EQ(field_of(o), "anf.tracking.rates.1");
+  o.tracking = false;  // a rate that does not run is not judged
+  EXPECT_EQ(field_of(o), "none");
+  o.trace_rate = 1000.0;
+  EXPECT_EQ(field_of(o), "anf.trace.rate");
   o = small_campaign();
   o.amplitudes = {1.0};
   EXPECT_EQ(field_of(o), "anf.amplitudes");
+}
+
+// Issue 27, defect 3: campaigns without a budget. Each count is computed here from the
+// options (the oracle), and validate() names the key before anything is allocated.
+TEST(Campaign, TheWorkBudgetNamesTheKeyBeforeAnyAllocation) {
+  const auto error_of = [](const CampaignOptions& o) {
+    try {
+      o.validate();
+    } catch (const InvalidArgument& e) {
+      return e;
+    }
+    return InvalidArgument("none", "");
+  };
+  // The paper's campaign: 18 Table 2 rows + 18 Table 3 cell groups, 100 runs, 3 traces.
+  CampaignOptions paper;
+  paper.frequencies = {200.0, 400.0, 600.0};
+  paper.bounds = {{180.0, 360.0, 540.0}, {220.0, 440.0, 660.0}};
+  const CampaignWork w = campaign_work(paper);
+  EXPECT_EQ(w.cases, 3u * 2u * 3u + 3u * 2u * 3u);
+  EXPECT_EQ(w.traces, 3u);
+  EXPECT_EQ(w.runs, 36.0 * 100.0 + 3.0);
+  EXPECT_EQ(w.samples, 3603.0 * 10000.0);
+  EXPECT_EQ(w.signals, 3u);  // rates 0 (Table 2 and the trace), 2, 5
+  EXPECT_EQ(error_of(paper).field(), "none");
+
+  CampaignOptions o = paper;
+  o.runs = 1000000;  // 36e6 runs held: 2.26 GB at once before
+  InvalidArgument e = error_of(o);
+  EXPECT_EQ(e.field(), "anf.runs");
+  EXPECT_NE(e.rule().find("36 cases x 1000000 runs + 3 traces = 36000003 runs, more than the budget of 1000000"),
+            std::string::npos) << e.rule();
+  o = paper;
+  o.samples = 1000000000000;  // with tracking.rates [0]: bad_alloc before
+  o.ramp_rates = {0.0};
+  e = error_of(o);
+  EXPECT_EQ(e.field(), "anf.samples");
+  EXPECT_NE(e.rule().find("more than the budget of 1000000000 samples"), std::string::npos) << e.rule();
+  o.tracking = false;  // named /anf/tracking/rates before
+  EXPECT_EQ(error_of(o).field(), "anf.samples");
+  // Within the sample budget but not the signals': 3 signals x 2e7 samples, 1 run each.
+  o = paper;
+  o.methods = {Method::rlm};
+  o.supervision = {true};
+  o.snr_db = {3.0};
+  o.tracking_methods = {Method::rlm};
+  o.ramp_rates = {1e-9, 2e-9};
+  o.runs = 1;
+  o.samples = 20000000;
+  o.traces = false;
+  e = error_of(o);
+  EXPECT_EQ(e.field(), "anf.samples");
+  EXPECT_NE(e.rule().find("3 noise-free signals (one per ramp rate) x 20000000 samples = 60000000 samples held"),
+            std::string::npos) << e.rule();
+  o.samples = 10000000;  // 3e7 held, 3e7 processed: within
+  EXPECT_EQ(error_of(o).field(), "none");
+}
+
+TEST(Campaign, ATraceHoldsAtMostItsPointsAndTheLastSample) {
+  // Count by brute force the samples k kept (k % d == 0 or the last one).
+  for (std::size_t samples : {2u, 3u, 999u, 1000u, 1001u, 10000u, 12345u})
+    for (std::size_t points : {2u, 3u, 7u, 1000u}) {
+      const std::size_t d = trace_decimation(samples, points);
+      std::size_t kept = 0;
+      for (std::size_t k = 0; k < samples; ++k) kept += (k % d == 0 || k + 1 == samples) ? 1 : 0;
+      EXPECT_LE(kept, points) << samples << " samples, " << points << " points";
+      EXPECT_GE(kept, std::min(samples, points) / 2) << samples << " samples, " << points << " points";
+      if (samples <= points) {
+        EXPECT_EQ(kept, samples);
+      }
+    }
+  CampaignOptions o = small_campaign();  // 2000 samples
+  o.trace_points = 1000;
+  o.methods = {Method::rlm};
+  o.runs = 1;
+  o.tracking = false;
+  const CampaignResult r = run_campaign(o);
+  ASSERT_EQ(r.traces.size(), 1u);
+  EXPECT_LE(r.traces[0].time.size(), 1000u);
+  EXPECT_DOUBLE_EQ(r.traces[0].time.back(), (o.samples - 1) * o.anf.sample_time);
+}
+
+TEST(Campaign, AnyThreadCountInTheRangeRuns) {
+  CampaignOptions o = small_campaign();
+  o.threads = 1024;  // the top of the range: the pool is never larger than the jobs
+  o.runs = 2;
+  o.samples = 200;
+  const CampaignResult r = run_campaign(o);
+  EXPECT_EQ(r.threads, 1024u);
+  o.threads = 1025;
+  EXPECT_THROW(o.validate(), InvalidArgument);
 }
 
 }  // namespace

@@ -48,7 +48,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const LoopAnalysis a = analyse(loop);
     if (cfg.spec) (void)evaluate_constraints(loop, a, *cfg.spec, cfg.resonance_frequencies());
     if (cfg.loop.observer == ObserverType::rgeso && !cfg.disturbances.empty()) {
-      const io::RobustSettings s = io::parse_robust_settings(cfg.robust);
+      const workflow::RobustRunOptions s = io::parse_robust_options(cfg.robust);
       (void)robust::check_family(loop, cfg.disturbances, tight_budget(s.options));
     }
   } catch (const io::ConfigError&) {

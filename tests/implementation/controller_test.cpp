@@ -118,19 +118,22 @@ std::vector<Case> cases() {
 TEST(DiscreteController, AssembledStateSpaceEqualsBlockResponse) {
   for (const Case& c : cases())
     for (Method m : {Method::tustin, Method::zoh})
-      for (int K : {0, 1, 2}) {
-        const DiscreteController d = discretise(c.loop, 1.0 / 5000, m, K);
-        for (double w : {1.0, 37.0, 199.0, 400.0, 1234.0, 9000.0, 15000.0}) {
-          const cplx z = std::polar(1.0, w * d.sample_time);
-          const std::vector<cplx> blocks = controller_response(d, z);
-          for (int j = 0; j <= d.q; ++j) {
-            const cplx ss = d.assembled.transfer(z, j);
-            // Lightly damped sections put poles within ~1e-5 of |z| = 1: 1e-8 relative.
-            EXPECT_TRUE(Close(ss, blocks[static_cast<std::size_t>(j)], 1e-8))
-                << c.name << " " << to_string(m) << " K " << K << " w " << w << " input " << j;
+      for (int K : {0, 1, 2})
+        for (double f : {0.0, 0.3})
+          for (Compensation comp : {Compensation::none, Compensation::predictor}) {
+            const DiscreteController d = discretise(c.loop, 1.0 / 5000, m, K, comp, f);
+            for (double w : {1.0, 37.0, 199.0, 400.0, 1234.0, 9000.0, 15000.0}) {
+              const cplx z = std::polar(1.0, w * d.sample_time);
+              const std::vector<cplx> blocks = controller_response(d, z);
+              for (int j = 0; j <= d.q; ++j) {
+                const cplx ss = d.assembled.transfer(z, j);
+                // Lightly damped sections put poles within ~1e-5 of |z| = 1: 1e-8 relative.
+                EXPECT_TRUE(Close(ss, blocks[static_cast<std::size_t>(j)], 1e-8))
+                    << c.name << " " << to_string(m) << " K " << K << " f " << f << " " << to_string(comp) << " w " << w
+                    << " input " << j;
+              }
+            }
           }
-        }
-      }
 }
 
 // As T -> 0 the discrete controller tends to the continuous one: sum_j C_j(z) (j w)^j =
@@ -185,6 +188,105 @@ TEST(ResonantSection, DeltaRealisationIsTheStrictlyProperPart) {
         EXPECT_NEAR(d.e1, static_cast<double>(e1), 1e-13 * scale1) << to_string(m) << " " << T << " " << r.omega;
         EXPECT_NEAR(d.e2, static_cast<double>(e2), 1e-13 * scale2) << to_string(m) << " " << T << " " << r.omega;
       }
+}
+
+// The predictor's FIR interpolates the inverse of the observer's delay line at every
+// resonance: P(e^{j w_i T}) D(e^{j w_i T}) = 1, D(z) = z^-K (1 - f + f z^-1), checked by
+// evaluating both polynomials here; for one resonance and a whole delay it is the closed
+// form [sin((K + 1) theta) - sin(K theta) z^-1] / sin(theta).
+TEST(Predictor, TapsInterpolateTheInverseDelayAtEveryResonance) {
+  const double T = 1.0 / 20000;
+  const std::vector<std::vector<double>> sets = {{400.0}, {200.0, 400.0}, {200.0, 400.0, 600.0}, {30.0, 700.0, 9000.0}};
+  for (const std::vector<double>& w : sets)
+    for (int K : {0, 1, 2, 3})
+      for (double f : {0.0, 0.25, 0.7}) {
+        const std::vector<double> p = predictor_taps(w, T, K, f);
+        ASSERT_EQ(p.size(), 2 * w.size());
+        for (double wi : w) {
+          const cplx x = std::polar(1.0, -wi * T);
+          cplx P = 0.0, xk = 1.0;
+          for (double pk : p) {
+            P += pk * xk;
+            xk *= x;
+          }
+          const cplx D = std::pow(x, K) * (1.0 - f + f * x);
+          double sum = 0.0;
+          for (double pk : p) sum += std::abs(pk);
+          // Rounding of taps of size sum|p_k| (up to ~60 for three resonances near z = 1).
+          EXPECT_LT(std::abs(P * D - 1.0), 1e-13 * std::max(1.0, sum)) << w.size() << " K " << K << " f " << f << " w " << wi;
+        }
+        if (w.size() == 1 && f == 0.0) {
+          const double th = w[0] * T;
+          EXPECT_TRUE(Close(p[0], std::sin((K + 1) * th) / std::sin(th), 1e-12, 1e-14)) << K;
+          EXPECT_TRUE(Close(p[1], -std::sin(K * th) / std::sin(th), 1e-12, 1e-14)) << K;
+        }
+      }
+}
+
+// The internal model survives the delay: with the predictor the sampled loop's
+// |G_d^y(e^{j w_i T})| tends to 0 linearly as zeta_d -> 0 (the controller's gain at w_i
+// grows like 1 / zeta_d), at every K; without it the delay leaves a floor. The Table 4
+// VCM design at 50 kHz, zeta_d of every section scaled by 1, 1e-2, 1e-4, both methods (the
+// ZOH sections' poles tend to e^{+-j w_i T} as well).
+TEST(Predictor, CancelsASinusoidAtTheResonanceAsZetaDTendsToZero) {
+  for (Method m : {Method::tustin, Method::zoh})
+    for (int K : {1, 2, 3}) {
+      std::vector<std::vector<double>> g_pred, g_none;
+      for (double scale : {1.0, 1e-2, 1e-4}) {
+        ObserverDesign des = test::table4_design();
+        for (Resonance& r : des.resonances) r.zeta_d *= scale;
+        const ClosedLoop loop(test::vcm_structure(), des);
+        std::vector<double> gp, gn;
+        for (Compensation comp : {Compensation::predictor, Compensation::none}) {
+          const DiscreteController d = discretise(loop, 1.0 / 50000, m, K, comp);
+          if (scale == 1.0) {
+            EXPECT_TRUE(analyse_sampled(loop, analyse(loop), d).stable) << "K " << K;  // a steady state exists
+          }
+          const SampledLoop sl = sampled_loop(d, loop.structure());
+          for (const Resonance& r : des.resonances) (comp == Compensation::predictor ? gp : gn).push_back(std::abs(sl.gdy(r.omega)));
+        }
+        g_pred.push_back(gp);
+        g_none.push_back(gn);
+      }
+      for (std::size_t i = 0; i < 3; ++i) {
+        // Linear in zeta_d: each factor 100 of zeta_d a factor 100 of |G_d^y| (within 10 %).
+        EXPECT_TRUE(Close(g_pred[1][i] / g_pred[0][i], 1e-2, 0.1)) << to_string(m) << " K " << K << " i " << i;
+        EXPECT_TRUE(Close(g_pred[2][i] / g_pred[1][i], 1e-2, 0.1)) << to_string(m) << " K " << K << " i " << i;
+        // Without the predictor: the floor of the delay (no gain from a smaller zeta_d).
+        EXPECT_GT(g_none[2][i] / g_none[0][i], 0.5) << "K " << K << " i " << i;
+        EXPECT_LT(g_pred[0][i], g_none[0][i]) << "K " << K << " i " << i;
+      }
+    }
+}
+
+// The predictor's controller is stable in the loop and restores the continuous design's
+// attenuation: the Table 4 VCM at 20 kHz with one sample of delay, |G_d^y| at w_i against
+// the continuous loop's (0.1 dB), where the uncompensated controller loses > 20 dB.
+TEST(Predictor, RestoresTheContinuousAttenuationAtTwentyKilohertz) {
+  const ClosedLoop loop = test::vcm_loop();
+  const LoopAnalysis cont = analyse(loop);
+  const DiscreteController pred = discretise(loop, 1.0 / 20000, Method::tustin, 1, Compensation::predictor);
+  const DiscreteController none = discretise(loop, 1.0 / 20000, Method::tustin, 1, Compensation::none);
+  EXPECT_TRUE(analyse_sampled(loop, cont, pred).stable);
+  const SampledLoop sp = sampled_loop(pred, loop.structure()), sn = sampled_loop(none, loop.structure());
+  for (const Resonance& r : loop.design().resonances) {
+    const double c = 20 * std::log10(std::abs(loop.gdy(r.omega)));
+    EXPECT_NEAR(20 * std::log10(std::abs(sp.gdy(r.omega))), c, 0.1) << r.omega;
+    EXPECT_GT(20 * std::log10(std::abs(sn.gdy(r.omega))), c + 20) << r.omega;
+  }
+}
+
+// set_frequency moves the section and the predictor's taps: equal to a fresh
+// discretisation at the new frequency.
+TEST(Predictor, SetFrequencyEqualsAFreshDiscretisation) {
+  DiscreteController c = discretise(test::vcm_loop(), 1.0 / 20000, Method::tustin, 2, Compensation::predictor, 0.4);
+  set_frequency(c, 1, 437.5);
+  const DiscreteController fresh =
+      discretise(test::vcm_loop(712.19, {200, 437.5, 600}), 1.0 / 20000, Method::tustin, 2, Compensation::predictor, 0.4);
+  ASSERT_EQ(c.predictor.size(), fresh.predictor.size());
+  for (std::size_t k = 0; k < c.predictor.size(); ++k) EXPECT_EQ(c.predictor[k], fresh.predictor[k]) << k;
+  EXPECT_TRUE(c.assembled.A.isApprox(fresh.assembled.A, 1e-14));
+  EXPECT_TRUE(c.assembled.C.isApprox(fresh.assembled.C, 1e-14));
 }
 
 TEST(DiscreteController, BadInputNamesTheKey) {

@@ -3,6 +3,8 @@
 // the margins against the continuous ones as T -> 0.
 #include "implementation/sampled_data.h"
 
+#include "implementation/export.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -34,6 +36,44 @@ TEST(PlantZoh, SecondOrderPlantAndItsDerivative) {
     const cplx y = (b / a) * (T * zi / (1.0 - zi) - (1 - e) / a * zi / (1.0 - e * zi));
     EXPECT_TRUE(Close(p.frequency_response(w, 0, 1), v, 1e-12)) << w;
     EXPECT_TRUE(Close(p.frequency_response(w, 0, 0), y, 1e-10)) << w;  // the integrator's difference loses ~2 digits
+  }
+}
+
+// A fractional delay f T inside the ZOH: the sampled plant against an independent
+// fine-step integration of the continuous plant b / (s (s + a)) (classical RK4, 2000
+// steps per sample, the switch of the held input at k T + f T a step boundary) driven by
+// the held input delayed by f T, y and y' at the sampling instants, several fractions.
+TEST(PlantZoh, FractionalDelayEqualsAFineStepSimulation) {
+  LoopStructure st = test::vcm_structure();
+  const double a = 3.0, b = 7.0, T = 0.01;
+  st.plant_num = Polynomial({b});
+  st.plant_den = Polynomial({0.0, a, 1.0});
+  for (double f : {0.37123, 0.5, 0.9}) {
+    const DiscreteStateSpace p = plant_zoh(st, T, f);
+    const int n = 60, steps = 1000;
+    std::vector<double> v(n);
+    for (int k = 0; k < n; ++k) v[static_cast<std::size_t>(k)] = std::sin(0.7 * k) + (k > 20 ? 0.5 : 0.0);
+    Eigen::VectorXd xd = Eigen::VectorXd::Zero(p.A.rows());
+    double x1 = 0, x2 = 0;  // y, y'
+    auto rk4 = [&](double u, double h) {
+      auto f1 = [&](double, double y2) { return y2; };
+      auto f2 = [&](double, double y2) { return -a * y2 + b * u; };
+      const double k1 = f1(x1, x2), l1 = f2(x1, x2);
+      const double k2 = f1(x1 + 0.5 * h * k1, x2 + 0.5 * h * l1), l2 = f2(x1 + 0.5 * h * k1, x2 + 0.5 * h * l1);
+      const double k3 = f1(x1 + 0.5 * h * k2, x2 + 0.5 * h * l2), l3 = f2(x1 + 0.5 * h * k2, x2 + 0.5 * h * l2);
+      const double k4 = f1(x1 + h * k3, x2 + h * l3), l4 = f2(x1 + h * k3, x2 + h * l3);
+      x1 += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+      x2 += h / 6 * (l1 + 2 * l2 + 2 * l3 + l4);
+    };
+    for (int k = 0; k < n; ++k) {
+      const Eigen::VectorXd y = p.C * xd + p.D * v[static_cast<std::size_t>(k)];
+      EXPECT_TRUE(Close(y(0), x1, 1e-9, 1e-12)) << "f " << f << " k " << k;
+      EXPECT_TRUE(Close(y(1), x2, 1e-9, 1e-12)) << "f " << f << " k " << k;
+      const double prev = k > 0 ? v[static_cast<std::size_t>(k - 1)] : 0.0;
+      for (int i = 0; i < steps; ++i) rk4(prev, f * T / steps);
+      for (int i = 0; i < steps; ++i) rk4(v[static_cast<std::size_t>(k)], (1 - f) * T / steps);
+      xd = p.A * xd + p.B * v[static_cast<std::size_t>(k)];
+    }
   }
 }
 
@@ -125,32 +165,58 @@ TEST(SampledLoop, TendsToTheContinuousLoop) {
 // between, gives the same trajectory as iterating the matrix.
 TEST(SampledLoop, ClosedLoopMatrixEqualsTheInterconnection) {
   const ClosedLoop loop = test::vcm_loop();
-  for (int K : {0, 1, 3}) {
-    const DiscreteController d = discretise(loop, 1.0 / 5000, Method::tustin, K);
-    const SampledLoop sl = sampled_loop(d, loop.structure());
-    const Eigen::MatrixXd M = sl.closed_loop_matrix();
-    const Eigen::Index nx = d.assembled.A.rows(), np = sl.plant.A.rows();
-    Eigen::VectorXd X = Eigen::VectorXd::Zero(nx), xp = Eigen::VectorXd::Zero(np);
-    xp(0) = 1e-3;  // an initial plant state
-    Eigen::VectorXd full = Eigen::VectorXd::Zero(M.rows());
-    full.segment(nx, np) = xp;
-    std::vector<double> line(static_cast<std::size_t>(K), 0.0);  // u[k-1] .. u[k-K]
-    for (int k = 0; k < 200; ++k) {
-      // u depends on y at the same sample; with K = 0 the plant's direct term is zero (strictly proper).
-      Eigen::VectorXd in(1 + d.q);
-      in(0) = 0.0;
-      const Eigen::VectorXd ym0 = sl.plant.C * xp;
-      in.tail(d.q) = ym0;
-      const double u = (d.assembled.C * X + d.assembled.D * in)(0);
-      const double up = K > 0 ? line.back() : u;
-      X = d.assembled.A * X + d.assembled.B * in;
-      xp = sl.plant.A * xp + sl.plant.B * up;
-      for (int j = K - 1; j > 0; --j) line[static_cast<std::size_t>(j)] = line[static_cast<std::size_t>(j - 1)];
-      if (K > 0) line[0] = u;
-      full = M * full;
-      EXPECT_TRUE(Close(full(nx), xp(0), 1e-9, 1e-12 * 1e-3)) << "K " << K << " k " << k;
-    }
-  }
+  for (int K : {0, 1, 3})
+    for (Compensation comp : {Compensation::none, Compensation::predictor})
+      for (double f : {0.0, 0.4}) {
+        const DiscreteController d = discretise(loop, 1.0 / 5000, Method::tustin, K, comp, f);
+        const SampledLoop sl = sampled_loop(d, loop.structure());
+        const Eigen::MatrixXd M = sl.closed_loop_matrix();
+        const Eigen::Index nx = d.assembled.A.rows(), np = sl.plant.A.rows();
+        Eigen::VectorXd X = Eigen::VectorXd::Zero(nx), xp = Eigen::VectorXd::Zero(np);
+        xp(0) = 1e-3;  // an initial plant state
+        Eigen::VectorXd full = Eigen::VectorXd::Zero(M.rows());
+        full.segment(nx, np) = xp;
+        std::vector<double> line(static_cast<std::size_t>(K), 0.0);  // u[k-1] .. u[k-K]
+        for (int k = 0; k < 200; ++k) {
+          // u depends on y at the same sample; with K = 0 the plant's direct term is zero (strictly proper).
+          Eigen::VectorXd in(1 + d.q);
+          in(0) = 0.0;
+          const Eigen::VectorXd ym0 = sl.plant.C * xp;
+          in.tail(d.q) = ym0;
+          const double u = (d.assembled.C * X + d.assembled.D * in)(0);
+          const double up = K > 0 ? line.back() : u;
+          X = d.assembled.A * X + d.assembled.B * in;
+          xp = sl.plant.A * xp + sl.plant.B * up;
+          for (int j = K - 1; j > 0; --j) line[static_cast<std::size_t>(j)] = line[static_cast<std::size_t>(j - 1)];
+          if (K > 0) line[0] = u;
+          full = M * full;
+          EXPECT_TRUE(Close(full(nx), xp(0), 1e-9, 1e-12 * 1e-3)) << "K " << K << " k " << k;
+        }
+      }
+}
+
+// The Nyquist bound: disturbance maxima, resonances and the constraints' frequencies; a
+// goal without a finite frequency (a gain margin with no phase crossing, a modulus
+// margin at infinity) bounds nothing, nor does the H-inf peak.
+TEST(NyquistBound, NonFiniteConstraintFrequenciesAreNoBound) {
+  const ClosedLoop loop = test::vcm_loop();
+  std::vector<Disturbance> dist(1);
+  dist[0].frequency = 600;
+  dist[0].min = 540;
+  dist[0].max = 660;
+  ConstraintValue gm, pm, hinf;
+  gm.kind = ConstraintKind::gain_margin;
+  gm.frequency = HUGE_VAL;
+  pm.kind = ConstraintKind::phase_margin;
+  pm.frequency = 5000;
+  hinf.kind = ConstraintKind::hinf;
+  hinf.frequency = 9000;
+  double wr = 0;
+  for (const Resonance& r : loop.design().resonances) wr = std::max(wr, r.omega);
+  EXPECT_EQ(highest_required_frequency(loop, dist, {gm}), std::max(660.0, wr));
+  EXPECT_EQ(highest_required_frequency(loop, dist, {gm, pm, hinf}), 5000.0);
+  gm.frequency = NAN;
+  EXPECT_EQ(highest_required_frequency(loop, dist, {gm}), std::max(660.0, wr));
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "io/config.h"
@@ -214,6 +215,47 @@ TEST(ConfigLimits, LongArraysAndObjectsAreRejected) {
   EXPECT_NE(e.rule().find("more than 100000 keys"), std::string::npos) << e.what();
 }
 
+// Issue 27, defect 2: vcm_paper.json plus a key holding 99 999 empty objects took 10 s
+// (nlohmann's callback parser searched the parent array after each closed object), 20
+// such keys over 2 minutes. One key parses (and is an unknown key); 20 keys, 2 million
+// values, break the total cap, named at the first value past it (the time is checked
+// by docs/performance.md's measurement, not here).
+std::string with_keys_of_empty_objects(int keys) {
+  std::string objects = "[";
+  for (int i = 0; i < 99999; ++i) objects += i ? ",{}" : "{}";
+  objects += "]";
+  std::string t = vcm_text();
+  const std::size_t close = t.rfind('}');
+  std::string extra;
+  for (int k = 0; k < keys; ++k) extra += ",\"x" + std::to_string(k) + "\":" + objects;
+  t.insert(close, extra);
+  return t;
+}
+
+TEST(ConfigLimits, ManyEmptyObjectsParseOrBreakTheTotalCap) {
+  const json one = parse_json_strict(with_keys_of_empty_objects(1));
+  ASSERT_EQ(one.at("x0").size(), 99999u);
+  EXPECT_TRUE(one.at("x0").at(99998).is_object());
+  expect_error(with_keys_of_empty_objects(1), "/x0", "unknown key");
+  // Values before the keys: the document's own ones; the root object is the first value.
+  const std::size_t before = [] {
+    std::size_t n = 0;
+    const std::function<void(const json&)> count = [&](const json& j) {
+      ++n;
+      if (j.is_structured())
+        for (const json& c : j) count(c);
+    };
+    count(json::parse(vcm_text()));
+    return n;
+  }();
+  // Each key holds 100 000 values (the array and its objects); the 1 000 001st value is
+  // in key x = (1000000 - before) / 100000 at index ((1000000 - before) % 100000) - 1.
+  const std::size_t left = kMaxConfigValues - before;
+  const ConfigError e = error_of(with_keys_of_empty_objects(20));
+  EXPECT_EQ(e.pointer(), "/x" + std::to_string(left / 100000) + "/" + std::to_string(left % 100000 - 1));
+  EXPECT_NE(e.rule().find("more than 1000000 values in all"), std::string::npos) << e.what();
+}
+
 TEST(ConfigLimits, HugeTextIsRejectedBeforeParsing) {
   std::string t = vcm_text();
   t.insert(t.size() - 2, std::string(50u << 20, ' '));  // 50 MB of blanks: valid JSON
@@ -238,6 +280,28 @@ TEST(ConfigMessages, ControlCharactersAndPointerEscapes) {
   EXPECT_EQ(escape_control("a\tb\x7f"), "a\\tb\\u007f");
   const std::string shown = display_pointer(p) + ": " + escape_control(e.rule());
   EXPECT_EQ(shown.find_first_of("\r\n"), std::string::npos) << shown;
+}
+
+TEST(ConfigMessages, BytesOutsideUtf8AreEscapedAsHex) {
+  // A path may hold any bytes, JSON only UTF-8 (issue 27, defect 4). The oracle of what is
+  // well-formed: RFC 3629's table (no overlong form, no surrogate, nothing above
+  // U+10FFFF), and nlohmann's own check when the result is dumped.
+  EXPECT_EQ(escape_control("p\xff\xfe.json"), "p\\xff\\xfe.json");
+  EXPECT_EQ(escape_control("caf\xe9.json"), "caf\\xe9.json");  // Latin-1 e-acute
+  const std::string valid = "\xc3\xa9 \xe2\x82\xac \xed\x9f\xbf \xf0\x9f\x98\x80 \xf4\x8f\xbf\xbf";  // U+00E9 U+20AC U+D7FF U+1F600 U+10FFFF
+  EXPECT_EQ(escape_control(valid), valid);
+  EXPECT_EQ(escape_control("\xc0\xaf"), "\\xc0\\xaf");                  // overlong "/"
+  EXPECT_EQ(escape_control("\xe0\x80\xaf"), "\\xe0\\x80\\xaf");          // overlong "/"
+  EXPECT_EQ(escape_control("\xed\xa0\x80"), "\\xed\\xa0\\x80");          // surrogate U+D800
+  EXPECT_EQ(escape_control("\xf4\x90\x80\x80"), "\\xf4\\x90\\x80\\x80");  // U+110000
+  EXPECT_EQ(escape_control("a\xe2\x82"), "a\\xe2\\x82");                 // cut short by the end
+  EXPECT_EQ(escape_control("\xe2\x82" "a"), "\\xe2\\x82a");             // cut short by a byte
+  for (const std::string s : {"p\xff\xfe.json", "\xc0\xaf\n\xe2\x82", "\xf4\x90\x80\x80\xc3\xa9"}) {
+    const std::string e = escape_control(s);
+    EXPECT_EQ(escape_control(e), e);  // a fixed point
+    EXPECT_NO_THROW((void)json(e).dump()) << e;
+    EXPECT_THROW((void)json(s).dump(), json::type_error) << e;  // the input itself is not JSON text
+  }
 }
 
 // The config with `pointer` set to `value` (through the DOM: the rest as shipped).

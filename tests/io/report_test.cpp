@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "io/format.h"
 #include "io/report.h"
@@ -33,6 +34,39 @@ TEST(Report, HeaderKeys) {
   EXPECT_EQ(h["command"], "margins");
   EXPECT_EQ(h["config"], "configs/vcm_paper.json");
   EXPECT_EQ(h.size(), 3u);
+}
+
+// compare --methods on stdout: both responses at each w_i, each column named. Oracle: the
+// rows' own numbers, printed to two decimals, in the column under its header.
+TEST(MethodRowsSummary, PrintsBothResponsesUnderTheirNames) {
+  comparison::Row a, b;
+  a.method = "RGESO";
+  a.output_db = {-93.41, -82.57};
+  a.input_db = {-99.99, -100.1};
+  b.method = "DOB";
+  b.output_db = {-40.5, -30.25};
+  b.input_db = {-600, -600};
+  const std::string text = method_rows_summary({a, b});
+  std::istringstream lines(text);
+  std::string header, row_a, row_b;
+  std::getline(lines, header);
+  std::getline(lines, row_a);
+  std::getline(lines, row_b);
+  const std::size_t out_col = header.find("output-disturbance response at w_i (dB)");
+  const std::size_t in_col = header.find("input-disturbance attenuation at w_i (dB)");
+  ASSERT_NE(out_col, std::string::npos) << header;
+  ASSERT_NE(in_col, std::string::npos) << header;
+  ASSERT_LT(out_col, in_col);
+  auto numbers_at = [](const std::string& row, std::size_t col) {
+    std::istringstream s(row.substr(col));
+    double x = 0, y = 0;
+    s >> x >> y;
+    return std::pair{x, y};
+  };
+  EXPECT_EQ(numbers_at(row_a, out_col), (std::pair{-93.41, -82.57})) << text;
+  EXPECT_EQ(numbers_at(row_a, in_col), (std::pair{-99.99, -100.1})) << text;
+  EXPECT_EQ(numbers_at(row_b, out_col), (std::pair{-40.5, -30.25})) << text;
+  EXPECT_EQ(numbers_at(row_b, in_col), (std::pair{-600.0, -600.0})) << text;
 }
 
 TEST(TuningReport, StatusAppearsOnce) {

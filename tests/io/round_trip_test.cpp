@@ -145,7 +145,7 @@ TEST(RoundTrip, GeneratedVariants) {
   EXPECT_EQ(t.global_algorithm, tuning::GlobalAlgorithm::isres);
   EXPECT_FALSE(t.exact_hessian);
   EXPECT_EQ(t.seed, 4294967295u);
-  const RobustSettings r = parse_robust_settings(c.robust);
+  const workflow::RobustRunOptions r = parse_robust_options(c.robust);
   EXPECT_EQ(r.variation, 0.2);
   ASSERT_EQ(r.sweep.size(), 3u);
   EXPECT_DOUBLE_EQ(r.sweep[2], 0.3);
@@ -229,7 +229,7 @@ TEST(Schema, RejectsWhatTheReaderRejects) {
     try {
       const Config c = parse_config(j.dump());
       (void)parse_tuning_options(c.tuning);
-      (void)parse_robust_settings(c.robust);
+      (void)parse_robust_options(c.robust);
       (void)parse_anf_options(c.anf, c.disturbances);
     } catch (const ConfigError& e) {
       rejected = true;
@@ -253,7 +253,7 @@ TEST(DocsTables, MatchTheDeclarations) {
                                {"docs/config.md", "simulation", {}}};
   schema_of<ConfigForm>(&tables[0].rows);
   schema_of<tuning::TuningOptions>(&tables[1].rows);
-  schema_of<RobustSettings>(&tables[2].rows);
+  schema_of<workflow::RobustRunOptions>(&tables[2].rows);
   schema_of<estimation::CampaignOptions>(&tables[3].rows);
   schema_of<DobConfigForm>(&tables[4].rows);
   schema_of<bsf::BsfOptions>(&tables[5].rows);
@@ -304,7 +304,7 @@ TEST(FieldRules, TheLibraryAndTheReaderShareOneRule) {
     EXPECT_EQ(e.rule(), "must be in [1, 10000], got 10001");
   }
   try {
-    parse_robust_settings(json{{"points_per_decade", 10001}});
+    parse_robust_options(json{{"points_per_decade", 10001}});
     ADD_FAILURE() << "accepted 10001";
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.pointer(), "/robust/points_per_decade");

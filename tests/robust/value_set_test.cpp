@@ -160,6 +160,7 @@ TEST(RandomFamilies, VerdictsAgreeWithDenseBruteForce) {
     if (!closed_loop_poles(loop).stable) continue;  // the theorem needs a stable nominal member
     ++families;
     std::vector<Disturbance> dist;
+    dist.reserve(w0.size());
     for (double w : w0) dist.push_back({w, w * (1 - F), w * (1 + F)});
     RobustOptions o;
     o.certify_variation = false;

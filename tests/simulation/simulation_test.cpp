@@ -73,26 +73,28 @@ SimulationOptions base_options(double duration) {
 
 TEST(ControllerStepper, EqualsTheAssembledStateSpace) {
   // Stepper and the assembled state space of implementation/controller (built from the
-  // same blocks by another route) on the same pseudo-random inputs, every loop, K = 0..2.
+  // same blocks by another route) on the same pseudo-random inputs, every loop, K = 0..2,
+  // both compensations.
   for (const ClosedLoop& loop : {test::vcm_loop(), test::third_order_loop(), test::reduced_observer_loop(),
                                  first_order_loop()})
     for (DiscretisationMethod m : {DiscretisationMethod::tustin, DiscretisationMethod::zoh})
-      for (int K = 0; K <= 2; ++K) {
-        const DiscreteController c = discretise(loop, 1e-4, m, K);
-        ControllerStepper s(loop, c);
-        const int q = c.q, n = 400;
-        Eigen::MatrixXd in(n, 1 + q);
-        for (int k = 0; k < n; ++k)
-          for (int j = 0; j <= q; ++j) in(k, j) = std::sin(0.37 * k * (j + 1) + j) + (k > 50 ? 0.3 : 0.0);
-        const Eigen::MatrixXd ref = implementation::simulate(c.assembled, in);
-        const double scale = ref.cwiseAbs().maxCoeff();
-        for (int k = 0; k < n; ++k) {
-          std::vector<double> yy(static_cast<std::size_t>(q));
-          for (int j = 0; j < q; ++j) yy[static_cast<std::size_t>(j)] = in(k, 1 + j);
-          const double u = s.step(in(k, 0), yy.data());
-          ASSERT_TRUE(Close(u, ref(k, 0), 1e-9, 1e-11 * scale)) << "K " << K << " k " << k;
+      for (int K = 0; K <= 2; ++K)
+        for (implementation::Compensation comp : {implementation::Compensation::none, implementation::Compensation::predictor}) {
+          const DiscreteController c = discretise(loop, 1e-4, m, K, comp);
+          ControllerStepper s(loop, c);
+          const int q = c.q, n = 400;
+          Eigen::MatrixXd in(n, 1 + q);
+          for (int k = 0; k < n; ++k)
+            for (int j = 0; j <= q; ++j) in(k, j) = std::sin(0.37 * k * (j + 1) + j) + (k > 50 ? 0.3 : 0.0);
+          const Eigen::MatrixXd ref = implementation::simulate(c.assembled, in);
+          const double scale = ref.cwiseAbs().maxCoeff();
+          for (int k = 0; k < n; ++k) {
+            std::vector<double> yy(static_cast<std::size_t>(q));
+            for (int j = 0; j < q; ++j) yy[static_cast<std::size_t>(j)] = in(k, 1 + j);
+            const double u = s.step(in(k, 0), yy.data());
+            ASSERT_TRUE(Close(u, ref(k, 0), 1e-9, 1e-11 * scale)) << "K " << K << " k " << k;
+          }
         }
-      }
 }
 
 TEST(ControllerStepper, SetFrequencyEqualsAFreshDiscretisation) {
@@ -161,6 +163,15 @@ TEST(Simulation, ContinuousPlantAgreesWithZohWhenTheInputIsHeld) {
   o.substeps = 7;
   const simulation::Result cont = simulation::simulate(loop, c, ranges, o, {});
   for (std::size_t k = 0; k < z.samples; k += 17) ASSERT_TRUE(Close(cont.fixed->y[k], z.fixed->y[k], 1e-7, 1e-12)) << k;
+  // With a fraction 0.3 of a sample of delay: the continuous plant's sub-steps split at
+  // kT + 0.3 T against the augmented ZOH map of the sampled-data analysis.
+  const DiscreteController cf = discretise(loop, 5e-5, DiscretisationMethod::tustin, 1, implementation::Compensation::predictor, 0.3);
+  o.plant = simulation::PlantMode::zoh;
+  const simulation::Result zf = simulation::simulate(loop, cf, ranges, o, {});
+  o.plant = simulation::PlantMode::continuous;
+  const simulation::Result contf = simulation::simulate(loop, cf, ranges, o, {});
+  for (std::size_t k = 0; k < zf.samples; k += 17) ASSERT_TRUE(Close(contf.fixed->y[k], zf.fixed->y[k], 1e-7, 1e-12)) << k;
+  EXPECT_GT(std::abs(zf.fixed->y.back()), 0.0);
 }
 
 TEST(Simulation, TracksTheReferenceWithTheDesignsDcGain) {
@@ -207,7 +218,8 @@ TEST(Simulation, SteadyStateAmplitudeIsTheDiscreteGdy) {
   // Fixed design, one sinusoid held at the samples (plant zoh): the residual's steady
   // amplitude over the disturbance's is |G_d^y(e^{jwT})| of the sampled-data analysis
   // (an identity), at the resonance and beside it, and the report's RMS attenuation is
-  // the same ratio in dB. Two loops (q = 1, n = 3; the VCM), K = 0 and 1.
+  // the same ratio in dB. Two loops (q = 1, n = 3; the VCM), K = 0 and 1, and K = 1 with a
+  // fraction of a sample (without and with the predictor).
   struct Case {
     ClosedLoop loop;
     double T;
@@ -217,15 +229,27 @@ TEST(Simulation, SteadyStateAmplitudeIsTheDiscreteGdy) {
   };
   const std::vector<Case> cases{{test::third_order_loop(), 1e-3, {{40.0, 35.0, 48.0}}, 0, 40.0, 46.0, 12.0},
                                 {test::vcm_loop(), 5e-5, test::vcm_disturbances(), 1, 400.0, 430.0, 1.0}};
+  // Also K = 1 with a fraction 0.4 of a sample more (the plant's held input switching at
+  // kT + 0.4 T, d added to it) and the predictor.
+  struct Delay {
+    int K;
+    double f;
+    implementation::Compensation comp;
+  };
+  const std::vector<Delay> delays{{0, 0.0, implementation::Compensation::none},
+                                  {1, 0.0, implementation::Compensation::none},
+                                  {1, 0.4, implementation::Compensation::none},
+                                  {1, 0.4, implementation::Compensation::predictor}};
   for (const Case& cs : cases)
-    for (int K : {0, 1}) {
-      const DiscreteController c = discretise(cs.loop, cs.T, DiscretisationMethod::tustin, K);
+    for (const Delay& dl : delays) {
+      const int K = dl.K;
+      const DiscreteController c = discretise(cs.loop, cs.T, DiscretisationMethod::tustin, K, dl.comp, dl.f);
       const implementation::SampledLoop sl = implementation::sampled_loop(c, cs.loop.structure());
       for (double w : {cs.w_i, cs.w_beside}) {
         const Steady st = steady_residual(cs.loop, c, cs.ranges, cs.index, w, cs.duration);
         const double g = std::abs(sl.gdy(w));
-        EXPECT_TRUE(Close(st.amplitude, g, 2e-3)) << w << " K " << K;
-        EXPECT_NEAR(st.attenuation_db, 20 * std::log10(g), 0.1) << w << " K " << K;
+        EXPECT_TRUE(Close(st.amplitude, g, 2e-3)) << w << " K " << K << " f " << dl.f << " " << to_string(dl.comp);
+        EXPECT_NEAR(st.attenuation_db, 20 * std::log10(g), 0.1) << w << " K " << K << " f " << dl.f;
       }
     }
   // The VCM's notch: at w_i the residual is far below the one 7.5 % beside it.
@@ -400,6 +424,102 @@ TEST(Simulation, BadInputNamesTheKey) {
   EXPECT_EQ(field_of(o, slow), "anf.sample_time");
   o.window_s = 2.0;
   EXPECT_EQ(field_of(o), "simulation.window_s");
+}
+
+}  // namespace
+}  // namespace rgeso
+
+namespace rgeso {
+namespace {
+
+// The tracking ANF of configs/vcm_simulate.json (docs/implementation.md, "Tracking"):
+// dT = 0.5 ms, lambda = gamma = 0.986 throughout (no start-up transient: the loop starts
+// at the design frequencies), P(0) = 0.01 I, RLM with delta relative to the regressor's
+// power and bounded by 1, the prefilter from the ranges (90 .. 1320 rad/s).
+estimation::AnfOptions tracking_anf() {
+  estimation::AnfOptions a;
+  a.sample_time = 5e-4;
+  a.lambda_0 = a.lambda_inf = 0.986;
+  a.gamma_0 = a.gamma_inf = 0.986;
+  a.p_0 = 0.01;
+  a.delta_normalised = true;
+  a.delta_max = 1.0;
+  a.prefilter.enabled = true;
+  a.prefilter.low = 90;
+  a.prefilter.high = 1320;
+  return a;
+}
+
+simulation::Result vcm_tracking(double fs, estimation::Method m, std::vector<simulation::DisturbanceSignal> d,
+                                double duration) {
+  const ClosedLoop loop = test::vcm_loop();
+  const DiscreteController c = discretise(loop, 1.0 / fs, DiscretisationMethod::tustin, 1);
+  SimulationOptions o;
+  o.duration_s = duration;
+  o.anf = true;
+  o.anf_method = m;
+  o.noise_std = 1e-6;
+  o.reference_time = 0.05;
+  o.reference_value = 1e-3;
+  o.window_s = 0.2;
+  o.disturbances = std::move(d);
+  return simulation::simulate(loop, c, test::vcm_disturbances(), o, tracking_anf());
+}
+
+TEST(Tracking, StepsOfTenPercentSettleWithinTheIssuesBound) {
+  // The issue's requirement (issue 24): a step of +-10 % settles to within 1 % in at most
+  // 0.3 s, at 10 and 20 kHz, RLM (supervision) and SGN. Every disturbance, each way.
+  for (double fs : {1e4, 2e4})
+    for (estimation::Method m : {estimation::Method::rlm, estimation::Method::sgn})
+      for (std::size_t i : {0u, 1u, 2u})
+        for (double s : {1.1, 0.9}) {
+          std::vector<simulation::DisturbanceSignal> d(3);
+          const double w = 200.0 * static_cast<double>(i + 1);
+          d[i].times = {0.0, 0.8};
+          d[i].frequencies = {w, std::round(w * s)};
+          const simulation::Result r = vcm_tracking(fs, m, d, 1.2);
+          ASSERT_EQ(r.changes[i].size(), 1u);
+          const simulation::ChangeFigures& c = r.changes[i][0];
+          ASSERT_TRUE(c.settled) << fs << " " << estimation::to_string(m) << " " << i << " " << s;
+          EXPECT_LE(*c.settling_time_s, 0.3) << fs << " " << estimation::to_string(m) << " " << i << " " << s;
+        }
+}
+
+TEST(Tracking, StepSettlingLiesBetweenTheForgettingBoundAndItPlusTheNotchMemory) {
+  // Linearised: the least-squares window forgets the data before the step as lambda^n, so
+  // the error falls to tol w of the step D after at least n = ln(tol w / D) / ln(lambda)
+  // ANF samples; the notch filter's memory 1 / (1 - gamma) samples comes on top (twice it
+  // is allowed). SGN, disturbance 0, 200 -> 220 at 20 kHz.
+  std::vector<simulation::DisturbanceSignal> d(3);
+  d[0].times = {0.0, 0.8};
+  d[0].frequencies = {200.0, 220.0};
+  const simulation::Result r = vcm_tracking(2e4, estimation::Method::sgn, d, 1.2);
+  const estimation::AnfOptions a = tracking_anf();
+  const double lower = std::log(0.01 * 220.0 / 20.0) / std::log(a.lambda_inf) * a.sample_time;
+  const double notch = a.sample_time / (1.0 - a.gamma_inf);
+  ASSERT_TRUE(r.changes[0][0].settled);
+  const double ts = *r.changes[0][0].settling_time_s;
+  std::printf("settling %g s; forgetting bound %g s, notch memory %g s\n", ts, lower, notch);
+  EXPECT_GE(ts, lower);
+  EXPECT_LE(ts, lower + 2 * notch);
+}
+
+TEST(Tracking, RampOf30RadPerSecondSquaredIsFollowedWithinOnePercent) {
+  // The issue's requirement: a 30 rad/s-per-second ramp followed with a lag of at most 1 %
+  // (disturbance 0, the tightest: 1 % is 1.8-2.2 rad/s), both ways, RLM and SGN, 10 and
+  // 20 kHz.
+  for (double fs : {1e4, 2e4})
+    for (estimation::Method m : {estimation::Method::rlm, estimation::Method::sgn})
+      for (double sign : {1.0, -1.0}) {
+        std::vector<simulation::DisturbanceSignal> d(3);
+        d[0].times = {0.0, 0.6, 1.2};
+        d[0].frequencies = {200.0, 200.0, 200.0 + sign * 18.0};
+        d[0].interpolation = simulation::Interpolation::linear;
+        const simulation::Result r = vcm_tracking(fs, m, d, 1.4);
+        ASSERT_EQ(r.changes[0].size(), 1u);
+        ASSERT_TRUE(r.changes[0][0].max_lag);
+        EXPECT_LE(*r.changes[0][0].max_lag, 0.01) << fs << " " << estimation::to_string(m) << " " << sign;
+      }
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 // docs/tuning.md).
 #include <gtest/gtest.h>
 
-#include "tuning/compare.h"
+#include "comparison/geso.h"
 #include "tuning/tune.h"
 #include "vcm_fixture.h"
 
@@ -21,7 +21,7 @@ TEST(TuneGeso, OptimumIsTheRootOfEq66AtTheBindingFrequency) {
     const tuning::Result r = tuning::tune(st, test::vcm_disturbances(), spec, std::nullopt);
     ASSERT_EQ(r.status, tuning::Status::optimal) << "GESO_" << i + 1 << ": " << r.message;
     // Independent oracle: the 1-D root of |F_i(j 600)| = S_3.
-    const double root = tuning::geso_bandwidth(st, 600.0, -100.0);
+    const double root = comparison::geso_bandwidth(st, 600.0, -100.0);
     EXPECT_NEAR(r.design.omega_o / root, 1.0, 1e-3) << "GESO_" << i + 1;
     EXPECT_NEAR(root / printed[i], 1.0, 1e-3) << "GESO_" << i + 1;  // the independent 50-digit roots
   }

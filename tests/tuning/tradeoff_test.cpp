@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "algebra/errors.h"
-#include "tuning/compare.h"
+#include "comparison/geso.h"
 #include "vcm_fixture.h"
 
 namespace rgeso::tuning {
@@ -104,7 +104,7 @@ TEST(TradeoffVcm, ContinuationMatchesColdSolvesAndRisesAsTheLimitTightens) {
 TEST(TradeoffGeso, AnalyticCurveAndInfeasibleLimits) {
   const LoopStructure st = test::vcm_structure(ObserverType::geso, 1, 3);
   const Spec sp = test::vcm_spec(false);
-  const double root = geso_bandwidth(st, 600.0, -100.0);
+  const double root = comparison::geso_bandwidth(st, 600.0, -100.0);
   const std::vector<double> omin{1000.0, 12000.0, 30000.0};
   const TradeoffResult r = tradeoff(st, test::vcm_disturbances(), sp, "omega_min", omin, std::nullopt);
   ASSERT_EQ(r.points.size(), 3u);

@@ -1,4 +1,4 @@
-#include "dob/simulation.h"
+#include "dob/time_response.h"
 
 #include <cmath>
 #include <limits>
@@ -40,7 +40,7 @@ double peak(const std::vector<double>& x) {
 
 }  // namespace
 
-SimulationResult simulate(const DobDesign& d, const ControllerOptions& controller, const DobSimulationOptions& o) {
+TimeResponse time_response(const DobDesign& d, const ControllerOptions& controller, const TimeResponseOptions& o) {
   const std::string f = "dob.simulation";
   const Plant tp = make_plant(o.plant, field_path(f, "plant"), d.rank_tolerance);
   if (tp.m() != d.plant.m())
@@ -62,9 +62,17 @@ SimulationResult simulate(const DobDesign& d, const ControllerOptions& controlle
     throw InvalidArgument(field_path(f, "disturbance.start"), "must be a whole number of steps (" + format_value(h) + " s)");
   const long long steps = std::llround(o.duration / h);
   if (steps > 20000000) throw InvalidArgument(field_path(f, "step"), "gives more than 2e7 steps over the duration");
+  const long long recorded = steps / o.record_every + 1;
+  if (static_cast<double>(recorded) > kMaxRecordedSteps)
+    throw InvalidArgument(field_path(f, "record_every"),
+                          "keeps " + std::to_string(recorded) + " of the " + std::to_string(steps) +
+                              " steps, more than the budget of " + format_value(kMaxRecordedSteps) +
+                              " recorded steps of a run (the rows of dob_traces.csv per method); needs at least " +
+                              std::to_string((steps + static_cast<long long>(kMaxRecordedSteps) - 2) /
+                                             (static_cast<long long>(kMaxRecordedSteps) - 1)));
 
   const NominalGains g = nominal_gains(d.plant, controller, d.rank_tolerance);
-  SimulationResult result;
+  TimeResponse result;
   result.step = h;
   {
     int k_true = 0, k_nom = 0;
@@ -105,7 +113,7 @@ SimulationResult simulate(const DobDesign& d, const ControllerOptions& controlle
     const Matrix Phi = scale.asDiagonal() * matrix_exponential(Zb) * scale.cwiseInverse().asDiagonal();
     Vector z = Vector::Zero(N + p + 1);
     z(N + p) = o.reference;
-    SimulationRun run;
+    TimeResponseRun run;
     run.method = obs.method;
     run.observer_order = obs.order();
     run.stable = true;

@@ -12,7 +12,7 @@
 
 namespace rgeso::dob {
 
-struct SimulationRun {
+struct TimeResponseRun {
   Method method = Method::prop;
   int observer_order = 0;
   bool stable = false;                                              // the closed loop with the true plant
@@ -26,9 +26,9 @@ struct SimulationRun {
   std::vector<double> harmonic_residual;
 };
 
-struct SimulationResult {
+struct TimeResponse {
   double step = 0.0;
-  std::vector<SimulationRun> runs;  // prop, pio, fm_obs
+  std::vector<TimeResponseRun> runs;  // prop, pio, fm_obs
   // b / b_hat of the true plant against the nominal one: the ratio of the first non-zero
   // Markov parameters C_t A^k B of the tracked output (NaN when they differ in k).
   double true_b_ratio = 0.0;
@@ -37,6 +37,6 @@ struct SimulationResult {
 // InvalidArgument at dob.simulation.* for a true plant of other sizes, rows of the wrong
 // length, a start that is not a whole number of steps, or an amplitude list that does
 // not match omega.
-SimulationResult simulate(const DobDesign& design, const ControllerOptions& controller, const DobSimulationOptions& o);
+TimeResponse time_response(const DobDesign& design, const ControllerOptions& controller, const TimeResponseOptions& o);
 
 }  // namespace rgeso::dob

@@ -1,15 +1,17 @@
 // Oracle: Tables 4 and 6 of Piao et al. 2024 (GESO_1..4 columns and RGESO), to one unit
 // in the last printed digit (the paper's last digit is not rounded consistently, e.g.
 // GESO_1 f_s = 1.6059e5 printed 1.60e5).
-#include "tuning/compare.h"
+#include "comparison/geso.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "algebra/errors.h"
+
 #include "vcm_fixture.h"
 
-namespace rgeso::tuning {
+namespace rgeso::comparison {
 namespace {
 
 struct Table6Column {
@@ -70,6 +72,30 @@ TEST(Compare, ExactGesoBandwidthsOf66) {
   }
 }
 
+// Issue 27, defect 5: a spec asking -4946 dB ended compare in exit 3. Oracle: at the
+// highest bandwidth searched, GESO_1's |G_d^y(j 660)| (evaluated here) is still above
+// the limit, so (66) has no root and the comparison is refused naming the key.
+TEST(Compare, AnUnreachableLimitIsBadInputNamingTheSpec) {
+  const LoopStructure st = test::vcm_structure(ObserverType::geso, 0, 1);
+  ObserverDesign fastest;
+  fastest.omega_o = kMaxGesoBandwidth;
+  const double floor_db = 20.0 * ClosedLoop(st, fastest).log_abs_gdy(660.0) / std::log(10.0);
+  ASSERT_GT(floor_db, -4946.0);
+  EXPECT_FALSE(reachable_geso_bandwidth(st, 660.0, -4946.0));
+  EXPECT_THROW(geso_bandwidth(st, 660.0, -4946.0), NumericalError);
+  Spec spec = test::vcm_spec();
+  spec.attenuation_db = {-100.0, -100.0, -4946.0};
+  const ClosedLoop rgeso(test::vcm_structure(), test::table4_design());
+  try {
+    (void)compare_observers(rgeso, test::vcm_disturbances(), spec);
+    FAIL() << "accepted";
+  } catch (const InvalidArgument& e) {
+    EXPECT_EQ(e.field(), "spec.attenuation_db");
+    EXPECT_NE(e.rule().find("S = -4946 dB of disturbance 2 at its max 660 rad/s, and no GESO_1 bandwidth up to 10000000000 rad/s"),
+              std::string::npos) << e.rule();
+  }
+}
+
 TEST(Compare, RgesoAmplifiesNoiseLeast) {
   // Fig. 8: the GESOs' high bandwidths amplify noise far more than the RGESO.
   const ClosedLoop rgeso(test::vcm_structure(), test::table4_design());
@@ -86,4 +112,4 @@ TEST(Compare, RgesoAmplifiesNoiseLeast) {
 }
 
 }  // namespace
-}  // namespace rgeso::tuning
+}  // namespace rgeso::comparison

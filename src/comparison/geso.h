@@ -7,6 +7,7 @@
 // reported as the gain of G_n^u / s.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,7 @@
 #include "observer/loop.h"
 #include "observer/spec.h"
 
-namespace rgeso::tuning {
+namespace rgeso::comparison {
 
 // GESO_i of (62): i = 1 (n_o 0, m 1), 2 (1, 1), 3 (1, 2), 4 (1, 3).
 struct GesoOrder {
@@ -26,27 +27,32 @@ std::vector<GesoOrder> paper_geso_orders();
 constexpr double kNoiseBandMax = 1e5;  // rad/s: upper end of the band of the noise peak (Fig. 8)
 
 struct Comparison {
-  std::string observer;        // GESO_1 .. GESO_4, RGESO
+  std::string observer;  // GESO_1 .. GESO_4, RGESO
   LoopStructure structure;
   ObserverDesign design;
-  LoopAnalysis analysis;       // poles, margins (Table 6), ||G_d^y||_inf
-  double gdy_at_compare_db = 0;  // |G_d^y| at the comparison frequency (66)
-  double gry_bandwidth = 0;    // rad/s, first w with |G_r^y| = |G_r^y(0)| - 3 dB (Fig. 7)
+  LoopAnalysis analysis;                                 // poles, margins (Table 6), ||G_d^y||_inf
+  double gdy_at_compare_db = 0;                          // |G_d^y| at the comparison frequency (66)
+  double gry_bandwidth = 0;                              // rad/s, first w with |G_r^y| = |G_r^y(0)| - 3 dB (Fig. 7)
   std::vector<std::pair<double, double>> noise_gain_db;  // |G_n^u| at 1e3, 1e4, 1e5 rad/s (Fig. 8)
-  double noise_peak_db = 0;    // max |G_n^u| over (0, kNoiseBandMax]
+  double noise_peak_db = 0;                              // max |G_n^u| over (0, kNoiseBandMax]
   double noise_peak_frequency = 0;
   double noise_derivative_gain_db = 0;  // 20 log10 lim |G_n^u(jw)| / w
 };
 
 struct CompareResult {
-  double compare_frequency = 0;  // w of (66): the largest disturbance frequency (range max)
-  double compare_limit_db = 0;   // S of that disturbance
+  double compare_frequency = 0;     // w of (66): the largest disturbance frequency (range max)
+  double compare_limit_db = 0;      // S of that disturbance
   std::vector<Comparison> entries;  // GESO_1..4, then RGESO
 };
 
+// The highest GESO bandwidth (66) is solved for.
+constexpr double kMaxGesoBandwidth = 1e10;  // rad/s
+
 // Bandwidth w_o of a GESO with `geso` structure solving (66) |G_d^y(j w)| = limit_db:
-// the smallest w_o >= 1 rad/s from which the attenuation holds (log scan + Brent).
-// Throws NumericalError when none up to 1e10 rad/s.
+// the smallest w_o >= 1 rad/s from which the attenuation holds (log scan + Brent);
+// nullopt when none up to kMaxGesoBandwidth.
+std::optional<double> reachable_geso_bandwidth(const LoopStructure& geso, double w, double limit_db);
+// The same, throwing NumericalError when there is none.
 double geso_bandwidth(const LoopStructure& geso, double w, double limit_db);
 
 // `rgeso` is the RGESO loop (tuned or the config's design); the GESOs share its plant,
@@ -57,4 +63,4 @@ CompareResult compare_observers(const ClosedLoop& rgeso, const std::vector<Distu
 // The per-observer figures of any loop (used by compare_observers).
 Comparison describe(const std::string& name, const ClosedLoop& loop, double compare_frequency);
 
-}  // namespace rgeso::tuning
+}  // namespace rgeso::comparison

@@ -1,12 +1,13 @@
-#include "tuning/compare.h"
+#include "comparison/geso.h"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "algebra/errors.h"
 #include "algebra/scalar_solvers.h"
 
-namespace rgeso::tuning {
+namespace rgeso::comparison {
 
 namespace {
 constexpr double kDbPerNeper = 20.0 / 2.302585092994045684;
@@ -18,13 +19,19 @@ std::vector<GesoOrder> paper_geso_orders() {
 }
 
 double geso_bandwidth(const LoopStructure& geso, double w, double limit_db) {
+  if (const auto wo = reachable_geso_bandwidth(geso, w, limit_db)) return *wo;
+  throw NumericalError("compare: no GESO bandwidth up to " + format_value(kMaxGesoBandwidth) + " rad/s meets " +
+                       format_value(limit_db) + " dB at " + format_value(w) + " rad/s");
+}
+
+std::optional<double> reachable_geso_bandwidth(const LoopStructure& geso, double w, double limit_db) {
   auto f = [&](double lwo) {
     ObserverDesign d;
     d.omega_o = std::exp(lwo);
     return kDbPerNeper * ClosedLoop(geso, d).log_abs_gdy(w) - limit_db;
   };
   // |F_i(jw)| falls as w_o grows; (66) asks for the smallest w_o meeting the limit.
-  const double a = 0.0, b = std::log(1e10);
+  const double a = 0.0, b = std::log(kMaxGesoBandwidth);
   const int steps = 400;
   double x0 = a, f0 = f(a);
   if (f0 <= 0.0) return 1.0;
@@ -34,8 +41,7 @@ double geso_bandwidth(const LoopStructure& geso, double w, double limit_db) {
     x0 = x1;
     f0 = f1;
   }
-  throw NumericalError("compare: no GESO bandwidth up to 1e10 rad/s meets " + std::to_string(limit_db) + " dB at " +
-                       std::to_string(w) + " rad/s");
+  return std::nullopt;
 }
 
 Comparison describe(const std::string& name, const ClosedLoop& loop, double cf) {
@@ -96,11 +102,20 @@ CompareResult compare_observers(const ClosedLoop& rgeso, const std::vector<Distu
     st.n_o = std::max(g.n_o, st.n - st.q);  // validity n - q <= n_o (docs/model.md)
     st.m = g.m;
     ObserverDesign d;
-    d.omega_o = geso_bandwidth(st, r.compare_frequency, r.compare_limit_db);
+    const auto wo = reachable_geso_bandwidth(st, r.compare_frequency, r.compare_limit_db);
+    // (66) has no solution: the comparison the limit asks for does not exist (a spec
+    // asking -4946 dB ended in exit 3).
+    if (!wo)
+      throw InvalidArgument("spec.attenuation_db",
+                            "compare designs each GESO by (66) for the limit S = " + format_value(r.compare_limit_db) +
+                                " dB of disturbance " + std::to_string(top) + " at its max " +
+                                format_value(r.compare_frequency) + " rad/s, and no " + g.name + " bandwidth up to " +
+                                format_value(kMaxGesoBandwidth) + " rad/s meets it");
+    d.omega_o = *wo;
     r.entries.push_back(describe(g.name, ClosedLoop(st, d), r.compare_frequency));
   }
   r.entries.push_back(describe("RGESO", rgeso, r.compare_frequency));
   return r;
 }
 
-}  // namespace rgeso::tuning
+}  // namespace rgeso::comparison

@@ -1,0 +1,18 @@
+# The library's workflows (docs/architecture.md): what a command does beyond parsing and
+# writing, as functions on typed options and results, no JSON and no files, so the CLI,
+# the installed library and other front ends run the same steps. Above the method areas,
+# below io.
+rgeso_add_area(workflow
+  SOURCES
+    export_run.cpp
+    robust_goal.cpp
+    robust_run.cpp
+  HEADERS
+    export_run.h
+    robust_goal.h
+    robust_run.h
+    tradeoff_options.h
+  PUBLIC_LIBS
+    rgeso_implementation
+    rgeso_robust
+    rgeso_tuning)
