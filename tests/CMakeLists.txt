@@ -132,6 +132,13 @@ rgeso_add_test_program(table
     table/grid_test.cpp
     table/table_config_test.cpp)
 
+rgeso_add_test_program(digital
+  LIBS
+    rgeso_digital
+  SOURCES
+    digital/sampled_problem_test.cpp
+    digital/sampled_tune_test.cpp)
+
 rgeso_add_test_program(workflow
   LIBS
     rgeso_workflow

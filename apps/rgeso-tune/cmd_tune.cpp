@@ -4,16 +4,25 @@
 // is not robust; 3 when the solvers failed (no design is reported then).
 #include <chrono>
 #include <cstdio>
+#include <memory>
 #include <unistd.h>
 
+#include "algebra/errors.h"
 #include "app.h"
 #include "commands.h"
+#include "digital/sampled_tune.h"
+#include "implementation/codegen.h"
+#include "implementation/export.h"
+#include "io/digital_report.h"
+#include "io/implementation_config.h"
+#include "io/implementation_report.h"
 #include "io/report.h"
 #include "io/robust_config.h"
 #include "io/robust_report.h"
 #include "io/tuning_config.h"
 #include "io/tuning_report.h"
 #include "tuning/realisation.h"
+#include "workflow/export_run.h"
 #include "workflow/robust_goal.h"
 #include "workflow/robust_run.h"
 
@@ -57,10 +66,96 @@ namespace {
 // whole command.
 constexpr double kTunerShare = 0.8;
 
-int run_tune(const CommonOptions& o) {
+// The implementation section with --fs laid over it; nullopt: tune in continuous time
+// (no rate given). `auto_rate` is set for --fs auto.
+std::optional<implementation::ImplementationOptions> sampled_options(const io::Config& cfg, const std::string& fs,
+                                                                     bool& auto_rate) {
+  std::optional<std::optional<double>> fs_flag;
+  if (!fs.empty()) fs_flag = io::parse_sampling_frequency(fs);
+  implementation::ImplementationOptions opt = io::parse_implementation_options(cfg.implementation);
+  if (fs_flag) opt.sampling_frequency_hz = *fs_flag;
+  auto_rate = fs_flag && !fs_flag->has_value();
+  if (!auto_rate && !opt.sampling_frequency_hz) return std::nullopt;
+  opt.validate();
+  return opt;
+}
+
+// The sampled design as the export sees it: the continuous and sampled analyses side by
+// side (report key `implementation`).
+workflow::ExportRun export_view(const digital::SampledResult& r, implementation::ImplementationOptions opt) {
+  workflow::ExportRun run;
+  opt.sampling_frequency_hz = r.sampling_frequency_hz;
+  run.options = opt;
+  run.continuous = r.continuous;
+  run.continuous_constraints = r.continuous_constraints;
+  run.controller = r.controller;
+  run.sampled = r.sampled;
+  run.degradation = implementation::compare(r.continuous, r.continuous_constraints, r.sampled);
+  run.section_form = implementation::resolve_section_form(run.controller, opt.precision, opt.section_form);
+  return run;
+}
+
+int report_sampled(const CommonOptions& o, const io::Config& cfg, const tuning::Result& c,
+                   const tuning::TuningOptions& opt, const implementation::ImplementationOptions& io_opt,
+                   const digital::SampledResult& r, const digital::RateSearch* search) {
+  if (!r.has_design) {
+    Outputs out;
+    out.report = report_header(o, "tune");
+    out.report["tuning"] = io::tuning_json(c, opt);
+    out.report["tuning"]["domain"] = "sampled";
+    out.report["tuning"]["sampled"] = io::sampled_tuning_json(r);
+    if (search) out.report["tuning"]["sampling_frequency_search"] = io::rate_search_json(*search);
+    out.markdown = "# " + report_title(cfg, o, "tune") + "\n\n" + io::sampled_tuning_markdown(r, search);
+    say(o, io::sampled_tuning_summary(r, search));
+    emit(o, out);
+    return kInternal;
+  }
+  const ClosedLoop loop(cfg.loop, r.design);
+  Outputs out = analysis_outputs(o, "tune", cfg, loop, r.sampled.analysis, r.sampled.constraints,
+                                 "design tuned on the sampled-data loop");
+  out.report["tuning"] = io::tuning_json(c, opt);
+  out.report["tuning"]["domain"] = "sampled";
+  out.report["tuning"]["sampled"] = io::sampled_tuning_json(r);
+  out.report["implementation"] = io::implementation_json(export_view(r, io_opt));
+  if (search) {
+    out.report["tuning"]["sampling_frequency_search"] = io::rate_search_json(*search);
+    out.report["implementation"]["minimum_sampling_frequency_hz"] =
+        search->found ? io::json(search->minimum_sampling_frequency_hz) : io::json(nullptr);
+  }
+  out.report["realisation"] = io::realisation_json(rgeso_realisation(loop));
+  out.markdown += "\n" + io::sampled_tuning_markdown(r, search) + "\n" + io::tuning_markdown(c);
+  say(o, io::tuning_summary(c) + io::sampled_tuning_summary(r, search) +
+             io::analysis_summary(loop, r.sampled.analysis, r.sampled.constraints));
+  emit(o, out);
+  return r.verified() && (!search || search->found) ? kOk : kRequirement;
+}
+
+// tune with a rate (implementation.sampling_frequency_hz or --fs): the continuous tune
+// seeds the solve on the sampled loop (docs/digital.md).
+int run_sampled(const CommonOptions& o, const io::Config& cfg, tuning::TuningOptions& opt,
+                const implementation::ImplementationOptions& io_opt, bool auto_rate) {
+  if (cfg.spec && cfg.spec->has_robust_goal())
+    throw io::ConfigError("/spec/robust_variation",
+                          "is not supported when tuning on the sampled loop (a sampling frequency is given): the "
+                          "value-set certificate is of the continuous loop");
+  const tuning::Result c = tune_config(o, cfg, opt, {});
+  if (!c.has_design) return report_tuning_failure(o, "tune", cfg, c, opt);
+  if (!auto_rate) {
+    const digital::SampledResult r =
+        digital::tune_sampled(cfg.loop, cfg.disturbances, *cfg.spec, io_opt, c, opt);
+    return report_sampled(o, cfg, c, opt, io_opt, r, nullptr);
+  }
+  const digital::RateSearch s =
+      digital::minimum_tuned_sampling_frequency(cfg.loop, cfg.disturbances, *cfg.spec, io_opt, c, opt);
+  return report_sampled(o, cfg, c, opt, io_opt, s.best, &s);
+}
+
+int run_tune(const CommonOptions& o, const std::string& fs) {
   const auto t0 = std::chrono::steady_clock::now();
   const io::Config cfg = load_config(o.config_path);
   tuning::TuningOptions opt = io::parse_tuning_options(cfg.tuning);
+  bool auto_rate = false;
+  if (const auto io_opt = sampled_options(cfg, fs, auto_rate)) return run_sampled(o, cfg, opt, *io_opt, auto_rate);
   workflow::RobustRunOptions rs = io::parse_robust_options(cfg.robust);
   const double budget = opt.max_seconds;
   if (cfg.loop.observer == ObserverType::rgeso) opt.max_seconds = kTunerShare * budget;
@@ -97,7 +192,18 @@ int run_tune(const CommonOptions& o) {
 }  // namespace
 
 Command tune_command() {
-  return simple_command("tune", "solve the tuning problem (52), then margins and the robust check of the result", &run_tune);
+  auto setup = [](CLI::App& sub, const CommonOptions& common) -> Body {
+    auto fs = std::make_shared<std::string>();
+    sub.add_option("--fs", *fs,
+                   "tune on the sampled-data loop at this sampling frequency (Hz), or auto: the lowest rate with a "
+                   "design meeting the spec");
+    return [fs, &common]() -> int {
+      io::Origins flags;
+      if (!fs->empty()) flags["implementation.sampling_frequency_hz"] = "--fs";
+      return guarded([&] { return run_tune(common, *fs); }, flags);
+    };
+  };
+  return {"tune", "solve the tuning problem (52), then margins and the robust check of the result", setup};
 }
 
 }  // namespace rgeso::app

@@ -95,7 +95,8 @@ std::vector<cplx> controller_response(const DiscreteController& c, cplx z) {
   }
   // The control law's inputs: none u_a = A u, rho; predictor u, (1 + P (R - 1)) eta.
   const cplx Rin = pred ? 1.0 + P * (R - 1.0) : R, Hin = pred ? cplx(1.0) : Aua;
-  auto G = [&](int out, int in) { return c.core.transfer(z, in, out); };
+  const Eigen::MatrixXcd Gm = c.core.transfer_matrix(z);  // one LU for every path of the core
+  auto G = [&](int out, int in) { return Gm(out, in); };
   const cplx Gua_u = G(0, q), Grho_u = G(0, q + 1), Gua_e = G(1, q), Grho_e = G(1, q + 1);
   // [1 - Grho_e R, -Gua_e A; -Grho_u Rin, 1 - Gua_u Hin] [eta; u] = [e_in; u_in].
   const cplx m11 = 1.0 - Grho_e * R, m12 = -Gua_e * Aua, m21 = -Grho_u * Rin, m22 = 1.0 - Gua_u * Hin;
@@ -117,8 +118,9 @@ SampledLoop sampled_loop(const DiscreteController& c, const LoopStructure& st) {
 cplx SampledLoop::loop(double w) const {
   const cplx z = std::polar(1.0, w * controller->sample_time);
   const std::vector<cplx> C = controller_response(*controller, z);
+  const Eigen::MatrixXcd P = plant.transfer_matrix(z);
   cplx L = 0.0;
-  for (int j = 0; j < controller->q; ++j) L += C[static_cast<std::size_t>(1 + j)] * plant.transfer(z, 0, j);
+  for (int j = 0; j < controller->q; ++j) L += C[static_cast<std::size_t>(1 + j)] * P(j, 0);
   return -L * std::pow(z, -controller->delay_samples);
 }
 
@@ -164,24 +166,21 @@ Eigen::MatrixXd SampledLoop::closed_loop_matrix() const {
   return M;
 }
 
-SampledAnalysis analyse_sampled(const ClosedLoop& loop, const LoopAnalysis& cont, const DiscreteController& c,
-                                const Spec* spec, const std::vector<double>& freqs, const GridOptions& gopt) {
-  const double T = c.sample_time;
-  const SampledLoop sl = sampled_loop(c, loop.structure());
-  SampledAnalysis r;
+SampledPoles sampled_poles(const SampledLoop& sl) {
+  const double T = sl.controller->sample_time;
   const Eigen::MatrixXd M = sl.closed_loop_matrix();
   // Eigenvalues of the delta-operator matrix (M - I) / T, z = 1 + T lambda: the poles
   // crowd z = 1 when |p| T is small, and the observer's repeated pole (s + w_o)^(n_o+m)
   // is a Jordan block whose computed eigenvalues spread like eps^(1/k) of the matrix's
   // scale; in delta form that scale is |p|, not 1.
   const Eigen::MatrixXd Md = (M - Eigen::MatrixXd::Identity(M.rows(), M.cols())) / T;
-  std::vector<FrequencyFeature> features = analysis_features(loop, cont.poles.poles);
-  ClosedLoopPoles& p = r.analysis.poles;
+  SampledPoles r;
+  ClosedLoopPoles& p = r.s;
   p.spectral_abscissa = -HUGE_VAL;
   bool stable = true;
   for (const cplx& lambda : eigenvalues_balanced(Md)) {
     const cplx z = 1.0 + T * lambda;
-    r.poles.push_back(z);
+    r.z.push_back(z);
     // |z|^2 = 1 + x, x = T (2 Re lambda + T |lambda|^2), without forming 1 + ...
     const double x = T * (2.0 * lambda.real() + T * std::norm(lambda));
     if (x <= -1.0) continue;  // z = 0 (a delay): no equivalent s
@@ -189,13 +188,27 @@ SampledAnalysis analyse_sampled(const ClosedLoop& loop, const LoopAnalysis& cont
     p.poles.push_back(s);
     p.spectral_abscissa = std::max(p.spectral_abscissa, s.real());
     if (!(s.real() < -PoleOptions{}.stability_tolerance * std::max(1.0, std::abs(s)))) stable = false;
-    if (std::abs(s) > 0) features.push_back({std::abs(s), std::abs(s.real())});
   }
   p.polynomial_roots = p.poles;
   r.spectral_radius = std::exp(std::max(p.spectral_abscissa, -700.0) * T);
   if (p.spectral_abscissa == -HUGE_VAL) r.spectral_radius = 0.0;
-  r.stable = stable;
   p.stable = stable;
+  return r;
+}
+
+SampledAnalysis analyse_sampled(const ClosedLoop& loop, const LoopAnalysis& cont, const DiscreteController& c,
+                                const Spec* spec, const std::vector<double>& freqs, const GridOptions& gopt) {
+  const double T = c.sample_time;
+  const SampledLoop sl = sampled_loop(c, loop.structure());
+  SampledAnalysis r;
+  SampledPoles sp = sampled_poles(sl);
+  std::vector<FrequencyFeature> features = analysis_features(loop, cont.poles.poles);
+  for (const cplx& s : sp.s.poles)
+    if (std::abs(s) > 0) features.push_back({std::abs(s), std::abs(s.real())});
+  r.poles = std::move(sp.z);
+  r.spectral_radius = sp.spectral_radius;
+  r.stable = sp.s.stable;
+  r.analysis.poles = std::move(sp.s);
   LoopAnalysis& a = r.analysis;
   a.grid = discrete_grid(features, T, gopt);
   const Response L = [&sl](double w) { return sl.loop(w); };
@@ -209,6 +222,10 @@ SampledAnalysis analyse_sampled(const ClosedLoop& loop, const LoopAnalysis& cont
   a.margins = compute_margins(L, sample_adaptive(L, a.grid, gopt));
   a.gdy_peak = peak_gain(Gd, sample_adaptive(Gd, a.grid, gopt));
   a.sensitivity_peak = peak_gain(S, sample_adaptive(S, a.grid, gopt));
+  // The responses are periodic in w: past pi / T nothing new, so the "limit" is the
+  // value at the Nyquist frequency; no margin for an unstable loop (as analyse does).
+  a.disk_margin = r.stable ? disk_margin(S, a.grid, std::abs(sl.sensitivity(M_PI / T) - 0.5), gopt)
+                           : disk_margin_from_alpha(0.0, 0.0);
   if (spec) {
     r.constraints = evaluate_constraints(loop, a, *spec, freqs);
     for (ConstraintValue& cv : r.constraints)

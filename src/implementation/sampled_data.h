@@ -43,13 +43,23 @@ struct SampledLoop {
 
 SampledLoop sampled_loop(const DiscreteController& c, const LoopStructure& st);
 
+// The closed-loop poles of a sampled loop: z from the eigenvalues of its delta-operator
+// matrix (closed_loop_matrix() - I) / T, each (z = 0 left out) as s = ln(z) / T, the
+// abscissa max Re s, the spectral radius and stability as analyse_sampled judges them.
+struct SampledPoles {
+  std::vector<cplx> z;
+  ClosedLoopPoles s;  // poles, spectral_abscissa (-inf with none), stable
+  double spectral_radius = 0.0;
+};
+SampledPoles sampled_poles(const SampledLoop& loop);
+
 struct SampledAnalysis {
   std::vector<cplx> poles;       // eigenvalues of the closed-loop matrix (z), from its delta form
   double spectral_radius = 0.0;  // max |z|
   bool stable = false;           // every pole: Re ln(z) / T < -1e-9 max(1, |ln(z) / T|) (as continuous poles)
   // The analysis in the form the spec's constraint evaluation reads: poles as
   // s = ln(z) / T (z = 0 left out), abscissa ln(spectral radius) / T, margins of L(z),
-  // ||G_d^y|| and ||S|| over [0, pi / T].
+  // ||G_d^y||, ||S|| and the disk margin (from |S - 1/2|) over [0, pi / T].
   LoopAnalysis analysis;
   std::vector<ConstraintValue> constraints;  // empty without a spec
 };

@@ -5,6 +5,7 @@ rgeso_add_area(io
     anf_config.cpp
     anf_report.cpp
     bsf_config.cpp
+    digital_report.cpp
     bsf_report.cpp
     config.cpp
     dob_config.cpp
@@ -31,6 +32,7 @@ rgeso_add_area(io
     anf_config.h
     anf_report.h
     bsf_config.h
+    digital_report.h
     bsf_report.h
     config.h
     dob_config.h
@@ -65,6 +67,7 @@ rgeso_add_area(io
     rgeso_simulation
     rgeso_table
     rgeso_implementation
+    rgeso_digital
     rgeso_workflow
     nlohmann_json::nlohmann_json)
 target_compile_definitions(rgeso_io PRIVATE RGESO_VERSION_STRING="${PROJECT_VERSION}")

@@ -48,6 +48,13 @@ cplx DiscreteStateSpace::transfer(cplx z, int input, int output) const {
   return (C.row(output).cast<cplx>() * x)(0) + D(output, input);
 }
 
+Eigen::MatrixXcd DiscreteStateSpace::transfer_matrix(cplx z) const {
+  const Eigen::Index n = A.rows();
+  if (n == 0) return D.cast<cplx>();
+  Eigen::MatrixXcd M = z * Eigen::MatrixXcd::Identity(n, n) - A.cast<cplx>();
+  return C.cast<cplx>() * M.partialPivLu().solve(B.cast<cplx>()) + D.cast<cplx>();
+}
+
 cplx DiscreteStateSpace::frequency_response(double w, int input, int output) const {
   return transfer(std::polar(1.0, w * sample_time), input, output);
 }

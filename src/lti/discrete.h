@@ -21,6 +21,8 @@ struct DiscreteStateSpace {
   int states() const { return static_cast<int>(A.rows()); }
   // C (z I - A)^-1 B + D, input column j, output row i.
   cplx transfer(cplx z, int input = 0, int output = 0) const;
+  // Every input-output pair at once, C (z I - A)^-1 B + D (outputs x inputs), one LU.
+  Eigen::MatrixXcd transfer_matrix(cplx z) const;
   // The response at z = exp(j w T).
   cplx frequency_response(double w, int input = 0, int output = 0) const;
 };

@@ -12,6 +12,7 @@ rgeso_add_area(tuning
     problem.cpp
     realisation.cpp
     robust_goal.cpp
+    sqp_solver.cpp
     starts.cpp
     tradeoff.cpp
     tune.cpp

@@ -16,6 +16,10 @@
 namespace rgeso::tuning {
 
 void FiniteProblem::evaluate(const std::vector<double>& x, std::vector<double>& g, std::vector<double>* jac) const {
+  if (external) {
+    external(x, g, jac);
+    return;
+  }
   const std::size_t n = x.size(), m = constraints();
   g.assign(m, 0.0);
   if (jac) jac->assign(m * n, 0.0);
@@ -186,6 +190,7 @@ class Tnlp : public Ipopt::TNLP {
       return true;
     }
     const std::size_t N = static_cast<std::size_t>(n), M = static_cast<std::size_t>(m);
+    if (fp_.external) return false;  // limited-memory mode (FiniteProblem::external)
     // Only constraints with a multiplier above 1e-10 of the largest contribute: at an
     // interior-point iterate the inactive ones carry multipliers ~ mu / slack.
     double lmax = 0.0;
@@ -342,6 +347,8 @@ LocalResult run(const FiniteProblem& fp, const std::vector<double>& x0, const Tu
                 int slacks) {
   LocalResult r;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = make_app(opt, max_seconds);
+  // An external problem gives no Hessian (FiniteProblem::external).
+  if (fp.external) app->Options()->SetStringValue("hessian_approximation", "limited-memory");
   Ipopt::ApplicationReturnStatus s = app->Initialize();
   if (s != Ipopt::Solve_Succeeded) throw NumericalError("tuning: Ipopt failed to initialise (" + status_name(s) + ")");
   // Start inside the box (Ipopt would push it there anyway).

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -37,10 +38,19 @@ struct FiniteProblem {
   double abandon_above = INFINITY;
   int abandon_after = 8;
 
+  // A problem whose constraints another area evaluates (the sampled-data loop of
+  // digital/): when set, evaluate() is this function with `external_rows` constraints,
+  // and of the fields above only lower, upper and the abandon rule apply. Ipopt solves
+  // it with its limited-memory Hessian (no second derivatives are asked for).
+  using External = std::function<void(const std::vector<double>& x, std::vector<double>& g, std::vector<double>* jac)>;
+  External external;
+  std::size_t external_rows = 0;
+
   // Constraint values g (size gains + stability) and, when jac != nullptr, the dense
   // row-major Jacobian (rows = constraints, columns = x).
   void evaluate(const std::vector<double>& x, std::vector<double>& g, std::vector<double>* jac) const;
   std::size_t constraints() const {
+    if (external) return external_rows;
     return gains.size() + crossings.size() + members.size() + (pole_peaks ? 1 : 0) + (stability ? 1 : 0);
   }
 };
@@ -64,6 +74,17 @@ LocalResult solve_local(const FiniteProblem& fp, const std::vector<double>& x0, 
 // locally infeasible there. At least 500 iterations per solve.
 LocalResult minimise_violation(const FiniteProblem& fp, const std::vector<double>& x0, const TuningOptions& opt,
                                double max_seconds);
+
+// The same finite problem (min x_0 subject to the box and g(x) <= 0) by NLopt's SLSQP
+// (sequential quadratic programming with a BFGS Hessian of the Lagrangian): for an
+// external problem with few variables and Jacobians by differences, where Ipopt's
+// limited-memory mode needs hundreds of iterations. At most opt.max_iterations
+// evaluations; converged for NLopt's SUCCESS, FTOL_REACHED or XTOL_REACHED. An
+// evaluation that throws or is not finite stops the solve (x empty when it was the last).
+// derivative_free: NLopt's COBYLA instead (linear models of the constraints from values
+// only, no Jacobian asked for; initial step 0.05, x tolerance 1e-7 in ln units).
+LocalResult solve_sqp(const FiniteProblem& fp, const std::vector<double>& x0, const TuningOptions& opt,
+                      double max_seconds, bool derivative_free = false);
 
 struct DerivativeCheck {
   int code = 0;               // Ipopt ApplicationReturnStatus of the run

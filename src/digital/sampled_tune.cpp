@@ -1,0 +1,348 @@
+#include "digital/sampled_tune.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "algebra/errors.h"
+#include "digital/sampled_problem.h"
+#include "tuning/local_solver.h"
+
+namespace rgeso::digital {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The violation of one re-checked constraint on a common scale: dB over 20 (decades),
+// others relative to their limit (rad/s for stability).
+double relative_violation(const ConstraintValue& c) {
+  if (c.satisfied) return 0.0;
+  if (c.in_db) return c.violation / 20.0;
+  if (c.kind == ConstraintKind::stability) return c.violation;
+  return c.violation / std::max(std::abs(c.limit), 1e-300);
+}
+
+double total_violation(const implementation::SampledAnalysis& a) {
+  double v = a.stable ? 0.0 : 1.0;
+  for (const ConstraintValue& c : a.constraints) v += relative_violation(c);
+  return v;
+}
+
+std::optional<ConstraintValue> most_violated(const implementation::SampledAnalysis& a) {
+  std::optional<ConstraintValue> best;
+  for (const ConstraintValue& c : a.constraints)
+    if (!c.satisfied && (!best || relative_violation(c) > relative_violation(*best))) best = c;
+  return best;
+}
+
+// The highest frequency the sampled loop must resolve: resonances, disturbance ranges and
+// the spec's point constraints (rad/s).
+double highest_required(const std::vector<double>& omegas, const std::vector<Disturbance>& d, const Spec& s) {
+  double w = 0.0;
+  for (double o : omegas) w = std::max(w, o);
+  for (const Disturbance& x : d) w = std::max({w, x.frequency, x.max});
+  for (std::size_t i = 0; i < s.band_fraction.size() && i < omegas.size(); ++i)
+    w = std::max(w, omegas[i] * (1.0 + s.band_fraction[i]));
+  return w;
+}
+
+struct Context {
+  const tuning::Problem& problem;
+  const Spec& spec;
+  const implementation::ImplementationOptions& options;
+  double sample_time;
+  std::vector<double> omegas;
+  std::vector<double> lower, upper;
+  tuning::TuningOptions local;  // L-BFGS, the config's iteration limit
+  Clock::time_point deadline;
+};
+
+struct Recheck {
+  std::unique_ptr<SampledPoint> point;
+  LoopAnalysis continuous;
+  implementation::SampledAnalysis sampled;
+};
+
+Recheck recheck(const Context& cx, const SampledProblem& sp, const std::vector<double>& x) {
+  Recheck r;
+  r.point = sp.at(x);
+  r.continuous = analyse(r.point->loop);
+  r.sampled = implementation::analyse_sampled(r.point->loop, r.continuous, r.point->controller, &cx.spec, cx.omegas);
+  return r;
+}
+
+bool verified(const implementation::SampledAnalysis& a) { return a.stable && all_satisfied(a.constraints); }
+
+// Adds a tracked row for every violated peak constraint and refreshes the crossings;
+// true when a row was added.
+bool exchange(SampledProblem& sp, const implementation::SampledAnalysis& a) {
+  bool added = false;
+  const Spec& s = sp.problem().spec();
+  for (const ConstraintValue& c : a.constraints) {
+    if (c.satisfied) continue;
+    double limit = 0.0;
+    switch (c.kind) {
+      case ConstraintKind::hinf: limit = *s.hinf_db; break;
+      case ConstraintKind::modulus_margin: limit = -20.0 * std::log10(*s.modulus_margin_min); break;
+      case ConstraintKind::disk_margin: limit = -20.0 * std::log10(*s.disk_margin_min); break;
+      default: continue;
+    }
+    if (!(c.frequency > 0.0 && std::isfinite(c.frequency))) continue;
+    sp.gains.push_back({c.kind, -1, std::min(c.frequency, sp.nyquist()), limit, 0.05});
+    added = true;
+  }
+  const std::size_t before = sp.crossings.size();
+  sp.set_crossings(a.analysis.margins);
+  return added || sp.crossings.size() > before;
+}
+
+SampledAttempt solve_from(const Context& cx, const std::string& origin, const ObserverDesign& start,
+                          std::vector<double>* x_out, SampledProblem* last) {
+  SampledAttempt at;
+  at.origin = origin;
+  at.start_omega_o = start.omega_o;
+  SampledProblem sp(cx.problem, cx.options, cx.sample_time);
+  sp.backoff_db = cx.local.backoff_db;
+  sp.stability_target = -(cx.spec.stability_margin + cx.local.stability_backoff);
+  std::vector<double> x = cx.problem.variables(start);
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::clamp(x[i], cx.lower[i], cx.upper[i]);
+  sp.add_spec_points();
+  const double w_lo = 0.01 * *std::min_element(cx.omegas.begin(), cx.omegas.end());
+  sp.add_peak_rows(x, std::min(w_lo, 0.01 * start.omega_o), std::max(4, cx.local.global_points_per_decade / 2), 10.0);
+  Recheck rc = recheck(cx, sp, x);
+  sp.set_crossings(rc.sampled.analysis.margins);
+  // Trust-region rounds: each solve stays within kTrust (ln units) of where it starts, so
+  // the crossings and peaks the rows follow stay the loop's; the re-check then refreshes
+  // them. A verified design strictly inside its box (or one whose w_o stopped falling)
+  // ends the rounds.
+  constexpr double kTrust = 0.5;
+  std::vector<double> x_ok;
+  double last_violation = HUGE_VAL;
+  for (int round = 0; round < cx.local.exchange_rounds; ++round) {
+    const double left = std::chrono::duration<double>(cx.deadline - Clock::now()).count();
+    if (left <= 0.0) break;
+    tuning::FiniteProblem fp;
+    fp.external = [&sp](const std::vector<double>& xv, std::vector<double>& g, std::vector<double>* jac) {
+      sp.evaluate(xv, g, jac);
+    };
+    fp.external_rows = sp.rows();
+    fp.lower = cx.lower;
+    fp.upper = cx.upper;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      fp.lower[i] = std::max(cx.lower[i], x[i] - kTrust);
+      fp.upper[i] = std::min(cx.upper[i], x[i] + kTrust);
+    }
+    const tuning::LocalResult lr = tuning::solve_sqp(fp, x, cx.local, left, true);
+    ++at.exchange_rounds;
+    at.iterations += lr.iterations;
+    at.ipopt_status = lr.status;
+    at.converged = lr.converged;
+    if (lr.x.empty()) break;
+    const double moved = std::abs(lr.x[0] - x[0]);
+    const bool at_edge = lr.x[0] <= fp.lower[0] + 1e-6 && fp.lower[0] > cx.lower[0] + 1e-9;
+    x = lr.x;
+    rc = recheck(cx, sp, x);
+    at.has_design = true;
+    if (verified(rc.sampled)) {
+      x_ok = x;
+      if (!at_edge || moved < 1e-4) break;
+      sp.set_crossings(rc.sampled.analysis.margins);
+      continue;
+    }
+    // Stalled: no longer moving and the violation not falling by 1 %.
+    const double v = total_violation(rc.sampled);
+    const bool stalled = v > 0.99 * last_violation;
+    last_violation = std::min(last_violation, v);
+    if (!exchange(sp, rc.sampled) && stalled) break;
+    if (stalled && moved < 1e-3) break;
+  }
+  if (!x_ok.empty() && !verified(rc.sampled)) {
+    x = x_ok;
+    rc = recheck(cx, sp, x);
+  }
+  at.rows = static_cast<int>(sp.rows());
+  if (at.has_design) {
+    at.design = cx.problem.design(x);
+    at.verified = verified(rc.sampled);
+    at.violation = total_violation(rc.sampled);
+  }
+  if (x_out) *x_out = x;
+  if (last) {
+    last->gains = sp.gains;
+    last->crossings = sp.crossings;
+    last->stability_target = sp.stability_target;
+    last->backoff_db = sp.backoff_db;
+  }
+  return at;
+}
+
+// The starts: extra designs, the continuous optimum, it with w_o scaled, the other
+// continuous attempts' designs (distinct w_o).
+std::vector<std::pair<std::string, ObserverDesign>> starts_of(const tuning::Result& c,
+                                                              const std::vector<ObserverDesign>& extra) {
+  std::vector<std::pair<std::string, ObserverDesign>> s;
+  for (const ObserverDesign& d : extra) s.emplace_back("previous", d);
+  if (c.has_design) {
+    s.emplace_back("continuous", c.design);
+    for (double f : {0.6, 1.6}) {
+      ObserverDesign d = c.design;
+      d.omega_o *= f;
+      s.emplace_back("scaled", d);
+    }
+  }
+  for (const tuning::Attempt& a : c.attempts) {
+    if (!a.has_design) continue;
+    bool distinct = true;
+    for (const auto& [o, d] : s) distinct = distinct && std::abs(std::log(d.omega_o / a.design.omega_o)) > 0.05;
+    if (distinct && s.size() < extra.size() + 5) s.emplace_back("attempt", a.design);
+  }
+  return s;
+}
+
+}  // namespace
+
+SampledResult tune_sampled(const LoopStructure& structure, const std::vector<Disturbance>& disturbances,
+                           const Spec& spec, const implementation::ImplementationOptions& options,
+                           const tuning::Result& continuous, const tuning::TuningOptions& tuning_options,
+                           const std::vector<ObserverDesign>& extra) {
+  const Clock::time_point t0 = Clock::now();
+  if (spec.has_robust_goal())
+    throw InvalidArgument("spec.robust_variation",
+                          "is not supported when tuning on the sampled loop (implementation.sampling_frequency_hz "
+                          "given): the value-set certificate is of the continuous loop");
+  if (!options.sampling_frequency_hz)
+    throw InvalidArgument("implementation.sampling_frequency_hz", "is required to tune on the sampled loop");
+  const double fs = *options.sampling_frequency_hz, T = 1.0 / fs;
+  const std::vector<double> omegas = design_frequencies(disturbances, spec.design_frequencies);
+  const double w_req = highest_required(omegas, disturbances, spec);
+  if (!(w_req < M_PI * fs))
+    throw InvalidArgument("implementation.sampling_frequency_hz",
+                          "the Nyquist frequency pi f_s = " + format_value(M_PI * fs) +
+                              " rad/s must lie above the highest disturbance, resonance and constraint frequency " +
+                              format_value(w_req) + " rad/s");
+  (void)options.delay_at(T);  // the delay's own rule (at most 100 samples)
+  const tuning::Problem problem(structure, omegas, spec);
+  double wmax = continuous.omega_o_max;
+  if (!(wmax > 0.0)) wmax = 100.0 * std::max(spec.omega_min, w_req);
+  Context cx{problem, spec, options, T, omegas, problem.lower(), problem.upper(wmax), tuning_options,
+             t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(tuning_options.max_seconds))};
+  cx.local.exact_hessian = false;
+  SampledResult r;
+  r.sampling_frequency_hz = fs;
+  std::vector<double> x_best;
+  SampledProblem best_problem(problem, options, T);
+  double best_violation = HUGE_VAL;
+  for (const auto& [origin, d] : starts_of(continuous, extra)) {
+    if (Clock::now() >= cx.deadline) break;
+    std::vector<double> x;
+    SampledProblem last(problem, options, T);
+    SampledAttempt at;
+    try {
+      at = solve_from(cx, origin, d, &x, &last);
+    } catch (const std::exception& e) {
+      at.origin = origin;
+      at.start_omega_o = d.omega_o;
+      at.error = e.what();
+    }
+    r.iterations += at.iterations;
+    r.attempts.push_back(at);
+    if (!at.has_design) continue;
+    // Verified designs by w_o (the objective), else by violation.
+    const double key = at.verified ? -1e300 + at.design.omega_o : at.violation;
+    if (key < best_violation) {
+      best_violation = key;
+      r.best_attempt = static_cast<int>(r.attempts.size()) - 1;
+      x_best = x;
+      best_problem.gains = last.gains;
+      best_problem.crossings = last.crossings;
+      best_problem.stability_target = last.stability_target;
+      best_problem.backoff_db = last.backoff_db;
+    }
+  }
+  if (r.best_attempt < 0) {
+    r.status = tuning::Status::failed;
+    r.message = "no local solve on the sampled loop returned a design";
+    r.seconds = seconds_since(t0);
+    return r;
+  }
+  const Recheck fin = recheck(cx, best_problem, x_best);
+  r.has_design = true;
+  r.design = problem.design(x_best);
+  r.controller = fin.point->controller;
+  r.sampled = fin.sampled;
+  r.continuous = fin.continuous;
+  r.continuous_constraints = evaluate_constraints(fin.point->loop, fin.continuous, spec, omegas);
+  r.seconds = seconds_since(t0);
+  if (r.verified()) {
+    r.status = r.attempts[static_cast<std::size_t>(r.best_attempt)].converged ? tuning::Status::optimal
+                                                                              : tuning::Status::feasible;
+    r.message = "w_o = " + format_value(r.design.omega_o) + " rad/s meets every requirement on the sampled loop at " +
+                format_value(fs) + " Hz";
+  } else {
+    r.status = Clock::now() >= cx.deadline ? tuning::Status::budget_ended : tuning::Status::infeasible;
+    r.binding = most_violated(r.sampled);
+    r.message = "no design found meeting the spec on the sampled loop at " + format_value(fs) + " Hz";
+    if (!r.sampled.stable) r.message += ": the least-violating design is unstable";
+    else if (r.binding)
+      r.message += ": the least-violating design misses " + to_string(r.binding->kind) +
+                   (r.binding->index >= 0 ? " " + std::to_string(r.binding->index + 1) : "") + " (" +
+                   format_value(r.binding->value) + " against the limit " + format_value(r.binding->limit) + ")";
+  }
+  return r;
+}
+
+RateSearch minimum_tuned_sampling_frequency(const LoopStructure& structure,
+                                            const std::vector<Disturbance>& disturbances, const Spec& spec,
+                                            implementation::ImplementationOptions options,
+                                            const tuning::Result& continuous,
+                                            const tuning::TuningOptions& tuning_options, int max_scan,
+                                            double rel_tol, double first_hz) {
+  RateSearch s;
+  const std::vector<double> omegas = design_frequencies(disturbances, spec.design_frequencies);
+  s.lower_bound_hz = highest_required(omegas, disturbances, spec) / M_PI;
+  std::vector<ObserverDesign> passing;
+  auto trial = [&](double fs) {
+    options.sampling_frequency_hz = fs;
+    SampledResult r = tune_sampled(structure, disturbances, spec, options, continuous, tuning_options, passing);
+    RateTrial t;
+    t.sampling_frequency_hz = fs;
+    t.status = r.status;
+    t.passed = r.verified();
+    t.omega_o = r.has_design ? r.design.omega_o : 0.0;
+    if (!t.passed && r.binding) t.binding = to_string(r.binding->kind);
+    if (!t.passed && r.has_design && !r.sampled.stable) t.binding = "stability";
+    s.trials.push_back(t);
+    if (t.passed) passing.assign(1, r.design);
+    return r;
+  };
+  double fs = std::max(1.05 * s.lower_bound_hz, first_hz), fail = 0.0;
+  for (int k = 0; k < max_scan; ++k, fs *= 1.5) {
+    SampledResult r = trial(fs);
+    if (r.verified()) {
+      s.found = true;
+      s.best = std::move(r);
+      break;
+    }
+    fail = fs;
+    s.best = std::move(r);
+  }
+  if (!s.found) return s;
+  double pass = fs;
+  while (fail > 0.0 && pass / fail > 1.0 + rel_tol) {
+    const double mid = std::sqrt(pass * fail);
+    SampledResult r = trial(mid);
+    if (r.verified()) {
+      pass = mid;
+      s.best = std::move(r);
+    } else {
+      fail = mid;
+    }
+  }
+  s.minimum_sampling_frequency_hz = pass;
+  return s;
+}
+
+}  // namespace rgeso::digital

@@ -1,0 +1,102 @@
+// Tuning on the sampled-data loop (docs/digital.md): problem (52) and the margin goals
+// imposed on the loop the processor runs (the design discretised with the
+// implementation options, the plant by ZOH with the computation delay), solved by Ipopt
+// from the continuous optimum with an exchange method, each solve re-checked by the
+// export's sampled analysis (implementation::analyse_sampled); and the lowest sampling
+// frequency at which such a design exists (tune --fs auto).
+//
+// Units: rad/s, dB, s; sampling frequencies in Hz.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "implementation/controller.h"
+#include "implementation/options.h"
+#include "implementation/sampled_data.h"
+#include "observer/analysis.h"
+#include "observer/loop.h"
+#include "observer/spec.h"
+#include "tuning/options.h"
+#include "tuning/tune.h"
+
+namespace rgeso::digital {
+
+// One local solve (with its exchange rounds) on the sampled loop.
+struct SampledAttempt {
+  std::string origin;          // "continuous" (the continuous optimum), "attempt" (another continuous
+                               // attempt's design), "scaled" (the optimum with w_o scaled), "previous"
+                               // (a design passing at another rate)
+  double start_omega_o = 0.0;  // rad/s
+  std::string ipopt_status;
+  bool converged = false;
+  int iterations = 0;
+  int exchange_rounds = 0;
+  int rows = 0;                // rows of the last finite problem
+  bool has_design = false;
+  ObserverDesign design;
+  bool verified = false;       // the sampled re-check holds every constraint and stability
+  double violation = 0.0;      // sum of the re-check's relative violations (0 when verified)
+  std::string error;           // exception text when the attempt threw
+};
+
+struct SampledResult {
+  tuning::Status status = tuning::Status::failed;
+  std::string message;
+  double sampling_frequency_hz = 0.0;
+  bool has_design = false;
+  ObserverDesign design;
+  implementation::DiscreteController controller;   // of `design`
+  implementation::SampledAnalysis sampled;         // the re-check: the export's sampled analysis
+  LoopAnalysis continuous;                         // the same design's continuous loop
+  std::vector<ConstraintValue> continuous_constraints;
+  std::vector<SampledAttempt> attempts;
+  int best_attempt = -1;
+  int iterations = 0;
+  double seconds = 0.0;
+  // Not met: the requirement the design misses most (largest violation relative to its limit).
+  std::optional<ConstraintValue> binding;
+  bool verified() const { return has_design && sampled.stable && all_satisfied(sampled.constraints); }
+};
+
+// Tunes on the sampled loop at options.sampling_frequency_hz (required). `continuous` is
+// the continuous tune of the same problem (its design and attempts are the starts);
+// `extra` designs are tried first (a design passing at another rate). The robust goal is
+// not supported here (value sets are continuous): InvalidArgument at spec.robust_variation.
+SampledResult tune_sampled(const LoopStructure& structure, const std::vector<Disturbance>& disturbances,
+                           const Spec& spec, const implementation::ImplementationOptions& options,
+                           const tuning::Result& continuous, const tuning::TuningOptions& tuning_options,
+                           const std::vector<ObserverDesign>& extra = {});
+
+// One rate tried by the search.
+struct RateTrial {
+  double sampling_frequency_hz = 0.0;
+  tuning::Status status = tuning::Status::failed;
+  bool passed = false;          // a verified design exists at this rate
+  double omega_o = 0.0;         // of its design (0 without one)
+  std::string binding;          // not passed: the requirement missed most ("" when none)
+};
+
+struct RateSearch {
+  bool found = false;
+  double minimum_sampling_frequency_hz = 0.0;  // lowest passing rate (0 when not found)
+  double lower_bound_hz = 0.0;                 // the Nyquist bound: f_s > highest required frequency / pi
+  std::vector<RateTrial> trials;               // in the order tried
+  SampledResult best;                          // the tune at the lowest passing rate (else the last tried)
+};
+
+// The lowest f_s (Hz) at which tune_sampled returns a verified design: a geometric scan
+// upward from 1.05 x the Nyquist bound (or from first_hz when that is higher; ratio 1.5,
+// at most `max_scan` rates) to the first
+// passing rate, then bisection in log f between it and the last failing one until their
+// ratio is below 1 + rel_tol. Assumes that a rate passing implies every higher one does
+// (docs/digital.md); every rate tried is reported.
+RateSearch minimum_tuned_sampling_frequency(const LoopStructure& structure,
+                                            const std::vector<Disturbance>& disturbances, const Spec& spec,
+                                            implementation::ImplementationOptions options,
+                                            const tuning::Result& continuous,
+                                            const tuning::TuningOptions& tuning_options, int max_scan = 14,
+                                            double rel_tol = 0.02, double first_hz = 0.0);
+
+}  // namespace rgeso::digital

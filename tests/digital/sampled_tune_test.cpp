@@ -1,0 +1,166 @@
+// Tuning on the sampled-data loop: a verified design checked through a sampled-data
+// model built in this test (own companion-form plant, own ZOH, own delay line, the
+// assembled controller's transfer and its own closed-loop matrix), an honest infeasible
+// at a rate too low for the spec, and the rate search's bracket.
+#include "digital/sampled_tune.h"
+
+#include <gtest/gtest.h>
+
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include <cmath>
+
+#include "vcm_fixture.h"
+
+namespace rgeso::digital {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The VCM's margins spec (configs/vcm_tune_margins.json): (52) plus PM >= 30 deg,
+// |GM| >= 6 dB, modulus margin >= 0.5.
+Spec margins_spec() {
+  Spec s = test::vcm_spec();
+  s.phase_margin_min_deg = 30;
+  s.gain_margin_min_db = 6;
+  s.modulus_margin_min = 0.5;
+  return s;
+}
+
+tuning::TuningOptions options() {
+  tuning::TuningOptions o;
+  o.max_iterations = 400;
+  return o;
+}
+
+const tuning::Result& continuous() {
+  static const tuning::Result r =
+      tuning::tune(test::vcm_structure(), test::vcm_disturbances(), margins_spec(), std::nullopt, options());
+  return r;
+}
+
+implementation::ImplementationOptions at(double fs, int delay) {
+  implementation::ImplementationOptions o;
+  o.sampling_frequency_hz = fs;
+  o.delay_samples = delay;
+  return o;
+}
+
+// The VCM plant b0 / (s^2 + p1 s + p2) with y, y' measured, ZOH by expm.
+struct OwnVcm {
+  Eigen::Matrix2d Ad;
+  Eigen::Vector2d Bd;
+  explicit OwnVcm(double T) {
+    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+    M(0, 1) = T;
+    M(1, 0) = -test::kP2 * T;
+    M(1, 1) = -test::kP1 * T;
+    M(1, 2) = test::kB0 * T;
+    const Eigen::Matrix3d E = M.exp();
+    Ad = E.topLeftCorner<2, 2>();
+    Bd = E.topRightCorner<2, 1>();
+  }
+  // y^(j) / u at z (state x = (y, y')).
+  cplx at(cplx z, int j) const {
+    const Eigen::Matrix2cd A = z * Eigen::Matrix2cd::Identity() - Ad.cast<cplx>();
+    return A.fullPivLu().solve(Bd.cast<cplx>())(j);
+  }
+};
+
+cplx own_loop(const implementation::DiscreteController& c, const OwnVcm& p, double w) {
+  const cplx z = std::polar(1.0, w * c.sample_time);
+  cplx L = 0.0;
+  for (int j = 0; j < c.q; ++j) L += c.assembled.transfer(z, 1 + j, 0) * p.at(z, j);
+  return -L * std::pow(z, -c.delay_samples);
+}
+
+// Largest |z| of the closed loop: controller (x_c), plant (x_p), delay line u[k-1..k-K].
+double own_spectral_radius(const implementation::DiscreteController& c, const OwnVcm& p) {
+  const DiscreteStateSpace& k = c.assembled;
+  const int K = c.delay_samples;
+  const Eigen::Index nc = k.A.rows(), n = nc + 2 + K;
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);
+  // u[k] = Cc xc + Dy (y, y') with (y, y') = xp (r = 0); the plant gets u[k-K].
+  const Eigen::MatrixXd Dy = k.D.rightCols(2), By = k.B.rightCols(2);
+  M.topLeftCorner(nc, nc) = k.A;
+  M.block(0, nc, nc, 2) = By;
+  M.block(nc, nc, 2, 2) = p.Ad;
+  M.block(nc, nc + 2 + K - 1, 2, 1) = p.Bd;
+  M.block(nc + 2, 0, 1, nc) = k.C;
+  M.block(nc + 2, nc, 1, 2) = Dy;
+  for (int j = 1; j < K; ++j) M(nc + 2 + j, nc + 2 + j - 1) = 1.0;
+  return M.eigenvalues().cwiseAbs().maxCoeff();
+}
+
+TEST(SampledTune, VcmAt50kHzMeetsTheSpecOnAnIndependentSampledModel) {
+  ASSERT_TRUE(continuous().has_design);
+  const SampledResult r = tune_sampled(test::vcm_structure(), test::vcm_disturbances(), margins_spec(), at(50000, 1),
+                                       continuous(), options());
+  ASSERT_TRUE(r.verified()) << r.message;
+  const implementation::DiscreteController& c = r.controller;
+  const OwnVcm p(c.sample_time);
+  EXPECT_LT(own_spectral_radius(c, p), 1.0);
+  const Spec s = margins_spec();
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double w = r.design.resonances[i].omega;
+    const cplx L = own_loop(c, p, w);
+    const double gdy = 20 * std::log10(std::abs(p.at(std::polar(1.0, w * c.sample_time), 0) / (1.0 + L)));
+    EXPECT_LE(gdy, s.attenuation_db[i] + 0.01) << i;
+  }
+  // Dense scan up to Nyquist: ||G_d^y||, min |1 + L|, and PM at every sign change of |L| - 1.
+  const double wn = kPi / c.sample_time;
+  double hinf = -HUGE_VAL, mm = HUGE_VAL, pm = HUGE_VAL, prev = 0.0;
+  cplx prevL = 0.0;
+  for (int k = 0; k <= 200000; ++k) {
+    const double w = 10.0 * std::pow(wn / 10.0, k / 200000.0);
+    const cplx L = own_loop(c, p, w);
+    hinf = std::max(hinf, 20 * std::log10(std::abs(p.at(std::polar(1.0, w * c.sample_time), 0) / (1.0 + L))));
+    mm = std::min(mm, std::abs(1.0 + L));
+    const double d = std::abs(L) - 1.0;
+    if (k > 0 && d * prev <= 0) {
+      const double a = std::arg(-0.5 * (L + prevL)) * 180 / kPi;  // PM = 180 + arg L
+      pm = std::min(pm, std::abs(a));
+    }
+    prev = d;
+    prevL = L;
+  }
+  EXPECT_LE(hinf, *s.hinf_db + 0.01);
+  EXPECT_GE(mm, *s.modulus_margin_min - 1e-3);
+  EXPECT_GE(pm, *s.phase_margin_min_deg - 0.05);
+}
+
+TEST(SampledTune, TooLowARateIsInfeasibleWithTheBindingRequirementNamed) {
+  const SampledResult r = tune_sampled(test::vcm_structure(), test::vcm_disturbances(), margins_spec(), at(5000, 1),
+                                       continuous(), options());
+  EXPECT_EQ(r.status, tuning::Status::infeasible);
+  ASSERT_TRUE(r.has_design);
+  EXPECT_FALSE(r.verified());
+  if (r.sampled.stable) {
+    ASSERT_TRUE(r.binding.has_value());
+    EXPECT_FALSE(r.binding->satisfied);
+    EXPECT_NE(r.message.find(to_string(r.binding->kind)), std::string::npos) << r.message;
+  }
+}
+
+TEST(SampledTune, RateSearchBracketsTheLowestPassingRate) {
+  const RateSearch s = minimum_tuned_sampling_frequency(test::vcm_structure(), test::vcm_disturbances(),
+                                                        margins_spec(), at(0, 1), continuous(), options(), 6, 0.1,
+                                                        15000.0);
+  ASSERT_TRUE(s.found);
+  EXPECT_TRUE(s.best.verified());
+  EXPECT_DOUBLE_EQ(s.best.sampling_frequency_hz, s.minimum_sampling_frequency_hz);
+  double highest_fail = 0.0;
+  for (const RateTrial& t : s.trials) {
+    if (!t.passed) highest_fail = std::max(highest_fail, t.sampling_frequency_hz);
+    if (t.passed) {
+      EXPECT_GE(t.sampling_frequency_hz, s.minimum_sampling_frequency_hz);
+    }
+  }
+  ASSERT_GT(highest_fail, 0.0);
+  EXPECT_LT(highest_fail, s.minimum_sampling_frequency_hz);
+  EXPECT_LE(s.minimum_sampling_frequency_hz / highest_fail, 1.1 + 1e-12);
+  EXPECT_GT(s.lower_bound_hz, 0.0);
+}
+
+}  // namespace
+}  // namespace rgeso::digital
