@@ -169,6 +169,7 @@ rgeso_add_test_program(cli
     cli/config_cli_test.cpp
     cli/dob_cli_test.cpp
     cli/export_cli_test.cpp
+    cli/tune_sampled_cli_test.cpp
     cli/hostile_input_cli_test.cpp
     cli/margins_cli_test.cpp
     cli/output_dir_cli_test.cpp

@@ -107,7 +107,7 @@ struct ConfigForm {
     a.template opaque<bsf::BsfOptions>("bsf", bsf, "band-stop-filter design (docs/bsf.md)");
     a.template opaque<table::TableOptions>("table", table, "gain table over an operating grid (docs/batch.md)");
     a.template opaque<implementation::ImplementationOptions>("implementation", implementation,
-                                                             "discrete controller export (docs/implementation.md)");
+                                                             "discrete controller export (docs/implementation.md); with `sampling_frequency_hz`, `tune` tunes on the sampled-data loop (docs/digital.md)");
     a.template opaque<workflow::TradeoffOptions>("tradeoff", tradeoff, "trade-off sweep of one spec goal (docs/tuning.md)");
     a.template opaque<dob::DobOptions>("dob", dob, "low-order DOB beside the RGESO (compare --methods dob, docs/compare.md)");
     a.template opaque<simulation::SimulationOptions>("simulation", simulation,

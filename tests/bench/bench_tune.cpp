@@ -13,6 +13,7 @@
 #include "vcm_fixture.h"
 
 #include "comparison/geso.h"
+#include "digital/sampled_tune.h"
 #include "io/config.h"
 #include "io/tuning_config.h"
 #include "tuning/tune.h"
@@ -78,6 +79,31 @@ void BM_TuneVcmGoals(benchmark::State& state) {
   state.counters["robust_rounds"] = r.robust_rounds;
 }
 BENCHMARK(BM_TuneVcmGoals)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// Tuning on the sampled-data loop (docs/digital.md): the spec of vcm_tune_margins.json,
+// Tustin, K = 1, predictor, at Arg kHz (20: configs/vcm_tune_20khz.json, infeasible; 50:
+// vcm_tune_50khz.json), the continuous tune included. Target: 20 kHz under 5 s on one core.
+void BM_TuneVcmSampled(benchmark::State& state) {
+  Spec sp = vcm_spec(true);
+  sp.phase_margin_min_deg = 30;
+  sp.gain_margin_min_db = 6;
+  sp.modulus_margin_min = 0.5;
+  tuning::TuningOptions opt;
+  opt.max_iterations = 400;
+  implementation::ImplementationOptions io;
+  io.sampling_frequency_hz = 1000.0 * static_cast<double>(state.range(0));
+  io.delay_samples = 1;
+  digital::SampledResult r;
+  for (auto _ : state) {
+    const tuning::Result c = tuning::tune(vcm_structure(), vcm_disturbances(), sp, std::nullopt, opt);
+    r = digital::tune_sampled(vcm_structure(), vcm_disturbances(), sp, io, c, opt);
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["omega_o"] = r.has_design ? r.design.omega_o : 0.0;
+  state.counters["verified"] = r.verified() ? 1 : 0;
+  state.counters["row_evaluations"] = r.iterations;
+}
+BENCHMARK(BM_TuneVcmSampled)->Arg(20)->Arg(50)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // The global phase alone (NLopt search + SLSQP polish), no Ipopt: `starts` = 0 is not
 // allowed, so the budget of the local phase is cut to one start without role moves.
