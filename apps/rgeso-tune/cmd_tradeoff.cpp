@@ -13,6 +13,8 @@
 #include "algebra/errors.h"
 #include "app.h"
 #include "commands.h"
+#include "digital/sampled_tune.h"
+#include "io/implementation_config.h"
 #include "io/plots.h"
 #include "io/tradeoff_config.h"
 #include "io/tradeoff_report.h"
@@ -26,6 +28,23 @@ struct TradeoffCli {
   std::string goal;
   std::string values;
 };
+
+// The sweep in continuous time, or on the sampled-data loop when the implementation
+// section gives a rate (docs/digital.md); `domain` receives "continuous" or "sampled".
+tuning::TradeoffResult sweep(const io::Config& cfg, const workflow::TradeoffOptions& s,
+                             const std::optional<ObserverDesign>& start, const tuning::TuningOptions& opt,
+                             std::string& domain) {
+  const implementation::ImplementationOptions io_opt = io::parse_implementation_options(cfg.implementation);
+  domain = io_opt.sampling_frequency_hz ? "sampled" : "continuous";
+  if (!io_opt.sampling_frequency_hz)
+    return tuning::tradeoff(cfg.loop, cfg.disturbances, *cfg.spec, s.goal, s.values, start, opt);
+  if (cfg.spec->has_robust_goal())
+    throw io::ConfigError("/spec/robust_variation",
+                          "is not supported when tuning on the sampled loop (a sampling frequency is given): the "
+                          "value-set certificate is of the continuous loop");
+  const tuning::Domain d = digital::sampled_domain(cfg.loop, cfg.disturbances, io_opt);
+  return tuning::tradeoff(cfg.loop, cfg.disturbances, *cfg.spec, s.goal, s.values, start, opt, d);
+}
 
 int run_tradeoff(const CommonOptions& o, const TradeoffCli& cli) {
   // Command-line values first: a bad flag is reported before anything runs.
@@ -44,11 +63,13 @@ int run_tradeoff(const CommonOptions& o, const TradeoffCli& cli) {
   const std::string unit = tuning::find_goal(probe, s.goal).unit;
   std::optional<ObserverDesign> start;
   if (cfg.design) start = cfg.closed_loop(*cfg.design).design();
-  const tuning::TradeoffResult r = tuning::tradeoff(cfg.loop, cfg.disturbances, *cfg.spec, s.goal, s.values, start, opt);
+  std::string domain;
+  const tuning::TradeoffResult r = sweep(cfg, s, start, opt, domain);
 
   Outputs out;
   out.report = report_header(o, "tradeoff");
   out.report["tradeoff"] = io::tradeoff_json(r, unit);
+  out.report["tradeoff"]["domain"] = domain;
   out.markdown = "# " + report_title(cfg, o, "trade-off of spec." + r.goal) + "\n\n" + io::tradeoff_markdown(r, unit);
   out.files["tradeoff.csv"] = io::tradeoff_csv(r);
   out.files["tradeoff.svg"] = io::tradeoff_svg(r, unit);

@@ -294,6 +294,67 @@ SampledResult tune_sampled(const LoopStructure& structure, const std::vector<Dis
   return r;
 }
 
+tuning::Result as_result(const SampledResult& r) {
+  tuning::Result t;
+  t.status = r.status;
+  t.message = tuning::to_string(r.status) + ": " + r.message;
+  t.has_design = r.has_design;
+  t.design = r.design;
+  if (r.has_design) t.analysis = r.sampled.analysis;
+  t.constraints = r.sampled.constraints;
+  t.iterations = r.iterations;
+  t.seconds = r.seconds;
+  t.budget_ended = r.status == tuning::Status::budget_ended;
+  return t;
+}
+
+tuning::Result tune_on_sampled_loop(const LoopStructure& structure, const std::vector<Disturbance>& disturbances,
+                                    const Spec& spec, const implementation::ImplementationOptions& options,
+                                    const std::optional<ObserverDesign>& start,
+                                    const tuning::TuningOptions& tuning_options) {
+  const Clock::time_point t0 = Clock::now();
+  if (spec.has_robust_goal())
+    throw InvalidArgument("spec.robust_variation",
+                          "is not supported when tuning on the sampled loop (implementation.sampling_frequency_hz "
+                          "given): the value-set certificate is of the continuous loop");
+  const tuning::Result c = tuning::tune(structure, disturbances, spec, start, tuning_options);
+  if (!c.has_design) return c;
+  tuning::TuningOptions rest = tuning_options;
+  rest.max_seconds = std::max(1e-3, tuning_options.max_seconds - seconds_since(t0));
+  std::vector<ObserverDesign> extra;
+  if (start) extra.push_back(*start);
+  tuning::Result r = as_result(tune_sampled(structure, disturbances, spec, options, c, rest, extra));
+  r.seconds = seconds_since(t0);
+  r.iterations += c.iterations;
+  return r;
+}
+
+bool meets_on_sampled_loop(const LoopStructure& structure, const ObserverDesign& d, const Spec& spec,
+                           const std::vector<double>& design_frequencies,
+                           const implementation::ImplementationOptions& options) {
+  const ClosedLoop loop(structure, d);
+  const implementation::DiscreteController c =
+      implementation::discretise(loop, 1.0 / *options.sampling_frequency_hz, options);
+  const implementation::SampledAnalysis a =
+      implementation::analyse_sampled(loop, analyse(loop), c, &spec, design_frequencies);
+  return verified(a);
+}
+
+tuning::Domain sampled_domain(const LoopStructure& structure, const std::vector<Disturbance>& disturbances,
+                              const implementation::ImplementationOptions& options) {
+  if (!options.sampling_frequency_hz)
+    throw InvalidArgument("implementation.sampling_frequency_hz", "is required to tune on the sampled loop");
+  tuning::Domain d;
+  d.tune = [structure, disturbances, options](const Spec& s, const std::optional<ObserverDesign>& start,
+                                              const tuning::TuningOptions& o) {
+    return tune_on_sampled_loop(structure, disturbances, s, options, start, o);
+  };
+  d.meets = [structure, disturbances, options](const ObserverDesign& design, const Spec& s) {
+    return meets_on_sampled_loop(structure, design, s, design_frequencies(disturbances, s.design_frequencies), options);
+  };
+  return d;
+}
+
 RateSearch minimum_tuned_sampling_frequency(const LoopStructure& structure,
                                             const std::vector<Disturbance>& disturbances, const Spec& spec,
                                             implementation::ImplementationOptions options,

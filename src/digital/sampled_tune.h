@@ -19,6 +19,7 @@
 #include "observer/loop.h"
 #include "observer/spec.h"
 #include "tuning/options.h"
+#include "tuning/tradeoff.h"
 #include "tuning/tune.h"
 
 namespace rgeso::digital {
@@ -68,6 +69,29 @@ SampledResult tune_sampled(const LoopStructure& structure, const std::vector<Dis
                            const Spec& spec, const implementation::ImplementationOptions& options,
                            const tuning::Result& continuous, const tuning::TuningOptions& tuning_options,
                            const std::vector<ObserverDesign>& extra = {});
+
+// A sampled result in the form the continuous tuner's callers read (tradeoff, table):
+// status, message, design, the sampled analysis and constraints, effort.
+tuning::Result as_result(const SampledResult& r);
+
+// The continuous tune of a spec (from the optional start; its global phase skipped when
+// options.global_evaluations is 0) followed by tune_sampled, as a tuning::Result; the
+// robust goal is refused as in tune_sampled.
+tuning::Result tune_on_sampled_loop(const LoopStructure& structure, const std::vector<Disturbance>& disturbances,
+                                    const Spec& spec, const implementation::ImplementationOptions& options,
+                                    const std::optional<ObserverDesign>& start,
+                                    const tuning::TuningOptions& tuning_options);
+
+// Whether design d meets every requirement of spec on the sampled loop (the export's
+// sampled analysis, stability included).
+bool meets_on_sampled_loop(const LoopStructure& structure, const ObserverDesign& d, const Spec& spec,
+                           const std::vector<double>& design_frequencies,
+                           const implementation::ImplementationOptions& options);
+
+// The tradeoff's domain of the sampled loop at options.sampling_frequency_hz (required;
+// the domain holds copies of its arguments).
+tuning::Domain sampled_domain(const LoopStructure& structure, const std::vector<Disturbance>& disturbances,
+                              const implementation::ImplementationOptions& options);
 
 // One rate tried by the search.
 struct RateTrial {

@@ -197,6 +197,18 @@ std::vector<double> sweep_values(double a, double b, int steps) {
 TradeoffResult tradeoff(const LoopStructure& structure, const std::vector<Disturbance>& disturbances, const Spec& spec,
                         const std::string& goal, const std::vector<double>& values,
                         const std::optional<ObserverDesign>& start, const TuningOptions& options) {
+  const std::vector<double> omegas = design_frequencies(disturbances, spec.design_frequencies);
+  Domain d;
+  d.tune = [&](const Spec& s, const std::optional<ObserverDesign>& from, const TuningOptions& o) {
+    return tune(structure, disturbances, s, from, o);
+  };
+  d.meets = [&](const ObserverDesign& design, const Spec& s) { return meets(structure, design, s, omegas); };
+  return tradeoff(structure, disturbances, spec, goal, values, start, options, d);
+}
+
+TradeoffResult tradeoff(const LoopStructure&, const std::vector<Disturbance>& disturbances, const Spec& spec,
+                        const std::string& goal, const std::vector<double>& values,
+                        const std::optional<ObserverDesign>& start, const TuningOptions& options, const Domain& domain) {
   const Clock::time_point t0 = Clock::now();
   options.validate();
   Spec probe = spec;
@@ -205,7 +217,6 @@ TradeoffResult tradeoff(const LoopStructure& structure, const std::vector<Distur
   for (std::size_t k = 0; k < values.size(); ++k) field.rule.check(field_path("tradeoff.values", k), values[k]);
   std::vector<Spec> specs;
   for (std::size_t k = 0; k < values.size(); ++k) specs.push_back(spec_at(spec, goal, values[k], k, disturbances.size()));
-  const std::vector<double> omegas = design_frequencies(disturbances, spec.design_frequencies);
 
   TradeoffResult res;
   res.goal = field.key;
@@ -227,7 +238,7 @@ TradeoffResult tradeoff(const LoopStructure& structure, const std::vector<Distur
     TuningOptions o = options;
     o.max_seconds = left();
     const Clock::time_point tp = Clock::now();
-    const Result r = tune(structure, disturbances, specs[k], warm, o);
+    const Result r = domain.tune(specs[k], warm, o);
     res.budget_ended = res.budget_ended || r.budget_ended;
     p = point_of(values[k], r, k == 0 ? "cold" : "continuation", seconds_since(tp));
     if (p.has_design && (p.feasible || !warm)) warm = p.design;
@@ -248,13 +259,13 @@ TradeoffResult tradeoff(const LoopStructure& structure, const std::vector<Distur
         if (nb.feasible && !(nb.design.omega_o < tried[i][j])) continue;
         TradeoffPoint& pt = res.points[i];
         if (!nb.feasible || (pt.feasible && !(nb.design.omega_o < pt.design.omega_o * (1.0 - 1e-6)))) continue;
-        if (!meets(structure, nb.design, specs[i], omegas)) continue;
+        if (!domain.meets(nb.design, specs[i])) continue;
         tried[i][j] = nb.design.omega_o;
         TuningOptions o = options;
         o.global_evaluations = 0;  // the neighbour's design is the start
         o.max_seconds = left();
         const Clock::time_point tp = Clock::now();
-        const Result r = tune(structure, disturbances, specs[i], nb.design, o);
+        const Result r = domain.tune(specs[i], nb.design, o);
         ++res.consistency_solves;
         TradeoffPoint q = point_of(values[i], r, "consistency", seconds_since(tp));
         q.iterations += pt.iterations;

@@ -10,6 +10,7 @@
 // spec key is a goal without a list kept here.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -73,5 +74,16 @@ std::vector<double> sweep_values(double a, double b, int steps);
 TradeoffResult tradeoff(const LoopStructure& structure, const std::vector<Disturbance>& disturbances, const Spec& spec,
                         const std::string& goal, const std::vector<double>& values,
                         const std::optional<ObserverDesign>& start, const TuningOptions& options = {});
+
+// Where the points are tuned and checked: `tune` solves one point's spec from an optional
+// start, `meets` re-checks a design against a point's spec. The overload above uses the
+// continuous loop (tuning::tune, a fresh analysis); digital/ gives the sampled-data loop's.
+struct Domain {
+  std::function<Result(const Spec& spec, const std::optional<ObserverDesign>& start, const TuningOptions& o)> tune;
+  std::function<bool(const ObserverDesign& d, const Spec& spec)> meets;
+};
+TradeoffResult tradeoff(const LoopStructure& structure, const std::vector<Disturbance>& disturbances, const Spec& spec,
+                        const std::string& goal, const std::vector<double>& values,
+                        const std::optional<ObserverDesign>& start, const TuningOptions& options, const Domain& domain);
 
 }  // namespace rgeso::tuning

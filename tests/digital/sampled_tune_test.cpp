@@ -162,5 +162,34 @@ TEST(SampledTune, RateSearchBracketsTheLowestPassingRate) {
   EXPECT_GT(s.lower_bound_hz, 0.0);
 }
 
+// The trade-off on the sampled loop: every feasible point's design meets its own limit on
+// the sampled loop (re-checked here by the export's analysis), and a looser limit never
+// costs more w_o than a tighter one (the consistency pass's invariant).
+TEST(SampledTune, TradeoffPointsMeetTheirLimitsOnTheSampledLoop) {
+  const implementation::ImplementationOptions io = at(50000, 1);
+  const tuning::Domain d = sampled_domain(test::vcm_structure(), test::vcm_disturbances(), io);
+  const std::vector<double> limits = {4.0, 6.0, 8.0};
+  const tuning::TradeoffResult r = tuning::tradeoff(test::vcm_structure(), test::vcm_disturbances(), margins_spec(),
+                                                    "gain_margin_min_db", limits, std::nullopt, options(), d);
+  ASSERT_EQ(r.points.size(), limits.size());
+  double previous = 0.0;
+  for (const tuning::TradeoffPoint& p : r.points) {
+    if (!p.feasible) continue;
+    Spec s = margins_spec();
+    s.gain_margin_min_db = p.limit;
+    const ClosedLoop loop(test::vcm_structure(), p.design);
+    const implementation::DiscreteController c = implementation::discretise(loop, 1.0 / 50000, io);
+    const implementation::SampledAnalysis a =
+        implementation::analyse_sampled(loop, analyse(loop), c, &s, {200, 400, 600});
+    EXPECT_TRUE(a.stable && all_satisfied(a.constraints)) << p.limit;
+    for (const ConstraintValue& v : a.constraints)
+      if (v.kind == ConstraintKind::gain_margin) {
+        EXPECT_GE(v.value, p.limit - 0.01);
+      }
+    EXPECT_GE(p.design.omega_o, previous * (1 - 1e-9)) << p.limit;
+    previous = p.design.omega_o;
+  }
+}
+
 }  // namespace
 }  // namespace rgeso::digital
