@@ -83,14 +83,22 @@ std::string c_number(double x) {
   return b;
 }
 
+// Text safe inside a C block comment: control characters escaped and every "*/" broken
+// into "* /", so a config path or key holding it cannot end the comment early.
+std::string comment_text(const std::string& s) {
+  std::string t = escape_control(s);
+  for (std::size_t k = t.find("*/"); k != std::string::npos; k = t.find("*/", k + 3)) t.replace(k, 2, "* /");
+  return t;
+}
+
 std::string gain_table_h(const TablePlan& plan, const std::string& config_path, const std::vector<Row>& rows) {
   const std::size_t N = plan.disturbances, P = rows.size(), d = plan.grid.dimensions();
   std::ostringstream o;
-  o << "/* Gain table of rgeso-tune " << tool_json()["version"].get<std::string>() << " for " << escape_control(config_path)
+  o << "/* Gain table of rgeso-tune " << tool_json()["version"].get<std::string>() << " for " << comment_text(config_path)
     << " (config hash " << plan.hash << ").\n"
     << " *\n * Axes (breakpoints, strictly increasing; units of the config key):\n";
   for (std::size_t k = 0; k < d; ++k)
-    o << " *   axis " << k << ": " << plan.pointers[k] << ", " << plan.grid.axes()[k].size()
+    o << " *   axis " << k << ": " << comment_text(plan.pointers[k]) << ", " << plan.grid.axes()[k].size()
       << " breakpoints in rgeso_table_axis" << k << "\n";
   o << " * Values, one per grid point (RGESO_TABLE_POINTS):\n"
     << " *   rgeso_table_omega_o     observer bandwidth w_o, rad/s\n";

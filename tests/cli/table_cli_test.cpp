@@ -190,6 +190,26 @@ TEST(TableCli, BadInputExitsTwoBeforeAnyWork) {
 // A deliberately coarse tuned table: the first disturbance at 170 and 230 rad/s only.
 // Each corner is tuned (and meets the spec there); the design interpolated to 200 rad/s
 // is analysed here independently and must be what the tool reports for the cell.
+// A config path holding "*/" (and an axis pointer cannot) must not end gain_table.h's
+// comment early: the header still compiles as C.
+TEST(TableCli, GainTableHeaderCompilesForAPathHoldingACommentEnd) {
+  if (!have("cc")) GTEST_SKIP() << "no C compiler";
+  json cfg = read_json(source_path("configs/vcm_paper.json"));
+  cfg["table"] = {{"mode", "margins"},
+                  {"axes", json::array({{{"pointer", "/b0"}, {"linspace", json::array({20151, 24629, 2})}}})}};
+  const std::string dir = temp_dir("table_comment") + "/odd*/name";
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/vcm.json";
+  std::ofstream(path) << cfg.dump();
+  const std::string out = temp_dir("table_comment_out");
+  const CliResult r = run_cli("table '" + path + "' -o '" + out + "' --quiet", out + "_run");
+  ASSERT_LE(r.code, 1) << r.err;
+  const std::string h = slurp(out + "/gain_table.h");
+  ASSERT_NE(h.find("odd* /name"), std::string::npos) << h.substr(0, 300);
+  const std::string cmd = "cc -std=c99 -Wall -Werror -fsyntax-only -x c '" + out + "/gain_table.h' > '" + out + "/cc.txt' 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << slurp(out + "/cc.txt");
+}
+
 TEST(TableCli, MidpointValidationCatchesACoarseTable) {
   std::ifstream f(source_path("configs/vcm_tune.json"));
   ASSERT_TRUE(f.good()) << "configs/vcm_tune.json is missing";
