@@ -67,7 +67,41 @@ struct OwnVcm {
   }
 };
 
-cplx own_loop(const implementation::DiscreteController& c, const OwnVcm& p, double w) {
+// The VCM driven by the held input delayed by a fraction f of a sample more: over
+// [kT, kT + fT) the previous sample's value, then the new one; x[k+1] = Phi x[k] +
+// G0 v[k] + G1 v[k-1] with G0 = int_0^{(1-f)T} e^{As} ds B, G1 = e^{A(1-f)T} int_0^{fT}
+// e^{As} ds B (both by expm here), y^(j)/v = e_j (zI - Phi)^-1 (G0 + G1 z^-1).
+struct OwnFractionalVcm {
+  Eigen::Matrix2d Phi;
+  Eigen::Vector2d G0, G1;
+  OwnFractionalVcm(double T, double f) {
+    auto piece = [](double h, Eigen::Matrix2d& E, Eigen::Vector2d& G) {
+      Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+      M(0, 1) = h;
+      M(1, 0) = -test::kP2 * h;
+      M(1, 1) = -test::kP1 * h;
+      M(1, 2) = test::kB0 * h;
+      const Eigen::Matrix3d X = M.exp();
+      E = X.topLeftCorner<2, 2>();
+      G = X.topRightCorner<2, 1>();
+    };
+    Eigen::Matrix2d Ea, Eb;
+    Eigen::Vector2d Ga, Gb;
+    piece(f * T, Ea, Ga);
+    piece((1 - f) * T, Eb, Gb);
+    Phi = Eb * Ea;
+    G0 = Gb;
+    G1 = Eb * Ga;
+  }
+  cplx at(cplx z, int j) const {
+    const Eigen::Matrix2cd A = z * Eigen::Matrix2cd::Identity() - Phi.cast<cplx>();
+    const Eigen::Vector2cd g = G0.cast<cplx>() + G1.cast<cplx>() / z;
+    return A.fullPivLu().solve(g)(j);
+  }
+};
+
+template <class Plant>
+cplx own_loop(const implementation::DiscreteController& c, const Plant& p, double w) {
   const cplx z = std::polar(1.0, w * c.sample_time);
   cplx L = 0.0;
   for (int j = 0; j < c.q; ++j) L += c.assembled.transfer(z, 1 + j, 0) * p.at(z, j);
@@ -160,6 +194,36 @@ TEST(SampledTune, RateSearchBracketsTheLowestPassingRate) {
   EXPECT_LT(highest_fail, s.minimum_sampling_frequency_hz);
   EXPECT_LE(s.minimum_sampling_frequency_hz / highest_fail, 1.1 + 1e-12);
   EXPECT_GT(s.lower_bound_hz, 0.0);
+}
+
+// A delay of 1.5 samples (delay_s): the tuned design through the fractional-delay model
+// built here meets S_i, ||G_d^y|| and the modulus margin.
+TEST(SampledTune, FractionalDelayDesignMeetsTheSpecOnAnIndependentModel) {
+  implementation::ImplementationOptions io = at(50000, 1);
+  io.delay_s = 1.5 / 50000;
+  const SampledResult r =
+      tune_sampled(test::vcm_structure(), test::vcm_disturbances(), margins_spec(), io, continuous(), options());
+  ASSERT_TRUE(r.verified()) << r.message;
+  const implementation::DiscreteController& c = r.controller;
+  ASSERT_EQ(c.delay_samples, 1);
+  ASSERT_NEAR(c.delay_fraction, 0.5, 1e-12);
+  const OwnFractionalVcm p(c.sample_time, 0.5);
+  const Spec s = margins_spec();
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double w = r.design.resonances[i].omega;
+    const cplx gdy = p.at(std::polar(1.0, w * c.sample_time), 0) / (1.0 + own_loop(c, p, w));
+    EXPECT_LE(20 * std::log10(std::abs(gdy)), s.attenuation_db[i] + 0.01) << i;
+  }
+  const double wn = kPi / c.sample_time;
+  double hinf = -HUGE_VAL, mm = HUGE_VAL;
+  for (int k = 0; k <= 100000; ++k) {
+    const double w = 10.0 * std::pow(wn / 10.0, k / 100000.0);
+    const cplx L = own_loop(c, p, w);
+    hinf = std::max(hinf, 20 * std::log10(std::abs(p.at(std::polar(1.0, w * c.sample_time), 0) / (1.0 + L))));
+    mm = std::min(mm, std::abs(1.0 + L));
+  }
+  EXPECT_LE(hinf, *s.hinf_db + 0.01);
+  EXPECT_GE(mm, *s.modulus_margin_min - 1e-3);
 }
 
 // The trade-off on the sampled loop: every feasible point's design meets its own limit on
