@@ -1,6 +1,7 @@
 // `rgeso-tune export CONFIG [--fs HZ|auto] [--method tustin|zoh] [--delay-samples K]`
 // (docs/implementation.md): the discrete controller at f_s, its sampled-data analysis
-// beside the continuous one, controller.h/.c/.json/.m and test_vectors.csv, and with an
+// beside the continuous one, controller.h/.c/.json/.m, test_vectors.csv, the sampled
+// loop's plots (bode_loop_sampled.svg, bode_gdy_sampled.svg, nyquist_sampled.svg), and with an
 // `anf` section the ANF in C (anf.h/.c/.json, anf_vectors.csv). Exit 0 when
 // the sampled-data loop (and, with precision float, the loop with rounded coefficients)
 // keeps every requirement the continuous one meets; 1 otherwise; 2 for bad input.
@@ -17,6 +18,7 @@
 #include "io/fields_json.h"
 #include "io/implementation_config.h"
 #include "io/implementation_report.h"
+#include "io/plots.h"
 #include "io/report.h"
 #include "workflow/export_run.h"
 
@@ -91,6 +93,7 @@ Outputs export_outputs(const CommonOptions& o, const io::Config& cfg, const Clos
   out.files["controller.m"] = code.octave;
   out.files["controller.json"] = io::controller_json(c, run.options.precision, run.section_form).dump(2) + "\n";
   out.files["test_vectors.csv"] = io::test_vectors_csv(test_vectors(c), c.q);
+  out.files.merge(io::sampled_plots(loop, cfg, run));
   if (run.anf) {
     const GeneratedAnf anf = generate_anf_code(*run.anf, run.options.precision);
     out.files["anf.h"] = anf.header;

@@ -16,6 +16,7 @@
 #include "io/digital_report.h"
 #include "io/implementation_config.h"
 #include "io/implementation_report.h"
+#include "io/plots.h"
 #include "io/report.h"
 #include "io/robust_config.h"
 #include "io/robust_report.h"
@@ -116,7 +117,12 @@ int report_sampled(const CommonOptions& o, const io::Config& cfg, const tuning::
   out.report["tuning"] = io::tuning_json(c, opt);
   out.report["tuning"]["domain"] = "sampled";
   out.report["tuning"]["sampled"] = io::sampled_tuning_json(r);
-  out.report["implementation"] = io::implementation_json(export_view(r, io_opt));
+  const workflow::ExportRun view = export_view(r, io_opt);
+  out.report["implementation"] = io::implementation_json(view);
+  // The analysis plots of the continuous loop (its own margins on its own L) and the
+  // sampled loop's beside it, as export writes them.
+  out.files = io::analysis_plots(loop, cfg, r.continuous);
+  out.files.merge(io::sampled_plots(loop, cfg, view));
   if (search) {
     out.report["tuning"]["sampling_frequency_search"] = io::rate_search_json(*search);
     out.report["implementation"]["minimum_sampling_frequency_hz"] =

@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "io/format.h"
+#include "implementation/sampled_data.h"
 #include "lti/log_grid.h"
 
 namespace rgeso::io {
@@ -55,7 +56,11 @@ std::string margins_title(const Margins& m) {
   return t;
 }
 
-Files analysis_plots(const ClosedLoop& loop, const Config& cfg, const LoopAnalysis& a) {
+namespace {
+
+// The band of the analysis plots: one decade beyond the loop's features on each side,
+// widened to a factor 2 beyond every crossing of `marks` (listed in `crossings`).
+std::pair<double, double> plot_band(const ClosedLoop& loop, const BodeMargins& marks, std::vector<double>& crossings) {
   double fmin = INFINITY, fmax = 0.0;
   for (const auto& f : loop.features())
     if (f.omega > 0 && std::isfinite(f.omega)) {
@@ -63,8 +68,6 @@ Files analysis_plots(const ClosedLoop& loop, const Config& cfg, const LoopAnalys
       fmax = std::max(fmax, f.omega);
     }
   double lo = fmin / 10.0, hi = fmax * 10.0;
-  const BodeMargins marks = bode_margins(a.margins);
-  std::vector<double> crossings;
   for (const auto* list : {&marks.gain_crossings, &marks.phase_crossings})
     for (const auto& c : *list)
       if (c.frequency > 0 && std::isfinite(c.frequency)) crossings.push_back(c.frequency);
@@ -72,14 +75,72 @@ Files analysis_plots(const ClosedLoop& loop, const Config& cfg, const LoopAnalys
     lo = std::min(lo, x / 2.0);
     hi = std::max(hi, x * 2.0);
   }
+  return {lo, hi};
+}
+
+// The points of grid in [lo, hi] and the extra frequencies, sorted, without repeats.
+std::vector<double> band_points(const std::vector<double>& grid, double lo, double hi,
+                                const std::vector<double>& extra = {}) {
   std::vector<double> w;
-  for (double x : a.grid)
+  for (double x : grid)
     if (x >= lo && x <= hi) w.push_back(x);
+  for (double x : extra)
+    if (x >= lo && x <= hi) w.push_back(x);
+  std::sort(w.begin(), w.end());
+  w.erase(std::unique(w.begin(), w.end()), w.end());
+  return w;
+}
+
+std::string nyquist_title(const std::string& what, const LoopAnalysis& a) {
+  return "Nyquist plot of " + what + ": modulus margin " + format_number(1.0 / a.sensitivity_peak.gain, "%.4g") +
+         " (at " + format_number(a.sensitivity_peak.frequency, "%.4g") + " rad/s), disk margin alpha = " +
+         format_number(a.disk_margin.alpha, "%.4g");
+}
+
+}  // namespace
+
+std::string nyquist_plot(const std::string& title, const std::function<cplx(double)>& L,
+                         const std::vector<double>& grid, const LoopAnalysis& a, cplx at_infinity) {
+  std::vector<double> keep;
+  auto keep_finite = [&](double x) {
+    if (x > 0 && std::isfinite(x)) keep.push_back(x);
+  };
+  keep_finite(a.sensitivity_peak.frequency);
+  keep_finite(a.disk_margin.frequency);
+  for (const auto& c : a.margins.gain_crossings) keep_finite(c.frequency);
+  for (const auto& c : a.margins.phase_crossings) keep_finite(c.frequency);
+  std::vector<double> base;
+  for (double x : grid)
+    if (x > 0 && std::isfinite(x)) base.push_back(x);
+  const std::size_t budget = kMaxNyquistPoints - keep.size() - 1;
+  if (base.size() > budget) {
+    const std::size_t d = (base.size() + budget - 1) / budget;
+    std::vector<double> every;
+    for (std::size_t k = 0; k < base.size(); k += d) every.push_back(base[k]);
+    if ((base.size() - 1) % d != 0) every.push_back(base.back());
+    base = std::move(every);
+  }
+  const std::vector<double> w = band_points(base, 0.0, INFINITY, keep);
+  std::vector<cplx> z;
+  z.reserve(w.size());
+  for (double x : w) z.push_back(L(x));
+  NyquistMarks m;
+  m.modulus_margin = 1.0 / a.sensitivity_peak.gain;
+  m.closest_frequency = a.sensitivity_peak.frequency;
+  m.closest_point = std::isfinite(m.closest_frequency) ? L(m.closest_frequency) : at_infinity;
+  m.disk_alpha = a.disk_margin.alpha;
+  m.disk_frequency = a.disk_margin.frequency;
+  return svg_nyquist(title, w, z, m);
+}
+
+Files analysis_plots(const ClosedLoop& loop, const Config& cfg, const LoopAnalysis& a) {
+  const BodeMargins marks = bode_margins(a.margins);
+  std::vector<double> crossings;
+  const auto [lo, hi] = plot_band(loop, marks, crossings);
+  const std::vector<double> w = band_points(a.grid, lo, hi);
   // The loop is sampled at its crossings too, so its curves pass through the marks.
-  std::vector<double> wl = w;
-  wl.insert(wl.end(), crossings.begin(), crossings.end());
-  std::sort(wl.begin(), wl.end());
-  wl.erase(std::unique(wl.begin(), wl.end()), wl.end());
+  const std::vector<double> wl = band_points(a.grid, lo, hi, crossings);
+  const auto L = [&](double x) { return loop.loop(x); };
   Files f;
   f["bode_gdy.svg"] = svg_bode("G_d^y: input disturbance to output",
                                {sample("G_d^y", w, [&](double x) { return loop.gdy(x); })}, spec_limits(cfg, lo, hi));
@@ -87,8 +148,36 @@ Files analysis_plots(const ClosedLoop& loop, const Config& cfg, const LoopAnalys
   f["bode_gnu.svg"] =
       svg_bode("G_n^u: measurement noise to control input", {sample("G_n^u", w, [&](double x) { return loop.gnu(x); })});
   f["bode_loop.svg"] = svg_bode("L = C_F G_p: " + margins_title(a.margins),
-                                {sample("L (loop broken at the plant input)", wl, [&](double x) { return loop.loop(x); })},
-                                {}, marks);
+                                {sample("L (loop broken at the plant input)", wl, L)}, {}, marks);
+  f["nyquist.svg"] = nyquist_plot(nyquist_title("L = C_F G_p", a), L, a.grid, a);
+  return f;
+}
+
+Files sampled_plots(const ClosedLoop& loop, const Config& cfg, const workflow::ExportRun& run) {
+  const implementation::SampledLoop sl = implementation::sampled_loop(run.controller, loop.structure());
+  const LoopAnalysis& sa = run.sampled.analysis;
+  const double nyquist = M_PI / run.controller.sample_time;
+  const BodeMargins marks = bode_margins(sa.margins);
+  std::vector<double> crossings, continuous_crossings;
+  auto [lo, hi] = plot_band(loop, marks, crossings);
+  const double clo = plot_band(loop, bode_margins(run.continuous.margins), continuous_crossings).first;
+  lo = std::min(lo, clo);
+  const std::vector<double> ws = band_points(sa.grid, lo, nyquist, crossings);
+  const std::vector<double> wc = band_points(run.continuous.grid, lo, 3.0 * nyquist, continuous_crossings);
+  const std::string fs = format_number(*run.options.sampling_frequency_hz, "%.6g") + " Hz";
+  const std::vector<BodeLine> line{{"Nyquist pi/T = " + format_number(nyquist, "%.4g") + " rad/s", nyquist}};
+  const auto Ls = [&](double x) { return sl.loop(x); };
+  Files f;
+  f["bode_loop_sampled.svg"] =
+      svg_bode("Sampled L(e^jwT) at " + fs + ": " + margins_title(sa.margins),
+               {sample("L(e^jwT), sampled", ws, Ls), sample("L(jw), continuous", wc, [&](double x) { return loop.loop(x); })},
+               {}, marks, line);
+  f["bode_gdy_sampled.svg"] =
+      svg_bode("G_d^y sampled at " + fs + " and continuous",
+               {sample("G_d^y sampled", ws, [&](double x) { return sl.gdy(x); }),
+                sample("G_d^y continuous", wc, [&](double x) { return loop.gdy(x); })},
+               spec_limits(cfg, lo, 3.0 * nyquist), {}, line);
+  f["nyquist_sampled.svg"] = nyquist_plot(nyquist_title("the sampled L(e^jwT) at " + fs, sa), Ls, sa.grid, sa);
   return f;
 }
 

@@ -1,9 +1,10 @@
 // The plots of every area, built on the SVG writer (io/svg.h): the analysis Bode plots
 // of a design, the overlays of `compare` (Figs 6-8), the value sets of `robust-check`
-// (Fig. 5) and the frequency traces of `anf` (Fig. 11-like). Each returns file name ->
+// (Fig. 5), the frequency traces of `anf` (Fig. 11-like) and the sampled loop of `export`. Each returns file name ->
 // SVG text; the app only writes them. Frequencies in rad/s, gains in dB, phases in deg.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@
 #include "observer/analysis.h"
 #include "robust/robust_check.h"
 #include "tuning/tradeoff.h"
+#include "workflow/export_run.h"
 
 namespace rgeso::io {
 
@@ -34,12 +36,30 @@ BodeMargins bode_margins(const Margins& m);
 // margins (MATLAB's `margin` title; GM = Inf without a phase crossing).
 std::string margins_title(const Margins& m);
 
+// The Nyquist plot (svg_nyquist) of the loop response L of analysis `a`: L at the points
+// of `grid` (every d-th and the last when there are more than kMaxNyquistPoints) and at
+// the frequencies of a's marks (the modulus margin's, the disk margin's, every crossing),
+// marked with a's modulus margin 1 / ||S||_inf at the sensitivity peak's frequency (L
+// there; `at_infinity` when that frequency is +inf, the limit of L) and its disk margin.
+std::string nyquist_plot(const std::string& title, const std::function<cplx(double)>& L,
+                         const std::vector<double>& grid, const LoopAnalysis& a, cplx at_infinity = 0.0);
+
 // bode_gdy.svg (with spec_limits), bode_gry.svg, bode_gnu.svg, bode_loop.svg, on the
 // points of a.grid within one decade beyond the loop's features on each side (the
 // analysis grid holds every resonance and its band, so the notches show at their true
 // depth), widened to every crossing of a.margins; bode_loop.svg marks the crossings
-// with their margins (bode_margins) and has the margins in its title.
+// with their margins (bode_margins) and has the margins in its title; nyquist.svg is
+// nyquist_plot of L on the whole of a.grid.
 Files analysis_plots(const ClosedLoop& loop, const Config& cfg, const LoopAnalysis& a);
+
+// The plots of `export` for the sampled-data loop of `run` (implementation::SampledLoop
+// of run.controller on loop's plant), each beside the continuous loop: bode_loop_sampled.svg
+// (L(e^{jwT}) up to the Nyquist frequency pi / T and the continuous L, the crossings of
+// run.sampled.analysis.margins marked as bode_loop.svg marks them), bode_gdy_sampled.svg
+// (both G_d^y with spec_limits), both with a vertical line at pi / T (BodeLine), and
+// nyquist_sampled.svg (nyquist_plot of the sampled L over run.sampled.analysis.grid, its
+// modulus and disk margins). The continuous curves reach a factor 3 beyond pi / T.
+Files sampled_plots(const ClosedLoop& loop, const Config& cfg, const workflow::ExportRun& run);
 
 // compare_gdy.svg (Fig. 6, with spec_limits), compare_gry.svg (Fig. 7), compare_gnu.svg
 // (Fig. 8): every observer of the comparison on the union of their analysis grids

@@ -173,6 +173,23 @@ std::vector<std::pair<double, double>> thin_polyline(const std::vector<std::pair
   return every;
 }
 
+void Document::path(const Panel& p, const std::vector<cplx>& z, const std::string& stroke, double width,
+                    const char* dash, const std::string& fill, double opacity) {
+  auto clamp_px = [](double v, double lo, double span) { return std::clamp(v, lo - 1e6, lo + span + 1e6); };
+  o_ << "<path fill='" << fill << "' stroke='" << stroke << "' stroke-width='" << width << "'";
+  if (dash) o_ << " stroke-dasharray='" << dash << "'";
+  if (opacity < 1.0) o_ << " opacity='" << opacity << "'";
+  o_ << " d='";
+  bool first = true;
+  for (const cplx& v : z) {
+    if (!std::isfinite(v.real()) || !std::isfinite(v.imag())) continue;
+    o_ << (first ? "M" : " L") << px(clamp_px(p.x(v.real()), p.x0, p.w)) << "," << px(clamp_px(p.y(v.imag()), p.y0, p.h));
+    first = false;
+  }
+  if (fill != "none") o_ << " Z";
+  o_ << "'/>\n";
+}
+
 void Document::polygon(const Panel& p, const std::vector<cplx>& z, const std::string& colour, const std::string& tooltip) {
   o_ << "<polygon fill='none' stroke-width='1' stroke='" << colour << "' points='";
   for (const cplx& v : z) o_ << px(p.x(v.real())) << "," << px(p.y(v.imag())) << " ";
@@ -231,7 +248,7 @@ double interpolate_log(const std::vector<double>& w, const std::vector<double>& 
 }  // namespace
 
 std::string svg_bode(const std::string& title, const std::vector<BodeSeries>& series, const std::vector<BodeLimit>& limits,
-                     const BodeMargins& margins) {
+                     const BodeMargins& margins, const std::vector<BodeLine>& lines) {
   double xmin = INFINITY, xmax = 0, mmin = INFINITY, mmax = -INFINITY, pmin = INFINITY, pmax = -INFINITY;
   std::vector<std::vector<double>> mags, phases;
   for (const auto& s : series) {
@@ -359,6 +376,15 @@ std::string svg_bode(const std::string& title, const std::vector<BodeSeries>& se
     const bool right = x > pm.x0 + pm.w / 2;
     d.text(right ? x - 4 : x + 4, y, text, 10, right ? "end" : "start");
   };
+  for (const BodeLine& l : lines) {
+    if (!(l.frequency >= xmin && l.frequency <= xmax)) continue;
+    const double x = pm.x(l.frequency);
+    d.group_begin("frequency-line", {{"frequency", format_value(l.frequency)}, {"label", l.label}});
+    d.line(x, pm.y0, x, pm.y0 + pm.h, "#7f7f7f", 1.5, "8,3,2,3");
+    d.line(x, pp.y0, x, pp.y0 + pp.h, "#7f7f7f", 1.5, "8,3,2,3");
+    d.text(x - 4, pp.y0 + pp.h - 6, l.label, 10, "end");
+    d.group_end();
+  }
   for (std::size_t k = 0; k < gain_marks.size(); ++k) {
     const GainMark& g = gain_marks[k];
     const double x = pp.x(g.w);
@@ -422,6 +448,217 @@ std::string svg_lines(const PlotAxes& ax, const std::vector<LineSeries>& series)
     }
     d.legend(p.x0 + p.w + 15, 50, k, c, series[k].label);
   }
+  return d.finish();
+}
+
+cplx nyquist_compress(cplx z) {
+  const double r = std::abs(z), R0 = kNyquistLinearRadius;
+  if (!std::isfinite(r)) return {NAN, NAN};
+  if (r <= R0) return z;
+  return z * ((R0 + kNyquistDecadeWidth * std::log10(r / R0)) / r);
+}
+
+DiskExclusion disk_exclusion(double a) {
+  DiskExclusion e;
+  if (!(a > 0.0) || !std::isfinite(a)) return e;
+  if (std::abs(a - 2.0) <= 2e-12) {
+    e.kind = DiskExclusion::Kind::half_plane;
+    e.centre = -INFINITY;
+    e.radius = INFINITY;
+    return e;
+  }
+  const double a2 = a * a;
+  e.kind = a < 2.0 ? DiskExclusion::Kind::disk : DiskExclusion::Kind::outside;
+  e.centre = (a2 + 4.0) / (a2 - 4.0);
+  e.radius = 4.0 * a / std::abs(4.0 - a2);
+  return e;
+}
+
+const char* to_string(DiskExclusion::Kind k) {
+  switch (k) {
+    case DiskExclusion::Kind::disk: return "disk";
+    case DiskExclusion::Kind::half_plane: return "half-plane";
+    case DiskExclusion::Kind::outside: return "outside";
+    case DiskExclusion::Kind::none: break;
+  }
+  return "none";
+}
+
+namespace {
+
+using PlaneMap = cplx (*)(cplx);
+cplx identity_map(cplx z) { return z; }
+
+std::vector<cplx> circle(cplx centre, double radius, PlaneMap f, int n = 720) {
+  std::vector<cplx> z;
+  for (int k = 0; k <= n; ++k) z.push_back(f(centre + std::polar(radius, 2.0 * M_PI * k / n)));
+  return z;
+}
+
+std::vector<cplx> mapped(const std::vector<cplx>& z, PlaneMap f, bool mirror) {
+  std::vector<cplx> out;
+  out.reserve(z.size());
+  for (const cplx& v : z) out.push_back(f(mirror ? std::conj(v) : v));
+  return out;
+}
+
+// The colours of the Nyquist marks.
+const char* const kCurve = "#1f77b4";
+const char* const kMirror = "#9ecae1";
+const char* const kModulus = "#2ca02c";
+const char* const kDisk = "#ff7f0e";
+const char* const kCritical = "#d62728";
+
+std::string points_data(const std::vector<cplx>& z) {
+  std::string s;
+  for (const cplx& v : z) {
+    if (!s.empty()) s += ' ';
+    s += format_value(v.real()) + "," + format_value(v.imag());
+  }
+  return s;
+}
+
+std::string numbers_data(const std::vector<double>& w) {
+  std::string s;
+  for (double x : w) {
+    if (!s.empty()) s += ' ';
+    s += format_value(x);
+  }
+  return s;
+}
+
+struct NyquistPanel {
+  const svg::Panel& p;
+  PlaneMap f;
+  bool marks;  // the data groups (left panel only)
+};
+
+void nyquist_disk(svg::Document& d, const NyquistPanel& np, const NyquistMarks& m) {
+  const DiskExclusion e = disk_exclusion(m.disk_alpha);
+  std::vector<std::pair<std::string, std::string>> data{{"alpha", format_value(m.disk_alpha)},
+                                                        {"kind", to_string(e.kind)},
+                                                        {"frequency", format_value(m.disk_frequency)}};
+  if (e.kind == DiskExclusion::Kind::disk || e.kind == DiskExclusion::Kind::outside) {
+    data.push_back({"centre-re", format_value(e.centre)});
+    data.push_back({"centre-im", "0"});
+    data.push_back({"radius", format_value(e.radius)});
+  }
+  if (np.marks) d.group_begin("disk-margin", data);
+  const svg::Panel& p = np.p;
+  if (e.kind == DiskExclusion::Kind::disk) {
+    d.path(p, circle({e.centre, 0.0}, e.radius, np.f), kDisk, 1.0, nullptr, kDisk, 0.18);
+  } else if (e.kind == DiskExclusion::Kind::outside) {
+    d.path(p, circle({e.centre, 0.0}, e.radius, np.f), kDisk, 1.5);
+  } else if (e.kind == DiskExclusion::Kind::half_plane && p.xmin < 0.0) {
+    // Re L < 0 maps to Re < 0 under the radial compression too.
+    const double x1 = std::min(0.0, p.xmax);
+    d.path(p, {{p.xmin, p.ymin}, {x1, p.ymin}, {x1, p.ymax}, {p.xmin, p.ymax}}, kDisk, 1.0, nullptr, kDisk, 0.18);
+  }
+  if (np.marks) d.group_end();
+}
+
+// The far field's scale on the compressed panel: the boundary |L| = R0 and a dotted
+// circle at every decade beyond it within the window, labelled with its |L|.
+void nyquist_scale(svg::Document& d, const svg::Panel& p, double extent) {
+  const double R0 = kNyquistLinearRadius;
+  const double D = kNyquistDecadeWidth;
+  d.group_begin("compression-boundary",
+                {{"radius", format_value(R0)},
+                 {"decade-width", format_value(D)},
+                 {"mapping", "r -> r for r <= " + format_value(R0) + ", r -> " + format_value(R0) + " + " + format_value(D) +
+                                 " log10(r / " + format_value(R0) + ") beyond, same angle"}});
+  d.path(p, circle({0.0, 0.0}, R0, identity_map), "#555", 1.0, "6,4");
+  d.group_end();
+  for (int k = 1; k <= 16 && R0 + D * k <= extent; ++k) {
+    const double rho = R0 + D * k;
+    d.path(p, circle({0.0, 0.0}, rho, identity_map), "#bbb", 1.0, "1,3");
+    d.text(p.x(rho * std::cos(M_PI / 4)) + 3, p.y(rho * std::sin(M_PI / 4)) - 3,
+           "|L| = " + format_number(R0 * std::pow(10.0, k), "%g"), 9);
+  }
+}
+
+void nyquist_panel(svg::Document& d, const NyquistPanel& np, const std::vector<double>& w, const std::vector<cplx>& L,
+                   const NyquistMarks& m) {
+  const svg::Panel& p = np.p;
+  d.clip_begin(p);
+  nyquist_disk(d, np, m);
+  d.line(p.x0, p.y(0.0), p.x0 + p.w, p.y(0.0), "#bbb");
+  d.line(p.x(0.0), p.y0, p.x(0.0), p.y0 + p.h, "#bbb");
+  if (np.marks) d.group_begin("unit-circle", {{"radius", "1"}});
+  d.path(p, circle({0.0, 0.0}, 1.0, np.f), "#888", 1.0, "3,3");
+  if (np.marks) d.group_end();
+  if (np.marks) d.group_begin("modulus-margin-circle", {{"centre-re", "-1"}, {"centre-im", "0"}, {"radius", format_value(m.modulus_margin)}});
+  d.path(p, circle({-1.0, 0.0}, m.modulus_margin, np.f), kModulus, 1.5);
+  if (np.marks) d.group_end();
+  d.path(p, mapped(L, np.f, true), kMirror, 1.2, "5,3");
+  if (np.marks) d.group_begin("nyquist-curve", {{"points", points_data(L)}, {"frequencies", numbers_data(w)}});
+  d.path(p, mapped(L, np.f, false), kCurve, 1.6);
+  if (np.marks) d.group_end();
+  if (np.marks)
+    d.group_begin("closest-point", {{"re", format_value(m.closest_point.real())},
+                                    {"im", format_value(m.closest_point.imag())},
+                                    {"frequency", format_value(m.closest_frequency)},
+                                    {"distance", format_value(m.modulus_margin)}});
+  d.path(p, {np.f({-1.0, 0.0}), np.f(m.closest_point)}, "#000", 1.0);
+  d.dot(p, np.f(m.closest_point).real(), np.f(m.closest_point).imag(), "#000", 3.0);
+  if (np.marks) d.group_end();
+  d.clip_end();
+  if (np.marks) d.group_begin("critical-point", {{"re", "-1"}, {"im", "0"}});
+  d.cross(p.x(np.f({-1.0, 0.0}).real()), p.y(0.0), 5, kCritical, 2);
+  if (np.marks) d.group_end();
+}
+
+// The square window [cx - h, cx + h] x [-h, h] holding every point of z.
+svg::Panel square_window(double x0, double y0, double size, const std::vector<cplx>& z) {
+  double xmin = -1.0, xmax = 0.0, ymax = 0.0;
+  for (const cplx& v : z) {
+    if (!std::isfinite(v.real()) || !std::isfinite(v.imag())) continue;
+    xmin = std::min(xmin, v.real());
+    xmax = std::max(xmax, v.real());
+    ymax = std::max(ymax, std::abs(v.imag()));
+  }
+  const double h = 0.54 * std::max(xmax - xmin, 2.0 * ymax), cx = 0.5 * (xmin + xmax);
+  return {x0, y0, size, size, cx - h, cx + h, -h, h, false};
+}
+
+}  // namespace
+
+std::string svg_nyquist(const std::string& title, const std::vector<double>& w, const std::vector<cplx>& L,
+                        const NyquistMarks& m) {
+  if (w.size() != L.size()) throw InvalidArgument("nyquist", "needs one frequency per point");
+  if (L.size() > kMaxNyquistPoints)
+    throw InvalidArgument("nyquist", "holds at most " + std::to_string(kMaxNyquistPoints) + " points, got " +
+                                         std::to_string(L.size()));
+  const double R0 = kNyquistLinearRadius;
+  std::vector<cplx> extent = mapped(L, nyquist_compress, false);
+  for (const cplx& z : circle({0.0, 0.0}, R0, identity_map, 8)) extent.push_back(z);
+  double far = R0;
+  for (const cplx& z : extent)
+    if (std::isfinite(std::abs(z))) far = std::max(far, std::abs(z));
+  svg::Document d(1000, 660, title);
+  const svg::Panel left = square_window(50, 60, 420, extent);
+  const double rz = std::clamp(2.5 * m.modulus_margin, 0.25, 1.5);
+  const svg::Panel right{550, 60, 420, 420, -1.0 - rz, -1.0 + rz, -rz, rz, false};
+  d.frame(left);
+  d.text(left.x0 + left.w / 2, left.y0 - 8, "L(jw): |L| <= " + format_value(R0) + " true scale, far field compressed", 12, "middle");
+  nyquist_panel(d, {left, nyquist_compress, true}, w, L, m);
+  d.clip_begin(left);
+  nyquist_scale(d, left, far);
+  d.clip_end();
+  d.axes(right, "Im L", "Re L");
+  d.text(right.x0 + right.w / 2, right.y0 - 8, "zoom about -1 (true scale)", 12, "middle");
+  nyquist_panel(d, {right, identity_map, false}, w, L, m);
+  const double ly = 540;
+  d.legend(50, ly, 0, kCurve, "L(jw), w > 0");
+  d.legend(50, ly, 1, kMirror, "w < 0 (mirror, dashed)");
+  d.legend(50, ly, 2, kModulus, "modulus margin min|1 + L| = " + format_number(m.modulus_margin, "%.4g"));
+  d.legend(50, ly, 3, kDisk, "disk margin alpha = " + format_number(m.disk_alpha, "%.4g") + ": shaded L excluded");
+  d.legend(50, ly, 4, "#888", "unit circle; red x: -1; black dot: nearest to -1 at " +
+                                  format_number(m.closest_frequency, "%.4g") + " rad/s");
+  const std::string R = format_value(R0), D = format_value(kNyquistDecadeWidth);
+  d.text(550, ly + 4, "Left panel: |L| <= " + R + " as it is; beyond, the radius " + R + " + " + D, 11);
+  d.text(550, ly + 22, "log10(|L| / " + R + ") at the same angle: every decade adds " + D, 11);
+  d.text(550, ly + 40, "(dashed circle: |L| = " + R + "; dotted: |L| = " + R + " 10^k, labelled).", 11);
   return d.finish();
 }
 

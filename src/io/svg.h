@@ -1,7 +1,7 @@
 // The one SVG writer (no plotting dependency): a document with a title, rectangular
 // panels mapping data to pixels (linear or log10 x), axes with ticks and labels, lines,
-// polygons, markers and legends, all text escaped. On it, two charts: Bode
-// magnitude/phase panels and x-y line plots. The plots of each area (which responses,
+// polygons, markers and legends, all text escaped. On it, three charts: Bode
+// magnitude/phase panels, x-y line plots and Nyquist plots. The plots of each area (which responses,
 // which limits, which files) are built in io/plots.h. Output: a complete SVG document
 // as a string; pixel coordinates are written with two decimals.
 #pragma once
@@ -67,6 +67,11 @@ class Document {
   // kMaxPolylinePoints points (thin_polyline).
   void polyline(const Panel& p, const std::vector<double>& x, const std::vector<double>& y, const std::string& colour,
                 double width = 1.5);
+  // A line through complex data points (x = Re, y = Im; not clamped, pixels kept within
+  // 1e6 of the panel), closed and filled when `fill` is not "none"; `dash` and `opacity`
+  // as in SVG.
+  void path(const Panel& p, const std::vector<cplx>& z, const std::string& stroke, double width = 1.0,
+            const char* dash = nullptr, const std::string& fill = "none", double opacity = 1.0);
   // Closed data polygon (not clamped) with an optional tooltip.
   void polygon(const Panel& p, const std::vector<cplx>& z, const std::string& colour, const std::string& tooltip = "");
   void dot(const Panel& p, double x, double y, const std::string& colour, double r = 2.0);
@@ -130,8 +135,16 @@ inline constexpr double kZeroFloorGapDb = 20.0;
 // margin as a solid segment (PM from -180 to the phase, GM from |L| to 0 dB) labelled
 // with its value, each in a group of class 'gain-crossing' or 'phase-crossing' with
 // data-frequency (rad/s) and data-margin (deg or dB), written with 12 significant digits.
+// With `lines`: a vertical line through both panels at each frequency in the window
+// (the Nyquist frequency of a sampled loop), labelled, each a group of class
+// 'frequency-line' with data-frequency and data-label.
+struct BodeLine {
+  std::string label;
+  double frequency;  // rad/s
+};
 std::string svg_bode(const std::string& title, const std::vector<BodeSeries>& series,
-                     const std::vector<BodeLimit>& limits = {}, const BodeMargins& margins = {});
+                     const std::vector<BodeLimit>& limits = {}, const BodeMargins& margins = {},
+                     const std::vector<BodeLine>& lines = {});
 
 struct LineSeries {
   std::string label;
@@ -146,5 +159,56 @@ struct PlotAxes {
 };
 
 std::string svg_lines(const PlotAxes& axes, const std::vector<LineSeries>& series);
+
+// The Nyquist plot's far field: |z| <= R0 = kNyquistLinearRadius as it is; beyond, the
+// radius R0 + D log10(|z| / R0) at the same angle (D = kNyquistDecadeWidth: every decade
+// of |z| beyond R0 adds D), so the neighbourhood of -1 keeps its scale beside the
+// |L| ~ 1e10 of a double integrator at the bottom of the grid.
+inline constexpr double kNyquistLinearRadius = 2.0;
+inline constexpr double kNyquistDecadeWidth = 1.0;
+cplx nyquist_compress(cplx z);
+
+// The most points of a Nyquist curve svg_nyquist accepts (they are written as data).
+inline constexpr std::size_t kMaxNyquistPoints = 3000;
+
+// The exclusion region of the symmetric disk margin alpha in the plane of L (docs/
+// margins.md): the L with |1 - L| > (2 / alpha) |1 + L|, which is, for 0 < alpha < 2, the
+// disk of centre -(1 + alpha^2/4)/(1 - alpha^2/4) and radius alpha/(1 - alpha^2/4) (its
+// diameter on the real axis from -(1 + alpha/2)/(1 - alpha/2) to -(1 - alpha/2)/(1 +
+// alpha/2)); for alpha = 2 (within 1e-12) the half-plane Re L < 0; for alpha > 2 the
+// outside of the circle of centre (alpha^2 + 4)/(alpha^2 - 4), radius 4 alpha/(alpha^2 - 4);
+// for alpha = 0 (no margin) empty (the point -1: centre -1, radius 0).
+struct DiskExclusion {
+  enum class Kind { none, disk, half_plane, outside } kind = Kind::none;
+  double centre = -1.0;  // on the real axis
+  double radius = 0.0;
+};
+DiskExclusion disk_exclusion(double alpha);
+const char* to_string(DiskExclusion::Kind k);
+
+// What svg_nyquist marks besides the curve.
+struct NyquistMarks {
+  double modulus_margin = 0.0;     // min |1 + L| (the report's)
+  double closest_frequency = 0.0;  // rad/s where it is reached (+inf: the limit)
+  cplx closest_point{0.0, 0.0};    // L there
+  double disk_alpha = 0.0;         // symmetric disk margin
+  double disk_frequency = 0.0;     // rad/s where |S - 1/2| peaks
+};
+
+// A Nyquist plot of L(jw) at the increasing frequencies w (at most kMaxNyquistPoints), in
+// two panels: left, the whole curve with its mirror for w < 0 (dashed, lighter), the
+// far field compressed by nyquist_compress (the boundary |L| = R0 dashed, the circles of
+// every decade beyond it dotted and labelled, the mapping in a note); right, a zoom about
+// -1 in true coordinates. Marked (left panel, each an SVG group): 'nyquist-curve'
+// (data-points 're,im ...' and data-frequencies, the true values with 12 significant
+// digits), 'critical-point' (data-re='-1' data-im='0'), 'unit-circle', 'compression-
+// boundary' (data-radius, data-mapping), 'modulus-margin-circle' (data-centre-re,
+// data-centre-im, data-radius = the modulus margin), 'disk-margin' (data-alpha,
+// data-kind, data-centre-re, data-centre-im, data-radius, data-frequency: the exclusion
+// region of disk_exclusion, shaded) and 'closest-point' (data-re, data-im, data-frequency,
+// data-distance = the modulus margin). Throws InvalidArgument when w and L differ in
+// length or hold more than kMaxNyquistPoints points.
+std::string svg_nyquist(const std::string& title, const std::vector<double>& w, const std::vector<cplx>& L,
+                        const NyquistMarks& marks);
 
 }  // namespace rgeso::io

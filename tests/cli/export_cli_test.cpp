@@ -17,6 +17,8 @@
 #include <complex>
 
 #include "cli/cli_util.h"
+#include "nyquist_check.h"
+#include "svg_marks.h"
 #include "test_util.h"
 
 namespace rgeso::test {
@@ -732,6 +734,63 @@ TEST(ExportCli, BadSectionFormAndAnfNameTheKey) {
     EXPECT_EQ(r.code, 2) << names << "\n" << r.err;
     EXPECT_NE(r.err.find(names), std::string::npos) << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir + "/out/report.json")) << names;
+  }
+}
+
+}  // namespace
+}  // namespace rgeso::test
+
+namespace rgeso::test {
+namespace {
+
+// The sampled loop's plots: bode_loop_sampled.svg marks exactly the crossings of
+// report.json's implementation.margins (the sampled analysis) with their margins, and
+// both Bode plots have the vertical line at the Nyquist frequency pi f_s on their log
+// axis, up to which the sampled curves reach; nyquist_sampled.svg marks the sampled
+// modulus margin on its curve (tests/nyquist_check.h). On the VCM at 20 kHz (at 5 kHz the
+// sampled loop is unstable: no disk margin to check) and on the
+// q = 1, n = 3 loop at 2 kHz.
+TEST(ExportCli, SampledPlotsMarkTheSampledMargins) {
+  const std::string n3 = write_temp_config("n3_plots", third_order_config("double").dump());
+  for (const std::string& cfg : {source_path("configs/vcm_paper.json") + " --fs 20000", n3}) {
+    SCOPED_TRACE(cfg);
+    const std::string dir = temp_dir("export_plots_" + std::to_string(cfg.size()));
+    const CliResult r = run_cli("export " + cfg + " -o '" + dir + "' --quiet", dir + "_run");
+    ASSERT_LE(r.code, 1) << r.err;
+    const json im = read_json(dir + "/report.json")["implementation"];
+    const double nyquist = M_PI * im["sampling_frequency_hz"].get<double>();
+    const json& m = im["margins"];
+    const std::string loop = slurp(dir + "/bode_loop_sampled.svg");
+    struct Kind {
+      const char *cls, *list, *margin;
+    };
+    for (const Kind& k : {Kind{"gain-crossing", "gain_crossings", "phase_margin_deg"},
+                          Kind{"phase-crossing", "phase_crossings", "gain_margin_db"}}) {
+      const auto groups = svg_groups(loop, k.cls);
+      ASSERT_EQ(groups.size(), m[k.list].size()) << k.cls;
+      for (std::size_t i = 0; i < groups.size(); ++i) {  // both in increasing frequency
+        EXPECT_TRUE(Close(std::stod(groups[i].data.at("frequency")), m[k.list][i]["frequency"].get<double>(), 1e-11));
+        EXPECT_TRUE(Close(std::stod(groups[i].data.at("margin")), m[k.list][i][k.margin].get<double>(), 1e-11));
+      }
+    }
+    EXPECT_FALSE(m["gain_crossings"].empty());
+    for (const char* file : {"bode_loop_sampled.svg", "bode_gdy_sampled.svg"}) {
+      const std::string svg = slurp(dir + "/" + file);
+      const auto line = svg_groups(svg, "frequency-line");
+      ASSERT_EQ(line.size(), 1u) << file;
+      EXPECT_TRUE(Close(std::stod(line[0].data.at("frequency")), nyquist, 1e-11)) << file;
+      const double x = svg_log_x(svg_decade_ticks(svg), nyquist);
+      ASSERT_EQ(line[0].lines.size(), 2u);
+      for (const auto& l : line[0].lines) EXPECT_NEAR(l.x1, x, 0.05) << file;  // pixels to 2 decimals
+      // The sampled curve (the first polyline) ends at or below pi f_s, the continuous
+      // one (the third: magnitude, phase, then the next series) goes beyond it.
+      double sampled_end = 0, continuous_end = 0;
+      for (const auto& [px, py] : svg_polyline(svg, 0)) sampled_end = std::max(sampled_end, px);
+      for (const auto& [px, py] : svg_polyline(svg, 2)) continuous_end = std::max(continuous_end, px);
+      EXPECT_LE(sampled_end, x + 0.05) << file;
+      EXPECT_GT(continuous_end, x + 10) << file;
+    }
+    expect_nyquist_marks(slurp(dir + "/nyquist_sampled.svg"), im["modulus_margin"].get<double>());
   }
 }
 

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "cli/cli_util.h"
+#include "nyquist_check.h"
 #include "svg_marks.h"
 
 namespace rgeso::test {
@@ -21,7 +22,7 @@ json margins_report(const std::string& config, int expected_code) {
   const CliResult r = run_cli("margins " + source_path(config) + " -o " + out + " --quiet");
   EXPECT_EQ(r.code, expected_code) << config << ": " << r.err;
   EXPECT_TRUE(fs::exists(out + "/report.json")) << config;
-  for (const char* f : {"report.md", "bode_gdy.svg", "bode_gry.svg", "bode_gnu.svg", "bode_loop.svg"})
+  for (const char* f : {"report.md", "bode_gdy.svg", "bode_gry.svg", "bode_gnu.svg", "bode_loop.svg", "nyquist.svg"})
     EXPECT_TRUE(fs::exists(out + "/" + f)) << config << " " << f;
   return read_json(out + "/report.json");
 }
@@ -74,6 +75,49 @@ TEST(MarginsCli, BodeLoopMarksTheReportedCrossings) {
   const std::size_t b = svg.find('>', first_text) + 1;
   EXPECT_NE(svg.substr(b, svg.find('<', b) - b).find(title), std::string::npos) << title;
   EXPECT_EQ(svg_groups(svg, "margin-reference").size(), 1u);  // 0 dB and -180 deg
+}
+
+// nyquist.svg marks report.json's modulus margin and disk margin on the curve it draws
+// (tests/nyquist_check.h: the nearest point of the curve to -1, the circle, the
+// exclusion disk of alpha), on the VCM (n = 2, q = 2, lightly damped resonances, GM < 0)
+// and on a q = 1 loop with an integrator in the plant (|L| grows without bound at low
+// frequency: the compressed far field), Gp = 5 / (s (s + 3)) with a reduced observer
+// (tests/implementation/loops.h, reduced_observer_loop).
+TEST(MarginsCli, NyquistMarksTheReportedModulusAndDiskMargins) {
+  const std::string integrator = write_temp_config("nyquist_integrator", R"({
+    "name": "Gp = 5 / (s (s + 3)), q = 1",
+    "plant": {"num": [5], "den": [1, 3, 0]},
+    "b0": 5, "relative_order": 2, "measured_derivatives": 1,
+    "controller": {"bandwidth": 25, "damping": 0.8, "state_feedback": "observer"},
+    "observer": {"type": "rgeso", "plant_states": 1, "disturbance_states": 2},
+    "disturbances": [{"frequency": 30}, {"frequency": 70}],
+    "design": {"omega_o": 200, "zeta_n": [6, 3], "zeta_d": [0.3, 0.7]}
+  })");
+  for (const std::string& cfg : {source_path("configs/vcm_paper.json"), integrator}) {
+    const std::string out = temp_dir("m_nyquist_" + fs::path(cfg).stem().string());
+    const CliResult r = run_cli("margins " + cfg + " -o " + out + " --quiet");
+    ASSERT_LE(r.code, 1) << cfg << ": " << r.err;
+    const json m = read_json(out + "/report.json")["margins"];
+    SCOPED_TRACE(cfg);
+    const std::string svg = slurp(out + "/nyquist.svg");
+    expect_nyquist_marks(svg, m["modulus_margin"].get<double>(), m["disk_margin"]["alpha"].get<double>());
+    // The closest point is where the report's sensitivity peak is, and so is the disk
+    // margin's frequency.
+    const auto closest = svg_groups(svg, "closest-point");
+    ASSERT_EQ(closest.size(), 1u);
+    if (m["sensitivity_peak_frequency"].is_null()) {  // the limit at infinity (the VCM's): L = 0 there
+      EXPECT_EQ(closest[0].data.at("frequency"), "inf");
+      EXPECT_EQ(closest[0].data.at("re"), "0");
+    } else {
+      EXPECT_TRUE(Close(std::stod(closest[0].data.at("frequency")), m["sensitivity_peak_frequency"].get<double>(), 1e-11));
+    }
+    EXPECT_TRUE(Close(std::stod(svg_groups(svg, "disk-margin")[0].data.at("frequency")),
+                      m["disk_margin"]["frequency"].get<double>(), 1e-11));
+    const auto first = svg_complex_points(svg_groups(svg, "nyquist-curve")[0].data.at("points")).front();
+    if (cfg == integrator) {
+      EXPECT_GT(std::abs(first), 1e3);  // the far field the compression holds
+    }
+  }
 }
 
 // One unit in the last printed digit (the paper's rounding of the last digit is not

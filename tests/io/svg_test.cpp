@@ -1,6 +1,7 @@
 // The SVG writer and the plots built on it: escaping, the data -> pixel map of a panel
 // (affine in log10 w and in dB, the oracle for the Bode points), non-finite points left
-// out, and the value-set and ANF plots drawing what they are given.
+// out, the value-set and ANF plots drawing what they are given, and the Nyquist plot's
+// far-field map and disk-margin geometry.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,9 +9,11 @@
 #include <map>
 #include <sstream>
 
+#include "algebra/errors.h"
 #include "io/format.h"
 #include "io/plots.h"
 #include "io/svg.h"
+#include "nyquist_check.h"
 #include "svg_marks.h"
 #include "test_util.h"
 
@@ -291,6 +294,70 @@ TEST(Svg, LongLinesAreThinnedToTheirPixelColumns) {
   const auto cut = svg::thin_polyline(still);
   EXPECT_LE(cut.size(), svg::kMaxPolylinePoints);
   EXPECT_EQ(cut.back(), still.back());
+}
+
+// The far field: |z| <= 2 as it is; beyond, every decade adds 1 to the radius, the angle
+// kept, continuous at the boundary.
+TEST(Nyquist, FarFieldIsCompressedByDecades) {
+  for (double theta : {0.0, 0.7, 2.0, -3.0}) {
+    const cplx u = std::polar(1.0, theta);
+    EXPECT_EQ(nyquist_compress(1.5 * u), 1.5 * u);
+    EXPECT_TRUE(test::Close(nyquist_compress(2.0 * (1 + 1e-12) * u), 2.0 * u, 1e-11));
+    EXPECT_TRUE(test::Close(nyquist_compress(20.0 * u), 3.0 * u, 1e-14, 1e-14));
+    EXPECT_TRUE(test::Close(nyquist_compress(2e5 * u), 7.0 * u, 1e-14, 1e-13));
+  }
+  EXPECT_FALSE(std::isfinite(nyquist_compress({INFINITY, 0.0}).real()));
+}
+
+// L = k / (s (s + 1)): the disk margin is alpha = 2 / sqrt(4 k + 1) at w = sqrt(k)
+// (docs/margins.md, the analytic stationary point of |S - 1/2|), so the exclusion disk of
+// alpha must pass through L(j sqrt(k)) and hold no other point of the curve; the
+// modulus margin and its frequency come from a 10^6-point brute-force scan here. The
+// integrator takes |L| to 2e8 at the lowest frequency: the far field's decades.
+TEST(Nyquist, MarksOfAnAnalyticLoop) {
+  const double k = 2.0;
+  const auto L = [k](double w) { const cplx s(0.0, w); return k / (s * (s + 1.0)); };
+  double mm = INFINITY, wm = 0.0;
+  for (int i = 0; i <= 1000000; ++i) {
+    const double w = std::pow(10.0, -2.0 + 4.0 * i / 1e6);
+    if (std::abs(1.0 + L(w)) < mm) {
+      mm = std::abs(1.0 + L(w));
+      wm = w;
+    }
+  }
+  std::vector<double> w;
+  for (int i = 0; i <= 2000; ++i) w.push_back(std::pow(10.0, -8.0 + 11.0 * i / 2000.0));
+  w.push_back(wm);
+  w.push_back(std::sqrt(k));
+  std::sort(w.begin(), w.end());
+  std::vector<cplx> z;
+  for (double x : w) z.push_back(L(x));
+  NyquistMarks m;
+  m.modulus_margin = mm;
+  m.closest_frequency = wm;
+  m.closest_point = L(wm);
+  m.disk_alpha = 2.0 / std::sqrt(4.0 * k + 1.0);
+  m.disk_frequency = std::sqrt(k);
+  const std::string svg = svg_nyquist("L = 2 / (s (s + 1))", w, z, m);
+  test::expect_nyquist_marks(svg, mm, m.disk_alpha);
+  const DiskExclusion e = disk_exclusion(m.disk_alpha);
+  EXPECT_TRUE(test::Close(std::abs(L(std::sqrt(k)) - e.centre), e.radius, 1e-13));
+  // The decades beyond |L| = 2 are drawn and labelled up to the curve's 2e8.
+  EXPECT_EQ(count(svg, ">|L| = 2e+07<"), 1u);
+  EXPECT_THROW(svg_nyquist("", {1.0}, {}, m), InvalidArgument);
+  EXPECT_THROW(svg_nyquist("", std::vector<double>(3001, 1.0), std::vector<cplx>(3001), m), InvalidArgument);
+}
+
+// The disk margin's exclusion region at its limits: alpha = 2 the half-plane Re L < 0,
+// alpha = 0 nothing, alpha > 2 the outside of a circle about +1's side.
+TEST(Nyquist, DiskExclusionAtItsLimits) {
+  EXPECT_EQ(disk_exclusion(2.0).kind, DiskExclusion::Kind::half_plane);
+  EXPECT_EQ(disk_exclusion(0.0).kind, DiskExclusion::Kind::none);
+  const DiskExclusion out = disk_exclusion(3.0);
+  EXPECT_EQ(out.kind, DiskExclusion::Kind::outside);
+  // Its circle: |1 - L| = (2/3) |1 + L| on the real axis at L = 5 and L = 1/5.
+  EXPECT_TRUE(test::Close(out.centre - out.radius, 0.2, 1e-15));
+  EXPECT_TRUE(test::Close(out.centre + out.radius, 5.0, 1e-15));
 }
 
 }  // namespace
