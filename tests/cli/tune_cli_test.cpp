@@ -38,7 +38,7 @@ TEST(TuneCli, FullSpecIsOptimalStableAndRobust) {
   for (const char* k : {"A_z", "B_1z", "B_2z", "C_z", "alpha", "beta", "A_M", "B_1M", "B_2M", "L_M"})
     EXPECT_TRUE(r["realisation"].contains(k)) << k;
   EXPECT_EQ(r["realisation"]["A_z"].size(), 7u);
-  for (const char* f : {"report.md", "bode_gdy.svg", "bode_loop.svg"}) EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+  for (const char* f : {"report.md", "bode_gdy.svg", "bode_loop.svg", "nyquist.svg"}) EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
 }
 
 TEST(TuneCli, WithoutBandBeatsPaper) {
@@ -76,6 +76,7 @@ TEST(TuneCli, ComparePaperDesign) {
   EXPECT_TRUE(r["comparison"][0]["margins"]["gain_margin_db"].is_null());  // Table 6: Inf
   EXPECT_EQ(r["comparison_frequency"].get<double>(), 660.0);
   EXPECT_TRUE(fs::exists(out + "/compare_gdy.svg"));
+  EXPECT_TRUE(fs::exists(out + "/nyquist.svg"));  // the RGESO's, as margins writes it
 }
 
 TEST(TuneCli, BadTuningKeyIsExitTwoWithPointer) {

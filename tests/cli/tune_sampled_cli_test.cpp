@@ -1,12 +1,15 @@
 // `tune` on the sampled-data loop (docs/digital.md) through the CLI: the 50 kHz config
 // passes and its report's sampled figures are the export's of the same design (an
 // independent run of `export` on the tuned design), the 20 kHz one is an honest
-// infeasible naming its binding requirement, and bad input is exit 2.
+// infeasible naming its binding requirement, and bad input is exit 2; the plots of the
+// continuous and the sampled loop each mark their own margins.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "cli_util.h"
+#include "nyquist_check.h"
+#include "svg_marks.h"
 
 namespace rgeso::test {
 namespace {
@@ -33,6 +36,21 @@ TEST(TuneSampledCli, FiftyKilohertzMeetsTheSpecAndExportAgrees) {
   EXPECT_NEAR(pm_tune, pm_export, 1e-6 * std::abs(pm_export));
   EXPECT_GE(pm_export, 30.0 - 0.01);
   EXPECT_GE(e["implementation"]["modulus_margin"].get<double>(), 0.5 - 1e-4);
+  // The plots: nyquist.svg is the continuous loop's with its own modulus margin, and
+  // nyquist_sampled.svg the sampled loop's (tests/nyquist_check.h); bode_loop.svg marks
+  // the continuous crossings (on the continuous L it draws).
+  {
+    SCOPED_TRACE("nyquist.svg");
+    expect_nyquist_marks(slurp(dir + "/nyquist.svg"), j["implementation"]["continuous"]["modulus_margin"].get<double>());
+  }
+  {
+    SCOPED_TRACE("nyquist_sampled.svg");
+    expect_nyquist_marks(slurp(dir + "/nyquist_sampled.svg"), j["implementation"]["modulus_margin"].get<double>());
+  }
+  EXPECT_EQ(svg_groups(slurp(dir + "/bode_loop.svg"), "gain-crossing").size(),
+            j["implementation"]["continuous"]["margins"]["gain_crossings"].size());
+  EXPECT_EQ(svg_groups(slurp(dir + "/bode_loop_sampled.svg"), "gain-crossing").size(),
+            j["implementation"]["margins"]["gain_crossings"].size());
 }
 
 TEST(TuneSampledCli, TwentyKilohertzIsInfeasibleWithTheBindingRequirement) {
