@@ -4,8 +4,8 @@
 #include <cmath>
 #include <functional>
 
-#include "io/format.h"
 #include "implementation/sampled_data.h"
+#include "io/format.h"
 #include "lti/log_grid.h"
 
 namespace rgeso::io {

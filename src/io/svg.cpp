@@ -653,8 +653,7 @@ std::string svg_nyquist(const std::string& title, const std::vector<double>& w, 
   d.legend(50, ly, 1, kMirror, "w < 0 (mirror, dashed)");
   d.legend(50, ly, 2, kModulus, "modulus margin min|1 + L| = " + format_number(m.modulus_margin, "%.4g"));
   d.legend(50, ly, 3, kDisk, "disk margin alpha = " + format_number(m.disk_alpha, "%.4g") + ": shaded L excluded");
-  d.legend(50, ly, 4, "#888", "unit circle; red x: -1; black dot: nearest to -1 at " +
-                                  format_number(m.closest_frequency, "%.4g") + " rad/s");
+  d.legend(50, ly, 4, "#888", "unit circle; red x: -1; black dot: nearest to -1 at " + format_number(m.closest_frequency, "%.4g") + " rad/s");
   const std::string R = format_value(R0), D = format_value(kNyquistDecadeWidth);
   d.text(550, ly + 4, "Left panel: |L| <= " + R + " as it is; beyond, the radius " + R + " + " + D, 11);
   d.text(550, ly + 22, "log10(|L| / " + R + ") at the same angle: every decade adds " + D, 11);

@@ -179,7 +179,13 @@ inline constexpr std::size_t kMaxNyquistPoints = 3000;
 // outside of the circle of centre (alpha^2 + 4)/(alpha^2 - 4), radius 4 alpha/(alpha^2 - 4);
 // for alpha = 0 (no margin) empty (the point -1: centre -1, radius 0).
 struct DiskExclusion {
-  enum class Kind { none, disk, half_plane, outside } kind = Kind::none;
+  enum class Kind {
+    none,        // alpha = 0: nothing excluded
+    disk,        // 0 < alpha < 2
+    half_plane,  // alpha = 2: Re L < 0
+    outside      // alpha > 2: the outside of a circle
+  };
+  Kind kind = Kind::none;
   double centre = -1.0;  // on the real axis
   double radius = 0.0;
 };
