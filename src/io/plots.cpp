@@ -120,7 +120,7 @@ std::string nyquist_plot(const std::string& title, const std::function<cplx(doub
     if ((base.size() - 1) % d != 0) every.push_back(base.back());
     base = std::move(every);
   }
-  const std::vector<double> w = band_points(base, 0.0, INFINITY, keep);
+  const std::vector<double> w = band_points(base, 0.0, HUGE_VAL, keep);
   std::vector<cplx> z;
   z.reserve(w.size());
   for (double x : w) z.push_back(L(x));

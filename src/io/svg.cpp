@@ -463,8 +463,8 @@ DiskExclusion disk_exclusion(double a) {
   if (!(a > 0.0) || !std::isfinite(a)) return e;
   if (std::abs(a - 2.0) <= 2e-12) {
     e.kind = DiskExclusion::Kind::half_plane;
-    e.centre = -INFINITY;
-    e.radius = INFINITY;
+    e.centre = -HUGE_VAL;
+    e.radius = HUGE_VAL;
     return e;
   }
   const double a2 = a * a;
@@ -539,9 +539,9 @@ void nyquist_disk(svg::Document& d, const NyquistPanel& np, const NyquistMarks& 
                                                         {"kind", to_string(e.kind)},
                                                         {"frequency", format_value(m.disk_frequency)}};
   if (e.kind == DiskExclusion::Kind::disk || e.kind == DiskExclusion::Kind::outside) {
-    data.push_back({"centre-re", format_value(e.centre)});
-    data.push_back({"centre-im", "0"});
-    data.push_back({"radius", format_value(e.radius)});
+    data.emplace_back("centre-re", format_value(e.centre));
+    data.emplace_back("centre-im", "0");
+    data.emplace_back("radius", format_value(e.radius));
   }
   if (np.marks) d.group_begin("disk-margin", data);
   const svg::Panel& p = np.p;
