@@ -167,14 +167,20 @@ Files sampled_plots(const ClosedLoop& loop, const Config& cfg, const workflow::E
   const std::string fs = format_number(*run.options.sampling_frequency_hz, "%.6g") + " Hz";
   const std::vector<BodeLine> line{{"Nyquist pi/T = " + format_number(nyquist, "%.4g") + " rad/s", nyquist}};
   const auto Ls = [&](double x) { return sl.loop(x); };
+  // The sampled curves wide, the continuous ones drawn over them thin: both stay visible
+  // where they agree.
+  auto wide = [](BodeSeries s) {
+    s.width = 3.5;
+    return s;
+  };
   Files f;
   f["bode_loop_sampled.svg"] =
       svg_bode("Sampled L(e^jwT) at " + fs + ": " + margins_title(sa.margins),
-               {sample("L(e^jwT), sampled", ws, Ls), sample("L(jw), continuous", wc, [&](double x) { return loop.loop(x); })},
+               {wide(sample("L(e^jwT), sampled", ws, Ls)), sample("L(jw), continuous", wc, [&](double x) { return loop.loop(x); })},
                {}, marks, line);
   f["bode_gdy_sampled.svg"] =
       svg_bode("G_d^y sampled at " + fs + " and continuous",
-               {sample("G_d^y sampled", ws, [&](double x) { return sl.gdy(x); }),
+               {wide(sample("G_d^y sampled", ws, [&](double x) { return sl.gdy(x); })),
                 sample("G_d^y continuous", wc, [&](double x) { return loop.gdy(x); })},
                spec_limits(cfg, lo, 3.0 * nyquist), {}, line);
   f["nyquist_sampled.svg"] = nyquist_plot(nyquist_title("the sampled L(e^jwT) at " + fs, sa), Ls, sa.grid, sa);

@@ -346,8 +346,8 @@ std::string svg_bode(const std::string& title, const std::vector<BodeSeries>& se
   }
   for (std::size_t k = 0; k < series.size(); ++k) {
     const char* c = svg::series_colour(k);
-    d.polyline(pm, series[k].w, mags[k], c);
-    d.polyline(pp, series[k].w, phases[k], c);
+    d.polyline(pm, series[k].w, mags[k], c, series[k].width);
+    d.polyline(pp, series[k].w, phases[k], c, series[k].width);
     d.legend(645, 50, k, c, series[k].label);
   }
   for (const auto& l : limits) {
@@ -569,9 +569,11 @@ void nyquist_scale(svg::Document& d, const svg::Panel& p, double extent) {
                                  " log10(r / " + format_value(R0) + ") beyond, same angle"}});
   d.path(p, circle({0.0, 0.0}, R0, identity_map), "#555", 1.0, "6,4");
   d.group_end();
-  for (int k = 1; k <= 16 && R0 + D * k <= extent; ++k) {
+  const int decades = static_cast<int>(std::min(16.0, std::floor((extent - R0) / D)));
+  for (int k = 1; k <= decades; ++k) {
     const double rho = R0 + D * k;
     d.path(p, circle({0.0, 0.0}, rho, identity_map), "#bbb", 1.0, "1,3");
+    if (decades > 6 && k % 2 == 0) continue;  // every other label when they crowd
     d.text(p.x(rho * std::cos(M_PI / 4)) + 3, p.y(rho * std::sin(M_PI / 4)) - 3,
            "|L| = " + format_number(R0 * std::pow(10.0, k), "%g"), 9);
   }

@@ -98,6 +98,7 @@ struct BodeSeries {
   std::string label;
   std::vector<double> w;    // rad/s, increasing
   std::vector<cplx> g;      // response at j w
+  double width = 1.5;       // of its lines (px)
 };
 
 // A limit drawn on the magnitude panel: a horizontal segment [w_lo, w_hi] at db
@@ -165,7 +166,7 @@ std::string svg_lines(const PlotAxes& axes, const std::vector<LineSeries>& serie
 // of |z| beyond R0 adds D), so the neighbourhood of -1 keeps its scale beside the
 // |L| ~ 1e10 of a double integrator at the bottom of the grid.
 inline constexpr double kNyquistLinearRadius = 2.0;
-inline constexpr double kNyquistDecadeWidth = 1.0;
+inline constexpr double kNyquistDecadeWidth = 0.5;
 cplx nyquist_compress(cplx z);
 
 // The most points of a Nyquist curve svg_nyquist accepts (they are written as data).

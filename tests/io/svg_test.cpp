@@ -296,15 +296,15 @@ TEST(Svg, LongLinesAreThinnedToTheirPixelColumns) {
   EXPECT_EQ(cut.back(), still.back());
 }
 
-// The far field: |z| <= 2 as it is; beyond, every decade adds 1 to the radius, the angle
+// The far field: |z| <= 2 as it is; beyond, every decade adds 0.5 to the radius, the angle
 // kept, continuous at the boundary.
 TEST(Nyquist, FarFieldIsCompressedByDecades) {
   for (double theta : {0.0, 0.7, 2.0, -3.0}) {
     const cplx u = std::polar(1.0, theta);
     EXPECT_EQ(nyquist_compress(1.5 * u), 1.5 * u);
     EXPECT_TRUE(test::Close(nyquist_compress(2.0 * (1 + 1e-12) * u), 2.0 * u, 1e-11));
-    EXPECT_TRUE(test::Close(nyquist_compress(20.0 * u), 3.0 * u, 1e-14, 1e-14));
-    EXPECT_TRUE(test::Close(nyquist_compress(2e5 * u), 7.0 * u, 1e-14, 1e-13));
+    EXPECT_TRUE(test::Close(nyquist_compress(20.0 * u), 2.5 * u, 1e-14, 1e-14));
+    EXPECT_TRUE(test::Close(nyquist_compress(2e5 * u), 4.5 * u, 1e-14, 1e-13));
   }
   EXPECT_FALSE(std::isfinite(nyquist_compress({INFINITY, 0.0}).real()));
 }
