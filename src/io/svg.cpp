@@ -489,7 +489,7 @@ namespace {
 using PlaneMap = cplx (*)(cplx);
 cplx identity_map(cplx z) { return z; }
 
-std::vector<cplx> circle(cplx centre, double radius, PlaneMap f, int n = 720) {
+std::vector<cplx> circle(cplx centre, double radius, PlaneMap f, int n = 240) {
   std::vector<cplx> z;
   for (int k = 0; k <= n; ++k) z.push_back(f(centre + std::polar(radius, 2.0 * M_PI * k / n)));
   return z;
