@@ -209,7 +209,7 @@ struct NyquistMarks {
 // -1 in true coordinates. Marked (left panel, each an SVG group): 'nyquist-curve'
 // (data-points 're,im ...' and data-frequencies, the true values with 12 significant
 // digits), 'critical-point' (data-re='-1' data-im='0'), 'unit-circle', 'compression-
-// boundary' (data-radius, data-mapping), 'modulus-margin-circle' (data-centre-re,
+// boundary' (data-radius, data-decade-width, data-mapping), 'modulus-margin-circle' (data-centre-re,
 // data-centre-im, data-radius = the modulus margin), 'disk-margin' (data-alpha,
 // data-kind, data-centre-re, data-centre-im, data-radius, data-frequency: the exclusion
 // region of disk_exclusion, shaded) and 'closest-point' (data-re, data-im, data-frequency,
