@@ -27,9 +27,11 @@ Spec margins_spec() {
   return s;
 }
 
+// A budget no run here comes near (the verdicts must not depend on the machine's speed).
 tuning::TuningOptions options() {
   tuning::TuningOptions o;
   o.max_iterations = 400;
+  o.max_seconds = 3600;
   return o;
 }
 
