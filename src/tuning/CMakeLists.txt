@@ -16,7 +16,8 @@ rgeso_add_area(tuning
     starts.cpp
     tradeoff.cpp
     tune.cpp
-    # internal to the area (the steps of tune.cpp's run): built, not installed
+    # internal to the area (the steps of tune.cpp's run, NLopt's status names): built, not installed
+    nlopt_status.h
     tune_steps.h
   HEADERS
     global_phase.h

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "algebra/errors.h"
+#include "tuning/nlopt_status.h"
 
 namespace rgeso::tuning {
 
@@ -55,24 +56,6 @@ double Merit::violation(const std::vector<double>& x, double bound) const {
 }
 
 namespace {
-
-// NLopt result code as the report names it (tuning.global.status).
-std::string result_name(nlopt::result r) {
-  switch (r) {
-    case nlopt::FAILURE: return "NLOPT_FAILURE";
-    case nlopt::INVALID_ARGS: return "NLOPT_INVALID_ARGS";
-    case nlopt::OUT_OF_MEMORY: return "NLOPT_OUT_OF_MEMORY";
-    case nlopt::ROUNDOFF_LIMITED: return "NLOPT_ROUNDOFF_LIMITED";
-    case nlopt::FORCED_STOP: return "NLOPT_FORCED_STOP";
-    case nlopt::SUCCESS: return "NLOPT_SUCCESS";
-    case nlopt::STOPVAL_REACHED: return "NLOPT_STOPVAL_REACHED";
-    case nlopt::FTOL_REACHED: return "NLOPT_FTOL_REACHED";
-    case nlopt::XTOL_REACHED: return "NLOPT_XTOL_REACHED";
-    case nlopt::MAXEVAL_REACHED: return "NLOPT_MAXEVAL_REACHED";
-    case nlopt::MAXTIME_REACHED: return "NLOPT_MAXTIME_REACHED";
-    default: return "NLOPT_UNKNOWN";
-  }
-}
 
 struct Context {
   const Merit* merit;
@@ -265,7 +248,7 @@ int search(Context& ctx, const std::vector<double>& lower, const std::vector<dou
     const nlopt::result res = search_run(ctx, ylo, yhi, run, budget, opt.max_seconds - seconds_since(t0));
     if (r.status == "skipped" || res < 0 || r.code >= 0) {
       r.code = static_cast<int>(res);
-      r.status = result_name(res);
+      r.status = nlopt_status(res);
     }
   }
   return runs;

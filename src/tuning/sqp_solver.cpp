@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "tuning/local_solver.h"
+#include "tuning/nlopt_status.h"
 
 namespace rgeso::tuning {
 
@@ -46,20 +47,6 @@ void constraints(unsigned m, double* result, unsigned n, const double* x, double
   if (grad) std::copy(jac.begin(), jac.end(), grad);
 }
 
-std::string sqp_status(nlopt::result r) {
-  switch (r) {
-    case nlopt::SUCCESS: return "NLOPT_SUCCESS";
-    case nlopt::STOPVAL_REACHED: return "NLOPT_STOPVAL_REACHED";
-    case nlopt::FTOL_REACHED: return "NLOPT_FTOL_REACHED";
-    case nlopt::XTOL_REACHED: return "NLOPT_XTOL_REACHED";
-    case nlopt::MAXEVAL_REACHED: return "NLOPT_MAXEVAL_REACHED";
-    case nlopt::MAXTIME_REACHED: return "NLOPT_MAXTIME_REACHED";
-    case nlopt::ROUNDOFF_LIMITED: return "NLOPT_ROUNDOFF_LIMITED";
-    case nlopt::FORCED_STOP: return "NLOPT_FORCED_STOP";
-    default: return "NLOPT_FAILURE";
-  }
-}
-
 }  // namespace
 
 LocalResult solve_sqp(const FiniteProblem& fp, const std::vector<double>& x0, const TuningOptions& opt,
@@ -92,7 +79,7 @@ LocalResult solve_sqp(const FiniteProblem& fp, const std::vector<double>& x0, co
   }
   LocalResult lr;
   lr.code = static_cast<int>(r);
-  lr.status = sqp_status(r);
+  lr.status = nlopt_status(r);
   lr.converged = r == nlopt::SUCCESS || r == nlopt::FTOL_REACHED || r == nlopt::XTOL_REACHED;
   lr.iterations = ctx.evaluations;
   lr.evaluations = ctx.evaluations;

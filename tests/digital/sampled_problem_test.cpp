@@ -100,13 +100,25 @@ implementation::ImplementationOptions options_of(const Case& c) {
   return o;
 }
 
+// The problem of a case (its resonances where the design puts them) and the case's
+// design on its sampled loop.
+struct CaseSetup {
+  std::vector<double> w_res;
+  std::unique_ptr<tuning::Problem> problem;
+  std::unique_ptr<SampledProblem> sp;
+  std::unique_ptr<SampledPoint> point;
+  explicit CaseSetup(const Case& c) {
+    for (const Resonance& r : c.design.resonances) w_res.push_back(r.omega);
+    problem = std::make_unique<tuning::Problem>(c.structure, w_res, c.spec);
+    sp = std::make_unique<SampledProblem>(*problem, options_of(c), 1.0 / c.fs);
+    point = sp->at(c.design);
+  }
+};
+
 TEST(SampledRows, GdyEqualsAnIndependentSampledDataModel) {
   for (const Case& c : cases()) {
-    std::vector<double> w_res;
-    for (const Resonance& r : c.design.resonances) w_res.push_back(r.omega);
-    const tuning::Problem problem(c.structure, w_res, c.spec);
-    const SampledProblem sp(problem, options_of(c), 1.0 / c.fs);
-    const auto p = sp.at(c.design);
+    const CaseSetup su(c);
+    const auto& p = su.point;
     const OwnPlant own(c.structure, 1.0 / c.fs);
     for (double f : {0.01, 0.07, 0.2, 0.45, 0.93}) {
       const double w = f * kPi * c.fs;
@@ -118,11 +130,9 @@ TEST(SampledRows, GdyEqualsAnIndependentSampledDataModel) {
 
 TEST(SampledRows, CrossingRowsEqualTheMarginsOfTheSampledLoop) {
   for (const Case& c : cases()) {
-    std::vector<double> w_res;
-    for (const Resonance& r : c.design.resonances) w_res.push_back(r.omega);
-    const tuning::Problem problem(c.structure, w_res, c.spec);
-    SampledProblem sp(problem, options_of(c), 1.0 / c.fs);
-    const auto p = sp.at(c.design);
+    const CaseSetup su(c);
+    SampledProblem& sp = *su.sp;
+    const auto& p = su.point;
     const LoopAnalysis cont = analyse(p->loop);
     const implementation::SampledAnalysis a = implementation::analyse_sampled(p->loop, cont, p->controller);
     sp.set_crossings(a.analysis.margins);
@@ -150,11 +160,8 @@ TEST(SampledRows, CrossingRowsEqualTheMarginsOfTheSampledLoop) {
 
 TEST(SampledRows, TrackedPeakIsTheMaximumOfADenseScan) {
   for (const Case& c : cases()) {
-    std::vector<double> w_res;
-    for (const Resonance& r : c.design.resonances) w_res.push_back(r.omega);
-    const tuning::Problem problem(c.structure, w_res, c.spec);
-    const SampledProblem sp(problem, options_of(c), 1.0 / c.fs);
-    const auto p = sp.at(c.design);
+    const CaseSetup su(c);
+    const auto& p = su.point;
     const LoopAnalysis cont = analyse(p->loop);
     const implementation::SampledAnalysis a = implementation::analyse_sampled(p->loop, cont, p->controller);
     const double wp = a.analysis.gdy_peak.frequency;

@@ -48,20 +48,24 @@ implementation::ImplementationOptions at(double fs, int delay) {
   return o;
 }
 
-// The VCM plant b0 / (s^2 + p1 s + p2) with y, y' measured, ZOH by expm.
+// The VCM plant b0 / (s^2 + p1 s + p2) in the state (y, y') over a time h: E = e^{A h},
+// G = int_0^h e^{A s} ds B, both from expm([[A, B], [0, 0]] h).
+void vcm_zoh(double h, Eigen::Matrix2d& E, Eigen::Vector2d& G) {
+  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+  M(0, 1) = h;
+  M(1, 0) = -test::kP2 * h;
+  M(1, 1) = -test::kP1 * h;
+  M(1, 2) = test::kB0 * h;
+  const Eigen::Matrix3d X = M.exp();
+  E = X.topLeftCorner<2, 2>();
+  G = X.topRightCorner<2, 1>();
+}
+
+// The VCM with y, y' measured, ZOH over T.
 struct OwnVcm {
   Eigen::Matrix2d Ad;
   Eigen::Vector2d Bd;
-  explicit OwnVcm(double T) {
-    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
-    M(0, 1) = T;
-    M(1, 0) = -test::kP2 * T;
-    M(1, 1) = -test::kP1 * T;
-    M(1, 2) = test::kB0 * T;
-    const Eigen::Matrix3d E = M.exp();
-    Ad = E.topLeftCorner<2, 2>();
-    Bd = E.topRightCorner<2, 1>();
-  }
+  explicit OwnVcm(double T) { vcm_zoh(T, Ad, Bd); }
   // y^(j) / u at z (state x = (y, y')).
   cplx at(cplx z, int j) const {
     const Eigen::Matrix2cd A = z * Eigen::Matrix2cd::Identity() - Ad.cast<cplx>();
@@ -77,20 +81,10 @@ struct OwnFractionalVcm {
   Eigen::Matrix2d Phi;
   Eigen::Vector2d G0, G1;
   OwnFractionalVcm(double T, double f) {
-    auto piece = [](double h, Eigen::Matrix2d& E, Eigen::Vector2d& G) {
-      Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
-      M(0, 1) = h;
-      M(1, 0) = -test::kP2 * h;
-      M(1, 1) = -test::kP1 * h;
-      M(1, 2) = test::kB0 * h;
-      const Eigen::Matrix3d X = M.exp();
-      E = X.topLeftCorner<2, 2>();
-      G = X.topRightCorner<2, 1>();
-    };
     Eigen::Matrix2d Ea, Eb;
     Eigen::Vector2d Ga, Gb;
-    piece(f * T, Ea, Ga);
-    piece((1 - f) * T, Eb, Gb);
+    vcm_zoh(f * T, Ea, Ga);
+    vcm_zoh((1 - f) * T, Eb, Gb);
     Phi = Eb * Ea;
     G0 = Gb;
     G1 = Eb * Ga;
