@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(RGESO_BUILD_TESTS "Build the unit and CLI tests" ON)
 option(RGESO_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(RGESO_BUILD_PYTHON "Build the Python module rgeso (apps/python) when pybind11 is found" ON)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
@@ -42,6 +43,24 @@ include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-fcx-fortran-rules RGESO_HAVE_CX_FORTRAN_RULES)
 if(RGESO_HAVE_CX_FORTRAN_RULES)
   target_compile_options(rgeso_codegen INTERFACE -fcx-fortran-rules)
+endif()
+
+# The Python module (apps/python, docs/python.md) is built when Python 3 with its
+# development files and numpy, and pybind11, are found (cmake/RgesoPython.cmake; Debian:
+# python3-dev, python3-numpy, pybind11-dev). It is a
+# shared object that links the library areas, so they are then compiled
+# position-independent; -fno-semantic-interposition keeps the code the calls between
+# them get as without -fPIC (nothing interposes the library's functions).
+set(RGESO_PYTHON OFF)
+if(RGESO_BUILD_PYTHON)
+  include(RgesoPython)
+endif()
+if(RGESO_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  check_cxx_compiler_flag(-fno-semantic-interposition RGESO_HAVE_NO_SEMANTIC_INTERPOSITION)
+  if(RGESO_HAVE_NO_SEMANTIC_INTERPOSITION)
+    target_compile_options(rgeso_codegen INTERFACE -fno-semantic-interposition)
+  endif()
 endif()
 
 add_subdirectory(src)

@@ -196,7 +196,8 @@ add_test(NAME install.consumer
                  -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
                  -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/install_and_build.cmake)
-set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 600)
+# RESOURCE_LOCK: one `cmake --install` of the build tree at a time (python.install is the other).
+set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 600 RESOURCE_LOCK install_tree)
 
 # The libFuzzer target of the config loader (clang only; tests/fuzz/CMakeLists.txt).
 option(RGESO_FUZZ "Build the libFuzzer target tests/fuzz/config_fuzzer (clang)" OFF)

@@ -75,17 +75,14 @@ io::json report_header(const CommonOptions& o, const std::string& command) {
 }
 
 std::string report_title(const io::Config& cfg, const CommonOptions& o, const std::string& what) {
-  return (cfg.name.empty() ? o.config_path : cfg.name) + ": " + what;
+  return io::report_title(cfg, o.config_path, what);
 }
 
 Outputs analysis_outputs(const CommonOptions& o, const std::string& command, const io::Config& cfg,
                          const ClosedLoop& loop, const LoopAnalysis& a, const std::vector<ConstraintValue>& cs,
                          const std::string& what) {
-  Outputs out;
-  out.report = io::analysis_report(command, o.config_path, loop, a, cs);
-  out.markdown = io::analysis_markdown(report_title(cfg, o, what), loop, a, cs);
-  out.files = io::analysis_plots(loop, cfg, a);
-  return out;
+  io::CommandOutput c = io::analysis_output(command, o.config_path, cfg, loop, a, cs, what);
+  return {std::move(c.report), std::move(c.markdown), std::move(c.files)};
 }
 
 void say(const CommonOptions& o, const std::string& text) {
@@ -131,6 +128,17 @@ void emit(const CommonOptions& o, const Outputs& out) {
   g_emitted = true;
   if (o.json) std::cout << report << std::flush;
   else say(o, "report: " + (fs::path(dir) / "report.json").string() + "\n");
+}
+
+int emit_output(const CommonOptions& o, const io::CommandOutput& out) {
+  say(o, out.summary);
+  emit(o, {out.report, out.markdown, out.files});
+  switch (out.verdict) {
+    case io::Verdict::ok: return kOk;
+    case io::Verdict::requirement: return kRequirement;
+    case io::Verdict::failure: return kInternal;
+  }
+  return kInternal;
 }
 
 void check_output_dir(const CommonOptions& o) { check_replaceable(output_dir(o)); }

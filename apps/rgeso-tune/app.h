@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "io/commands.h"
 #include "io/config.h"
 #include "observer/analysis.h"
 #include "observer/spec.h"
@@ -79,6 +80,10 @@ std::string output_dir(const CommonOptions& o);
 // files.json, written as a whole (output_dir.h: a temporary directory beside it, one
 // swap), then prints the JSON when --json. Call once per run, when the command is done.
 void emit(const CommonOptions& o, const Outputs& out);
+
+// A command's run as the library returns it (io/commands.h): says its summary, emits its
+// files and returns the exit code of its verdict.
+int emit_output(const CommonOptions& o, const io::CommandOutput& out);
 
 // UsageError (exit 2) when the output dir holds files rgeso-tune did not write; main()
 // checks it before a command that writes outputs runs.

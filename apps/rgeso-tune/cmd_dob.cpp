@@ -8,42 +8,15 @@
 // failure.
 #include "app.h"
 #include "commands.h"
-#include "dob/loop_analysis.h"
-#include "dob/robustness.h"
-#include "dob/time_response.h"
+#include "io/commands.h"
 #include "io/dob_config.h"
-#include "io/dob_report.h"
 
 namespace rgeso::app {
 
 namespace {
 
 int run_dob(const CommonOptions& o) {
-  const io::DobConfig cfg = io::parse_dob_config(read_config_text(o.config_path));
-  io::DobOutcome r;
-  r.design = dob::design_dob(cfg.plant, cfg.options);
-  if (const auto why = dob::b_ratio_not_applicable(cfg.plant, cfg.options.rank_tolerance))
-    r.b_ratio_reason = *why;
-  else
-    r.b_ratio = dob::b_ratio_range(r.design.model);
-  if (cfg.options.controller) r.loop = dob::analyse_dob_loop(r.design, *cfg.options.controller);
-  if (cfg.options.simulation) {
-    r.simulation = dob::time_response(r.design, *cfg.options.controller, *cfg.options.simulation);
-    r.disturbance_start = cfg.options.simulation->disturbance.start;
-    r.reference = cfg.options.simulation->reference;
-  }
-  Outputs out;
-  out.report = report_header(o, "dob");
-  out.report["dob"] = io::dob_json(r);
-  out.markdown = io::dob_markdown((cfg.name.empty() ? o.config_path : cfg.name) + ": low-order DOB", r);
-  out.files = io::dob_files(r);
-  say(o, io::dob_summary(r));
-  emit(o, out);
-  bool ok = !r.loop || r.loop->stable;
-  if (r.simulation)
-    for (const auto& run : r.simulation->runs)
-      if (run.method == dob::Method::prop && !run.stable) ok = false;
-  return ok ? kOk : kRequirement;
+  return emit_output(o, io::dob_output(io::parse_dob_config(read_config_text(o.config_path)), o.config_path));
 }
 
 }  // namespace

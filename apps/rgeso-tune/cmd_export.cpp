@@ -10,15 +10,9 @@
 #include "algebra/errors.h"
 #include "app.h"
 #include "commands.h"
-#include "implementation/anf_export.h"
-#include "implementation/codegen.h"
-#include "implementation/export.h"
-#include "io/anf_config.h"
+#include "io/commands.h"
 #include "io/fields_json.h"
 #include "io/implementation_config.h"
-#include "io/implementation_report.h"
-#include "io/report.h"
-#include "workflow/export_run.h"
 
 namespace rgeso::app {
 namespace {
@@ -59,61 +53,10 @@ ImplementationOptions options_of(const CommonOptions& o, const ExportCli& cli, i
   return opt;
 }
 
-// The ANF exported beside the controller (the config's anf section read at the
-// controller's sample time), and the export's warnings.
-void add_anf_and_warnings(const io::Config& cfg, workflow::ExportRun& run) {
-  run.warnings = io::float_warnings(run);
-  if (!cfg.anf.is_null()) {
-    io::json a = cfg.anf;
-    a["sample_time"] = run.controller.sample_time;
-    run.anf = anf_export(io::parse_anf_options(a, cfg.disturbances));
-  }
-  if (run.anf && run.options.precision == Precision::single_precision &&
-      run.anf->method != estimation::Method::cascaded_rpe)
-    run.warnings.push_back("the direct ANF (" + estimation::to_string(run.anf->method) +
-                           ") in float is not reliable: measured on the VCM's ANF test signal at 5 kHz, its float run "
-                           "leaves the double estimates (rlm: NaN; with delta_normalised finite but apart, NaN on "
-                           "vcm_simulate.json at 20 kHz); keep precision double for it or use cascaded_rpe "
-                           "(docs/implementation.md)");
-}
-
-Outputs export_outputs(const CommonOptions& o, const io::Config& cfg, const ClosedLoop& loop,
-                       const workflow::ExportRun& run) {
-  const DiscreteController& c = run.controller;
-  const GeneratedCode code = generate_code(c, run.options.precision, run.section_form);
-  Outputs out;
-  out.report = report_header(o, "export");
-  out.report["design"] = io::design_json(loop);
-  out.report["implementation"] = io::implementation_json(run);
-  out.markdown = "# " + report_title(cfg, o, "discrete controller export") + "\n\n" + io::implementation_markdown(run);
-  out.files["controller.h"] = code.header;
-  out.files["controller.c"] = code.source;
-  out.files["controller.m"] = code.octave;
-  out.files["controller.json"] = io::controller_json(c, run.options.precision, run.section_form).dump(2) + "\n";
-  out.files["test_vectors.csv"] = io::test_vectors_csv(test_vectors(c), c.q);
-  if (run.anf) {
-    const GeneratedAnf anf = generate_anf_code(*run.anf, run.options.precision);
-    out.files["anf.h"] = anf.header;
-    out.files["anf.c"] = anf.source;
-    out.files["anf.json"] = io::anf_json(*run.anf, run.options.precision).dump(2) + "\n";
-    out.files["anf_vectors.csv"] = io::anf_vectors_csv(anf_vectors(*run.anf));
-  }
-  return out;
-}
-
 int run_export(const CommonOptions& o, const ExportCli& cli) {
   io::Config cfg;
   const ImplementationOptions opt = options_of(o, cli, cfg);
-  // The anf section is checked before any work (read again at the controller's sample time).
-  if (!cfg.anf.is_null()) (void)io::parse_anf_options(cfg.anf, cfg.disturbances);
-  const ClosedLoop loop = cfg.closed_loop_of_design();
-  workflow::ExportRun run = workflow::run_export(loop, cfg.disturbances, cfg.spec ? &*cfg.spec : nullptr,
-                                                 cfg.resonance_frequencies(), opt);
-  add_anf_and_warnings(cfg, run);
-  const Outputs out = export_outputs(o, cfg, loop, run);
-  say(o, io::implementation_summary(run));
-  emit(o, out);
-  return run.ok() ? kOk : kRequirement;
+  return emit_output(o, io::export_output(cfg, o.config_path, opt));
 }
 
 }  // namespace

@@ -10,12 +10,9 @@
 #include "algebra/errors.h"
 #include "app.h"
 #include "commands.h"
+#include "io/commands.h"
 #include "io/format.h"
-#include "io/plots.h"
-#include "io/report.h"
 #include "io/robust_config.h"
-#include "io/robust_report.h"
-#include "robust/value_set_plot.h"
 #include "workflow/robust_run.h"
 
 namespace rgeso::app {
@@ -65,38 +62,10 @@ workflow::RobustRunOptions options_of(const io::Config& cfg, const RobustCli& cl
   return s;
 }
 
-Outputs robust_outputs(const CommonOptions& o, const io::Config& cfg, const ClosedLoop& loop,
-                       const workflow::RobustRun& run, const robust::RobustOptions& options) {
-  const LoopAnalysis a = analyse(loop);
-  const robust::RobustResult& r = run.result;
-  Outputs out;
-  out.report = report_header(o, "robust-check");
-  out.report["design"] = io::design_json(loop);
-  out.report["closed_loop"] = io::closed_loop_json(a.poles);
-  out.report["margins"] = io::margins_json(a.margins);
-  out.report["margins"]["disk_margin"] = io::disk_margin_json(a.disk_margin);
-  out.report["robust"] = io::robust_run_json(run);
-  out.markdown = "# " + report_title(cfg, o, "robust check") + "\n\n" +
-                 io::robust_markdown(r, run.sweep, run.monte_carlo, run.delay);
-  const auto samples =
-      robust::value_set_samples(loop, run.ranges, robust::value_set_plot_frequencies(r), options.error_safety);
-  out.files["value_sets.csv"] = io::value_set_csv(samples);
-  out.files["value_sets.svg"] = io::value_set_svg(
-      samples, r.critical_frequency,
-      report_title(cfg, o, "value sets, variation +-" + io::format_number(100.0 * r.variation, "%.3g") + " %"));
-  return out;
-}
-
 int run_robust_check(const CommonOptions& o, const RobustCli& cli) {
   const std::vector<double> sweep = checked_flags(cli);
   const io::Config cfg = load_config(o.config_path);
-  const workflow::RobustRunOptions s = options_of(cfg, cli, sweep);
-  const ClosedLoop loop = cfg.closed_loop_of_design();
-  const workflow::RobustRun run = workflow::run_robust(loop, cfg.disturbances, s);
-  const Outputs out = robust_outputs(o, cfg, loop, run, s.options);
-  say(o, io::robust_summary(run.result, run.sweep, run.monte_carlo, run.delay));
-  emit(o, out);
-  return run.ok() ? kOk : kRequirement;
+  return emit_output(o, io::robust_check_output(cfg, o.config_path, options_of(cfg, cli, sweep)));
 }
 
 }  // namespace

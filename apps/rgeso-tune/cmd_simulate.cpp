@@ -10,10 +10,7 @@
 
 #include "app.h"
 #include "commands.h"
-#include "io/format.h"
-#include "io/report.h"
-#include "io/simulation_config.h"
-#include "io/simulation_report.h"
+#include "io/commands.h"
 
 namespace rgeso::app {
 
@@ -25,55 +22,15 @@ struct SimulateCli {
   std::optional<std::uint64_t> seed;
 };
 
-// simulation.controller: bsf.
-int run_bsf(const CommonOptions& o, const io::Config& cfg) {
-  const io::BsfSimulationSetup s = io::bsf_simulation_setup(cfg);
-  const simulation::BsfLoopResult r = simulation::simulate_bsf(s.bsf.plant, s.bsf.options, cfg.disturbances,
-                                                               s.options, s.anf);
-  Outputs out;
-  out.report = report_header(o, "simulate");
-  out.report["simulation"] = io::bsf_simulation_json(s, r);
-  out.markdown = "# " + report_title(cfg, o, "Landau's indirect adaptive BSF loop in simulation") + "\n\n" +
-                 io::bsf_simulation_markdown(s, r);
-  out.files["simulation.csv"] = io::bsf_simulation_csv(r);
-  say(o, "simulated " + std::to_string(r.t.size()) + " samples (bsf); adaptive attenuation " +
-             io::format_number(r.adaptive.attenuation_db, "%.2f") + " dB, fixed BSF " +
-             io::format_number(r.fixed.attenuation_db, "%.2f") + " dB, " + std::to_string(r.adaptive.redesigns) +
-             " redesigns\n");
-  emit(o, out);
-  return kOk;
-}
-
 int run_simulate(const CommonOptions& o, const SimulateCli& cli) {
   const io::Config cfg = load_config(o.config_path);
-  if (!cfg.simulation.is_null() &&
-      io::parse_simulation_options(cfg.simulation).controller == simulation::LoopController::bsf) {
-    if (cli.campaign) throw io::ConfigError("/simulation/controller", "--campaign runs the rgeso controller only");
-    return run_bsf(o, cfg);
+  std::optional<simulation::CampaignOptions> co;
+  if (cli.campaign) {
+    co.emplace();
+    if (cli.runs) co->runs = *cli.runs;
+    if (cli.seed) co->seed = *cli.seed;
   }
-  const io::SimulationSetup s = io::simulation_setup(cfg);
-  std::optional<simulation::CampaignResult> camp;
-  simulation::CampaignOptions co;
-  if (cli.runs) co.runs = *cli.runs;
-  if (cli.seed) co.seed = *cli.seed;
-  if (cli.campaign) camp = simulation::campaign(s.loop, s.controller, cfg.disturbances, s.options, s.anf, co);
-  const simulation::Result r =
-      simulation::simulate(s.loop, s.controller, cfg.disturbances, s.options, s.anf);
-  Outputs out;
-  out.report = report_header(o, "simulate");
-  out.report["design"] = io::design_json(s.loop);
-  out.report["simulation"] = io::simulation_json(s, r);
-  out.markdown = "# " + report_title(cfg, o, "the adaptive loop in simulation") + "\n\n" + io::simulation_markdown(s, r);
-  out.files = io::simulation_plots(r);
-  out.files["simulation.csv"] = io::simulation_csv(r, io::csv_stride(r));
-  if (camp) {
-    out.report["simulation"]["campaign"] = io::campaign_json(co, *camp);
-    out.markdown += io::campaign_markdown(*camp);
-    out.files["campaign.csv"] = io::campaign_csv(*camp);
-  }
-  say(o, io::simulation_summary(r));
-  emit(o, out);
-  return kOk;
+  return emit_output(o, io::simulate_output(cfg, o.config_path, co));
 }
 
 }  // namespace

@@ -25,6 +25,7 @@
 #include "app.h"
 #include "commands.h"
 #include "output_dir.h"
+#include "io/commands.h"
 #include "io/report.h"
 #include "io/table_config.h"
 #include "io/table_report.h"
@@ -97,14 +98,7 @@ class Progress {
 // Evaluates point i and writes its report; true when its status is ok.
 bool compute_point(const io::TablePlan& plan, const std::vector<io::PointConfig>& configs, const std::string& config_path,
                    const fs::path& dir, std::size_t i, bool single_threaded_robust) {
-  io::json rep;
-  try {
-    table::PointProblem p = io::point_problem(plan, configs[i]);
-    if (single_threaded_robust) p.robust.jobs = 1;  // J workers already use the cores; results do not depend on it
-    rep = io::point_report(plan, i, config_path, configs[i], table::evaluate_point(p));
-  } catch (const std::exception& e) {
-    rep = io::point_error_report(plan, i, config_path, e.what());
-  }
+  const io::json rep = io::table_point_output(plan, configs, i, config_path, single_threaded_robust);
   write_atomic(point_path(dir, i), rep.dump(2) + "\n");
   return rep["point"]["status"] == "ok";
 }

@@ -7,6 +7,7 @@ rgeso_add_area(io
     bsf_config.cpp
     digital_report.cpp
     bsf_report.cpp
+    commands.cpp
     config.cpp
     dob_config.cpp
     dob_report.cpp
@@ -34,6 +35,7 @@ rgeso_add_area(io
     bsf_config.h
     digital_report.h
     bsf_report.h
+    commands.h
     config.h
     dob_config.h
     dob_report.h

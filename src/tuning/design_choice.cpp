@@ -140,8 +140,11 @@ void mark_budget_ended(Result& res, const TuningOptions& opt) {
   res.budget_ended = true;
   const std::string reached = res.message;
   std::ostringstream m;
-  m << "budget_ended: the time budget (tuning.max_seconds) ended after " << fmt(opt.max_seconds) << " s and "
-    << res.attempts.size() << " local solve(s); ";
+  if (opt.stop_requested())
+    m << "budget_ended: stopped by the caller (tuning stop) after " << res.attempts.size() << " local solve(s); ";
+  else
+    m << "budget_ended: the time budget (tuning.max_seconds) ended after " << fmt(opt.max_seconds) << " s and "
+      << res.attempts.size() << " local solve(s); ";
   if (res.status == Status::optimal || res.status == Status::feasible)
     m << "best verified design so far (omega_o = " << fmt(res.design.omega_o)
       << " rad/s, every constraint re-checked), not proven the lowest";

@@ -128,6 +128,7 @@ double evaluate(Context* c, std::vector<double> xv, double bound = INFINITY) {
 double objective(unsigned n, const double* y, double* grad, void* data) {
   (void)grad;  // derivative-free algorithms only
   auto* c = static_cast<Context*>(data);
+  if (c->opt->stop_requested()) throw nlopt::forced_stop();  // the caller's stop (TuningOptions::stop)
   return evaluate(c, to_x(*c, y, n));
 }
 
@@ -261,7 +262,7 @@ int search(Context& ctx, const std::vector<double>& lower, const std::vector<dou
   for (int run = 0; run < runs; ++run) {
     ctx.run = run;
     const int budget = opt.global_evaluations / runs + (run < opt.global_evaluations % runs ? 1 : 0);
-    if (budget <= 0) continue;
+    if (budget <= 0 || opt.stop_requested()) continue;
     const nlopt::result res = search_run(ctx, ylo, yhi, run, budget, opt.max_seconds - seconds_since(t0));
     if (r.status == "skipped" || res < 0 || r.code >= 0) {
       r.code = static_cast<int>(res);
@@ -386,7 +387,7 @@ std::vector<Candidate> role_family_starts(const Problem& problem, const Merit& m
     // solves, with the goals, tell them apart: a margin goal can hold only well above
     // where (52) alone would put w_o, past a dip of the margin).
     std::vector<double> x(ctx.xlo.size());
-    for (int k = 0; k < kRungs && seconds_since(t0) < opt.max_seconds; ++k) {
+    for (int k = 0; k < kRungs && seconds_since(t0) < opt.max_seconds && !opt.stop_requested(); ++k) {
       x[0] = rung(ctx, k, kRungs);
       evaluate(&ctx, x);
       out.push_back(ctx.visited.back());
@@ -409,7 +410,7 @@ std::vector<Candidate> role_family_starts(const Problem& problem, const Merit& m
   // of the next ladders (ladder_start); with role_rank 0 every start is ranked, no cutoff.
   std::priority_queue<double> kept;
   for (double tried = 0; tried < combos;) {
-    if (ctx.evaluations >= opt.role_evaluations || seconds_since(t0) >= opt.max_seconds) break;
+    if (ctx.evaluations >= opt.role_evaluations || seconds_since(t0) >= opt.max_seconds || opt.stop_requested()) break;
     if (!all)
       for (std::size_t i = 0; i < ctx.N; ++i) pick[i] = static_cast<std::size_t>(draw() % roles[i].size());
     if (all || seen.insert(pick).second) {
@@ -447,7 +448,8 @@ GlobalResult global_phase(const Problem& problem, const Merit& merit, const Fini
   PolishContext pc{&finite, 0};
   for (std::size_t k = 0; k < seeds.size(); ++k) {
     pool.push_back(seeds[k]);
-    if (opt.polish_evaluations > 0 && static_cast<int>(k) < opt.polish_starts && seconds_since(t0) <= opt.max_seconds)
+    if (opt.polish_evaluations > 0 && static_cast<int>(k) < opt.polish_starts && seconds_since(t0) <= opt.max_seconds &&
+        !opt.stop_requested())
       if (auto c = polish(merit, finite, pc, lower, upper, seeds[k].x, opt, r)) {
         ++ctx.evaluations;
         pool.push_back(*c);

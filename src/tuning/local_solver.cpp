@@ -262,6 +262,7 @@ class Tnlp : public Ipopt::TNLP {
                              Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     if (std::chrono::steady_clock::now() >= deadline_) return false;  // wall-time budget (max_cpu_time is CPU time)
+    if (stop_ && stop_()) return false;                               // the caller's stop (TuningOptions::stop)
     return feas_ || !(iter >= fp_.abandon_after && obj_value > fp_.abandon_above);
   }
   // The wall-clock end of this solve: Ipopt stops (User_Requested_Stop) at the next iteration after it.
@@ -269,6 +270,8 @@ class Tnlp : public Ipopt::TNLP {
     deadline_ = std::chrono::steady_clock::now() +
                 std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
   }
+
+  void set_stop(std::function<bool()> stop) { stop_ = std::move(stop); }
 
   int evaluations() const { return evaluations_; }
   const std::vector<double>& final_x() const { return final_x_; }
@@ -300,6 +303,7 @@ class Tnlp : public Ipopt::TNLP {
   bool have_ = false;
   int evaluations_ = 0;
   std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
+  std::function<bool()> stop_;
 };
 
 // Collects everything Ipopt prints into a string (derivative checker output).
@@ -356,6 +360,7 @@ LocalResult run(const FiniteProblem& fp, const std::vector<double>& x0, const Tu
   for (std::size_t i = 0; i < xs.size(); ++i) xs[i] = std::min(std::max(xs[i], fp.lower[i]), fp.upper[i]);
   Ipopt::SmartPtr<Tnlp> nlp = new Tnlp(fp, xs, slacks);
   nlp->set_wall_budget(std::max(1e-3, max_seconds));
+  nlp->set_stop(opt.stop);
   s = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(Ipopt::GetRawPtr(nlp)));
   r.code = static_cast<int>(s);
   r.status = status_name(s);

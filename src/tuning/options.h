@@ -74,8 +74,13 @@ struct TuningOptions {
   double max_seconds = 120.0;          // wall-time budget of the whole run (s)
   int robust_rounds = 6;               // robust goal: certificates (and re-solves) at most
   std::function<void(const Progress&)> progress;  // called every ~100 global evaluations (may be empty)
+  // Asked after every progress report, between the search's steps and at every Ipopt
+  // iteration: true ends the run as the end of max_seconds does (status budget_ended,
+  // the best design so far, the message saying it was stopped). May be empty.
+  std::function<bool()> stop;
+  bool stop_requested() const { return stop && stop(); }
 
-  // Every field but `progress` with its config key, meaning, unit and rule (algebra/fields.h).
+  // Every field but `progress` and `stop` with its config key, meaning, unit and rule (algebra/fields.h).
   template <class Archive>
   void visit(Archive& a) {
     a("seed", seed, "NLopt random seed: same config and seed -> same design", "", in(0, 4294967295.0));

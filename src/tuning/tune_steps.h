@@ -47,7 +47,9 @@ struct Context {
 };
 
 // The wall-time budget of the whole run (tuning.max_seconds) is spent.
-inline bool out_of_time(const Context& cx) { return seconds_since(cx.t0) >= cx.opt->max_seconds; }
+inline bool out_of_time(const Context& cx) {
+  return seconds_since(cx.t0) >= cx.opt->max_seconds || cx.opt->stop_requested();
+}
 
 // exchange.cpp
 // The finite problem every local solve shares (S_i, P_i, M on the fixed set, pole peaks,

@@ -1,0 +1,36 @@
+# Finds what the Python module (apps/python) needs: Python 3 with its development files
+# and numpy (the module's results are numpy arrays), then pybind11; sets RGESO_PYTHON.
+#
+# An interpreter without numpy that comes first on PATH (a pyenv or conda python3) is
+# passed over for the system's (found without PATH: /usr/bin/python3 with Debian's
+# python3-numpy), unless Python3_EXECUTABLE was given.
+set(RGESO_PYTHON OFF)
+set(_rgeso_python_given OFF)
+if(DEFINED Python3_EXECUTABLE)
+  set(_rgeso_python_given ON)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+if(NOT Python3_FOUND AND NOT _rgeso_python_given)
+  if(Python3_EXECUTABLE)
+    message(STATUS "Python module rgeso: ${Python3_EXECUTABLE} has no numpy; trying the system's python3")
+  endif()
+  get_cmake_property(_rgeso_cache CACHE_VARIABLES)
+  foreach(_v IN LISTS _rgeso_cache)
+    if(_v MATCHES "^_Python3_")
+      unset(${_v} CACHE)
+    endif()
+  endforeach()
+  unset(Python3_EXECUTABLE)
+  set(CMAKE_FIND_USE_SYSTEM_ENVIRONMENT_PATH OFF)
+  find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+  unset(CMAKE_FIND_USE_SYSTEM_ENVIRONMENT_PATH)
+endif()
+if(Python3_FOUND)
+  find_package(pybind11 2.6 CONFIG)
+endif()
+if(Python3_FOUND AND pybind11_FOUND)
+  set(RGESO_PYTHON ON)
+  message(STATUS "Python module rgeso: built for ${Python3_EXECUTABLE} (${Python3_VERSION})")
+else()
+  message(STATUS "Python module rgeso: not built (needs python3-dev, python3-numpy and pybind11-dev)")
+endif()

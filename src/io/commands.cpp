@@ -1,0 +1,452 @@
+#include "io/commands.h"
+
+#include <chrono>
+#include <cmath>
+#include <complex>
+
+#include "bsf/analysis.h"
+#include "digital/sampled_tune.h"
+#include "dob/loop_analysis.h"
+#include "dob/robustness.h"
+#include "dob/time_response.h"
+#include "implementation/anf_export.h"
+#include "implementation/codegen.h"
+#include "implementation/export.h"
+#include "io/anf_config.h"
+#include "io/bsf_report.h"
+#include "io/digital_report.h"
+#include "io/dob_report.h"
+#include "io/implementation_config.h"
+#include "io/implementation_report.h"
+#include "io/plots.h"
+#include "io/report.h"
+#include "io/robust_config.h"
+#include "io/robust_report.h"
+#include "io/simulation_config.h"
+#include "io/simulation_report.h"
+#include "io/table_report.h"
+#include "io/tuning_config.h"
+#include "io/tuning_report.h"
+#include "robust/value_set_plot.h"
+#include "table/point.h"
+#include "tuning/realisation.h"
+#include "workflow/export_run.h"
+#include "workflow/robust_goal.h"
+
+namespace rgeso::io {
+
+std::string report_title(const Config& cfg, const std::string& config_path, const std::string& what) {
+  return (cfg.name.empty() ? config_path : cfg.name) + ": " + what;
+}
+
+CommandOutput analysis_output(const std::string& command, const std::string& config_path, const Config& cfg,
+                              const ClosedLoop& loop, const LoopAnalysis& a, const std::vector<ConstraintValue>& cs,
+                              const std::string& what) {
+  CommandOutput out;
+  out.report = analysis_report(command, config_path, loop, a, cs);
+  out.markdown = analysis_markdown(report_title(cfg, config_path, what), loop, a, cs);
+  out.files = analysis_plots(loop, cfg, a);
+  out.summary = analysis_summary(loop, a, cs);
+  out.data["responses"] = frequency_response_json(loop, a);
+  return out;
+}
+
+json frequency_response_json(const ClosedLoop& loop, const LoopAnalysis& a) {
+  json j;
+  j["frequency"] = a.grid;
+  auto add = [&](const std::string& name, cplx (ClosedLoop::*g)(double) const) {
+    std::vector<double> db, deg;
+    for (double w : a.grid) {
+      const cplx v = (loop.*g)(w);
+      db.push_back(20.0 * std::log10(std::abs(v)));
+      deg.push_back(std::arg(v) * 180.0 / M_PI);
+    }
+    j[name + "_db"] = db;
+    j[name + "_deg"] = deg;
+  };
+  add("gdy", &ClosedLoop::gdy);
+  add("gry", &ClosedLoop::gry);
+  add("gnu", &ClosedLoop::gnu);
+  add("loop", &ClosedLoop::loop);
+  return j;
+}
+
+CommandOutput margins_output(const Config& cfg, const std::string& config_path) {
+  const ClosedLoop loop = cfg.closed_loop_of_design();
+  const LoopAnalysis a = analyse(loop);
+  std::vector<ConstraintValue> cs;
+  if (cfg.spec) cs = evaluate_constraints(loop, a, *cfg.spec, cfg.resonance_frequencies());
+  CommandOutput out = analysis_output("margins", config_path, cfg, loop, a, cs, "margins");
+  out.verdict = a.poles.stable && all_satisfied(cs) ? Verdict::ok : Verdict::requirement;
+  return out;
+}
+
+tuning::Result tune_config(const Config& cfg, tuning::TuningOptions& opt, const robust::RobustOptions& robust_options,
+                           const TuneHooks& hooks) {
+  if (!cfg.spec) throw ConfigError("/spec", "tune needs a spec (the constraints of (52))");
+  if (hooks.progress) opt.progress = hooks.progress;
+  if (hooks.stop) opt.stop = hooks.stop;
+  std::optional<ObserverDesign> start;
+  if (cfg.design) start = cfg.closed_loop(*cfg.design).design();
+  const tuning::Certifier certify = workflow::certifier_of(*cfg.spec, cfg.disturbances, robust_options);
+  tuning::Result r = tuning::tune(cfg.loop, cfg.disturbances, *cfg.spec, start, opt, certify);
+  if (hooks.tuned) hooks.tuned(r);
+  return r;
+}
+
+CommandOutput tuning_failure_output(const std::string& command, const std::string& config_path, const Config& cfg,
+                                    const tuning::Result& r, const tuning::TuningOptions& opt) {
+  CommandOutput out;
+  out.report = report_header(command, config_path);
+  out.report["tuning"] = tuning_json(r, opt);
+  out.markdown = "# " + report_title(cfg, config_path, command) + "\n\n" + tuning_markdown(r);
+  out.summary = tuning_summary(r);
+  // No design because the time budget ended first is an unmet requirement, not a failure.
+  out.verdict = r.status == tuning::Status::budget_ended ? Verdict::requirement : Verdict::failure;
+  return out;
+}
+
+namespace {
+
+// Share of tuning.max_seconds the tuner may spend when the robust check of its result
+// follows; the check gets what is left (at least the rest), so the budget bounds the
+// whole command.
+constexpr double kTunerShare = 0.8;
+
+// The implementation section with fs laid over it; nullopt: tune in continuous time
+// (no rate given). `auto_rate` is set for fs auto.
+std::optional<implementation::ImplementationOptions> sampled_options(const Config& cfg, const std::string& fs,
+                                                                     bool& auto_rate) {
+  std::optional<std::optional<double>> fs_flag;
+  if (!fs.empty()) fs_flag = parse_sampling_frequency(fs);
+  implementation::ImplementationOptions opt = parse_implementation_options(cfg.implementation);
+  if (fs_flag) opt.sampling_frequency_hz = *fs_flag;
+  auto_rate = fs_flag && !fs_flag->has_value();
+  if (!auto_rate && !opt.sampling_frequency_hz) return std::nullopt;
+  opt.validate();
+  return opt;
+}
+
+// The sampled design as the export sees it: the continuous and sampled analyses side by
+// side (report key `implementation`).
+workflow::ExportRun export_view(const digital::SampledResult& r, implementation::ImplementationOptions opt) {
+  workflow::ExportRun run;
+  opt.sampling_frequency_hz = r.sampling_frequency_hz;
+  run.options = opt;
+  run.continuous = r.continuous;
+  run.continuous_constraints = r.continuous_constraints;
+  run.controller = r.controller;
+  run.sampled = r.sampled;
+  run.degradation = implementation::compare(r.continuous, r.continuous_constraints, r.sampled);
+  run.section_form = implementation::resolve_section_form(run.controller, opt.precision, opt.section_form);
+  return run;
+}
+
+// The report keys `tuning` of a run on the sampled loop.
+json sampled_tuning_keys(const tuning::Result& c, const tuning::TuningOptions& opt, const digital::SampledResult& r,
+                         const digital::RateSearch* search) {
+  json t = tuning_json(c, opt);
+  t["domain"] = "sampled";
+  t["sampled"] = sampled_tuning_json(r);
+  if (search) t["sampling_frequency_search"] = rate_search_json(*search);
+  return t;
+}
+
+CommandOutput sampled_output(const Config& cfg, const std::string& config_path, const tuning::Result& c,
+                             const tuning::TuningOptions& opt, const implementation::ImplementationOptions& io_opt,
+                             const digital::SampledResult& r, const digital::RateSearch* search) {
+  if (!r.has_design) {
+    CommandOutput out;
+    out.report = report_header("tune", config_path);
+    out.report["tuning"] = sampled_tuning_keys(c, opt, r, search);
+    out.markdown = "# " + report_title(cfg, config_path, "tune") + "\n\n" + sampled_tuning_markdown(r, search);
+    out.summary = sampled_tuning_summary(r, search);
+    out.verdict = Verdict::failure;
+    return out;
+  }
+  const ClosedLoop loop(cfg.loop, r.design);
+  CommandOutput out = analysis_output("tune", config_path, cfg, loop, r.sampled.analysis, r.sampled.constraints,
+                                      "design tuned on the sampled-data loop");
+  out.report["tuning"] = sampled_tuning_keys(c, opt, r, search);
+  out.report["implementation"] = implementation_json(export_view(r, io_opt));
+  if (search)
+    out.report["implementation"]["minimum_sampling_frequency_hz"] =
+        search->found ? json(search->minimum_sampling_frequency_hz) : json(nullptr);
+  out.report["realisation"] = realisation_json(rgeso_realisation(loop));
+  out.markdown += "\n" + sampled_tuning_markdown(r, search) + "\n" + tuning_markdown(c);
+  out.summary = tuning_summary(c) + sampled_tuning_summary(r, search) +
+                analysis_summary(loop, r.sampled.analysis, r.sampled.constraints);
+  out.verdict = r.verified() && (!search || search->found) ? Verdict::ok : Verdict::requirement;
+  return out;
+}
+
+// tune with a rate (implementation.sampling_frequency_hz or fs): the continuous tune
+// seeds the solve on the sampled loop (docs/digital.md).
+CommandOutput tune_sampled(const Config& cfg, const std::string& config_path, tuning::TuningOptions& opt,
+                           const implementation::ImplementationOptions& io_opt, bool auto_rate, const TuneHooks& hooks) {
+  if (cfg.spec && cfg.spec->has_robust_goal())
+    throw ConfigError("/spec/robust_variation",
+                      "is not supported when tuning on the sampled loop (a sampling frequency is given): the "
+                      "value-set certificate is of the continuous loop");
+  const tuning::Result c = tune_config(cfg, opt, {}, hooks);
+  if (!c.has_design) return tuning_failure_output("tune", config_path, cfg, c, opt);
+  if (!auto_rate) {
+    const digital::SampledResult r = digital::tune_sampled(cfg.loop, cfg.disturbances, *cfg.spec, io_opt, c, opt);
+    return sampled_output(cfg, config_path, c, opt, io_opt, r, nullptr);
+  }
+  const digital::RateSearch s =
+      digital::minimum_tuned_sampling_frequency(cfg.loop, cfg.disturbances, *cfg.spec, io_opt, c, opt);
+  return sampled_output(cfg, config_path, c, opt, io_opt, s.best, &s);
+}
+
+}  // namespace
+
+CommandOutput tune_output(const Config& cfg, const std::string& config_path, const std::string& fs,
+                          const TuneHooks& hooks) {
+  const auto t0 = std::chrono::steady_clock::now();
+  tuning::TuningOptions opt = parse_tuning_options(cfg.tuning);
+  bool auto_rate = false;
+  if (const auto io_opt = sampled_options(cfg, fs, auto_rate))
+    return tune_sampled(cfg, config_path, opt, *io_opt, auto_rate, hooks);
+  workflow::RobustRunOptions rs = parse_robust_options(cfg.robust);
+  const double budget = opt.max_seconds;
+  if (cfg.loop.observer == ObserverType::rgeso) opt.max_seconds = kTunerShare * budget;
+  const tuning::Result r = tune_config(cfg, opt, rs.options, hooks);
+  opt.max_seconds = budget;  // the report shows the configured budget
+  rs.options.deadline =
+      t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(budget));
+  if (!r.has_design) return tuning_failure_output("tune", config_path, cfg, r, opt);
+  const ClosedLoop loop(cfg.loop, r.design);
+  const LoopAnalysis& a = *r.analysis;
+  CommandOutput out = analysis_output("tune", config_path, cfg, loop, a, r.constraints, "tuned design");
+  out.report["tuning"] = tuning_json(r, opt);
+  out.report["realisation"] = realisation_json(rgeso_realisation(loop));
+  out.markdown += "\n" + tuning_markdown(r);
+  bool robust_ok = true;
+  if (loop.has_resonance() && a.poles.stable) {
+    // With a robust goal the report's check is over the goal's box.
+    const robust::RobustResult rr =
+        workflow::check_tuned_design(loop, &*cfg.spec, cfg.disturbances, rs.variation, rs.options);
+    out.report["robust"] = robust_json(rr);
+    out.markdown += "\n" + robust_markdown(rr, {}, std::nullopt, std::nullopt);
+    robust_ok = rr.verdict == robust::Verdict::robustly_stable;
+  }
+  out.summary = tuning_summary(r) + analysis_summary(loop, a, r.constraints);
+  // budget_ended or feasible with a verified design that meets every requirement is still a pass.
+  const bool ok = (r.status == tuning::Status::optimal || r.status == tuning::Status::feasible ||
+                   r.status == tuning::Status::budget_ended) &&
+                  a.poles.stable && all_satisfied(r.constraints) && robust_ok;
+  out.verdict = ok ? Verdict::ok : Verdict::requirement;
+  return out;
+}
+
+CommandOutput robust_check_output(const Config& cfg, const std::string& config_path,
+                                  const workflow::RobustRunOptions& options) {
+  const ClosedLoop loop = cfg.closed_loop_of_design();
+  const workflow::RobustRun run = workflow::run_robust(loop, cfg.disturbances, options);
+  const LoopAnalysis a = analyse(loop);
+  const robust::RobustResult& r = run.result;
+  CommandOutput out;
+  out.report = report_header("robust-check", config_path);
+  out.report["design"] = design_json(loop);
+  out.report["closed_loop"] = closed_loop_json(a.poles);
+  out.report["margins"] = margins_json(a.margins);
+  out.report["margins"]["disk_margin"] = disk_margin_json(a.disk_margin);
+  out.report["robust"] = robust_run_json(run);
+  out.markdown = "# " + report_title(cfg, config_path, "robust check") + "\n\n" +
+                 robust_markdown(r, run.sweep, run.monte_carlo, run.delay);
+  const auto samples = robust::value_set_samples(loop, run.ranges, robust::value_set_plot_frequencies(r),
+                                                 options.options.error_safety);
+  out.files["value_sets.csv"] = value_set_csv(samples);
+  out.files["value_sets.svg"] = value_set_svg(
+      samples, r.critical_frequency,
+      report_title(cfg, config_path, "value sets, variation +-" + format_number(100.0 * r.variation, "%.3g") + " %"));
+  out.summary = robust_summary(run.result, run.sweep, run.monte_carlo, run.delay);
+  out.verdict = run.ok() ? Verdict::ok : Verdict::requirement;
+  return out;
+}
+
+namespace {
+
+// The ANF exported beside the controller (the config's anf section read at the
+// controller's sample time), and the export's warnings.
+void add_anf_and_warnings(const Config& cfg, workflow::ExportRun& run) {
+  using implementation::Precision;
+  run.warnings = float_warnings(run);
+  if (!cfg.anf.is_null()) {
+    json a = cfg.anf;
+    a["sample_time"] = run.controller.sample_time;
+    run.anf = implementation::anf_export(parse_anf_options(a, cfg.disturbances));
+  }
+  if (run.anf && run.options.precision == Precision::single_precision &&
+      run.anf->method != estimation::Method::cascaded_rpe)
+    run.warnings.push_back("the direct ANF (" + estimation::to_string(run.anf->method) +
+                           ") in float is not reliable: measured on the VCM's ANF test signal at 5 kHz, its float run "
+                           "leaves the double estimates (rlm: NaN; with delta_normalised finite but apart, NaN on "
+                           "vcm_simulate.json at 20 kHz); keep precision double for it or use cascaded_rpe "
+                           "(docs/implementation.md)");
+}
+
+void add_export_files(const workflow::ExportRun& run, CommandOutput& out) {
+  using namespace implementation;
+  const DiscreteController& c = run.controller;
+  const GeneratedCode code = generate_code(c, run.options.precision, run.section_form);
+  out.files["controller.h"] = code.header;
+  out.files["controller.c"] = code.source;
+  out.files["controller.m"] = code.octave;
+  out.files["controller.json"] = controller_json(c, run.options.precision, run.section_form).dump(2) + "\n";
+  out.files["test_vectors.csv"] = test_vectors_csv(test_vectors(c), c.q);
+  if (run.anf) {
+    const GeneratedAnf anf = generate_anf_code(*run.anf, run.options.precision);
+    out.files["anf.h"] = anf.header;
+    out.files["anf.c"] = anf.source;
+    out.files["anf.json"] = anf_json(*run.anf, run.options.precision).dump(2) + "\n";
+    out.files["anf_vectors.csv"] = anf_vectors_csv(implementation::anf_vectors(*run.anf));
+  }
+}
+
+}  // namespace
+
+CommandOutput export_output(const Config& cfg, const std::string& config_path,
+                            const implementation::ImplementationOptions& options) {
+  // The anf section is checked before any work (read again at the controller's sample time).
+  if (!cfg.anf.is_null()) (void)parse_anf_options(cfg.anf, cfg.disturbances);
+  const ClosedLoop loop = cfg.closed_loop_of_design();
+  workflow::ExportRun run = workflow::run_export(loop, cfg.disturbances, cfg.spec ? &*cfg.spec : nullptr,
+                                                 cfg.resonance_frequencies(), options);
+  add_anf_and_warnings(cfg, run);
+  CommandOutput out;
+  out.report = report_header("export", config_path);
+  out.report["design"] = design_json(loop);
+  out.report["implementation"] = implementation_json(run);
+  out.markdown = "# " + report_title(cfg, config_path, "discrete controller export") + "\n\n" + implementation_markdown(run);
+  add_export_files(run, out);
+  out.summary = implementation_summary(run);
+  out.verdict = run.ok() ? Verdict::ok : Verdict::requirement;
+  return out;
+}
+
+namespace {
+
+// simulation.controller: bsf.
+CommandOutput simulate_bsf(const Config& cfg, const std::string& config_path) {
+  const BsfSimulationSetup s = bsf_simulation_setup(cfg);
+  const simulation::BsfLoopResult r =
+      simulation::simulate_bsf(s.bsf.plant, s.bsf.options, cfg.disturbances, s.options, s.anf);
+  CommandOutput out;
+  out.report = report_header("simulate", config_path);
+  out.report["simulation"] = bsf_simulation_json(s, r);
+  out.markdown = "# " + report_title(cfg, config_path, "Landau's indirect adaptive BSF loop in simulation") + "\n\n" +
+                 bsf_simulation_markdown(s, r);
+  out.files["simulation.csv"] = bsf_simulation_csv(r);
+  out.summary = "simulated " + std::to_string(r.t.size()) + " samples (bsf); adaptive attenuation " +
+                format_number(r.adaptive.attenuation_db, "%.2f") + " dB, fixed BSF " +
+                format_number(r.fixed.attenuation_db, "%.2f") + " dB, " + std::to_string(r.adaptive.redesigns) +
+                " redesigns\n";
+  return out;
+}
+
+}  // namespace
+
+json simulation_series_json(const simulation::Result& r) {
+  json j;
+  j["t"] = r.t;
+  j["r"] = r.r;
+  j["d"] = r.disturbance;
+  j["w_true"] = r.true_frequency;
+  auto run = [&](const char* name, const simulation::Run& x) {
+    j[name] = {{"y", x.y}, {"u", x.u}, {"d_hat", x.disturbance_estimate}, {"residual", x.residual}, {"w", x.frequency}};
+  };
+  if (r.adaptive) run("adaptive", *r.adaptive);
+  if (r.fixed) run("fixed", *r.fixed);
+  return j;
+}
+
+CommandOutput simulate_output(const Config& cfg, const std::string& config_path,
+                              const std::optional<simulation::CampaignOptions>& campaign) {
+  if (!cfg.simulation.is_null() &&
+      parse_simulation_options(cfg.simulation).controller == simulation::LoopController::bsf) {
+    if (campaign) throw ConfigError("/simulation/controller", "--campaign runs the rgeso controller only");
+    return simulate_bsf(cfg, config_path);
+  }
+  const SimulationSetup s = simulation_setup(cfg);
+  std::optional<simulation::CampaignResult> camp;
+  if (campaign) camp = simulation::campaign(s.loop, s.controller, cfg.disturbances, s.options, s.anf, *campaign);
+  const simulation::Result r = simulation::simulate(s.loop, s.controller, cfg.disturbances, s.options, s.anf);
+  CommandOutput out;
+  out.report = report_header("simulate", config_path);
+  out.report["design"] = design_json(s.loop);
+  out.report["simulation"] = simulation_json(s, r);
+  out.markdown = "# " + report_title(cfg, config_path, "the adaptive loop in simulation") + "\n\n" + simulation_markdown(s, r);
+  out.files = simulation_plots(r);
+  out.files["simulation.csv"] = simulation_csv(r, csv_stride(r));
+  if (camp) {
+    out.report["simulation"]["campaign"] = campaign_json(*campaign, *camp);
+    out.markdown += campaign_markdown(*camp);
+    out.files["campaign.csv"] = campaign_csv(*camp);
+  }
+  out.summary = simulation_summary(r);
+  out.data["series"] = simulation_series_json(r);
+  return out;
+}
+
+CommandOutput bsf_output(const BsfSetup& setup, const std::string& config_path) {
+  // YK and direct are one unique minimal solution: they agree to rounding times the
+  // conditioning of the two Sylvester systems; more than this is reported as a failure.
+  constexpr double kAgreement = 1e-6;
+  const bsf::Design d = design_of(setup);
+  const bsf::Analysis a = bsf::analyse(d, d.direct);
+  CommandOutput out;
+  out.report = report_header("bsf", config_path);
+  out.report["bsf"] = bsf_json(d, a);
+  const std::string title = (setup.name.empty() ? config_path : setup.name) + ": band-stop-filter design";
+  out.markdown = bsf_markdown(title, d, a);
+  out.files = bsf_plots(d, a);
+  out.summary = bsf_summary(d, a);
+  double scale = 0.0;
+  for (const Polynomial* p : {&d.direct.r, &d.direct.s})
+    for (double c : p->coefficients()) scale = std::max(scale, std::abs(c));
+  const bool agree = d.yk_direct_difference <= kAgreement * scale;
+  out.verdict = a.poles.stable && agree ? Verdict::ok : Verdict::requirement;
+  return out;
+}
+
+CommandOutput dob_output(const DobConfig& cfg, const std::string& config_path) {
+  DobOutcome r;
+  r.design = dob::design_dob(cfg.plant, cfg.options);
+  if (const auto why = dob::b_ratio_not_applicable(cfg.plant, cfg.options.rank_tolerance))
+    r.b_ratio_reason = *why;
+  else
+    r.b_ratio = dob::b_ratio_range(r.design.model);
+  if (cfg.options.controller) r.loop = dob::analyse_dob_loop(r.design, *cfg.options.controller);
+  if (cfg.options.simulation) {
+    r.simulation = dob::time_response(r.design, *cfg.options.controller, *cfg.options.simulation);
+    r.disturbance_start = cfg.options.simulation->disturbance.start;
+    r.reference = cfg.options.simulation->reference;
+  }
+  CommandOutput out;
+  out.report = report_header("dob", config_path);
+  out.report["dob"] = dob_json(r);
+  out.markdown = dob_markdown((cfg.name.empty() ? config_path : cfg.name) + ": low-order DOB", r);
+  out.files = dob_files(r);
+  out.summary = dob_summary(r);
+  bool ok = !r.loop || r.loop->stable;
+  if (r.simulation)
+    for (const auto& run : r.simulation->runs)
+      if (run.method == dob::Method::prop && !run.stable) ok = false;
+  out.verdict = ok ? Verdict::ok : Verdict::requirement;
+  return out;
+}
+
+json table_point_output(const TablePlan& plan, const std::vector<PointConfig>& configs, std::size_t index,
+                        const std::string& config_path, bool single_threaded_robust) {
+  try {
+    table::PointProblem p = point_problem(plan, configs[index]);
+    if (single_threaded_robust) p.robust.jobs = 1;  // J workers already use the cores; results do not depend on it
+    return point_report(plan, index, config_path, configs[index], table::evaluate_point(p));
+  } catch (const std::exception& e) {
+    return point_error_report(plan, index, config_path, e.what());
+  }
+}
+
+}  // namespace rgeso::io
