@@ -51,8 +51,12 @@ endif()
 # shared object that links the library areas, so they are then compiled
 # position-independent; -fno-semantic-interposition keeps the code the calls between
 # them get as without -fPIC (nothing interposes the library's functions).
+# Not with sanitizers: a Python interpreter cannot load an instrumented module without
+# the sanitizer run-time preloaded.
 set(RGESO_PYTHON OFF)
-if(RGESO_BUILD_PYTHON)
+if(RGESO_BUILD_PYTHON AND RGESO_SANITIZE)
+  message(STATUS "Python module rgeso: not built with RGESO_SANITIZE")
+elseif(RGESO_BUILD_PYTHON)
   include(RgesoPython)
 endif()
 if(RGESO_PYTHON)

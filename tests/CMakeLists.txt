@@ -199,6 +199,11 @@ add_test(NAME install.consumer
 # RESOURCE_LOCK: one `cmake --install` of the build tree at a time (python.install is the other).
 set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 600 RESOURCE_LOCK install_tree)
 
+# The Python module's tests (apps/python/tests: pytest against the CLI, the install).
+if(RGESO_PYTHON)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/apps/python/tests ${CMAKE_CURRENT_BINARY_DIR}/python)
+endif()
+
 # The libFuzzer target of the config loader (clang only; tests/fuzz/CMakeLists.txt).
 option(RGESO_FUZZ "Build the libFuzzer target tests/fuzz/config_fuzzer (clang)" OFF)
 if(RGESO_FUZZ)

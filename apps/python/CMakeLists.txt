@@ -17,23 +17,3 @@ if(NOT _rc EQUAL 0 OR _platlib STREQUAL "" OR _platlib MATCHES "^\\.\\.")
 endif()
 set(RGESO_PYTHON_INSTALL_DIR ${_platlib} CACHE STRING "Install directory of the Python module, relative to the prefix")
 install(TARGETS rgeso_python LIBRARY DESTINATION ${RGESO_PYTHON_INSTALL_DIR})
-
-if(RGESO_BUILD_TESTS)
-  # The module against the CLI on the shipped configs (tests/test_module.py); PYTHONPATH
-  # is the built module's directory, RGESO_TUNE the built CLI.
-  add_test(NAME python.module
-           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
-           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(python.module PROPERTIES LABELS python TIMEOUT 300
-    ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:rgeso_python>;RGESO_TUNE=$<TARGET_FILE:rgeso-tune>;RGESO_CONFIGS=${PROJECT_SOURCE_DIR}/configs")
-  # cmake --install into a fresh prefix, then import the module from there.
-  add_test(NAME python.install
-           COMMAND ${CMAKE_COMMAND}
-                   -DBUILD_DIR=${PROJECT_BINARY_DIR}
-                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
-                   -DPYTHON=${Python3_EXECUTABLE}
-                   -DMODULE_DIR=${RGESO_PYTHON_INSTALL_DIR}
-                   -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/tests/check_installed.py
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/install_and_import.cmake)
-  set_tests_properties(python.install PROPERTIES LABELS "python;install" TIMEOUT 300 RESOURCE_LOCK install_tree)
-endif()

@@ -43,6 +43,40 @@ TEST(TuneBudget, NineDisturbancesEndSoonAfterTheBudgetAndSaySo) {
   }
 }
 
+// TuningOptions::stop ends the run as the budget's end does: asked to stop at the first
+// progress report of the same long problem, with an ample budget, the tuner stops soon
+// (status budget_ended, the message naming the caller's stop) and reports no more
+// progress once stopped.
+TEST(TuneBudget, CallersStopEndsTheRunEarly) {
+  std::vector<Disturbance> d;
+  Spec sp;
+  sp.omega_min = 300;
+  sp.hinf_db = -40;
+  for (int i = 1; i <= 9; ++i) {
+    const double w = 200.0 * i;
+    d.push_back({w, 0.9 * w, 1.1 * w});
+    sp.attenuation_db.push_back(-100);
+    sp.band_db.push_back(-80);
+    sp.band_fraction.push_back(0.02);
+  }
+  TuningOptions o;
+  o.max_seconds = 600.0;
+  int reports = 0;
+  bool stopped = false;
+  o.progress = [&](const Progress&) {
+    ++reports;
+    stopped = true;
+  };
+  o.stop = [&] { return stopped; };
+  const auto t0 = std::chrono::steady_clock::now();
+  const Result r = tune(test::vcm_structure(), d, sp, std::nullopt, o);
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(elapsed, 60.0);  // a tenth of the budget: the stop, not the budget, ended it
+  EXPECT_EQ(reports, 1);
+  EXPECT_EQ(r.status, Status::budget_ended) << r.message;
+  EXPECT_EQ(r.message.rfind("budget_ended: stopped by the caller", 0), 0u) << r.message;
+}
+
 TEST(TuneBudget, AmpleBudgetIsNotReportedAsEnded) {
   const Result r = tune(test::vcm_structure(), test::vcm_disturbances(), test::vcm_spec(false), std::nullopt);
   EXPECT_EQ(r.status, Status::optimal) << r.message;
