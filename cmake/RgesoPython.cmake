@@ -1,5 +1,6 @@
 # Finds what the Python module (apps/python) needs: Python 3 with its development files
-# and numpy (the module's results are numpy arrays), then pybind11; sets RGESO_PYTHON.
+# and numpy (the module's results are numpy arrays), then pybind11; sets RGESO_PYTHON
+# and RGESO_PYTHON_INSTALL_DIR (where the module is installed, relative to the prefix).
 #
 # An interpreter without numpy that comes first on PATH (a pyenv or conda python3) is
 # passed over for the system's (found without PATH: /usr/bin/python3 with Debian's
@@ -30,7 +31,20 @@ if(Python3_FOUND)
 endif()
 if(Python3_FOUND AND pybind11_FOUND)
   set(RGESO_PYTHON ON)
-  message(STATUS "Python module rgeso: built for ${Python3_EXECUTABLE} (${Python3_VERSION})")
+  # Installed where that Python finds modules for the install prefix: its platlib
+  # relative to the scheme's data directory (the prefix of the scheme), e.g.
+  # lib/python3.11/dist-packages on Debian, lib/python3.11/site-packages elsewhere.
+  # -DRGESO_PYTHON_INSTALL_DIR=DIR (relative to the prefix) overrides it.
+  if(NOT RGESO_PYTHON_INSTALL_DIR)
+    execute_process(
+      COMMAND ${Python3_EXECUTABLE} -c
+              "import os, sysconfig; print(os.path.relpath(sysconfig.get_path('platlib'), sysconfig.get_path('data')))"
+      OUTPUT_VARIABLE RGESO_PYTHON_INSTALL_DIR OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE _rc)
+    if(NOT _rc EQUAL 0 OR RGESO_PYTHON_INSTALL_DIR STREQUAL "" OR RGESO_PYTHON_INSTALL_DIR MATCHES "^\\.\\.")
+      message(FATAL_ERROR "cannot find the platlib path of ${Python3_EXECUTABLE} (got '${RGESO_PYTHON_INSTALL_DIR}')")
+    endif()
+  endif()
+  message(STATUS "Python module rgeso: built for ${Python3_EXECUTABLE} (${Python3_VERSION}), installed to <prefix>/${RGESO_PYTHON_INSTALL_DIR}")
 else()
   message(STATUS "Python module rgeso: not built (needs python3-dev, python3-numpy and pybind11-dev)")
 endif()
