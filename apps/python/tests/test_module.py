@@ -29,6 +29,47 @@ HEADER_KEYS = {"tool", "config"}
 EXTRA_KEYS = {"responses", "series"}
 
 
+# The keys that become numpy arrays on these configs (docs/python.md, "Arrays"; list
+# elements as []), besides `responses` and `series`.
+DESIGN = {"design.controller_gains", "design.observer_gains", "design.resonance_frequencies",
+          "design.resonant_peak_db", "design.zeta_d", "design.zeta_n"}
+POLES = {"closed_loop.poles"}
+REALISATION = {"realisation.A_z", "realisation.B_1z", "realisation.B_2z", "realisation.C_z", "realisation.D_1z",
+               "realisation.alpha", "realisation.beta"}
+ARRAY_KEYS = {
+    "margins": DESIGN | POLES,
+    "tune": DESIGN | POLES | REALISATION | {"robust.worst_case.omega", "tuning.solver_codes"},
+    "robust_check": DESIGN | POLES | {"robust.worst_case.omega"},
+    "export": DESIGN | {"implementation.closed_loop.poles", "implementation.continuous.closed_loop.poles",
+                        "implementation.delta_sections", "implementation.predictor", "implementation.sections",
+                        "implementation.state_space.A", "implementation.state_space.B",
+                        "implementation.state_space.C", "implementation.state_space.D"},
+    "simulate": DESIGN | {"simulation.adaptive.final_frequencies", "simulation.adaptive.settling_time_s",
+                          "simulation.fixed.final_frequencies"},
+    "bsf": {"bsf." + k for k in ("a", "b", "closed_loop.expected_poles", "closed_loop.poles", "filters[].den",
+                                 "filters[].num", "p", "p0", "p_bsf", "q", "r", "r0", "s", "s0", "s_bsf")},
+    "dob": {"dob." + k for k in ("F_pinv", "N_c", "Q", "R", "R_eigenvalues", "S", "U", "V", "loop.closed_loop.poles",
+                                 "loop.controller_gains.K", "model.A_delta", "model.B_delta", "model.alpha",
+                                 "model.omega", "observer.A", "observer.B", "observer.C", "observer.D",
+                                 "simulation.runs[].harmonic_residual")},
+}
+ARRAY_KEYS["table_point"] = ARRAY_KEYS["tune"]
+
+
+def array_paths(v, path=""):
+    if isinstance(v, dict):
+        return set().union(*[array_paths(x, f"{path}.{k}" if path else k) for k, x in v.items()
+                             if not (path == "" and k in EXTRA_KEYS)])
+    if isinstance(v, list):
+        return set().union(*[array_paths(x, path + "[]") for x in v])
+    return {path} if isinstance(v, np.ndarray) else set()
+
+
+def assert_arrays(command, result):
+    found = array_paths(result)
+    assert found == ARRAY_KEYS[command], (found - ARRAY_KEYS[command], ARRAY_KEYS[command] - found)
+
+
 def cli_report(command, config, tmp_path, *flags):
     """report.json of `rgeso-tune command config flags` (exit 0 or 1: a verdict)."""
     out = tmp_path / command
@@ -84,6 +125,7 @@ def test_margins_responses_against_the_report(tmp_path):
     expected = cli_report("margins", config, tmp_path)
     actual = rgeso.margins(json.loads(config.read_text()))  # a dict
     assert_same(expected, actual)
+    assert_arrays("margins", actual)
     # The arrays beside the report: |G_d^y| at each w_i is the attenuation constraint
     # (w_i is a point of the analysis grid), and no grid point exceeds the H-inf peak.
     r = actual["responses"]
@@ -98,7 +140,9 @@ def test_margins_responses_against_the_report(tmp_path):
 
 def test_tune(tmp_path):
     config = CONFIGS / "vcm_tune_margins.json"
-    assert_same(cli_report("tune", config, tmp_path), rgeso.tune(config))  # a pathlib.Path
+    actual = rgeso.tune(config)  # a pathlib.Path
+    assert_same(cli_report("tune", config, tmp_path), actual)
+    assert_arrays("tune", actual)
 
 
 def test_tune_stops_when_the_callback_returns_false():
@@ -127,13 +171,16 @@ def test_tune_raises_what_the_callback_raised():
 
 def test_robust_check(tmp_path):
     config = CONFIGS / "vcm_paper.json"
-    assert_same(cli_report("robust-check", config, tmp_path), rgeso.robust_check(str(config)))
+    actual = rgeso.robust_check(str(config))
+    assert_same(cli_report("robust-check", config, tmp_path), actual)
+    assert_arrays("robust_check", actual)
 
 
 def test_export(tmp_path):
     config = CONFIGS / "vcm_paper.json"
     actual = rgeso.export(config)
     assert_same(cli_report("export", config, tmp_path), actual)
+    assert_arrays("export", actual)
     ss = actual["implementation"]["state_space"]
     n = ss["A"].shape[0]
     assert ss["A"].shape == (n, n) and ss["B"].shape[0] == n and ss["C"].shape[1] == n
@@ -143,6 +190,7 @@ def test_simulate_series_against_the_report(tmp_path):
     config = CONFIGS / "vcm_simulate.json"
     actual = rgeso.simulate(config)
     assert_same(cli_report("simulate", config, tmp_path), actual)
+    assert_arrays("simulate", actual)
     s, rep = actual["series"], actual["simulation"]
     assert s["t"].shape == (rep["samples"],)
     assert np.all(np.diff(s["t"]) > 0)
@@ -155,12 +203,16 @@ def test_simulate_series_against_the_report(tmp_path):
 
 def test_bsf(tmp_path):
     config = CONFIGS / "vcm_bsf.json"
-    assert_same(cli_report("bsf", config, tmp_path), rgeso.bsf(config))
+    actual = rgeso.bsf(config)
+    assert_same(cli_report("bsf", config, tmp_path), actual)
+    assert_arrays("bsf", actual)
 
 
 def test_dob(tmp_path):
     config = CONFIGS / "dc_motor_dob.json"
-    assert_same(cli_report("dob", config, tmp_path), rgeso.dob(config))
+    actual = rgeso.dob(config)
+    assert_same(cli_report("dob", config, tmp_path), actual)
+    assert_arrays("dob", actual)
 
 
 def test_table_point(tmp_path):
@@ -176,6 +228,7 @@ def test_table_point(tmp_path):
     actual = rgeso.table_point(config, index)
     assert actual["point"]["index"] == index
     assert_same(expected, actual)
+    assert_arrays("table_point", actual)
     with pytest.raises(IndexError):
         rgeso.table_point(config, points)
 
