@@ -168,7 +168,12 @@ CommandOutput sampled_output(const Config& cfg, const std::string& config_path, 
   CommandOutput out = analysis_output("tune", config_path, cfg, loop, r.sampled.analysis, r.sampled.constraints,
                                       "design tuned on the sampled-data loop");
   out.report["tuning"] = sampled_tuning_keys(c, opt, r, search);
-  out.report["implementation"] = implementation_json(export_view(r, io_opt));
+  const workflow::ExportRun view = export_view(r, io_opt);
+  out.report["implementation"] = implementation_json(view);
+  // The analysis plots of the continuous loop (its own margins on its own L) and the
+  // sampled loop's beside it, as export writes them.
+  out.files = analysis_plots(loop, cfg, r.continuous);
+  out.files.merge(sampled_plots(loop, cfg, view));
   if (search)
     out.report["implementation"]["minimum_sampling_frequency_hz"] =
         search->found ? json(search->minimum_sampling_frequency_hz) : json(nullptr);
@@ -287,7 +292,7 @@ void add_anf_and_warnings(const Config& cfg, workflow::ExportRun& run) {
                            "(docs/implementation.md)");
 }
 
-void add_export_files(const workflow::ExportRun& run, CommandOutput& out) {
+void add_export_files(const Config& cfg, const ClosedLoop& loop, const workflow::ExportRun& run, CommandOutput& out) {
   using namespace implementation;
   const DiscreteController& c = run.controller;
   const GeneratedCode code = generate_code(c, run.options.precision, run.section_form);
@@ -296,6 +301,7 @@ void add_export_files(const workflow::ExportRun& run, CommandOutput& out) {
   out.files["controller.m"] = code.octave;
   out.files["controller.json"] = controller_json(c, run.options.precision, run.section_form).dump(2) + "\n";
   out.files["test_vectors.csv"] = test_vectors_csv(test_vectors(c), c.q);
+  out.files.merge(sampled_plots(loop, cfg, run));
   if (run.anf) {
     const GeneratedAnf anf = generate_anf_code(*run.anf, run.options.precision);
     out.files["anf.h"] = anf.header;
@@ -320,7 +326,7 @@ CommandOutput export_output(const Config& cfg, const std::string& config_path,
   out.report["design"] = design_json(loop);
   out.report["implementation"] = implementation_json(run);
   out.markdown = "# " + report_title(cfg, config_path, "discrete controller export") + "\n\n" + implementation_markdown(run);
-  add_export_files(run, out);
+  add_export_files(cfg, loop, run, out);
   out.summary = implementation_summary(run);
   out.verdict = run.ok() ? Verdict::ok : Verdict::requirement;
   return out;
