@@ -57,7 +57,8 @@ py::object as_array(const io::json& j) {
 
 }  // namespace
 
-py::object json_to_python(const io::json& j) {
+// Recursive in the depth of the report, which the library writes (a few levels).
+py::object json_to_python(const io::json& j) {  // NOLINT(misc-no-recursion)
   switch (j.type()) {
     case io::json::value_t::null: return py::none();
     case io::json::value_t::boolean: return py::bool_(j.get<bool>());

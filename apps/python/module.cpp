@@ -113,7 +113,10 @@ py::object py_tune(const py::object& config, const py::object& progress, const p
   hooks.progress = [&p](const tuning::Progress& x) { p(x); };
   hooks.stop = [&p] { return p.stop.load(); };
   py::object r = run_released([&] { return io::tune_output(io::parse_config(c.text), c.path, fs_text, hooks); });
-  if (p.error) throw *p.error;
+  if (p.error) {
+    p.error->restore();  // the callback's exception, raised again
+    throw py::error_already_set();
+  }
   return r;
 }
 
@@ -182,7 +185,8 @@ void raise_config_error(const std::string& pointer, const std::string& rule) {
   raise_with(g_config_error, "config error at " + io::display_pointer(pointer) + ": " + rule, a);
 }
 
-void translate(std::exception_ptr p) {
+// By value: the signature py::register_exception_translator takes.
+void translate(std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
   try {
     if (p) std::rethrow_exception(p);
   } catch (const io::ConfigError& e) {

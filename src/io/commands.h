@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "implementation/options.h"
 #include "io/bsf_config.h"
 #include "io/config.h"
 #include "io/dob_config.h"
 #include "io/table_config.h"
-#include "implementation/options.h"
 #include "robust/robust_check.h"
 #include "simulation/campaign.h"
 #include "tuning/tune.h"
