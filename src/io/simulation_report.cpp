@@ -365,19 +365,23 @@ std::map<std::string, std::string> simulation_plots(const Result& r) {
   std::vector<std::pair<std::string, const Run*>> runs;
   if (r.adaptive) runs.push_back({"adaptive (ANF)", &*r.adaptive});
   if (r.fixed) runs.push_back({"fixed design", &*r.fixed});
-  auto per_run = [&](const std::vector<double> Run::*field) {
-    std::vector<LineSeries> s;
-    for (const auto& [name, run] : runs) s.push_back(envelope(name, r.t, run->*field));
-    return s;
+  // With both runs each gets its own panel (adaptive above fixed), so that neither curve
+  // hides the other; the reference is drawn in each output panel.
+  auto per_run = [&](const std::string& title, const std::string& ylabel, const std::vector<double> Run::*field,
+                     bool with_reference) {
+    std::vector<LinePanel> panels;
+    for (const auto& [name, run] : runs) {
+      LinePanel p{name, ylabel, {envelope(name, r.t, run->*field)}};
+      if (with_reference) p.series.push_back(envelope("reference", r.t, r.r));
+      panels.push_back(std::move(p));
+    }
+    if (panels.size() == 1) return lines(title, ylabel, panels.front().series);
+    return svg_stacked_lines(title, "time (s)", panels);
   };
-  {
-    std::vector<LineSeries> s = per_run(&Run::y);
-    s.push_back(envelope("reference", r.t, r.r));
-    f["sim_output.svg"] = lines("Output y with and without frequency adaptation (Fig. 9)", "y", s);
-  }
-  f["sim_input.svg"] = lines("Control input u", "u", per_run(&Run::u));
-  f["sim_residual.svg"] =
-      lines("Residual disturbance effect y - y_r (y_r: the reference response)", "y - y_r", per_run(&Run::residual));
+  f["sim_output.svg"] = per_run("Output y with and without frequency adaptation (Fig. 9)", "y", &Run::y, true);
+  f["sim_input.svg"] = per_run("Control input u", "u", &Run::u, false);
+  f["sim_residual.svg"] = per_run("Residual disturbance effect y - y_r (y_r: the reference response)", "y - y_r",
+                                  &Run::residual, false);
   {
     std::vector<LineSeries> s{envelope("d (true)", r.t, r.disturbance)};
     for (const auto& [name, run] : runs) s.push_back(envelope("d_hat " + name, r.t, run->disturbance_estimate));

@@ -451,6 +451,65 @@ std::string svg_lines(const PlotAxes& ax, const std::vector<LineSeries>& series)
   return d.finish();
 }
 
+std::string svg_stacked_lines(const std::string& title, const std::string& xlabel,
+                              const std::vector<LinePanel>& panels) {
+  double xmin = INFINITY, xmax = -INFINITY;
+  for (const LinePanel& p : panels)
+    for (const auto& s : p.series)
+      for (double x : s.x)
+        if (std::isfinite(x)) {
+          xmin = std::min(xmin, x);
+          xmax = std::max(xmax, x);
+        }
+  if (!std::isfinite(xmin)) {
+    xmin = 0;
+    xmax = 1;
+  }
+  svg::nice_range(xmin, xmax);
+  const double ph = 200, gap = 50, top = 40;
+  const double height = top + static_cast<double>(panels.size()) * (ph + gap) + 20;
+  svg::Document d(760, height, title);
+  std::vector<std::string> labels;  // colour by series label, the same in every panel
+  auto colour_of = [&](const std::string& label) {
+    auto it = std::find(labels.begin(), labels.end(), label);
+    if (it == labels.end()) {
+      labels.push_back(label);
+      it = labels.end() - 1;
+    }
+    return static_cast<std::size_t>(it - labels.begin());
+  };
+  for (std::size_t k = 0; k < panels.size(); ++k) {
+    const LinePanel& lp = panels[k];
+    double ymin = INFINITY, ymax = -INFINITY;
+    for (const auto& s : lp.series)
+      for (std::size_t i = 0; i < s.y.size() && i < s.x.size(); ++i)
+        if (std::isfinite(s.y[i]) && std::isfinite(s.x[i])) {
+          ymin = std::min(ymin, s.y[i]);
+          ymax = std::max(ymax, s.y[i]);
+        }
+    if (!std::isfinite(ymin)) {
+      ymin = 0;
+      ymax = 1;
+    }
+    svg::nice_range(ymin, ymax);
+    const svg::Panel p{70, top + static_cast<double>(k) * (ph + gap), 560, ph, xmin, xmax, ymin, ymax, false};
+    d.group_begin("line-panel", {{"label", lp.label}, {"series", std::to_string(lp.series.size())}});
+    d.axes(p, lp.ylabel, k + 1 == panels.size() ? xlabel : "");
+    d.text(p.x0 + 8, p.y0 + 14, lp.label, 11);
+    for (const auto& s : lp.series) {
+      const char* c = svg::series_colour(colour_of(s.label));
+      if (s.points) {
+        for (std::size_t i = 0; i < s.x.size(); ++i) d.dot(p, s.x[i], s.y[i], c);
+      } else {
+        d.polyline(p, s.x, s.y, c, 1.2);
+      }
+    }
+    d.group_end();
+  }
+  for (std::size_t k = 0; k < labels.size(); ++k) d.legend(70 + 560 + 15, 50, k, svg::series_colour(k), labels[k]);
+  return d.finish();
+}
+
 cplx nyquist_compress(cplx z) {
   const double r = std::abs(z), R0 = kNyquistLinearRadius;
   if (!std::isfinite(r)) return {NAN, NAN};

@@ -161,6 +161,19 @@ struct PlotAxes {
 
 std::string svg_lines(const PlotAxes& axes, const std::vector<LineSeries>& series);
 
+// One panel of a stacked plot: its label (drawn in the panel, and the panel group's
+// data-label), its y label and its series.
+struct LinePanel {
+  std::string label, ylabel;
+  std::vector<LineSeries> series;
+};
+// Panels stacked top to bottom over one x range (the union of theirs), each with its own
+// y range, so that no panel's curves hide another's; each panel an SVG group
+// <g class='line-panel' data-label='...' data-series='N'>. The legend lists every series
+// label once, in order of first appearance, with the same colour in every panel.
+std::string svg_stacked_lines(const std::string& title, const std::string& xlabel,
+                              const std::vector<LinePanel>& panels);
+
 // The Nyquist plot's far field: |z| <= R0 = kNyquistLinearRadius as it is; beyond, the
 // radius R0 + D log10(|z| / R0) at the same angle (D = kNyquistDecadeWidth: every decade
 // of |z| beyond R0 adds D), so the neighbourhood of -1 keeps its scale beside the

@@ -57,6 +57,18 @@ TEST(SimulateCli, ShippedConfigWritesItsFilesAndFigures) {
   for (const char* f : {"report.json", "report.md", "simulation.csv", "sim_output.svg", "sim_input.svg",
                         "sim_frequencies.svg", "sim_residual.svg", "sim_disturbance.svg"})
     EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+  // The adaptive and the fixed run in panels of their own, adaptive first (neither hides
+  // the other); the input and residual plots alike.
+  for (const char* f : {"sim_output.svg", "sim_input.svg", "sim_residual.svg"}) {
+    const std::string svg = slurp(out + "/" + f);
+    std::size_t panels = 0;
+    for (std::size_t k = svg.find("class='line-panel'"); k != std::string::npos; k = svg.find("class='line-panel'", k + 1)) ++panels;
+    EXPECT_EQ(panels, 2u) << f;
+    const std::size_t a = svg.find("data-label='adaptive (ANF)'"), x = svg.find("data-label='fixed design'");
+    ASSERT_NE(a, std::string::npos) << f;
+    ASSERT_NE(x, std::string::npos) << f;
+    EXPECT_LT(a, x) << f;
+  }
   const json rep = read_json(out + "/report.json");
   const json& s = rep.at("simulation");
   EXPECT_EQ(rep.at("command"), "simulate");
