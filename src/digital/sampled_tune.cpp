@@ -123,7 +123,7 @@ SampledAttempt solve_from(const Context& cx, const std::string& origin, const Ob
   double last_violation = HUGE_VAL;
   for (int round = 0; round < cx.local.exchange_rounds; ++round) {
     const double left = std::chrono::duration<double>(cx.deadline - Clock::now()).count();
-    if (left <= 0.0) break;
+    if (left <= 0.0 || cx.local.stop_requested()) break;
     tuning::FiniteProblem fp;
     fp.external = [&sp](const std::vector<double>& xv, std::vector<double>& g, std::vector<double>* jac) {
       sp.evaluate(xv, g, jac);
@@ -235,8 +235,10 @@ SampledResult tune_sampled(const LoopStructure& structure, const std::vector<Dis
   std::vector<double> x_best;
   SampledProblem best_problem(problem, options, T);
   double best_violation = HUGE_VAL;
+  bool stopped = false;
   for (const auto& [origin, d] : starts_of(continuous, extra)) {
-    if (Clock::now() >= cx.deadline) break;
+    stopped = stopped || tuning_options.stop_requested();
+    if (Clock::now() >= cx.deadline || stopped) break;
     std::vector<double> x;
     SampledProblem last(problem, options, T);
     SampledAttempt at;
@@ -263,8 +265,9 @@ SampledResult tune_sampled(const LoopStructure& structure, const std::vector<Dis
     }
   }
   if (r.best_attempt < 0) {
-    r.status = tuning::Status::failed;
-    r.message = "no local solve on the sampled loop returned a design";
+    r.status = stopped ? tuning::Status::budget_ended : tuning::Status::failed;
+    r.message = stopped ? "stopped by the caller (tuning stop) before a design on the sampled loop"
+                        : "no local solve on the sampled loop returned a design";
     r.seconds = seconds_since(t0);
     return r;
   }
@@ -282,9 +285,11 @@ SampledResult tune_sampled(const LoopStructure& structure, const std::vector<Dis
     r.message = "w_o = " + format_value(r.design.omega_o) + " rad/s meets every requirement on the sampled loop at " +
                 format_value(fs) + " Hz";
   } else {
-    r.status = Clock::now() >= cx.deadline ? tuning::Status::budget_ended : tuning::Status::infeasible;
+    stopped = stopped || tuning_options.stop_requested();
+    r.status = Clock::now() >= cx.deadline || stopped ? tuning::Status::budget_ended : tuning::Status::infeasible;
     r.binding = most_violated(r.sampled);
-    r.message = "no design found meeting the spec on the sampled loop at " + format_value(fs) + " Hz";
+    r.message = std::string(stopped ? "stopped by the caller (tuning stop): " : "") +
+                "no design found meeting the spec on the sampled loop at " + format_value(fs) + " Hz";
     if (!r.sampled.stable) r.message += ": the least-violating design is unstable";
     else if (r.binding)
       r.message += ": the least-violating design misses " + to_string(r.binding->kind) +
@@ -380,7 +385,7 @@ RateSearch minimum_tuned_sampling_frequency(const LoopStructure& structure,
     return r;
   };
   double fs = std::max(1.05 * s.lower_bound_hz, first_hz), fail = 0.0;
-  for (int k = 0; k < max_scan; ++k, fs *= 1.5) {
+  for (int k = 0; k < max_scan && !tuning_options.stop_requested(); ++k, fs *= 1.5) {
     SampledResult r = trial(fs);
     if (r.verified()) {
       s.found = true;
@@ -392,7 +397,7 @@ RateSearch minimum_tuned_sampling_frequency(const LoopStructure& structure,
   }
   if (!s.found) return s;
   double pass = fs;
-  while (fail > 0.0 && pass / fail > 1.0 + rel_tol) {
+  while (fail > 0.0 && pass / fail > 1.0 + rel_tol && !tuning_options.stop_requested()) {
     const double mid = std::sqrt(pass * fail);
     SampledResult r = trial(mid);
     if (r.verified()) {

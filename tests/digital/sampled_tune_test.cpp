@@ -172,6 +172,24 @@ TEST(SampledTune, TooLowARateIsInfeasibleWithTheBindingRequirementNamed) {
   }
 }
 
+// The caller's stop (tuning::TuningOptions::stop, what the Python module's callback
+// sets) ends the sampled solve: budget_ended, no rate searched further.
+TEST(SampledTune, CallersStopEndsTheSampledSolve) {
+  tuning::TuningOptions o = options();
+  int asked = 0;
+  o.stop = [&asked] { return ++asked > 0; };
+  const SampledResult r =
+      tune_sampled(test::vcm_structure(), test::vcm_disturbances(), margins_spec(), at(50000, 1), continuous(), o);
+  EXPECT_EQ(r.status, tuning::Status::budget_ended);
+  EXPECT_NE(r.message.find("stopped by the caller"), std::string::npos) << r.message;
+  EXPECT_TRUE(r.attempts.empty());
+  EXPECT_GT(asked, 0);
+  const RateSearch s = minimum_tuned_sampling_frequency(test::vcm_structure(), test::vcm_disturbances(),
+                                                        margins_spec(), at(0, 1), continuous(), o);
+  EXPECT_FALSE(s.found);
+  EXPECT_TRUE(s.trials.empty());
+}
+
 TEST(SampledTune, RateSearchBracketsTheLowestPassingRate) {
   const RateSearch s = minimum_tuned_sampling_frequency(test::vcm_structure(), test::vcm_disturbances(),
                                                         margins_spec(), at(0, 1), continuous(), options(), 6, 0.1,
