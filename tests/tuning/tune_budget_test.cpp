@@ -13,9 +13,8 @@
 namespace rgeso::tuning {
 namespace {
 
-TEST(TuneBudget, NineDisturbancesEndSoonAfterTheBudgetAndSaySo) {
-  std::vector<Disturbance> d;
-  Spec sp;
+// Nine harmonics of 200 rad/s (ranges +-10 %) with the full (52) spec: a long problem.
+void nine_harmonics(std::vector<Disturbance>& d, Spec& sp) {
   sp.omega_min = 300;
   sp.hinf_db = -40;
   for (int i = 1; i <= 9; ++i) {
@@ -25,6 +24,12 @@ TEST(TuneBudget, NineDisturbancesEndSoonAfterTheBudgetAndSaySo) {
     sp.band_db.push_back(-80);
     sp.band_fraction.push_back(0.02);
   }
+}
+
+TEST(TuneBudget, NineDisturbancesEndSoonAfterTheBudgetAndSaySo) {
+  std::vector<Disturbance> d;
+  Spec sp;
+  nine_harmonics(d, sp);
   TuningOptions o;
   o.max_seconds = 1.0;
   const auto t0 = std::chrono::steady_clock::now();
@@ -50,15 +55,7 @@ TEST(TuneBudget, NineDisturbancesEndSoonAfterTheBudgetAndSaySo) {
 TEST(TuneBudget, CallersStopEndsTheRunEarly) {
   std::vector<Disturbance> d;
   Spec sp;
-  sp.omega_min = 300;
-  sp.hinf_db = -40;
-  for (int i = 1; i <= 9; ++i) {
-    const double w = 200.0 * i;
-    d.push_back({w, 0.9 * w, 1.1 * w});
-    sp.attenuation_db.push_back(-100);
-    sp.band_db.push_back(-80);
-    sp.band_fraction.push_back(0.02);
-  }
+  nine_harmonics(d, sp);
   TuningOptions o;
   o.max_seconds = 600.0;
   int reports = 0;
