@@ -38,10 +38,7 @@ tuning::TradeoffResult sweep(const io::Config& cfg, const workflow::TradeoffOpti
   domain = io_opt.sampling_frequency_hz ? "sampled" : "continuous";
   if (!io_opt.sampling_frequency_hz)
     return tuning::tradeoff(cfg.loop, cfg.disturbances, *cfg.spec, s.goal, s.values, start, opt);
-  if (cfg.spec->has_robust_goal())
-    throw io::ConfigError("/spec/robust_variation",
-                          "is not supported when tuning on the sampled loop (a sampling frequency is given): the "
-                          "value-set certificate is of the continuous loop");
+  digital::check_sampled_spec(*cfg.spec);
   const tuning::Domain d = digital::sampled_domain(cfg.loop, cfg.disturbances, io_opt);
   return tuning::tradeoff(cfg.loop, cfg.disturbances, *cfg.spec, s.goal, s.values, start, opt, d);
 }

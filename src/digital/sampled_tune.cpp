@@ -170,12 +170,7 @@ SampledAttempt solve_from(const Context& cx, const std::string& origin, const Ob
     at.violation = total_violation(rc.sampled);
   }
   if (x_out) *x_out = x;
-  if (last) {
-    last->gains = sp.gains;
-    last->crossings = sp.crossings;
-    last->stability_target = sp.stability_target;
-    last->backoff_db = sp.backoff_db;
-  }
+  if (last) *last = sp;
   return at;
 }
 
@@ -204,15 +199,19 @@ std::vector<std::pair<std::string, ObserverDesign>> starts_of(const tuning::Resu
 
 }  // namespace
 
+void check_sampled_spec(const Spec& spec) {
+  if (spec.has_robust_goal())
+    throw InvalidArgument("spec.robust_variation",
+                          "is not supported when tuning on the sampled loop (a sampling frequency is given): the "
+                          "value-set certificate is of the continuous loop");
+}
+
 SampledResult tune_sampled(const LoopStructure& structure, const std::vector<Disturbance>& disturbances,
                            const Spec& spec, const implementation::ImplementationOptions& options,
                            const tuning::Result& continuous, const tuning::TuningOptions& tuning_options,
                            const std::vector<ObserverDesign>& extra) {
   const Clock::time_point t0 = Clock::now();
-  if (spec.has_robust_goal())
-    throw InvalidArgument("spec.robust_variation",
-                          "is not supported when tuning on the sampled loop (implementation.sampling_frequency_hz "
-                          "given): the value-set certificate is of the continuous loop");
+  check_sampled_spec(spec);
   if (!options.sampling_frequency_hz)
     throw InvalidArgument("implementation.sampling_frequency_hz", "is required to tune on the sampled loop");
   const double fs = *options.sampling_frequency_hz, T = 1.0 / fs;
@@ -258,10 +257,7 @@ SampledResult tune_sampled(const LoopStructure& structure, const std::vector<Dis
       best_violation = key;
       r.best_attempt = static_cast<int>(r.attempts.size()) - 1;
       x_best = x;
-      best_problem.gains = last.gains;
-      best_problem.crossings = last.crossings;
-      best_problem.stability_target = last.stability_target;
-      best_problem.backoff_db = last.backoff_db;
+      best_problem = last;
     }
   }
   if (r.best_attempt < 0) {
@@ -318,10 +314,7 @@ tuning::Result tune_on_sampled_loop(const LoopStructure& structure, const std::v
                                     const std::optional<ObserverDesign>& start,
                                     const tuning::TuningOptions& tuning_options) {
   const Clock::time_point t0 = Clock::now();
-  if (spec.has_robust_goal())
-    throw InvalidArgument("spec.robust_variation",
-                          "is not supported when tuning on the sampled loop (implementation.sampling_frequency_hz "
-                          "given): the value-set certificate is of the continuous loop");
+  check_sampled_spec(spec);
   const tuning::Result c = tuning::tune(structure, disturbances, spec, start, tuning_options);
   if (!c.has_design) return c;
   tuning::TuningOptions rest = tuning_options;

@@ -61,6 +61,10 @@ struct SampledResult {
   bool verified() const { return has_design && sampled.stable && all_satisfied(sampled.constraints); }
 };
 
+// The one rule a spec must meet beyond its own to be tuned on the sampled loop: no robust
+// goal (value sets are continuous). Throws InvalidArgument at spec.robust_variation.
+void check_sampled_spec(const Spec& spec);
+
 // Tunes on the sampled loop at options.sampling_frequency_hz (required). `continuous` is
 // the continuous tune of the same problem (its design and attempts are the starts);
 // `extra` designs are tried first (a design passing at another rate). The robust goal is

@@ -189,10 +189,7 @@ CommandOutput sampled_output(const Config& cfg, const std::string& config_path, 
 // seeds the solve on the sampled loop (docs/digital.md).
 CommandOutput tune_sampled(const Config& cfg, const std::string& config_path, tuning::TuningOptions& opt,
                            const implementation::ImplementationOptions& io_opt, bool auto_rate, const TuneHooks& hooks) {
-  if (cfg.spec && cfg.spec->has_robust_goal())
-    throw ConfigError("/spec/robust_variation",
-                      "is not supported when tuning on the sampled loop (a sampling frequency is given): the "
-                      "value-set certificate is of the continuous loop");
+  if (cfg.spec) digital::check_sampled_spec(*cfg.spec);
   const tuning::Result c = tune_config(cfg, opt, {}, hooks);
   if (!c.has_design) return tuning_failure_output("tune", config_path, cfg, c, opt);
   if (!auto_rate) {
