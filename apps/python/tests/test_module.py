@@ -169,11 +169,18 @@ def test_tune_raises_what_the_callback_raised():
         rgeso.tune(str(CONFIGS / "vcm_tune_margins.json"), progress=progress)
 
 
-def test_robust_check(tmp_path):
-    config = CONFIGS / "vcm_paper.json"
-    actual = rgeso.robust_check(str(config))
-    assert_same(cli_report("robust-check", config, tmp_path), actual)
-    assert_arrays("robust_check", actual)
+# The commands whose whole check is the report against the CLI's (robust-check by a str
+# path, the others by a Path).
+@pytest.mark.parametrize("name,command,config,as_str", [
+    ("robust_check", "robust-check", "vcm_paper.json", True),
+    ("bsf", "bsf", "vcm_bsf.json", False),
+    ("dob", "dob", "dc_motor_dob.json", False),
+])
+def test_report_equals_the_cli(tmp_path, name, command, config, as_str):
+    path = CONFIGS / config
+    actual = getattr(rgeso, name)(str(path) if as_str else path)
+    assert_same(cli_report(command, path, tmp_path), actual)
+    assert_arrays(name, actual)
 
 
 def test_export(tmp_path):
@@ -199,20 +206,6 @@ def test_simulate_series_against_the_report(tmp_path):
         assert s[run]["w"].shape == (len(rep[run]["final_frequencies"]), rep["samples"])
         assert s[run]["w"][:, -1].tolist() == rep[run]["final_frequencies"].tolist()
         assert np.max(np.abs(s[run]["u"])) == rep[run]["max_abs_u"]
-
-
-def test_bsf(tmp_path):
-    config = CONFIGS / "vcm_bsf.json"
-    actual = rgeso.bsf(config)
-    assert_same(cli_report("bsf", config, tmp_path), actual)
-    assert_arrays("bsf", actual)
-
-
-def test_dob(tmp_path):
-    config = CONFIGS / "dc_motor_dob.json"
-    actual = rgeso.dob(config)
-    assert_same(cli_report("dob", config, tmp_path), actual)
-    assert_arrays("dob", actual)
 
 
 def test_table_point(tmp_path):
