@@ -18,21 +18,20 @@ constexpr double kStep = 1e-5;
 
 double db(cplx g) { return 20.0 * std::log10(std::abs(g)); }
 
-// The limit of a gain row's response for a spec goal (|S| <= 1/m, |S - 1/2| <= 1/alpha).
-double goal_limit_db(ConstraintKind kind, const Spec& s) {
-  switch (kind) {
-    case ConstraintKind::modulus_margin: return -20.0 * std::log10(*s.modulus_margin_min);
-    case ConstraintKind::disk_margin: return -20.0 * std::log10(*s.disk_margin_min);
-    default: return s.hinf_db.value_or(0.0);
-  }
-}
-
 }  // namespace
 
 SampledPoint::SampledPoint(ClosedLoop l, implementation::DiscreteController c, const DiscreteStateSpace& plant)
     : loop(std::move(l)), controller(std::move(c)) {
   sampled.controller = &controller;
   sampled.plant = plant;
+}
+
+double goal_limit_db(ConstraintKind kind, const Spec& s) {
+  switch (kind) {
+    case ConstraintKind::modulus_margin: return -20.0 * std::log10(*s.modulus_margin_min);
+    case ConstraintKind::disk_margin: return -20.0 * std::log10(*s.disk_margin_min);
+    default: return s.hinf_db.value_or(0.0);
+  }
 }
 
 double response_db(const SampledLoop& loop, ConstraintKind kind, double w) {

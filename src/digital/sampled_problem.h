@@ -31,6 +31,10 @@ struct SampledPoint {
   SampledPoint& operator=(const SampledPoint&) = delete;
 };
 
+// The limit (dB) of a peak row's response for the spec's goal of that kind: M for hinf,
+// -20 log10 m for modulus_margin (|S| <= 1/m), -20 log10 alpha for disk_margin.
+double goal_limit_db(ConstraintKind kind, const Spec& spec);
+
 // 20 log10 |H(e^{j w T})| of a point constraint's response (G_d^y, S or S - 1/2 by kind).
 double response_db(const implementation::SampledLoop& loop, ConstraintKind kind, double w);
 

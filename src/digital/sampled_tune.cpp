@@ -83,15 +83,10 @@ bool exchange(SampledProblem& sp, const implementation::SampledAnalysis& a) {
   const Spec& s = sp.problem().spec();
   for (const ConstraintValue& c : a.constraints) {
     if (c.satisfied) continue;
-    double limit = 0.0;
-    switch (c.kind) {
-      case ConstraintKind::hinf: limit = *s.hinf_db; break;
-      case ConstraintKind::modulus_margin: limit = -20.0 * std::log10(*s.modulus_margin_min); break;
-      case ConstraintKind::disk_margin: limit = -20.0 * std::log10(*s.disk_margin_min); break;
-      default: continue;
-    }
-    if (!(c.frequency > 0.0 && std::isfinite(c.frequency))) continue;
-    sp.gains.push_back({c.kind, -1, std::min(c.frequency, sp.nyquist()), limit, 0.05});
+    const bool peak = c.kind == ConstraintKind::hinf || c.kind == ConstraintKind::modulus_margin ||
+                      c.kind == ConstraintKind::disk_margin;
+    if (!peak || !(c.frequency > 0.0 && std::isfinite(c.frequency))) continue;
+    sp.gains.push_back({c.kind, -1, std::min(c.frequency, sp.nyquist()), goal_limit_db(c.kind, s), 0.05});
     added = true;
   }
   const std::size_t before = sp.crossings.size();
