@@ -18,6 +18,22 @@ function(rgeso_add_test_program area)
   gtest_discover_tests(${_t} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area} TIMEOUT 600)
 endfunction()
 
+# rgeso_long_tests(AREA TEST...): the tests of <AREA>_tests named here (Suite.Name) get the
+# labels AREA and `long`. They run in every plain `ctest`; the sanitizer stage of .ci/run
+# leaves them out (`-LE long`), because under the sanitizers each takes 20 s to 4 min
+# (docs/architecture.md, Tooling: the list, the rule and the figures). The labels are set
+# by a ctest include file read after the discovered tests'; a name that no longer exists
+# makes ctest fail ("could not find test"), so the list cannot go stale silently.
+function(rgeso_long_tests area)
+  set(_script "")
+  foreach(_name IN LISTS ARGN)
+    string(APPEND _script "set_tests_properties([==[${_name}]==] PROPERTIES LABELS \"${area};long\")\n")
+  endforeach()
+  set(_file ${CMAKE_CURRENT_BINARY_DIR}/${area}_long_tests.cmake)
+  file(WRITE ${_file} "${_script}")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${_file})
+endfunction()
+
 rgeso_add_test_program(algebra
   LIBS
     rgeso_algebra
@@ -52,6 +68,9 @@ rgeso_add_test_program(observer
     observer/scale_test.cpp
     observer/vcm_tables_test.cpp
     observer/warnings_test.cpp)
+rgeso_long_tests(observer
+  IndependentMargins.SeededRandomLoops
+  IndependentMargins.Q1Loops)
 
 rgeso_add_test_program(robust
   LIBS
@@ -64,6 +83,8 @@ rgeso_add_test_program(robust
     robust/value_set_test.cpp
     robust/robust_budget_test.cpp
     robust/vcm_robust_test.cpp)
+rgeso_long_tests(robust
+  Jobs.ResultsDoNotDependOnTheThreadCount)
 
 # tuning_tests also links comparison: GESO bandwidths from (66) (comparison/geso.h) are
 # the independent oracle of the GESO tunes (geso_tune_test, tradeoff_test).
@@ -81,6 +102,15 @@ rgeso_add_test_program(tuning
     tuning/tradeoff_test.cpp
     tuning/tune_budget_test.cpp
     tuning/tune_test.cpp)
+rgeso_long_tests(tuning
+  Goals.InfeasibleGoalIsNamedInTheMessage
+  TuneInfeasible.ReportsLeastViolatingDesignAndViolations
+  TradeoffVcm.ContinuationMatchesColdSolvesAndRisesAsTheLimitTightens
+  GlobalPhaseSet.TuneReachesOrBeatsDifferentialEvolution
+  GoalSet.TuneWithAMarginGoalReachesOrBeatsTheReferences
+  TuneVcm.SameConfigSameDesign
+  TradeoffGeso.AnalyticCurveAndInfeasibleLimits
+  TuneStart.UnstableStartStillTunes)
 
 rgeso_add_test_program(implementation
   LIBS
@@ -138,6 +168,13 @@ rgeso_add_test_program(digital
   SOURCES
     digital/sampled_problem_test.cpp
     digital/sampled_tune_test.cpp)
+rgeso_long_tests(digital
+  SampledTune.RateSearchBracketsTheLowestPassingRate
+  SampledTune.TooLowARateIsInfeasibleWithTheBindingRequirementNamed
+  SampledTune.TradeoffPointsMeetTheirLimitsOnTheSampledLoop
+  SampledTune.VcmAt50kHzMeetsTheSpecOnAnIndependentSampledModel
+  SampledTune.FractionalDelayDesignMeetsTheSpecOnAnIndependentModel
+  SampledTune.CallersStopEndsTheSampledSolve)
 
 rgeso_add_test_program(workflow
   LIBS
@@ -182,6 +219,15 @@ rgeso_add_test_program(cli
     cli/tradeoff_cli_test.cpp
     cli/tune_cli_test.cpp)
 add_dependencies(cli_tests rgeso-tune)
+rgeso_long_tests(cli
+  AllConfigs.EachShippedConfigRunsAndReports
+  TuneSampledCli.FiftyKilohertzMeetsTheSpecAndExportAgrees
+  TuneSampledCli.TwentyKilohertzIsInfeasibleWithTheBindingRequirement
+  TuneSampledCli.BadRateAndRobustGoalAreExit2
+  SummaryCli.InfeasibleStatusIsPrintedOnce
+  TuneCli.InfeasibleSpecExitsOneAndNamesTheConstraint
+  ExportCli.FractionalDelayAndCompensationKeys
+  TableCli.MidpointValidationCatchesACoarseTable)
 # output_dir_cli_test compares the manifest's tool version with the project version.
 target_compile_definitions(cli_tests PRIVATE RGESO_VERSION_STRING="${PROJECT_VERSION}")
 

@@ -440,8 +440,12 @@ class SchemaWriter {
       if constexpr (std::is_same_v<typename T::value_type, bool>)
         return {{"oneOf", json::array({json{{"type", "boolean"}}, s})}};
       if (rule.column_ok) {
+        // The column form's items, built key by key: clang 14 leaks the nodes of the braced
+        // form {{..}, {"items", s["items"]}} assigned here (LeakSanitizer, not GCC's).
+        json column = {{"type", "array"}, {"minItems", 1}, {"maxItems", 1}};
+        column["items"] = s["items"];
         json rows = s;
-        rows["items"] = {{"type", "array"}, {"minItems", 1}, {"maxItems", 1}, {"items", s["items"]}};
+        rows["items"] = std::move(column);
         rows.erase("uniqueItems");
         return {{"oneOf", json::array({s, rows})}};
       }

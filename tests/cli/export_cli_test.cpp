@@ -349,7 +349,7 @@ TEST(ExportCli, FractionalDelayAndCompensationKeys) {
            {{{"delay_s", -1e-4}}, "/implementation/delay_s"},
            {{{"delay_s", 1.0}}, "/implementation/delay_s"},  // 5000 samples > 100
            {{{"compensation", "smith"}}, "/implementation/compensation"}}) {
-    const std::string cfg = write_temp_config("bad_delay", vcm_with([&](json& j) { j["implementation"] = value; }).dump());
+    const std::string cfg = write_temp_config("bad_delay", vcm_with([&value = value](json& j) { j["implementation"] = value; }).dump());
     const std::string dir = temp_dir("export_bad_delay");
     const CliResult r = run_cli("export " + cfg + " --fs 5000 -o '" + dir + "/out'", dir);
     EXPECT_EQ(r.code, 2) << value.dump() << " " << r.err;
