@@ -204,11 +204,10 @@ if(RGESO_PYTHON)
   add_subdirectory(${PROJECT_SOURCE_DIR}/apps/python/tests ${CMAKE_CURRENT_BINARY_DIR}/python)
 endif()
 
-# The libFuzzer target of the config loader (clang only; tests/fuzz/CMakeLists.txt).
+# The fuzz target's function with its corpus replay (ctest fuzz.replay, every build) and,
+# with RGESO_FUZZ (clang only), the libFuzzer target (tests/fuzz/CMakeLists.txt).
 option(RGESO_FUZZ "Build the libFuzzer target tests/fuzz/config_fuzzer (clang)" OFF)
-if(RGESO_FUZZ)
-  add_subdirectory(fuzz)
-endif()
+add_subdirectory(fuzz)
 
 if(RGESO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

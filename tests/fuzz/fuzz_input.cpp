@@ -1,0 +1,161 @@
+#include "fuzz_input.h"
+
+#include <algorithm>
+#include <functional>
+#include <optional>
+
+#include "algebra/errors.h"
+#include "io/bsf_config.h"
+#include "io/commands.h"
+#include "io/config.h"
+#include "io/dob_config.h"
+#include "io/implementation_config.h"
+#include "io/robust_config.h"
+#include "robust/robust_check.h"
+
+namespace rgeso::fuzz {
+
+const char* to_string(Stage s) {
+  switch (s) {
+    case Stage::config: return "config";
+    case Stage::margins: return "margins";
+    case Stage::robust: return "robust";
+    case Stage::bsf: return "bsf";
+    case Stage::dob: return "dob";
+    case Stage::exporting: return "export";
+    case Stage::tune: return "tune";
+  }
+  return "?";
+}
+
+const char* to_string(Outcome o) {
+  switch (o) {
+    case Outcome::not_run: return "not_run";
+    case Outcome::answer: return "answer";
+    case Outcome::bad_input: return "bad_input";
+    case Outcome::numerical_failure: return "numerical_failure";
+  }
+  return "?";
+}
+
+namespace {
+
+const std::string kPath = "fuzz.json";  // the config path the reports name
+
+// The body's outcome: an answer when it returns, else the library's documented
+// exceptions for bad input and numerical failure. Anything else propagates.
+Outcome attempt(const std::function<void()>& body) {
+  try {
+    body();
+    return Outcome::answer;
+  } catch (const io::ConfigError&) {
+    return Outcome::bad_input;
+  } catch (const InvalidArgument&) {
+    return Outcome::bad_input;
+  } catch (const NumericalError&) {
+    return Outcome::numerical_failure;
+  }
+}
+
+// The robust check's options on a budget that keeps one input well under a second.
+robust::RobustOptions tight_budget(robust::RobustOptions o) {
+  o.points_per_decade = std::min(o.points_per_decade, 10);
+  o.max_box_splits = std::min(o.max_box_splits, 20);
+  o.max_tests = std::min(o.max_tests, 400);
+  o.max_box_depth = std::min(o.max_box_depth, 6);
+  o.random_members = std::min(o.random_members, 4);
+  o.certify_variation = false;
+  o.witness_search = false;
+  o.jobs = 1;
+  o.max_seconds = 1.0;
+  return o;
+}
+
+// `section` (a parsed config's section: null or an object) with each key at most its
+// cap (absent keys set to it); integers stay integers.
+void cap_keys(io::json& section, std::initializer_list<std::pair<const char*, double>> caps) {
+  if (section.is_null()) section = io::json::object();
+  for (const auto& [key, cap] : caps) {
+    io::json& v = section[key];
+    if (v.is_number() && v.get<double>() <= cap) continue;
+    const bool integral = cap == static_cast<double>(static_cast<long long>(cap));
+    v = integral ? io::json(static_cast<long long>(cap)) : io::json(cap);
+  }
+}
+
+// The tuning and robust sections of `cfg` on a tight budget: 0.2 s of tuning, a few
+// evaluations and iterations of each phase, a small robust check of the result.
+io::Config tune_budget(io::Config cfg) {
+  cap_keys(cfg.tuning, {{"max_seconds", 0.2},         {"global_evaluations", 100}, {"global_runs", 1},
+                        {"polish_starts", 2},         {"polish_evaluations", 10},  {"starts", 1},
+                        {"global_points_per_decade", 8}, {"role_starts", 1},       {"role_evaluations", 200},
+                        {"role_rank", 2},             {"role_rank_iterations", 2}, {"goal_steps", 1},
+                        {"max_iterations", 10},       {"persist_solves", 0},       {"role_moves", 0},
+                        {"exchange_rounds", 3},       {"robust_rounds", 1}});
+  cap_keys(cfg.robust, {{"points_per_decade", 10}, {"max_box_splits", 20}, {"max_tests", 400},
+                        {"max_box_depth", 6}, {"random_members", 4}, {"max_seconds", 0.3}});
+  if (cfg.robust["max_seconds"] == 0) cfg.robust["max_seconds"] = 0.3;  // 0 is no budget
+  cfg.robust["certified_variation"] = false;
+  return cfg;
+}
+
+// The dob simulation at most kDobSteps steps long (the command allows 2e7, seconds of work).
+constexpr double kDobSteps = 2e5;
+io::DobConfig dob_budget(io::DobConfig c) {
+  if (c.options.simulation) {
+    dob::TimeResponseOptions& s = *c.options.simulation;
+    s.duration = std::min(s.duration, kDobSteps * s.step);
+  }
+  return c;
+}
+
+// The stages of a config parse_config accepted.
+void config_stages(const io::Config& cfg, Outcomes& out) {
+  auto at = [&](Stage s) -> Outcome& { return out[static_cast<int>(s)]; };
+  if (cfg.design) {
+    at(Stage::margins) = attempt([&] { (void)io::margins_output(cfg, kPath); });
+    if (cfg.loop.observer == ObserverType::rgeso && !cfg.disturbances.empty())
+      at(Stage::robust) = attempt([&] {
+        const workflow::RobustRunOptions s = io::parse_robust_options(cfg.robust);
+        (void)robust::check_family(cfg.closed_loop_of_design(), cfg.disturbances, tight_budget(s.options));
+      });
+  }
+  if (!cfg.bsf.is_null()) at(Stage::bsf) = attempt([&] { (void)io::bsf_output(io::bsf_setup(cfg), kPath); });
+  if (cfg.design && !cfg.implementation.is_null())
+    at(Stage::exporting) = attempt([&] {
+      // The export command's options without flags (apps/rgeso-tune/cmd_export.cpp).
+      implementation::ImplementationOptions o = io::parse_implementation_options(cfg.implementation);
+      o.validate();
+      if (o.sampling_frequency_hz) (void)io::export_output(cfg, kPath, o);  // absent: the rate search, not run
+    });
+  if (cfg.spec) at(Stage::tune) = attempt([&] { (void)io::tune_output(tune_budget(cfg), kPath, ""); });
+}
+
+// The stages of the other config forms: a dob config, a bsf-only config.
+void other_forms(const std::string& text, Outcomes& out) {
+  io::json root;
+  try {
+    root = io::parse_json_strict(text);
+  } catch (const io::ConfigError&) {
+    return;  // parse_config said so already
+  }
+  if (io::is_dob_config(root))
+    out[static_cast<int>(Stage::dob)] =
+        attempt([&] { (void)io::dob_output(dob_budget(io::parse_dob_config(root)), kPath); });
+  else if (root.is_object() && root.contains("bsf") && !root.contains("b0"))
+    out[static_cast<int>(Stage::bsf)] = attempt([&] { (void)io::bsf_output(io::parse_bsf_config(text), kPath); });
+}
+
+}  // namespace
+
+Outcomes run_input(const std::string& text) {
+  Outcomes out;
+  out.fill(Outcome::not_run);
+  std::optional<io::Config> cfg;
+  out[static_cast<int>(Stage::config)] = attempt([&] { cfg = io::parse_config(text); });
+  if (cfg) config_stages(*cfg, out);
+  other_forms(text, out);
+  return out;
+}
+
+}  // namespace rgeso::fuzz
