@@ -216,7 +216,10 @@ DobDesign design_dob(const Plant& plant, const DobOptions& o) {
 
   // (15) in state space, x_o = [xi; z], inputs [u; y].
   const HarmonicModel& h = d.model;
-  const Matrix U1 = d.U.topRows(w > 0 ? 1 : 0), U2 = d.U.bottomRows(w > 0 ? 1 : 0);
+  // U is 2 x w; without data (w = 0) an Eigen block of it would offset a null pointer
+  // (undefined behaviour clang's UBSan reports), so its rows are taken only for w > 0.
+  const Matrix U1 = w > 0 ? Matrix(d.U.topRows(1)) : Matrix(0, 0);
+  const Matrix U2 = w > 0 ? Matrix(d.U.bottomRows(1)) : Matrix(0, 0);
   const Matrix Ez = w > 0 ? Matrix(h.B_delta * U1) : Matrix::Zero(p, 0);
   const Matrix Ey = h.B_delta * ((w > 0 ? Matrix(U1 * d.Q) : Matrix::Zero(1, l)) + d.F_pinv * d.C_pinv);
   const Matrix Gm = Vt - d.Q * C;

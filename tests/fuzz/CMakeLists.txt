@@ -17,9 +17,11 @@ target_link_libraries(rgeso_fuzz_input PUBLIC rgeso_io PRIVATE rgeso_warnings)
 add_executable(fuzz_replay fuzz_replay.cpp)
 target_link_libraries(fuzz_replay PRIVATE rgeso_fuzz_input rgeso_warnings)
 rgeso_executable_sanitizer_defaults(fuzz_replay)
-# --max-seconds 10: the fuzzer's -timeout in .ci/run.
+# --max-seconds 10: the fuzzer's -timeout in .ci/run; --every-stage: the seeds reach an
+# answer of every stage.
 add_test(NAME fuzz.replay
-         COMMAND fuzz_replay --max-seconds 10 ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus ${PROJECT_SOURCE_DIR}/configs)
+         COMMAND fuzz_replay --max-seconds 10 --every-stage ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus
+                 ${PROJECT_SOURCE_DIR}/configs)
 set_tests_properties(fuzz.replay PROPERTIES LABELS fuzz TIMEOUT 600)
 
 if(RGESO_FUZZ)

@@ -1,10 +1,10 @@
 // The corpus replay (ctest fuzz.replay, every build): each file of the directories (or
 // the files) given goes through run_input, the fuzz target's function, without libFuzzer.
-//   fuzz_replay [--max-seconds S] PATH...
+//   fuzz_replay [--max-seconds S] [--every-stage] PATH...
 // Prints one line per file (the outcome of each stage) and fails (exit 1) when an input
 // throws anything but the library's bad-input and numerical exceptions, when one takes
-// longer than S seconds (the fuzzer's -timeout), or when some stage has no answer on
-// the whole corpus (the seeds no longer reach it).
+// longer than S seconds (the fuzzer's -timeout), or, with --every-stage, when some
+// stage has no answer on the whole corpus (the seeds no longer reach it).
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -73,15 +73,17 @@ bool replay(const fs::path& p, double max_seconds, std::vector<int>& answers) {
 
 int main(int argc, char** argv) {
   double max_seconds = 0.0;
+  bool every_stage = false;
   std::vector<std::string> paths;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--max-seconds" && i + 1 < argc) max_seconds = std::stod(argv[++i]);
+    else if (a == "--every-stage") every_stage = true;
     else paths.push_back(a);
   }
   const std::vector<fs::path> files = inputs(paths);
   if (files.empty()) {
-    std::cerr << "usage: fuzz_replay [--max-seconds S] PATH... (no input files found)\n";
+    std::cerr << "usage: fuzz_replay [--max-seconds S] [--every-stage] PATH... (no input files found)\n";
     return 2;
   }
   std::vector<int> answers(rgeso::fuzz::kStages, 0);
@@ -90,7 +92,7 @@ int main(int argc, char** argv) {
     if (!replay(p, max_seconds, answers)) ++failed;
   for (int s = 0; s < rgeso::fuzz::kStages; ++s) {
     std::cout << to_string(static_cast<Stage>(s)) << ": " << answers[s] << " answers\n";
-    if (answers[s] == 0) {
+    if (every_stage && answers[s] == 0) {
       std::cout << "FAILED: no input of the corpus reaches an answer of stage " << to_string(static_cast<Stage>(s))
                 << "\n";
       ++failed;
