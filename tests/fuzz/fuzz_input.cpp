@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <functional>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "algebra/errors.h"
 #include "io/bsf_config.h"
@@ -71,9 +73,43 @@ robust::RobustOptions tight_budget(robust::RobustOptions o) {
   return o;
 }
 
+using Caps = std::vector<std::pair<const char*, double>>;
+
+// The tuning section's caps: 0.2 s, a few evaluations and iterations of each phase.
+const Caps kTuningCaps = {
+    {"max_seconds", 0.2},             // the whole run, robust check of the result included
+    {"global_evaluations", 100},      // global phase
+    {"global_runs", 1},               // one NLopt run
+    {"polish_starts", 2},             // SLSQP polish
+    {"polish_evaluations", 10},       // per polish
+    {"global_points_per_decade", 8},  // H-inf frequency set
+    {"starts", 1},                    // Ipopt solves
+    {"max_iterations", 10},           // per Ipopt solve
+    {"persist_solves", 0},            // no second pass
+    {"role_starts", 1},               // structured starts
+    {"role_evaluations", 200},        // their merit evaluations
+    {"role_rank", 2},                 // assignments ranked by a short solve
+    {"role_rank_iterations", 2},      // that solve's iterations
+    {"role_moves", 0},                // no role permutations
+    {"goal_steps", 1},                // margin goals' continuation
+    {"exchange_rounds", 3},           // exchange method, per start
+    {"robust_rounds", 1},             // robust goal's certificates
+};
+
+// The robust section's caps (the check of a tuned design and the robust goal's
+// certificate), as tight_budget above.
+const Caps kRobustCaps = {
+    {"points_per_decade", 10},
+    {"max_box_splits", 20},
+    {"max_tests", 400},
+    {"max_box_depth", 6},
+    {"random_members", 4},
+    {"max_seconds", 0.3},
+};
+
 // `section` (a parsed config's section: null or an object) with each key at most its
-// cap (absent keys set to it); integers stay integers.
-void cap_keys(io::json& section, std::initializer_list<std::pair<const char*, double>> caps) {
+// cap (absent keys set to it; integers stay integers).
+void cap_keys(io::json& section, const Caps& caps) {
   if (section.is_null()) section = io::json::object();
   for (const auto& [key, cap] : caps) {
     io::json& v = section[key];
@@ -83,17 +119,10 @@ void cap_keys(io::json& section, std::initializer_list<std::pair<const char*, do
   }
 }
 
-// The tuning and robust sections of `cfg` on a tight budget: 0.2 s of tuning, a few
-// evaluations and iterations of each phase, a small robust check of the result.
+// `cfg` with its tuning and robust sections on the budgets above.
 io::Config tune_budget(io::Config cfg) {
-  cap_keys(cfg.tuning, {{"max_seconds", 0.2},         {"global_evaluations", 100}, {"global_runs", 1},
-                        {"polish_starts", 2},         {"polish_evaluations", 10},  {"starts", 1},
-                        {"global_points_per_decade", 8}, {"role_starts", 1},       {"role_evaluations", 200},
-                        {"role_rank", 2},             {"role_rank_iterations", 2}, {"goal_steps", 1},
-                        {"max_iterations", 10},       {"persist_solves", 0},       {"role_moves", 0},
-                        {"exchange_rounds", 3},       {"robust_rounds", 1}});
-  cap_keys(cfg.robust, {{"points_per_decade", 10}, {"max_box_splits", 20}, {"max_tests", 400},
-                        {"max_box_depth", 6}, {"random_members", 4}, {"max_seconds", 0.3}});
+  cap_keys(cfg.tuning, kTuningCaps);
+  cap_keys(cfg.robust, kRobustCaps);
   if (cfg.robust["max_seconds"] == 0) cfg.robust["max_seconds"] = 0.3;  // 0 is no budget
   cfg.robust["certified_variation"] = false;
   return cfg;

@@ -17,18 +17,21 @@ namespace rgeso::fuzz {
 
 // The stages, in the order run_input runs them.
 enum class Stage {
-  config,   // parse_config: the text's limits, the supported ranges, every section present
-  margins,  // the margins command's analysis of the design, with the spec's constraints
-  robust,   // the robust check of an RGESO design with disturbances (tight budget)
-  bsf,      // the bsf command: a full config's bsf section or a bsf-only config
-  dob,      // the dob command: a dob config (plant.state_space, dob)
+  config,     // parse_config: the text's limits, the supported ranges, every section present
+  margins,    // the margins command's analysis of the design, with the spec's constraints
+  robust,     // the robust check of an RGESO design with disturbances (tight budget)
+  bsf,        // the bsf command: a full config's bsf section or a bsf-only config
+  dob,        // the dob command: a dob config (plant.state_space, dob)
   exporting,  // the export command's run without files: an implementation section with a rate
-  tune,     // the tune command (continuous, or on the sampled loop with a rate) on a tight budget
+  tune,       // the tune command (continuous, or on the sampled loop with a rate) on a tight budget
 };
 inline constexpr int kStages = 7;
 const char* to_string(Stage s);
 
-enum class Outcome { not_run, answer, bad_input, numerical_failure };
+enum class Outcome { not_run,
+                     answer,
+                     bad_input,
+                     numerical_failure };
 const char* to_string(Outcome o);
 
 using Outcomes = std::array<Outcome, kStages>;  // indexed by Stage
