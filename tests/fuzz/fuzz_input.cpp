@@ -150,13 +150,18 @@ void config_stages(const io::Config& cfg, Outcomes& out) {
       });
   }
   if (!cfg.bsf.is_null()) at(Stage::bsf) = attempt([&] { (void)io::bsf_output(io::bsf_setup(cfg), kPath); });
-  if (cfg.design && !cfg.implementation.is_null())
+  if (cfg.design && !cfg.implementation.is_null()) {
+    // The export command's options without flags (apps/rgeso-tune/cmd_export.cpp); without
+    // a rate it searches one (--fs auto), which is not run.
+    implementation::ImplementationOptions o;
     at(Stage::exporting) = attempt([&] {
-      // The export command's options without flags (apps/rgeso-tune/cmd_export.cpp).
-      implementation::ImplementationOptions o = io::parse_implementation_options(cfg.implementation);
+      o = io::parse_implementation_options(cfg.implementation);
       o.validate();
-      if (o.sampling_frequency_hz) (void)io::export_output(cfg, kPath, o);  // absent: the rate search, not run
     });
+    if (at(Stage::exporting) == Outcome::answer)
+      at(Stage::exporting) =
+          o.sampling_frequency_hz ? attempt([&] { (void)io::export_output(cfg, kPath, o); }) : Outcome::not_run;
+  }
   if (cfg.spec) at(Stage::tune) = attempt([&] { (void)io::tune_output(tune_budget(cfg), kPath, ""); });
 }
 
