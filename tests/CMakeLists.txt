@@ -115,6 +115,7 @@ rgeso_add_test_program(dob
   SOURCES
     dob/dc_motor_test.cpp
     dob/design_test.cpp
+    dob/loop_analysis_test.cpp
     dob/robustness_test.cpp)
 rgeso_add_test_program(comparison
   LIBS

@@ -179,8 +179,13 @@ DobDesign design_dob(const Plant& plant, const DobOptions& o) {
     Matrix X = family.X;
     const Matrix target = d.R_target * Matrix::Identity(w, w);
     if (family.K.rows() > 0) {
+      // R moves with Z only along the R columns of K, and only where they are large
+      // against K as a whole: R fixed by (17) (an unmeasured zero, e.g. R = -3 for
+      // (s + 3)/((s + 1)(s + 2)(s + 4)) with y, y' measured) leaves those columns at
+      // rounding level, and inverting them on their own scale gave Z (hence Q and S)
+      // of 1e17 and an unstable loop of rounding noise.
       const Matrix KR = family.K.leftCols(w);
-      const Matrix Z = (target - X.leftCols(w)) * pseudo_inverse(KR, tol);
+      const Matrix Z = (target - X.leftCols(w)) * pseudo_inverse(KR, tol, norm(family.K));
       X += Z * family.K;
     }
     d.R = X.leftCols(w);

@@ -42,14 +42,15 @@ int numerical_rank(const Matrix& M, double tol) {
   return r;
 }
 
-Matrix pseudo_inverse(const Matrix& M, double tol) {
+Matrix pseudo_inverse(const Matrix& M, double tol, double size) {
   Matrix P = Matrix::Zero(M.cols(), M.rows());
   if (M.size() == 0) return P;
   const Eigen::JacobiSVD<Matrix> svd(M, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Vector& s = svd.singularValues();
   if (s.size() == 0 || !(s(0) > 0.0)) return P;
+  const double floor = tol * (size > 0.0 ? size : s(0));
   for (Eigen::Index i = 0; i < s.size(); ++i)
-    if (s(i) > tol * s(0)) P += svd.matrixV().col(i) * (svd.matrixU().col(i).transpose() / s(i));
+    if (s(i) > floor) P += svd.matrixV().col(i) * (svd.matrixU().col(i).transpose() / s(i));
   return P;
 }
 

@@ -66,8 +66,9 @@ StateSpaceForm plant_form(const Plant& p);
 // empty matrix).
 int numerical_rank(const Matrix& M, double tol);
 
-// Moore-Penrose pseudoinverse through the SVD, singular values below tol * sigma_max
-// taken as zero.
-Matrix pseudo_inverse(const Matrix& M, double tol);
+// Moore-Penrose pseudoinverse through the SVD, singular values at or below tol * size
+// taken as zero; size is sigma_max of M unless given (the size of the data M was cut
+// from, when M alone cannot tell rounding from a small value).
+Matrix pseudo_inverse(const Matrix& M, double tol, double size = 0.0);
 
 }  // namespace rgeso::dob

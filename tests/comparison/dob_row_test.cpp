@@ -49,6 +49,14 @@ Case third_order() {
           {{1, 60, 1800}, {1, 80, 3200}}, 1e-2};
 }
 
+// Issue 27: (s + 3) / ((s + 1)(s + 2)(s + 4)), y and y' measured, one harmonic at
+// 10 rad/s, gamma = (s + 10)^4: (17) fixes R at the zero -3 (docs/dob.md); `compare
+// --methods rgeso,dob` once ended in exit 3 on it.
+Case zero_fixes_r() {
+  const Polynomial den = Polynomial({1, 1}) * Polynomial({2, 1}) * Polynomial({4, 1});
+  return {"zero_fixes_r", Polynomial({3, 1}), den, 2, {10}, {{1, 10}, {1, 10}, {1, 10}, {1, 10}}, 1e-2};
+}
+
 // A fourth-order plant of relative degree 3, 3e5 (s + 40) / ((s + 5)(s^2 + 60 s + 2500)
 // (s + 300)), with y and y' measured: C F = 0, so (17b) cannot hold.
 Case fourth_order() {
@@ -166,7 +174,7 @@ TEST(ControllableForm, IsNumOverDenWithTheMeasuredDerivatives) {
 }
 
 TEST(DobRow, ResponsesAndFiguresAgainstTheLoopBuiltHere) {
-  for (const Case& k : {vcm(), third_order()}) {
+  for (const Case& k : {vcm(), third_order(), zero_fixes_r()}) {
     SCOPED_TRACE(k.name);
     const comparison::Context c = context_of(k);
     const std::vector<comparison::Row> rows = comparison::compare(c, {"dob"});
@@ -220,7 +228,7 @@ TEST(DobRow, ResponsesAndFiguresAgainstTheLoopBuiltHere) {
     EXPECT_TRUE(test::Close(r.modulus_margin, 1.0 / smax, 1e-5));
     // Order: observer (15) p + w states and the integrator of (37).
     EXPECT_EQ(r.controller_order, l.d.model.order + l.d.w + 1);
-    if (std::string(k.name) == "third_order_with_zero") {
+    if (std::string(k.name) != "vcm") {
       EXPECT_EQ(l.d.w, 1);
     }
     EXPECT_EQ(r.redesign_system_size, 0);

@@ -55,15 +55,6 @@ dob::TimeResponseOptions motor_simulation(double duration = 1.2, double step = 1
 
 dob::DobDesign motor_design() { return dob::design_dob(motor_canonical(table1_nominal()), motor_options()); }
 
-// prod (s - p) of computed poles against an expected polynomial, coefficient by
-// coefficient relative to the largest term |c_k| r^k at the roots' scale.
-void expect_same_polynomial(const std::vector<cplx>& poles, const Polynomial& expected, double tol) {
-  const Polynomial got = Polynomial::from_roots(poles);
-  ASSERT_EQ(got.degree(), expected.degree());
-  for (int k = 0; k <= expected.degree(); ++k)
-    EXPECT_TRUE(Close(got[k], expected[k], tol, 1e-300)) << "s^" << k;
-}
-
 TEST(DcMotor, NominalGainsAreTheClosedFormOf38) {
   const MotorParameters p = table1_nominal();
   const double a1 = (p.Ra * p.Bm + p.Kt * p.Kb) / (p.La * p.Jm), a2 = (p.La * p.Bm + p.Ra * p.Jm) / (p.La * p.Jm);

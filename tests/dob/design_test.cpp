@@ -203,6 +203,29 @@ TEST(Design, AllStatesMeasuredGivesOrderP) {
   expect_observer_properties(d, "l = n");
 }
 
+// Issue 27: zero_at_three_plant (dob_util.h). ker C is v = [1, -3, 9], so w = 1 and
+// V = v / |v|; (17b) gives Q_2 = V^T F / (C F)_2 = 9 / sqrt(91), and (17a) along v gives
+// R = V^T A V - Q C A V = -291/91 + 2 Q_2 / sqrt(91) = -3: the plant's zero, whatever
+// the target. The direction of the family of (17) (Q_1 with S) leaves R unchanged; the
+// design once inverted that rounding-level dependence (Q, S ~ 1e17, a loop of noise that
+// `dob` reported as exit 3).
+TEST(Design, RFixedByThePlantZeroIsTakenAsItIs) {
+  DobOptions o;
+  o.omega = {10.0};
+  o.tau = 0.01;
+  const DobDesign d = dob::design_dob(zero_at_three_plant(), o);
+  ASSERT_EQ(d.w, 1);
+  const double r91 = std::sqrt(91.0);
+  const double v[3] = {1 / r91, -3 / r91, 9 / r91};
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(d.V(i, 0), v[i], 1e-14) << i;
+  EXPECT_TRUE(Close(d.Q(0, 1), 9 / r91, 1e-12));
+  EXPECT_TRUE(Close(d.R(0, 0), -3.0, 1e-12));
+  EXPECT_FALSE(d.R_target_reached);  // -1 / tau = -100 is not on the family
+  // The least-norm member: Q_1 and S of the size of the data, not of 1 / rounding.
+  EXPECT_LT(d.Q.norm() + d.S.norm(), 10.0);
+  expect_observer_properties(d, "R fixed at the zero");
+}
+
 std::string field_of(const std::function<void()>& f) {
   try {
     f();

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "dob/design.h"
+#include "test_util.h"
 
 namespace rgeso::test {
 
@@ -43,6 +44,26 @@ inline cplx to_d_hat(const dob::DobDesign& d, cplx s, int u_input = -1) {
   cplx direct = 0.0;
   if (u_input >= 0) direct = d.observer.D(0, u_input);
   return (c * M.partialPivLu().solve(b))(0) + direct;
+}
+
+// (s + 3) / ((s + 1)(s + 2)(s + 4)) in controllable form with y = 3 x_1 + x_2 and
+// y' = 3 x_2 + x_3 measured and d at the input (F = B = e_3): (17) fixes R at the plant's
+// zero -3 (issue 27, docs/dob.md).
+inline dob::Plant zero_at_three_plant() {
+  Matrix A(3, 3), B(3, 1), C(2, 3);
+  A << 0, 1, 0, 0, 0, 1, -8, -14, -7;
+  B << 0, 0, 1;
+  C << 3, 1, 0, 0, 3, 1;
+  return dob::Plant{A, B, C, B.col(0)};
+}
+
+// prod (s - p) of computed poles against an expected polynomial, coefficient by
+// coefficient (relative, tol).
+inline void expect_same_polynomial(const std::vector<cplx>& poles, const Polynomial& expected, double tol) {
+  const Polynomial got = Polynomial::from_roots(poles);
+  ASSERT_EQ(got.degree(), expected.degree());
+  for (int k = 0; k <= expected.degree(); ++k)
+    EXPECT_TRUE(Close(got[k], expected[k], tol, 1e-300)) << "s^" << k;
 }
 
 // A random plant with entries N(0, 1) (A shifted by -shift I).
