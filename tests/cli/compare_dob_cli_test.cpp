@@ -104,6 +104,47 @@ TEST(CompareDobCli, FourMethodsSideBySide) {
   EXPECT_GT(floor_db, -250.0);  // far above the -600 dB of the zeros
 }
 
+// Issue 27: `compare --methods rgeso,dob` on (s + 3) / ((s + 1)(s + 2)(s + 4)) with y and
+// y' measured once ended in exit 3 (docs/dob.md: (17) fixes R at the zero -3). Exit 0
+// with nothing on stderr (both loops stable, a spec both meet), the DOB row stable with
+// order p + w + 1 = 5, and its margins those of the `dob` command on the same plant
+// written in state space (its controllable form: companion A, B = F = e_3, C = [c; c A]
+// with c = [3 1 0]).
+TEST(CompareDobCli, RFixedAtThePlantZero) {
+  json c = compare_config();
+  c["plant"] = {{"num", {1, 3}}, {"den", {1, 7, 14, 8}}};
+  c["b0"] = 1;
+  c["controller"]["gains"] = {100, 20};
+  c["disturbances"] = json::parse(R"([{"frequency": 10, "min": 9, "max": 11}])");
+  c["spec"]["attenuation_db"] = {-50};
+  c["spec"]["band_db"] = {-50};
+  c["spec"]["band_fraction"] = {0.02};
+  c["spec"]["omega_min"] = 5;
+  c["design"] = json::parse(R"({"omega_o": 50, "zeta_n": [10], "zeta_d": [1]})");
+  c.erase("bsf");
+  c["dob"] = json::parse(R"({"tau": 0.01, "controller": {"characteristic": [[1, 10], [1, 10], [1, 10], [1, 10]]}})");
+  const std::string out = temp_dir("compare_zero3");
+  const CliResult r = run_cli("compare " + write_temp_config("compare_zero3", c.dump()) + " --methods rgeso,dob -o " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const json rows = read_json(out + "/report.json")["comparison"];
+  ASSERT_EQ(rows.size(), 2u);
+  const json& d = rows[1];
+  EXPECT_EQ(d["method"], "DOB");
+  EXPECT_EQ(d["stable"], true);
+  EXPECT_EQ(d["controller_order"], 5);
+  const json dc = json::parse(R"({"plant":{"state_space":{"A":[[0,1,0],[0,0,1],[-8,-14,-7]],"B":[[0],[0],[1]],
+    "C":[[3,1,0],[0,3,1]],"F":[0,0,1]}},"dob":{"omega":10,"tau":0.01,
+    "controller":{"characteristic":[[1,10],[1,10],[1,10],[1,10]]}}})");
+  const std::string dout = temp_dir("compare_zero3_dob");
+  ASSERT_EQ(run_cli("dob " + write_temp_config("zero3_dob", dc.dump()) + " -o " + dout + " --quiet").code, 0);
+  const json m = read_json(dout + "/report.json")["dob"]["loop"]["margins"];
+  for (const char* k : {"phase_margin_deg", "delay_margin_s", "gain_margin_db"}) {
+    ASSERT_FALSE(m[k].is_null()) << k;
+    EXPECT_NEAR(d[k].get<double>(), m[k].get<double>(), 1e-9 * std::abs(m[k].get<double>())) << k;
+  }
+}
+
 // Exit 2 naming `pointer` (and `what` in the message), no report written.
 void expect_rejected(const json& c, const std::string& methods, const std::string& pointer, const std::string& what) {
   const std::string path = write_temp_config("compare_dob_bad", c.dump());

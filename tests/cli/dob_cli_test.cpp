@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 #include <filesystem>
 #include <fstream>
 
@@ -85,6 +86,39 @@ TEST(DobCli, VcmStateSpaceConfig) {
     EXPECT_LT(h["value_db"].get<double>(), d["loop"]["gdy"]["peak_db"].get<double>() - 150.0);
   const CliResult v = run_cli("validate " + source_path("configs/vcm_dob.json") + " --quiet");
   EXPECT_EQ(v.code, 0) << v.err;
+}
+
+// Issue 27: (s + 3) / ((s + 1)(s + 2)(s + 4)) with y and y' measured once ended in exit
+// 3 (a design of Q, S ~ 1e17 whose loop was rounding noise). (17) fixes R at the plant's
+// zero -3 (docs/dob.md): exit 0, nothing on stderr, R = -3 with the target -1 / tau not
+// reached, and the closed-loop poles those of the separation, gamma = (s + 10)^4,
+// Delta(tau s) with every root at -1 / tau = -100 and R: their sum (-343) and product
+// (10^4 100^3 3) and the spectral abscissa -3.
+TEST(DobCli, RFixedAtThePlantZero) {
+  const json c = json::parse(R"({"plant":{"state_space":{"A":[[0,1,0],[0,0,1],[-8,-14,-7]],"B":[[0],[0],[1]],
+    "C":[[3,1,0],[0,3,1]],"F":[0,0,1]}},"dob":{"omega":10,"tau":0.01,
+    "controller":{"characteristic":[[1,10],[1,10],[1,10],[1,10]]}}})");
+  const std::string out = temp_dir("dob_zero3");
+  const CliResult r = run_cli("dob " + write_temp_config("dob_zero3", c.dump()) + " -o " + out + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const json d = read_json(out + "/report.json")["dob"];
+  EXPECT_EQ(d["rank"], 1);
+  EXPECT_NEAR(d["R"][0][0].get<double>(), -3.0, 1e-12);
+  EXPECT_EQ(d["R_target_reached"], false);
+  const json& cl = d["loop"]["closed_loop"];
+  EXPECT_EQ(cl["stable"], true);
+  EXPECT_NEAR(cl["spectral_abscissa"].get<double>(), -3.0, 1e-9);
+  std::complex<double> sum = 0.0, product = 1.0;
+  for (const json& p : cl["poles"]) {
+    const std::complex<double> z(p[0].get<double>(), p[1].get<double>());
+    sum += z;
+    product *= z;
+  }
+  EXPECT_NEAR(sum.real(), -343.0, 1e-9 * 343);
+  EXPECT_NEAR(std::abs(sum.imag()), 0.0, 1e-9);
+  EXPECT_NEAR(product.real(), 3e10, 1e-9 * 3e10);
+  EXPECT_NEAR(product.imag(), 0.0, 1e-9 * 3e10);
 }
 
 // Exit 2, the pointer in the message, no report.
