@@ -1,5 +1,6 @@
 #include "io/config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <tuple>
 
@@ -288,7 +289,37 @@ void check_goals(const Spec& spec, const LoopStructure& loop) {
                       "needs an rgeso observer: robust-check certifies the family of resonance frequencies, a geso has none");
 }
 
+// The config's design against closed_loop_pole_max, named at relative_order when the
+// model's relative order exceeds the plant's relative degree (the cause of such poles),
+// else at design.omega_o.
+void check_closed_loop_speed(const Config& c) {
+  if (!c.design) return;
+  const double bound = largest_root_lower_bound(c.closed_loop_of_design().characteristic_polynomial());
+  if (bound <= R::closed_loop_pole_max) return;
+  const int r = c.loop.plant_den.degree() - c.loop.plant_num.degree();
+  const std::string rule = "the closed loop of the design has a pole of magnitude at least " + format_value(bound) +
+                           " rad/s (a lower bound from its characteristic polynomial), beyond the supported " +
+                           format_value(R::closed_loop_pole_max) + " rad/s (docs/config.md)";
+  if (c.loop.n > r)
+    throw ConfigError("/relative_order", "is " + std::to_string(c.loop.n) + ", above the plant's relative degree " +
+                                             std::to_string(r) + ": " + rule);
+  throw ConfigError("/design/omega_o", "is " + format_value(c.design->omega_o) + ": " + rule);
+}
+
 }  // namespace
+
+double largest_root_lower_bound(const Polynomial& p) {
+  const int n = p.degree();
+  double best = 0.0, log_binom = 0.0;  // log C(n, k)
+  for (int k = 1; k <= n; ++k) {
+    log_binom += std::log(static_cast<double>(n - k + 1)) - std::log(static_cast<double>(k));
+    const double c = p[n - k], lead = p.leading();
+    if (!std::isfinite(c) || !std::isfinite(lead)) return INFINITY;
+    if (c == 0.0) continue;
+    best = std::max(best, std::exp((std::log(std::abs(c)) - std::log(std::abs(lead)) - log_binom) / k));
+  }
+  return best;
+}
 
 Config parse_config(const std::string& text) {
   json root = parse_json_strict(text);
@@ -339,6 +370,7 @@ Config parse_config(const std::string& text) {
   } catch (const InvalidArgument& e) {
     throw_config_error(e);
   }
+  check_closed_loop_speed(c);
   if (!c.bsf.is_null()) (void)bsf_setup(c);  // the bsf section's options and plant rules
   if (!c.dob.is_null()) (void)compare_dob_setup(c);  // the dob section's options and the derived plant
   // The table section's keys and the config keys its pointers name (io/table_config.h),

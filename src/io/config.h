@@ -164,7 +164,17 @@ struct SupportedRanges {
   static constexpr double root_max = 1e8;
   static constexpr int plant_order_max = 8;        // degree of plant.den
   static constexpr int disturbances_max = 11;      // N
+  // The config's design: no closed-loop pole faster than this (rad/s), judged by the
+  // lower bound max_k (|c_{N-k} / c_N| / C(N, k))^(1/k) of the largest root of the
+  // characteristic polynomial (Vieta). A relative_order above the plant's relative degree
+  // can put poles many decades beyond every other (issue 27: 1e18 rad/s beside poles of
+  // 1e2 rad/s), where no pole of the slow part can be certified.
+  static constexpr double closed_loop_pole_max = 1e9;
 };
+
+// The lower bound above on the largest root magnitude of p (degree >= 1), in logarithms
+// (no overflow); +inf when a coefficient is not finite.
+double largest_root_lower_bound(const Polynomial& p);
 
 // Parses and validates the config text.
 Config parse_config(const std::string& text);

@@ -6,7 +6,9 @@
 #include <functional>
 #include <sstream>
 
+#include "algebra/linalg.h"
 #include "io/config.h"
+#include "observer/analysis.h"
 
 namespace rgeso::io {
 namespace {
@@ -380,6 +382,67 @@ TEST(ConfigRanges, PolesOnTheImaginaryAxisAreRefusedWithTheReason) {
   // A light damping (zeta = 1e-4) is a plant like any other; an integrator is supported.
   EXPECT_NO_THROW(parse_config(with("/plant/den", json::array({1, 0.04, 40000}))));
   EXPECT_NO_THROW(parse_config(with("/plant/den", json::array({1, 131.5, 0}))));
+}
+
+// largest_root_lower_bound against polynomials of known roots: exact for (s + a)^N (every
+// term of the bound is a), never above the largest root magnitude rho, and at least
+// rho / (2 N) (Fujiwara's bound rho <= 2 max_k |c_{N-k} / c_N|^(1/k)).
+TEST(ConfigRanges, LargestRootLowerBound) {
+  EXPECT_NEAR(largest_root_lower_bound(Polynomial::from_roots(std::vector<cplx>(14, cplx(-712.19, 0.0)))), 712.19,
+              1e-10 * 712.19);
+  const std::vector<std::vector<cplx>> cases = {
+      {{-1e18, 0}, {-100, 0}, {-3, 4}, {-3, -4}},
+      {{0, 5e3}, {0, -5e3}, {-1, 0}},
+      {{1, 0}, {-1, 0}, {0, 1}, {0, -1}},  // the 4th roots of unity: only c_0 is non-zero
+      {{-2e20, 0}, {236, 717}, {236, -717}, {-0.115, 400}, {-0.115, -400}}};
+  for (const auto& roots : cases) {
+    double rho = 0.0;
+    for (const cplx& r : roots) rho = std::max(rho, std::abs(r));
+    const double b = largest_root_lower_bound(Polynomial::from_roots(roots, 22390.0));
+    const double N = static_cast<double>(roots.size());
+    EXPECT_LE(b, rho * (1 + 1e-12)) << rho;
+    EXPECT_GE(b, rho / (2 * N)) << rho;
+  }
+}
+
+// Issue 27: 22390 / (s + 51.876) with relative_order 6, y measured (q = 1), n_o = 6, m = 8
+// and the shipped design ended in exit 3 ("pole not certified") in margins, robust-check
+// and compare. Its closed loop has a pole near -1e18 rad/s beside poles of 1e2 rad/s (the
+// model's sixth-order gains acting on a first-order plant): outside the supported range
+// of closed-loop poles, exit 2 at /relative_order. The fastest pole from the eigenvalues of
+// the closed-loop state space (well conditioned there: it is 16 decades from the rest)
+// bounds the reported figure from above, and 2 N times it from below.
+TEST(ConfigRanges, ClosedLoopPolesFarBeyondTheSupportedFrequencies) {
+  json j = vcm();
+  j["plant"] = {{"num", {22390}}, {"den", {1, 51.876}}};
+  j["relative_order"] = 6;
+  j["measured_derivatives"] = 1;
+  j["observer"] = {{"type", "rgeso"}, {"plant_states", 6}, {"disturbance_states", 8}};
+  j["controller"] = {{"bandwidth", 1000}};
+  const ConfigError e = error_of(j.dump());
+  EXPECT_EQ(e.pointer(), "/relative_order");
+  EXPECT_NE(e.rule().find("above the plant's relative degree 1"), std::string::npos) << e.what();
+  EXPECT_NE(e.rule().find("beyond the supported 1000000000 rad/s"), std::string::npos) << e.what();
+  // The same loop built without the check (the shipped config's design, the structure
+  // set by hand): its fastest eigenvalue against the bound.
+  Config c = parse_config(vcm().dump());
+  c.loop.plant_num = Polynomial({22390});
+  c.loop.plant_den = Polynomial({51.876, 1});
+  c.loop.n = 6;
+  c.loop.q = 1;
+  c.loop.n_o = 6;
+  c.loop.m = 8;
+  c.loop.k = controller_gains_from_bandwidth(6, 1000, 0.0);
+  const ClosedLoop loop = c.closed_loop_of_design();
+  const ScaledStateSpace cl = closed_loop_state_space(loop);
+  double rho = 0.0;
+  for (const cplx& p : eigenvalues_balanced(cl.ss.A)) rho = std::max(rho, std::abs(p) * cl.alpha);
+  const Polynomial gc = loop.characteristic_polynomial();
+  const double b = largest_root_lower_bound(gc);
+  EXPECT_LE(b, rho * (1 + 1e-9));
+  EXPECT_GE(b, rho / (2 * gc.degree()));
+  const std::string shown = format_value(b);
+  EXPECT_NE(e.rule().find("at least " + shown + " rad/s"), std::string::npos) << shown << " / " << e.what();
 }
 
 }  // namespace
