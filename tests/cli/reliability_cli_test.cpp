@@ -229,5 +229,30 @@ TEST(Reliability, EmptyListsAndSchedulesAndTablePointersAreJudgedByEveryCommand)
   expect_refused("validate", t, "follow_validate", pointer);
 }
 
+// 22390 / (s + 51.876) with relative_order 6, y measured, n_o = 6 and m = 8 (the shipped
+// design, every controller pole at -1000): the closed loop has a pole near -1e18 rad/s
+// beside poles of 1e2 rad/s, which no pole certificate can bridge (once exit 3, "pole
+// not certified"); outside the supported range of closed-loop poles (docs/config.md),
+// so every command refuses it at /relative_order with the rule.
+TEST(Reliability, ClosedLoopPolesDecadesBeyondTheRestAreBadInput) {
+  json c = read_json(source_path("configs/vcm_paper.json"));
+  c["plant"] = {{"num", {22390}}, {"den", {1, 51.876}}};
+  c["relative_order"] = 6;
+  c["measured_derivatives"] = 1;
+  c["observer"] = {{"type", "rgeso"}, {"plant_states", 6}, {"disturbance_states", 8}};
+  c["controller"] = {{"bandwidth", 1000}};
+  const std::string needle =
+      "config error at /relative_order: is 6, above the plant's relative degree 1: the closed loop of the design has "
+      "a pole of magnitude at least ";
+  for (const char* command : {"margins", "robust-check", "compare", "validate"})
+    expect_refused(command, c, std::string("fast_pole_") + (command[0] == 'r' ? "robust" : command), needle);
+  // y, y' of the VCM with n = 4, n_o = 2, m = 6: the same rule at about 7e9 rad/s.
+  json v = read_json(source_path("configs/vcm_paper.json"));
+  v["relative_order"] = 4;
+  v["observer"] = {{"type", "rgeso"}, {"plant_states", 2}, {"disturbance_states", 6}};
+  v["controller"] = {{"bandwidth", 1000}};
+  expect_refused("margins", v, "fast_pole_vcm", "config error at /relative_order: is 4, above the plant's relative degree 2");
+}
+
 }  // namespace
 }  // namespace rgeso::test
