@@ -148,6 +148,28 @@ double evaluation_error(const Polynomial& p, cplx t) {
   return (2.0 * p.degree() + 1.0) * std::numeric_limits<double>::epsilon() * acc;
 }
 
+// log of an upper bound of |p(z)|: the Horner value plus its rounding bound, in the
+// variable z (|z| <= 1) or 1/z (|z| > 1: p(z) = z^n sum_k c_k z^(k-n)), so that no power of
+// a large |z| overflows.
+double log_abs_upper(const Polynomial& p, cplx z) {
+  const std::vector<double>& c = p.coefficients();
+  const int n = p.degree();
+  const double eps = std::numeric_limits<double>::epsilon();
+  const bool inverted = std::abs(z) > 1.0;
+  const cplx u = inverted ? 1.0 / z : z;
+  const double au = std::abs(u);
+  cplx v(0.0);
+  double acc = 0.0;
+  for (int i = 0; i <= n; ++i) {  // highest power of u first
+    const double ck = inverted ? c[static_cast<std::size_t>(i)] : c[static_cast<std::size_t>(n - i)];
+    v = v * u + ck;
+    acc = acc * au + std::abs(ck);
+  }
+  // Complex Horner: 2 sqrt(2) gamma_{2n+1} covers the rounding of v and of 1/z.
+  const double upper = std::abs(v) + 2.0 * std::sqrt(2.0) * (2.0 * n + 3.0) * eps * acc;
+  return std::log(upper) + (inverted ? n * std::log(std::abs(z)) : 0.0);
+}
+
 // Newton steps on p from r, each accepted only when it reduces |p|.
 cplx newton_polish(const Polynomial& p, cplx r, int iterations) {
   cplx v, dv;
@@ -193,6 +215,27 @@ bool verify_cluster(const Polynomial& t, const std::vector<cplx>& members, cplx*
 }
 
 }  // namespace
+
+std::vector<double> Polynomial::inclusion_radii(const std::vector<cplx>& z) const {
+  const int n = degree();
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> r(z.size(), inf);
+  if (n < 1 || static_cast<int>(z.size()) != n) return r;
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    if (!std::isfinite(z[i].real()) || !std::isfinite(z[i].imag())) return std::vector<double>(z.size(), inf);
+    double log_prod = std::log(std::abs(leading()));
+    for (std::size_t j = 0; j < z.size(); ++j) {
+      if (j == i) continue;
+      const double d = std::abs(z[i] - z[j]);
+      if (!(d > 0.0)) return std::vector<double>(z.size(), inf);
+      log_prod += std::log(d);
+    }
+    // The rounding of the n products and of the logarithms: a relative (1 + 8 n eps).
+    r[i] = n * std::exp(log_abs_upper(*this, z[i]) - log_prod) * (1.0 + 8.0 * n * eps);
+  }
+  return r;
+}
 
 std::vector<Polynomial::RootCluster> Polynomial::root_clusters() const {
   std::vector<RootCluster> out;

@@ -68,6 +68,16 @@ class Polynomial {
   };
   std::vector<RootCluster> root_clusters() const;
 
+  // Inclusion radii of approximations z_1..z_N of the N = degree roots (pairwise
+  // distinct): every root lies in the union of the disks |s - z_i| <= r_i and a connected
+  // component of k disks holds exactly k roots (Gerschgorin's theorem on diag(z) - W 1^T,
+  // whose characteristic polynomial is p / leading, with the Weierstrass corrections
+  // W_i = p(z_i) / (leading prod_{j != i} (z_i - z_j))); r_i = N |W_i| with |p(z_i)|
+  // bounded above for its rounding, evaluated in logarithms (no overflow for roots many
+  // decades apart). A disk disjoint from the others holds exactly one root. Infinite radii
+  // when z does not have N distinct finite entries.
+  std::vector<double> inclusion_radii(const std::vector<cplx>& z) const;
+
  private:
   void trim();
   std::vector<double> c_;

@@ -55,6 +55,34 @@ ScaledStateSpace closed_loop_state_space(const ClosedLoop& loop) {
   return out;
 }
 
+namespace {
+
+// The third certificate of a pole (docs/margins.md): a simple root of the characteristic
+// polynomial whose inclusion disk is disjoint from every other disk holds exactly one
+// root; when the disk's relative radius is within the tolerance, that root is the pole
+// (reported instead of the eigenvalue, which a badly scaled realisation can leave less
+// accurate). inclusion[j] receives the relative radius of pole j's disk.
+void certify_by_inclusion(const Polynomial& gc, const std::vector<cplx>& z, const std::vector<std::size_t>& pole_of,
+                          const std::vector<bool>& simple, const PoleOptions& opt, ClosedLoopPoles& r,
+                          std::vector<double>& inclusion) {
+  const std::vector<double> rad = gc.inclusion_radii(z);
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    if (!simple[i] || !std::isfinite(rad[i])) continue;
+    bool isolated = true;
+    for (std::size_t k = 0; k < z.size() && isolated; ++k)
+      if (k != i && !(std::abs(z[i] - z[k]) > rad[i] + rad[k])) isolated = false;
+    if (!isolated) continue;
+    const std::size_t j = pole_of[i];
+    inclusion[j] = rad[i] / std::max(1.0, std::abs(z[i]));
+    if (inclusion[j] <= opt.cross_check_tolerance) {
+      r.poles[j] = z[i];
+      r.polynomial_roots[j] = z[i];
+    }
+  }
+}
+
+}  // namespace
+
 ClosedLoopPoles closed_loop_poles(const ClosedLoop& loop, const PoleOptions& opt) {
   ClosedLoopPoles r;
   const ScaledStateSpace cl = closed_loop_state_space(loop);
@@ -75,7 +103,7 @@ ClosedLoopPoles closed_loop_poles(const ClosedLoop& loop, const PoleOptions& opt
     bound.push_back(ev.error_bound[i] * cl.alpha / std::max(1.0, std::abs(p)));
   }
   r.polynomial_roots = r.poles;
-  std::vector<double> agreement(r.poles.size(), INFINITY);
+  std::vector<double> agreement(r.poles.size(), INFINITY), inclusion(r.poles.size(), INFINITY);
   std::vector<Polynomial::RootCluster> clusters;
   try {
     clusters = loop.characteristic_polynomial().root_clusters();
@@ -91,6 +119,11 @@ ClosedLoopPoles closed_loop_poles(const ClosedLoop& loop, const PoleOptions& opt
     std::stable_sort(clusters.begin(), clusters.end(),
                      [](const auto& x, const auto& y) { return x.multiplicity > y.multiplicity; });
     std::vector<bool> used(r.poles.size(), false);
+    // The approximations of the inclusion disks: each simple root's polished value, the
+    // eigenvalues taken by a repeated one (distinct where the root's values are not).
+    std::vector<cplx> approx;
+    std::vector<std::size_t> approx_pole;
+    std::vector<bool> approx_simple;
     for (const auto& c : clusters) {
       cplx mean(0.0);
       std::vector<std::size_t> taken;
@@ -112,16 +145,20 @@ ClosedLoopPoles closed_loop_poles(const ClosedLoop& loop, const PoleOptions& opt
       mean /= static_cast<double>(c.multiplicity);
       const double d = std::abs(mean - c.value) / std::max(1.0, std::abs(c.value));
       for (std::size_t j : taken) {
+        approx.push_back(c.multiplicity == 1 ? c.value : r.poles[j]);
+        approx_pole.push_back(j);
+        approx_simple.push_back(c.multiplicity == 1);
         agreement[j] = d;
         // The polished root where it agrees better than the eigenvalue is certified
         // (a repeated pole is then one value, not a scattered pair).
         if (d <= bound[j] || d <= opt.cross_check_tolerance) r.polynomial_roots[j] = c.value;
       }
     }
+    certify_by_inclusion(loop.characteristic_polynomial(), approx, approx_pole, approx_simple, opt, r, inclusion);
   }
   r.cross_check_discrepancy = 0.0;
   for (std::size_t j = 0; j < r.poles.size(); ++j) {
-    const double certified = std::min(bound[j], agreement[j]);
+    const double certified = std::min({bound[j], agreement[j], inclusion[j]});
     r.cross_check_discrepancy = std::max(r.cross_check_discrepancy, certified);
     if (!(certified <= opt.cross_check_tolerance))
       throw NumericalError("closed-loop poles: the pole " + format_value(r.poles[j].real()) + (r.poles[j].imag() < 0 ? " - " : " + ") +

@@ -30,7 +30,7 @@ struct PoleOptions {
 };
 
 struct ClosedLoopPoles {
-  std::vector<cplx> poles;             // eigenvalues of the balanced state-space closed loop
+  std::vector<cplx> poles;             // eigenvalues of the balanced state-space closed loop (a root of Gc where only its inclusion disk certifies it)
   std::vector<cplx> polynomial_roots;  // polished roots of Gc matched to `poles` where they agree; else the pole
   double spectral_abscissa = 0.0;      // max Re p
   double cross_check_discrepancy = 0.0;  // max over poles of the certified relative accuracy
@@ -38,7 +38,8 @@ struct ClosedLoopPoles {
 };
 
 // Throws NumericalError when the eigen solver fails or a pole is certified neither by its
-// condition bound nor by the polynomial roots to the cross-check tolerance.
+// condition bound, nor by the polynomial roots, nor by an isolated inclusion disk of a
+// simple root of Gc, to the cross-check tolerance (docs/margins.md).
 ClosedLoopPoles closed_loop_poles(const ClosedLoop& loop, const PoleOptions& opt = {});
 
 // Every feature of the loop's pieces plus the closed-loop poles (natural frequencies, and

@@ -55,6 +55,44 @@ TEST(Polynomial, RootsRecoverKnownRootsOverManyDecades) {
   }
 }
 
+// Inclusion radii against known roots: approximations moved off the roots by a relative
+// delta (seeded) each keep their root inside their disk, and the disk is of the size of
+// the move where the move dominates rounding (Weierstrass: |W_i| = |z_i - root_i| to
+// first order, the radius N times it);
+// roots from 1e-1 to 1e18 (the spread of issue 27's loops) give finite radii; coinciding
+// approximations give none.
+TEST(Polynomial, InclusionRadiiHoldTheRootsAndAreOfTheSizeOfTheError) {
+  const std::uint64_t seed = test::test_seed(27);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> ph(0.0, 2 * M_PI);
+  const std::vector<std::vector<cplx>> cases = {
+      {{-9.955, 0.074}, {-9.955, -0.074}, {-10.09, 0}, {-152.9, 243.9}, {-152.9, -243.9}, {-7.45e9, 0}},
+      {{-1e18, 0}, {-0.115, 400}, {-0.115, -400}, {236, 717}, {236, -717}, {-227, 0}},
+      {{1, 0}, {2, 0}, {3, 0}, {4, 0}, {5, 0}, {6, 0}, {7, 0}}};
+  for (const auto& roots : cases) {
+    const Polynomial p = Polynomial::from_roots(roots, 22390.0);
+    for (double delta : {1e-12, 1e-9, 1e-7}) {
+      std::vector<cplx> z;
+      for (const cplx& r : roots) z.push_back(r + std::polar(delta * std::abs(r), ph(rng)));
+      const std::vector<double> rad = p.inclusion_radii(z);
+      ASSERT_EQ(rad.size(), roots.size());
+      for (std::size_t i = 0; i < roots.size(); ++i) {
+        const double moved = std::abs(z[i] - roots[i]);
+        EXPECT_LE(moved, rad[i]) << "seed " << seed << " root " << roots[i] << " delta " << delta;
+        // N |W_i| ~ N moved where the move dominates the rounding of p(z_i); below that
+        // the radius stays well inside the poles' tolerance of 1e-6.
+        if (delta >= 1e-7) {
+          EXPECT_LE(rad[i], 4.0 * roots.size() * moved) << "seed " << seed << " root " << roots[i];
+        }
+        EXPECT_LE(rad[i], 1e-6 * std::abs(roots[i])) << "seed " << seed << " root " << roots[i] << " delta " << delta;
+      }
+    }
+  }
+  const Polynomial q = Polynomial::from_roots({{-1, 0}, {-2, 0}});
+  for (double r : q.inclusion_radii({{-1, 0}, {-1, 0}})) EXPECT_EQ(r, INFINITY);
+  for (double r : q.inclusion_radii({{-1, 0}})) EXPECT_EQ(r, INFINITY);  // not N approximations
+}
+
 TEST(Polynomial, ImaginaryAxisEvaluationMatchesComplexHorner) {
   const Polynomial p({3.0, -2.0, 0.5, 7.0, -1.5, 0.25});
   for (double w : {0.0, 0.3, 1.0, 2.5, 40.0})

@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "algebra/linalg.h"
 #include "observer/analysis.h"
 #include "test_util.h"
 #include "vcm_fixture.h"
@@ -85,6 +86,41 @@ TEST(PolesAtScale, GesoOfHighOrderOnAnOrderEightPlant) {
   s.observer = ObserverType::geso;
   s.m = 8;  // the largest m
   expect_certified_poles(ClosedLoop(s, ObserverDesign{2000, {}}), "GESO m = 8, order 8");
+}
+
+// Issue 27's sweeps of relative_order against the plant (every controller pole at
+// -10 rad/s, the Table 4 resonances, w_o = 712.19): a model of higher order than the
+// plant splits the controller's triple pole into a near-repeated group (-9.955 +-
+// 0.074j, -10.09), whose eigenvalues lose a relative 1.5e-6 while the polished roots of
+// Gc are simple and accurate. Certified by their inclusion disks (once exit 3, "pole not
+// certified"); the oracles of expect_certified_poles, and each pole within 1e-5 of an
+// eigenvalue of the closed-loop state space (the same loop).
+TEST(PolesAtScale, NearRepeatedPolesOfAModelAboveThePlantsOrder) {
+  struct Case {
+    Polynomial den;
+    int n, q, n_o, m;
+  } cases[] = {{Polynomial({51.876, 1.0}), 3, 1, 2, 4}, {Polynomial({84.9, 131.5, 1.0}), 4, 2, 2, 2}};
+  for (const Case& c : cases) {
+    LoopStructure s = test::vcm_structure();
+    s.plant_num = Polynomial({22390.0});
+    s.plant_den = c.den;
+    s.n = c.n;
+    s.q = c.q;
+    s.n_o = c.n_o;
+    s.m = c.m;
+    s.k = controller_gains_from_bandwidth(c.n, 10.0, 0.7);
+    ObserverDesign d{712.19, {{200, 1e6, 2.21}, {400, 33.85, 0.23}, {600, 95.61, 0.36}}};
+    const ClosedLoop loop(s, d);
+    const std::string what = "n = " + std::to_string(c.n) + ", plant order " + std::to_string(c.den.degree());
+    expect_certified_poles(loop, what.c_str());
+    const ScaledStateSpace cl = closed_loop_state_space(loop);
+    const std::vector<cplx> ev = eigenvalues_balanced(cl.ss.A);
+    for (const cplx& p : closed_loop_poles(loop).poles) {
+      double best = INFINITY;
+      for (const cplx& e : ev) best = std::min(best, std::abs(e * cl.alpha - p));
+      EXPECT_LE(best, 1e-5 * std::max(1.0, std::abs(p))) << what << ": pole " << p;
+    }
+  }
 }
 
 }  // namespace
