@@ -222,6 +222,7 @@ std::vector<double> Polynomial::inclusion_radii(const std::vector<cplx>& z) cons
   std::vector<double> r(z.size(), inf);
   if (n < 1 || static_cast<int>(z.size()) != n) return r;
   const double eps = std::numeric_limits<double>::epsilon();
+  std::vector<double> w(z.size(), inf);  // upper bounds of |W_i|
   for (std::size_t i = 0; i < z.size(); ++i) {
     if (!std::isfinite(z[i].real()) || !std::isfinite(z[i].imag())) return std::vector<double>(z.size(), inf);
     double log_prod = std::log(std::abs(leading()));
@@ -232,7 +233,19 @@ std::vector<double> Polynomial::inclusion_radii(const std::vector<cplx>& z) cons
       log_prod += std::log(d);
     }
     // The rounding of the n products and of the logarithms: a relative (1 + 8 n eps).
-    r[i] = n * std::exp(log_abs_upper(*this, z[i]) - log_prod) * (1.0 + 8.0 * n * eps);
+    w[i] = std::exp(log_abs_upper(*this, z[i]) - log_prod) * (1.0 + 8.0 * n * eps);
+  }
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    for (double t : {std::max(1.0, n - 1.0), 1.0}) {
+      const double ri = w[i] * (1.0 + (n - 1.0) / t);
+      bool isolated = std::isfinite(ri);
+      for (std::size_t k = 0; k < z.size() && isolated; ++k)
+        if (k != i && !(std::abs(z[i] - z[k]) > ri + w[k] * (n - 1.0 + t))) isolated = false;
+      if (isolated) {
+        r[i] = ri;
+        break;
+      }
+    }
   }
   return r;
 }

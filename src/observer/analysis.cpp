@@ -58,8 +58,8 @@ ScaledStateSpace closed_loop_state_space(const ClosedLoop& loop) {
 namespace {
 
 // The third certificate of a pole (docs/margins.md): a simple root of the characteristic
-// polynomial whose inclusion disk is disjoint from every other disk holds exactly one
-// root; when the disk's relative radius is within the tolerance, that root is the pole
+// polynomial with an isolating disk (Polynomial::inclusion_radii, exactly one root in
+// it); when the disk's relative radius is within the tolerance, that root is the pole
 // (reported instead of the eigenvalue, which a badly scaled realisation can leave less
 // accurate). inclusion[j] receives the relative radius of pole j's disk.
 void certify_by_inclusion(const Polynomial& gc, const std::vector<cplx>& z, const std::vector<std::size_t>& pole_of,
@@ -68,10 +68,6 @@ void certify_by_inclusion(const Polynomial& gc, const std::vector<cplx>& z, cons
   const std::vector<double> rad = gc.inclusion_radii(z);
   for (std::size_t i = 0; i < z.size(); ++i) {
     if (!simple[i] || !std::isfinite(rad[i])) continue;
-    bool isolated = true;
-    for (std::size_t k = 0; k < z.size() && isolated; ++k)
-      if (k != i && !(std::abs(z[i] - z[k]) > rad[i] + rad[k])) isolated = false;
-    if (!isolated) continue;
     const std::size_t j = pole_of[i];
     inclusion[j] = rad[i] / std::max(1.0, std::abs(z[i]));
     if (inclusion[j] <= opt.cross_check_tolerance) {

@@ -55,10 +55,10 @@ TEST(Polynomial, RootsRecoverKnownRootsOverManyDecades) {
   }
 }
 
-// Inclusion radii against known roots: approximations moved off the roots by a relative
+// Isolating radii against known roots: approximations moved off the roots by a relative
 // delta (seeded) each keep their root inside their disk, and the disk is of the size of
 // the move where the move dominates rounding (Weierstrass: |W_i| = |z_i - root_i| to
-// first order, the radius N times it);
+// first order, the radius at most N times it, 2 |W_i| when the scaled disk isolates);
 // roots from 1e-1 to 1e18 (the spread of issue 27's loops) give finite radii; coinciding
 // approximations give none.
 TEST(Polynomial, InclusionRadiiHoldTheRootsAndAreOfTheSizeOfTheError) {
@@ -90,6 +90,8 @@ TEST(Polynomial, InclusionRadiiHoldTheRootsAndAreOfTheSizeOfTheError) {
   }
   const Polynomial q = Polynomial::from_roots({{-1, 0}, {-2, 0}});
   for (double r : q.inclusion_radii({{-1, 0}, {-1, 0}})) EXPECT_EQ(r, INFINITY);
+  // Disks that meet: approximations of -1 and -2 moved half-way towards each other.
+  for (double r : q.inclusion_radii({{-1.45, 0}, {-1.55, 0}})) EXPECT_EQ(r, INFINITY);
   for (double r : q.inclusion_radii({{-1, 0}})) EXPECT_EQ(r, INFINITY);  // not N approximations
 }
 
