@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -150,6 +151,10 @@ TEST(OutputDir, ASignalBeforeTheSwapKeepsThePreviousOutput) {
 // untouched, no temporary left. The signal comes 0.1 s after the start: vcm_tune.json's
 // tune takes about 0.8 s on an idle machine, so a later signal can miss it (a signal
 // that arrives before the handler is installed ends the process with the same status).
+// The script runs in bash with job control (set -m): a shell without it starts a
+// background command with SIGINT ignored, and an INT that came before the handler was
+// then lost (the run went on and exited 0: the sanitizer build's start-up takes longer
+// than 0.1 s).
 TEST(OutputDir, ASignalDuringTuneKeepsThePreviousOutput) {
   const fs::path root = temp_dir("signal_tune");
   const fs::path dir = root / "out";
@@ -157,9 +162,14 @@ TEST(OutputDir, ASignalDuringTuneKeepsThePreviousOutput) {
   const auto before = contents(dir);
   const std::string cli = std::string("'") + RGESO_CLI + "'";
   for (const auto& [sig, code] : {std::pair{"TERM", 143}, std::pair{"INT", 130}}) {
-    const std::string cmd = "cd '" + root.string() + "'; " + cli + " tune " + source_path("configs/vcm_tune.json") +
-                            " -o out --quiet & pid=$!; sleep 0.1; kill -" + sig + " $pid; wait $pid; echo $? > rc";
-    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    const fs::path script = root / "signal.sh";
+    {
+      std::ofstream out(script);
+      out << "set -m\ncd '" << root.string() << "'\n"
+          << cli << " tune " << source_path("configs/vcm_tune.json") << " -o out --quiet &\n"
+          << "pid=$!\nsleep 0.1\nkill -" << sig << " $pid\nwait $pid\necho $? > rc\n";
+    }
+    ASSERT_EQ(std::system(("bash '" + script.string() + "' 2> /dev/null").c_str()), 0);
     EXPECT_EQ(slurp((root / "rc").string()), std::to_string(code) + "\n") << sig;
     EXPECT_EQ(contents(dir), before) << sig;
     EXPECT_TRUE(temporaries(dir).empty()) << sig;

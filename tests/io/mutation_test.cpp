@@ -144,9 +144,9 @@ int run_pipeline(const std::string& text, std::string& message) {
 // Seeds of tests/fuzz/corpus/ that reproduce an open defect ending in exit class 3 (the
 // fuzz target takes a NumericalError as an outcome, this test does not): their
 // mutations' exit 3 are counted apart instead of failing. Each must still end in exit 3
-// itself, so the entry goes once the defect is fixed.
-//  - issue 27, defect 5: 22390/(s + 51.876) with n = 6, q = 1, m = 8, "pole not certified".
-const std::set<std::string> kOpenExit3 = {"issue27_relative_order_6.json"};
+// itself, so the entry goes once the defect is fixed. None today (issue 27, defect 5:
+// 22390/(s + 51.876) with n = 6, q = 1, m = 8 is now refused at /relative_order).
+const std::set<std::string> kOpenExit3 = {};
 
 TEST(Mutation, MutatedConfigsAreAnswersOrBadInput) {
   const std::uint64_t seed = rgeso::test::test_seed(16);
