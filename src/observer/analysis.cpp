@@ -100,9 +100,10 @@ ClosedLoopPoles closed_loop_poles(const ClosedLoop& loop, const PoleOptions& opt
   }
   r.polynomial_roots = r.poles;
   std::vector<double> agreement(r.poles.size(), INFINITY), inclusion(r.poles.size(), INFINITY);
+  const Polynomial gc = loop.characteristic_polynomial();
   std::vector<Polynomial::RootCluster> clusters;
   try {
-    clusters = loop.characteristic_polynomial().root_clusters();
+    clusters = gc.root_clusters();
   } catch (const NumericalError&) {
     clusters.clear();  // no polynomial roots: the condition bounds alone decide
   }
@@ -150,7 +151,7 @@ ClosedLoopPoles closed_loop_poles(const ClosedLoop& loop, const PoleOptions& opt
         if (d <= bound[j] || d <= opt.cross_check_tolerance) r.polynomial_roots[j] = c.value;
       }
     }
-    certify_by_inclusion(loop.characteristic_polynomial(), approx, approx_pole, approx_simple, opt, r, inclusion);
+    certify_by_inclusion(gc, approx, approx_pole, approx_simple, opt, r, inclusion);
   }
   r.cross_check_discrepancy = 0.0;
   for (std::size_t j = 0; j < r.poles.size(); ++j) {
