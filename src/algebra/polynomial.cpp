@@ -148,26 +148,46 @@ double evaluation_error(const Polynomial& p, cplx t) {
   return (2.0 * p.degree() + 1.0) * std::numeric_limits<double>::epsilon() * acc;
 }
 
-// log of an upper bound of |p(z)|: the Horner value plus its rounding bound, in the
-// variable z (|z| <= 1) or 1/z (|z| > 1: p(z) = z^n sum_k c_k z^(k-n)), so that no power of
-// a large |z| overflows.
+// Evaluation in the extended type (long double: 64 significand bits on x86-64, quad on
+// others): the inclusion disks' radii are set by the rounding bound of p(z_i), so the
+// extended evaluation shrinks them by eps / eps_extended (about 2000 on x86-64), which
+// isolates roots a few 1e-4 apart that double precision cannot (docs/margins.md).
+using xreal = long double;
+using xcplx = std::complex<xreal>;
+
+// log of an upper bound of |p(z)|: the extended Horner value plus its rounding bound, in
+// the variable z (|z| <= 1) or 1/z (|z| > 1: p(z) = z^n sum_k c_k z^(k-n)).
 double log_abs_upper(const Polynomial& p, cplx z) {
   const std::vector<double>& c = p.coefficients();
   const int n = p.degree();
-  const double eps = std::numeric_limits<double>::epsilon();
+  const xreal eps = std::numeric_limits<xreal>::epsilon();
   const bool inverted = std::abs(z) > 1.0;
-  const cplx u = inverted ? 1.0 / z : z;
-  const double au = std::abs(u);
-  cplx v(0.0);
-  double acc = 0.0;
+  const xcplx zx(z.real(), z.imag());
+  const xcplx u = inverted ? xreal(1) / zx : zx;
+  const xreal au = std::abs(u);
+  xcplx v(0.0L);
+  xreal acc = 0.0L;
   for (int i = 0; i <= n; ++i) {  // highest power of u first
-    const double ck = inverted ? c[static_cast<std::size_t>(i)] : c[static_cast<std::size_t>(n - i)];
+    const xreal ck = inverted ? c[static_cast<std::size_t>(i)] : c[static_cast<std::size_t>(n - i)];
     v = v * u + ck;
     acc = acc * au + std::abs(ck);
   }
-  // Complex Horner: 2 sqrt(2) gamma_{2n+1} covers the rounding of v and of 1/z.
-  const double upper = std::abs(v) + 2.0 * std::sqrt(2.0) * (2.0 * n + 3.0) * eps * acc;
-  return std::log(upper) + (inverted ? n * std::log(std::abs(z)) : 0.0);
+  // Complex Horner: 2 sqrt(2) gamma_{2n+1} covers the rounding of v and of 1/z (and of
+  // |v|, |u|: a few more units).
+  const xreal upper = std::abs(v) + 2.0L * std::sqrt(2.0L) * (2.0L * n + 8.0L) * eps * acc;
+  return static_cast<double>(std::log(upper)) + (inverted ? n * std::log(std::abs(z)) : 0.0);
+}
+
+// p(z) and p'(z) in the extended type, in the variable of log_abs_upper (p(z) = z^n q(1/z)
+// for |z| > 1 would change the Newton step; the extended exponent range holds z^n of every
+// supported degree and magnitude, so p is evaluated in z).
+void eval_extended(const Polynomial& p, xcplx z, xcplx& v, xcplx& dv) {
+  v = 0.0L;
+  dv = 0.0L;
+  for (auto it = p.coefficients().rbegin(); it != p.coefficients().rend(); ++it) {
+    dv = dv * z + v;
+    v = v * z + static_cast<xreal>(*it);
+  }
 }
 
 // Newton steps on p from r, each accepted only when it reduces |p|.
@@ -215,6 +235,22 @@ bool verify_cluster(const Polynomial& t, const std::vector<cplx>& members, cplx*
 }
 
 }  // namespace
+
+cplx Polynomial::polished_root(cplx r) const {
+  xcplx x(r.real(), r.imag()), v, dv;
+  eval_extended(*this, x, v, dv);
+  for (int it = 0; it < 8; ++it) {
+    if (dv == xcplx(0.0L) || v == xcplx(0.0L)) break;
+    const xcplx xn = x - v / dv;
+    xcplx vn, dvn;
+    eval_extended(*this, xn, vn, dvn);
+    if (!(std::abs(vn) < std::abs(v))) break;
+    x = xn;
+    v = vn;
+    dv = dvn;
+  }
+  return cplx(static_cast<double>(x.real()), static_cast<double>(x.imag()));
+}
 
 std::vector<double> Polynomial::inclusion_radii(const std::vector<cplx>& z) const {
   const int n = degree();

@@ -68,13 +68,19 @@ class Polynomial {
   };
   std::vector<RootCluster> root_clusters() const;
 
+  // r refined by Newton steps on p evaluated in extended precision (long double), each
+  // accepted only when it reduces |p|: for a simple root, within a few units of double's
+  // rounding of the root of p itself (the approximation inclusion_radii certifies best).
+  cplx polished_root(cplx r) const;
+
   // Isolating radii of approximations z_1..z_N of the N = degree roots (pairwise
   // distinct): the disk |s - z_i| <= r_i holds exactly one root, or r_i = +inf when no
   // disk is found. From Gerschgorin's theorem on diag(z) - W 1^T (its characteristic
   // polynomial is p / leading) with the Weierstrass corrections W_i = p(z_i) / (leading
   // prod_{j != i} (z_i - z_j)), row and column i scaled by t (t = N - 1, else 1): a disk
   // of radius |W_i| (1 + (N - 1) / t) about z_i disjoint from the others' radii
-  // |W_k| (N - 1 + t) holds one root. |p(z_i)| is bounded above for its rounding and the
+  // |W_k| (N - 1 + t) holds one root. |p(z_i)| is bounded above for its rounding (evaluated
+  // in extended precision) and the
   // products are taken in logarithms (no overflow for roots many decades apart). +inf
   // for every root when z does not have N distinct finite entries.
   std::vector<double> inclusion_radii(const std::vector<cplx>& z) const;

@@ -289,17 +289,26 @@ void check_goals(const Spec& spec, const LoopStructure& loop) {
                       "needs an rgeso observer: robust-check certifies the family of resonance frequencies, a geso has none");
 }
 
-// The config's design against closed_loop_pole_max, named at relative_order when the
-// model's relative order exceeds the plant's relative degree (the cause of such poles),
-// else at design.omega_o.
+// The config's design against closed_loop_pole_max (its closed-loop poles) and
+// controller_root_max (the poles and zeros of its controller C_F). Named at
+// relative_order when the model's relative order exceeds the plant's relative degree
+// (the cause of such roots), else at design.omega_o.
 void check_closed_loop_speed(const Config& c) {
   if (!c.design) return;
-  const double bound = largest_root_lower_bound(c.closed_loop_of_design().characteristic_polynomial());
-  if (bound <= R::closed_loop_pole_max) return;
+  const ClosedLoop loop = c.closed_loop_of_design();
+  const double poles = largest_root_lower_bound(loop.characteristic_polynomial());
+  const double ctrl = std::max(largest_root_lower_bound(loop.controller_numerator()),
+                               largest_root_lower_bound(loop.controller_denominator()));
+  if (poles <= R::closed_loop_pole_max && ctrl <= R::controller_root_max) return;
+  const bool fast_pole = poles > R::closed_loop_pole_max;
+  const std::string what = fast_pole ? "the closed loop of the design has a pole of magnitude at least " +
+                                           format_value(poles) + " rad/s (a lower bound from its characteristic polynomial)"
+                                     : "the controller of the design has a pole or zero of magnitude at least " +
+                                           format_value(ctrl) + " rad/s (a lower bound from its polynomials)";
+  const std::string rule = what + ", beyond the supported " +
+                           format_value(fast_pole ? R::closed_loop_pole_max : R::controller_root_max) +
+                           " rad/s (docs/config.md)";
   const int r = c.loop.plant_den.degree() - c.loop.plant_num.degree();
-  const std::string rule = "the closed loop of the design has a pole of magnitude at least " + format_value(bound) +
-                           " rad/s (a lower bound from its characteristic polynomial), beyond the supported " +
-                           format_value(R::closed_loop_pole_max) + " rad/s (docs/config.md)";
   if (c.loop.n > r)
     throw ConfigError("/relative_order", "is " + std::to_string(c.loop.n) + ", above the plant's relative degree " +
                                              std::to_string(r) + ": " + rule);

@@ -170,6 +170,11 @@ struct SupportedRanges {
   // can put poles many decades beyond every other (issue 27: 1e18 rad/s beside poles of
   // 1e2 rad/s), where no pole of the slow part can be certified.
   static constexpr double closed_loop_pole_max = 1e9;
+  // The design's controller C_F: no pole or zero faster than this (rad/s), by the same
+  // bound on its numerator and denominator. The analysis grid reaches past them, and
+  // near 1e16 rad/s the loop's response leaves double's range (issue 27's sweeps: exit 3
+  // from 2e15 up; every loop with a bound up to 9e14 analysed).
+  static constexpr double controller_root_max = 1e15;
 };
 
 // The lower bound above on the largest root magnitude of p (degree >= 1), in logarithms

@@ -142,7 +142,7 @@ ClosedLoopPoles closed_loop_poles(const ClosedLoop& loop, const PoleOptions& opt
       mean /= static_cast<double>(c.multiplicity);
       const double d = std::abs(mean - c.value) / std::max(1.0, std::abs(c.value));
       for (std::size_t j : taken) {
-        approx.push_back(c.multiplicity == 1 ? c.value : r.poles[j]);
+        approx.push_back(c.multiplicity == 1 ? gc.polished_root(c.value) : r.poles[j]);
         approx_pole.push_back(j);
         approx_simple.push_back(c.multiplicity == 1);
         agreement[j] = d;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <limits>
 #include <random>
 
 #include "algebra/errors.h"
@@ -93,6 +94,31 @@ TEST(Polynomial, InclusionRadiiHoldTheRootsAndAreOfTheSizeOfTheError) {
   // Disks that meet: approximations of -1 and -2 moved half-way towards each other.
   for (double r : q.inclusion_radii({{-1.45, 0}, {-1.55, 0}})) EXPECT_EQ(r, INFINITY);
   for (double r : q.inclusion_radii({{-1, 0}})) EXPECT_EQ(r, INFINITY);  // not N approximations
+}
+
+// A near-triple cluster that double precision cannot isolate: roots -100000, -100001,
+// -100002 (relative spacing 1e-5) beside -1 and -3 + 4j, -3 - 4j. Every coefficient is an
+// integer below 2^53, so the polynomial is exact and its roots are known. Near the
+// cluster the rounding bound of p, eps sum |c_k| |z|^k (~ 2e-16 x 8e30), divided by the
+// products of the distances to the other roots (~ 2 x 1e15), is ~ 1 -- the cluster's
+// spacing: double's disks meet. In extended precision it is ~ 4e-4, so each root gets an
+// isolating disk within 1e-6 relative, and the disk holds the root. Away from the
+// cluster the polished roots are the exact ones to a few units in the last place.
+TEST(Polynomial, ExtendedEvaluationIsolatesANearTripleCluster) {
+  if (std::numeric_limits<long double>::digits <= std::numeric_limits<double>::digits)
+    GTEST_SKIP() << "long double is double here: no extended evaluation";
+  const std::vector<cplx> roots = {{-100000, 0}, {-100001, 0}, {-100002, 0}, {-1, 0}, {-3, 4}, {-3, -4}};
+  const Polynomial p = Polynomial::from_roots(roots);
+  for (double c : p.coefficients()) ASSERT_EQ(c, std::round(c)) << "coefficients must be exact integers";
+  std::vector<cplx> z;
+  for (const cplx& r : roots) z.push_back(p.polished_root(r + 1e-7 * std::abs(r)));  // a start 1e-7 off
+  for (std::size_t i = 3; i < roots.size(); ++i)
+    EXPECT_LE(std::abs(z[i] - roots[i]), 8 * std::numeric_limits<double>::epsilon() * std::abs(roots[i])) << roots[i];
+  const std::vector<double> rad = p.inclusion_radii(z);
+  for (std::size_t i = 0; i < roots.size(); ++i) {
+    EXPECT_LE(std::abs(z[i] - roots[i]), rad[i]) << roots[i];
+    EXPECT_LE(rad[i], 1e-6 * std::abs(roots[i])) << roots[i];
+  }
 }
 
 TEST(Polynomial, ImaginaryAxisEvaluationMatchesComplexHorner) {

@@ -3,6 +3,7 @@
 // directory where the input was refused.
 #include <gtest/gtest.h>
 
+#include <complex>
 #include <filesystem>
 
 #include "cli/cli_util.h"
@@ -252,6 +253,38 @@ TEST(Reliability, ClosedLoopPolesDecadesBeyondTheRestAreBadInput) {
   v["observer"] = {{"type", "rgeso"}, {"plant_states", 2}, {"disturbance_states", 6}};
   v["controller"] = {{"bandwidth", 1000}};
   expect_refused("margins", v, "fast_pole_vcm", "config error at /relative_order: is 4, above the plant's relative degree 2");
+  // The VCM measuring y only with n = n_o = m = 7: closed-loop poles below 1e9 rad/s, but
+  // the controller's roots near 1e18 rad/s, where L(jw) leaves double's range (exit 3
+  // "frequency response is not finite" before): refused by the controller's own limit.
+  json w = read_json(source_path("configs/vcm_paper.json"));
+  w["relative_order"] = 7;
+  w["measured_derivatives"] = 1;
+  w["observer"] = {{"type", "rgeso"}, {"plant_states", 7}, {"disturbance_states", 7}};
+  w["controller"] = {{"bandwidth", 10}};
+  expect_refused("margins", w, "fast_controller_root",
+                 "config error at /relative_order: is 7, above the plant's relative degree 2: the controller of the design "
+                 "has a pole or zero of magnitude at least ");
+}
+
+// The last exit 3 of the relative-order sweeps: the VCM measuring y, y' with a model of
+// relative order 3 (plant_states 1, disturbance_states 6, controller.bandwidth 10) splits
+// the controller's triple pole at -10 by 4e-4, which only the extended-precision
+// inclusion disks certify (docs/margins.md). margins answers (exit 0 or 1) with every
+// pole certified to 1e-6. (robust-check on it still meets a member whose cluster is
+// tighter, 2e-4: exit 3, noted on issue 27.)
+TEST(Reliability, ATightlySplitTriplePoleIsCertified) {
+  json c = read_json(source_path("configs/vcm_paper.json"));
+  c["relative_order"] = 3;
+  c["observer"] = {{"type", "rgeso"}, {"plant_states", 1}, {"disturbance_states", 6}};
+  c["controller"] = {{"bandwidth", 10}};
+  const CliResult r = run_on("margins", c, "split_triple", "--quiet");
+  ASSERT_TRUE(r.code == 0 || r.code == 1) << r.err;
+  const json rep = read_json((scratch_root() / "out_split_triple" / "out" / "report.json").string());
+  EXPECT_LE(rep["closed_loop"]["pole_cross_check"].get<double>(), 1e-6);
+  int near_ten = 0;
+  for (const json& p : rep["closed_loop"]["poles"])
+    if (std::abs(std::complex<double>(p[0].get<double>(), p[1].get<double>()) + 10.0) < 0.01) ++near_ten;
+  EXPECT_EQ(near_ten, 3);
 }
 
 }  // namespace

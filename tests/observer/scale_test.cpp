@@ -99,7 +99,12 @@ TEST(PolesAtScale, NearRepeatedPolesOfAModelAboveThePlantsOrder) {
   struct Case {
     Polynomial den;
     int n, q, n_o, m;
-  } cases[] = {{Polynomial({51.876, 1.0}), 3, 1, 2, 4}, {Polynomial({84.9, 131.5, 1.0}), 4, 2, 2, 2}};
+  } cases[] = {{Polynomial({51.876, 1.0}), 3, 1, 2, 4},
+               {Polynomial({84.9, 131.5, 1.0}), 4, 2, 2, 2},
+               // The controller's triple pole at -10 split by 4e-4 (issue 27's last exit 3):
+               // its eigenvalues are 5e-4 off and double's inclusion disks 3e-6 wide; the
+               // extended evaluation certifies the roots to 2e-9.
+               {Polynomial({84.9, 131.5, 1.0}), 3, 2, 1, 6}};
   for (const Case& c : cases) {
     LoopStructure s = test::vcm_structure();
     s.plant_num = Polynomial({22390.0});
@@ -118,7 +123,8 @@ TEST(PolesAtScale, NearRepeatedPolesOfAModelAboveThePlantsOrder) {
     for (const cplx& p : closed_loop_poles(loop).poles) {
       double best = INFINITY;
       for (const cplx& e : ev) best = std::min(best, std::abs(e * cl.alpha - p));
-      EXPECT_LE(best, 1e-5 * std::max(1.0, std::abs(p))) << what << ": pole " << p;
+      // The eigenvalues of a split triple pole scatter by ~(eps cond)^(1/3): 5e-4 here.
+      EXPECT_LE(best, 1e-3 * std::max(1.0, std::abs(p))) << what << ": pole " << p;
     }
   }
 }
