@@ -113,20 +113,33 @@ tuning::CrossingValue crossing_value(const SampledLoop& loop, const tuning::Cros
 
 SampledProblem::SampledProblem(const tuning::Problem& problem, const implementation::ImplementationOptions& options,
                                double sample_time)
-    : problem_(&problem), options_(options), sample_time_(sample_time) {
+    : problem_(&problem), options_(options), sample_time_(sample_time), design_variables_(problem.lower().size()) {
   const implementation::ImplementationOptions::Delay d = options.delay_at(sample_time);
   plant_ = implementation::plant_zoh(problem.structure(), sample_time, d.fraction);
   stability_target = -(problem.spec().stability_margin);
 }
 
-std::unique_ptr<SampledPoint> SampledProblem::at(const ObserverDesign& d) const {
-  ClosedLoop loop(problem_->structure(), d);
+std::unique_ptr<SampledPoint> SampledProblem::at(const ObserverDesign& d, const std::vector<double>& k) const {
+  LoopStructure st = problem_->structure();
+  if (!k.empty()) st.k = k;
+  ClosedLoop loop(st, d);
   implementation::DiscreteController c = implementation::discretise(loop, sample_time_, options_);
   return std::make_unique<SampledPoint>(std::move(loop), std::move(c), plant_);
 }
 
+ObserverDesign SampledProblem::design(const std::vector<double>& x) const {
+  return problem_->design(std::vector<double>(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(design_variables_)));
+}
+
+std::vector<double> SampledProblem::controller_gains(const std::vector<double>& x) const {
+  if (x.size() <= design_variables_) return problem_->structure().k;
+  std::vector<double> k;
+  for (std::size_t i = design_variables_; i < x.size(); ++i) k.push_back(std::exp(x[i]));
+  return k;
+}
+
 std::unique_ptr<SampledPoint> SampledProblem::at(const std::vector<double>& x) const {
-  return at(problem_->design(x));
+  return at(design(x), x.size() > design_variables_ ? controller_gains(x) : std::vector<double>{});
 }
 
 void SampledProblem::values(const std::vector<double>& x, std::vector<double>& g, std::vector<char>* found) const {

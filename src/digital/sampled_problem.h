@@ -61,8 +61,14 @@ class SampledProblem {
   const implementation::ImplementationOptions& options() const { return options_; }
 
   // Throws as implementation::discretise does (a NumericalError for singular per-sample loops).
+  // x is the tuning variables, optionally followed by ln k_1..ln k_n: the control law's
+  // gains free with the design (tuning.sampled_gains); without them the problem's own gains.
   std::unique_ptr<SampledPoint> at(const std::vector<double>& x) const;
-  std::unique_ptr<SampledPoint> at(const ObserverDesign& d) const;
+  std::unique_ptr<SampledPoint> at(const ObserverDesign& d, const std::vector<double>& gains = {}) const;
+  // The number of design variables (x beyond them: ln of the gains).
+  std::size_t design_variables() const { return design_variables_; }
+  ObserverDesign design(const std::vector<double>& x) const;
+  std::vector<double> controller_gains(const std::vector<double>& x) const;  // the problem's own without gain variables
 
   // The rows of one finite problem (the exchange's current set).
   std::vector<tuning::GainPoint> gains;       // limits in dB (backoff applied at evaluation)
@@ -92,6 +98,7 @@ class SampledProblem {
   const tuning::Problem* problem_;
   implementation::ImplementationOptions options_;
   double sample_time_;
+  std::size_t design_variables_;
   DiscreteStateSpace plant_;
 };
 

@@ -94,8 +94,11 @@ bool exchange(SampledProblem& sp, const implementation::SampledAnalysis& a) {
   return added || sp.crossings.size() > before;
 }
 
+// The box of the gain variables ln k_j: within e^6 of the structure's gains.
+constexpr double kGainBox = 6.0;
+
 SampledAttempt solve_from(const Context& cx, const std::string& origin, const ObserverDesign& start,
-                          std::vector<double>* x_out, SampledProblem* last) {
+                          const std::vector<double>& start_gains, std::vector<double>* x_out, SampledProblem* last) {
   SampledAttempt at;
   at.origin = origin;
   at.start_omega_o = start.omega_o;
@@ -103,7 +106,14 @@ SampledAttempt solve_from(const Context& cx, const std::string& origin, const Ob
   sp.backoff_db = cx.local.backoff_db;
   sp.stability_target = -(cx.spec.stability_margin + cx.local.stability_backoff);
   std::vector<double> x = cx.problem.variables(start);
-  for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::clamp(x[i], cx.lower[i], cx.upper[i]);
+  std::vector<double> lower = cx.lower, upper = cx.upper;
+  const std::vector<double>& k0 = cx.problem.structure().k;
+  for (std::size_t j = 0; j < start_gains.size(); ++j) {  // gain variables: ln k_j
+    x.push_back(std::log(start_gains[j]));
+    lower.push_back(std::log(k0[j]) - kGainBox);
+    upper.push_back(std::log(k0[j]) + kGainBox);
+  }
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::clamp(x[i], lower[i], upper[i]);
   sp.add_spec_points();
   const double w_lo = 0.01 * *std::min_element(cx.omegas.begin(), cx.omegas.end());
   sp.add_peak_rows(x, std::min(w_lo, 0.01 * start.omega_o), std::max(4, cx.local.global_points_per_decade / 2), 10.0);
@@ -124,11 +134,11 @@ SampledAttempt solve_from(const Context& cx, const std::string& origin, const Ob
       sp.evaluate(xv, g, jac);
     };
     fp.external_rows = sp.rows();
-    fp.lower = cx.lower;
-    fp.upper = cx.upper;
+    fp.lower = lower;
+    fp.upper = upper;
     for (std::size_t i = 0; i < x.size(); ++i) {
-      fp.lower[i] = std::max(cx.lower[i], x[i] - kTrust);
-      fp.upper[i] = std::min(cx.upper[i], x[i] + kTrust);
+      fp.lower[i] = std::max(lower[i], x[i] - kTrust);
+      fp.upper[i] = std::min(upper[i], x[i] + kTrust);
     }
     const tuning::LocalResult lr = tuning::solve_sqp(fp, x, cx.local, left, true);
     ++at.exchange_rounds;
@@ -137,7 +147,7 @@ SampledAttempt solve_from(const Context& cx, const std::string& origin, const Ob
     at.converged = lr.converged;
     if (lr.x.empty()) break;
     const double moved = std::abs(lr.x[0] - x[0]);
-    const bool at_edge = lr.x[0] <= fp.lower[0] + 1e-6 && fp.lower[0] > cx.lower[0] + 1e-9;
+    const bool at_edge = lr.x[0] <= fp.lower[0] + 1e-6 && fp.lower[0] > lower[0] + 1e-9;
     x = lr.x;
     rc = recheck(cx, sp, x);
     at.has_design = true;
@@ -160,7 +170,8 @@ SampledAttempt solve_from(const Context& cx, const std::string& origin, const Ob
   }
   at.rows = static_cast<int>(sp.rows());
   if (at.has_design) {
-    at.design = cx.problem.design(x);
+    at.design = sp.design(x);
+    if (!start_gains.empty()) at.controller_gains = sp.controller_gains(x);
     at.verified = verified(rc.sampled);
     at.violation = total_violation(rc.sampled);
   }
@@ -230,14 +241,12 @@ SampledResult tune_sampled(const LoopStructure& structure, const std::vector<Dis
   SampledProblem best_problem(problem, options, T);
   double best_violation = HUGE_VAL;
   bool stopped = false;
-  for (const auto& [origin, d] : starts_of(continuous, extra)) {
-    stopped = stopped || tuning_options.stop_requested();
-    if (Clock::now() >= cx.deadline || stopped) break;
+  auto run = [&](const std::string& origin, const ObserverDesign& d, const std::vector<double>& gains) {
     std::vector<double> x;
     SampledProblem last(problem, options, T);
     SampledAttempt at;
     try {
-      at = solve_from(cx, origin, d, &x, &last);
+      at = solve_from(cx, origin, d, gains, &x, &last);
     } catch (const std::exception& e) {
       at.origin = origin;
       at.start_omega_o = d.omega_o;
@@ -245,7 +254,7 @@ SampledResult tune_sampled(const LoopStructure& structure, const std::vector<Dis
     }
     r.iterations += at.iterations;
     r.attempts.push_back(at);
-    if (!at.has_design) continue;
+    if (!at.has_design) return;
     // Verified designs by w_o (the objective), else by violation.
     const double key = at.verified ? -1e300 + at.design.omega_o : at.violation;
     if (key < best_violation) {
@@ -254,6 +263,50 @@ SampledResult tune_sampled(const LoopStructure& structure, const std::vector<Dis
       x_best = x;
       best_problem = last;
     }
+  };
+  auto out_of_time = [&] {
+    stopped = stopped || tuning_options.stop_requested();
+    return Clock::now() >= cx.deadline || stopped;
+  };
+  const tuning::SampledGains mode = tuning_options.sampled_gains;
+  if (mode != tuning::SampledGains::tuned)
+    for (const auto& [origin, d] : starts_of(continuous, extra)) {
+      if (out_of_time()) break;
+      run(origin, d, {});
+    }
+  // The gains free (tuning.sampled_gains): from the best designs so far (else the starts),
+  // each with the structure's gains and with faster and slower closed-loop bandwidths.
+  const std::vector<double>& k0 = structure.k;
+  const bool positive = !k0.empty() && std::all_of(k0.begin(), k0.end(), [](double k) { return k > 0.0; });
+  const bool met = r.best_attempt >= 0 && r.attempts[static_cast<std::size_t>(r.best_attempt)].verified;
+  if (positive && (mode == tuning::SampledGains::tuned || (mode == tuning::SampledGains::automatic && !met))) {
+    std::vector<std::pair<std::string, ObserverDesign>> designs;
+    std::vector<const SampledAttempt*> done;
+    for (const SampledAttempt& a : r.attempts)
+      if (a.has_design) done.push_back(&a);
+    std::sort(done.begin(), done.end(), [](const SampledAttempt* a, const SampledAttempt* b) { return a->violation < b->violation; });
+    for (std::size_t i = 0; i < done.size() && designs.size() < 2; ++i) designs.emplace_back("gains:" + done[i]->origin, done[i]->design);
+    if (designs.empty())
+      for (const auto& [origin, d] : starts_of(continuous, extra))
+        if (designs.size() < 2) designs.emplace_back("gains:" + origin, d);
+    const int n = structure.n;
+    const double wc0 = std::pow(k0[0], 1.0 / n);
+    std::vector<std::vector<double>> gain_starts{k0};
+    for (double f : {1.0, 2.0, 4.0, 8.0}) gain_starts.push_back(controller_gains_from_bandwidth(n, f * wc0, 0.7));
+    // The phase ends one attempt after its first verified design (the next start may
+    // lower w_o; more seldom do: docs/digital.md).
+    int after_verified = -1;
+    for (const auto& [origin, d] : designs)
+      for (const std::vector<double>& k : gain_starts) {
+        if (out_of_time() || after_verified >= 1) break;
+        bool inside = k.size() == k0.size();
+        for (std::size_t j = 0; inside && j < k.size(); ++j)
+          inside = k[j] > 0.0 && std::abs(std::log(k[j] / k0[j])) < kGainBox;
+        if (!inside) continue;
+        run(origin, d, k);
+        if (after_verified >= 0) ++after_verified;
+        else if (r.attempts.back().verified) after_verified = 0;
+      }
   }
   if (r.best_attempt < 0) {
     r.status = stopped ? tuning::Status::budget_ended : tuning::Status::failed;
@@ -264,7 +317,9 @@ SampledResult tune_sampled(const LoopStructure& structure, const std::vector<Dis
   }
   const Recheck fin = recheck(cx, best_problem, x_best);
   r.has_design = true;
-  r.design = problem.design(x_best);
+  r.design = best_problem.design(x_best);
+  r.controller_gains = best_problem.controller_gains(x_best);
+  r.gains_tuned = x_best.size() > best_problem.design_variables();
   r.controller = fin.point->controller;
   r.sampled = fin.sampled;
   r.continuous = fin.continuous;
@@ -275,6 +330,12 @@ SampledResult tune_sampled(const LoopStructure& structure, const std::vector<Dis
                                                                               : tuning::Status::feasible;
     r.message = "w_o = " + format_value(r.design.omega_o) + " rad/s meets every requirement on the sampled loop at " +
                 format_value(fs) + " Hz";
+    if (r.gains_tuned) {
+      r.message += " with the controller gains tuned to [";
+      for (std::size_t j = 0; j < r.controller_gains.size(); ++j)
+        r.message += (j ? ", " : "") + format_value(r.controller_gains[j]);
+      r.message += "]";
+    }
   } else {
     stopped = stopped || tuning_options.stop_requested();
     r.status = Clock::now() >= cx.deadline || stopped ? tuning::Status::budget_ended : tuning::Status::infeasible;
@@ -314,6 +375,9 @@ tuning::Result tune_on_sampled_loop(const LoopStructure& structure, const std::v
   if (!c.has_design) return c;
   tuning::TuningOptions rest = tuning_options;
   rest.max_seconds = std::max(1e-3, tuning_options.max_seconds - seconds_since(t0));
+  // A tuning::Result carries no controller gains: the tradeoff's and table's points keep
+  // the structure's.
+  rest.sampled_gains = tuning::SampledGains::fixed;
   std::vector<ObserverDesign> extra;
   if (start) extra.push_back(*start);
   tuning::Result r = as_result(tune_sampled(structure, disturbances, spec, options, c, rest, extra));

@@ -37,6 +37,7 @@ struct SampledAttempt {
   int rows = 0;                // rows of the last finite problem
   bool has_design = false;
   ObserverDesign design;
+  std::vector<double> controller_gains;  // k_1..k_n when the attempt tuned them (empty: the config's)
   bool verified = false;       // the sampled re-check holds every constraint and stability
   double violation = 0.0;      // sum of the re-check's relative violations (0 when verified)
   std::string error;           // exception text when the attempt threw
@@ -48,6 +49,10 @@ struct SampledResult {
   double sampling_frequency_hz = 0.0;
   bool has_design = false;
   ObserverDesign design;
+  // The control law's gains k_1..k_n of the design: the config's, or tuned with it
+  // (tuning.sampled_gains; gains_tuned true).
+  std::vector<double> controller_gains;
+  bool gains_tuned = false;
   implementation::DiscreteController controller;   // of `design`
   implementation::SampledAnalysis sampled;         // the re-check: the export's sampled analysis
   LoopAnalysis continuous;                         // the same design's continuous loop
@@ -67,8 +72,14 @@ void check_sampled_spec(const Spec& spec);
 
 // Tunes on the sampled loop at options.sampling_frequency_hz (required). `continuous` is
 // the continuous tune of the same problem (its design and attempts are the starts);
-// `extra` designs are tried first (a design passing at another rate). The robust goal is
-// not supported here (value sets are continuous): InvalidArgument at spec.robust_variation.
+// `extra` designs are tried first (a design passing at another rate). With
+// tuning_options.sampled_gains tuned (or auto, after no start met the spec with the
+// structure's gains) the control law's gains are variables too (ln k_j, within a factor
+// e^6 of the structure's, which must all be > 0): starts from the best designs found with
+// the structure's gains, each with those gains and with the gains of (s + w_c)^n
+// (damping 0.7 for n = 2) at w_c = 1, 2, 4, 8 times the structure's |k_1|^(1/n). The robust
+// goal is not supported here (value sets are continuous): InvalidArgument at
+// spec.robust_variation.
 SampledResult tune_sampled(const LoopStructure& structure, const std::vector<Disturbance>& disturbances,
                            const Spec& spec, const implementation::ImplementationOptions& options,
                            const tuning::Result& continuous, const tuning::TuningOptions& tuning_options,

@@ -164,9 +164,12 @@ CommandOutput sampled_output(const Config& cfg, const std::string& config_path, 
     out.verdict = Verdict::failure;
     return out;
   }
-  const ClosedLoop loop(cfg.loop, r.design);
+  LoopStructure st = cfg.loop;
+  st.k = r.controller_gains;  // the config's, or tuned with the design (tuning.sampled_gains)
+  const ClosedLoop loop(st, r.design);
   CommandOutput out = analysis_output("tune", config_path, cfg, loop, r.sampled.analysis, r.sampled.constraints,
-                                      "design tuned on the sampled-data loop");
+                                      r.gains_tuned ? "design and controller gains tuned on the sampled-data loop"
+                                                    : "design tuned on the sampled-data loop");
   out.report["tuning"] = sampled_tuning_keys(c, opt, r, search);
   const workflow::ExportRun view = export_view(r, io_opt);
   out.report["implementation"] = implementation_json(view);

@@ -20,6 +20,7 @@ json attempt_json(const digital::SampledAttempt& a) {
          {"verified", a.verified},
          {"violation", a.violation}};
   j["omega_o"] = a.has_design ? json(a.design.omega_o) : json(nullptr);
+  if (!a.controller_gains.empty()) j["controller_gains"] = a.controller_gains;
   if (!a.error.empty()) j["error"] = a.error;
   return j;
 }
@@ -38,6 +39,8 @@ json sampled_tuning_json(const digital::SampledResult& r) {
          {"seconds", r.seconds},
          {"best_attempt", r.best_attempt},
          {"attempts", json::array()}};
+  j["controller_gains"] = r.has_design ? json(r.controller_gains) : json(nullptr);
+  j["controller_gains_tuned"] = r.gains_tuned;
   for (const digital::SampledAttempt& a : r.attempts) j["attempts"].push_back(attempt_json(a));
   if (r.binding)
     j["binding"] = {{"constraint", to_string(r.binding->kind)},

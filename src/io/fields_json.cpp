@@ -39,6 +39,8 @@ using estimation::CascadedGradient;
 using estimation::Method;
 RGESO_ENUM_VALUES(GlobalAlgorithm, GlobalAlgorithm::crs2_lm, GlobalAlgorithm::isres, GlobalAlgorithm::direct_l,
                   GlobalAlgorithm::esch, GlobalAlgorithm::mlsl_lds)
+RGESO_ENUM_VALUES(tuning::SampledGains, tuning::SampledGains::fixed, tuning::SampledGains::automatic,
+                  tuning::SampledGains::tuned)
 RGESO_ENUM_VALUES(Method, Method::rlm, Method::sgn, Method::cascaded_rpe)
 RGESO_ENUM_VALUES(CascadedGradient, CascadedGradient::exact, CascadedGradient::printed)
 RGESO_ENUM_VALUES(ObserverType, ObserverType::rgeso, ObserverType::geso)

@@ -16,6 +16,15 @@ std::string to_string(Status s) {
   return "failed";
 }
 
+std::string to_string(SampledGains g) {
+  switch (g) {
+    case SampledGains::fixed: return "fixed";
+    case SampledGains::automatic: return "auto";
+    case SampledGains::tuned: return "tuned";
+  }
+  return "auto";
+}
+
 namespace {
 
 // Every algorithm with its name, in the order the error message lists them.

@@ -24,6 +24,14 @@ std::string to_string(GlobalAlgorithm a);
 // Throws InvalidArgument("tuning.global_algorithm", ...) for an unknown name.
 GlobalAlgorithm global_algorithm_from_string(const std::string& name);
 
+// The control law's gains k_1..k_n of (19) when tuning on the sampled-data loop
+// (docs/digital.md, "Tuning the controller gains"): fixed (the config's), tuned (free
+// with the observer's design, from the config's and from gains of faster and slower
+// closed-loop bandwidths), automatic ("auto": fixed, then tuned when no design meets the
+// spec with the config's gains).
+enum class SampledGains { fixed, automatic, tuned };
+std::string to_string(SampledGains g);  // "fixed", "auto", "tuned"
+
 // What one tuning run concluded (docs/tuning.md, "Statuses").
 enum class Status {
   optimal,     // a local optimum of (52) that the independent re-check confirms
@@ -73,6 +81,7 @@ struct TuningOptions {
   double stability_backoff = 1e-3;     // internal stability constraint: Re p <= -(margin + this), rad/s
   double max_seconds = 120.0;          // wall-time budget of the whole run (s)
   int robust_rounds = 6;               // robust goal: certificates (and re-solves) at most
+  SampledGains sampled_gains = SampledGains::automatic;  // the controller gains on the sampled loop
   std::function<void(const Progress&)> progress;  // called every ~100 global evaluations (may be empty)
   // Asked after every progress report, between the search's steps and at every Ipopt
   // iteration: true ends the run as the end of max_seconds does (status budget_ended,
@@ -125,6 +134,9 @@ struct TuningOptions {
     a("stability_backoff", stability_backoff, "internal stability constraint: Re p <= -(margin + this)", "rad/s",
       at_least(0));
     a("max_seconds", max_seconds, "wall-time budget of the whole run", "s", above(0));
+    a("sampled_gains", sampled_gains,
+      "tuning on the sampled loop: the controller gains fixed (the config's), tuned with the observer, or auto (tuned "
+      "when no design meets the spec with the config's gains)");
     a("robust_rounds", robust_rounds,
       "robust goal (spec.robust_variation): certify-and-resolve rounds at most, each adding the critical member", "",
       in(1, 100));

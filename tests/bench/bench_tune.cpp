@@ -81,8 +81,9 @@ void BM_TuneVcmGoals(benchmark::State& state) {
 BENCHMARK(BM_TuneVcmGoals)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // Tuning on the sampled-data loop (docs/digital.md): the spec of vcm_tune_margins.json,
-// Tustin, K = 1, predictor, at Arg kHz (20: configs/vcm_tune_20khz.json, infeasible; 50:
-// vcm_tune_50khz.json), the continuous tune included. Target: 20 kHz under 5 s on one core.
+// Tustin, K = 1, predictor, at Arg kHz (20: configs/vcm_tune_20khz.json, met with the
+// controller gains tuned too; 50: vcm_tune_50khz.json), the continuous tune included.
+// Target: 20 kHz under 5 s on one core.
 void BM_TuneVcmSampled(benchmark::State& state) {
   Spec sp = vcm_spec(true);
   sp.phase_margin_min_deg = 30;

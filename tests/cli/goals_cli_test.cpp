@@ -57,13 +57,19 @@ TEST(GoalsCli, ShippedRobustConfigIsCertified) {
   expect_goals_met(tune_report("configs/vcm_tune_robust.json", temp_dir("goals_robust"), 0), true);
 }
 
-// The README's main command tunes the margins config.
-TEST(GoalsCli, ReadmeMainCommandTunesTheMarginsConfig) {
+// The README's main command tunes the margins config's spec and goals at 20 kHz with one
+// sample of delay (configs/vcm_tune_20khz.json; tests/cli/tune_sampled_cli_test.cpp runs it).
+TEST(GoalsCli, ReadmeMainCommandTunesTheMarginsSpecOnTheSampledLoop) {
   const std::string readme = slurp(source_path("README.md"));
   const auto at = readme.find("<!-- main-command -->");
   ASSERT_NE(at, std::string::npos);
   const std::string block = readme.substr(at, readme.find("```", readme.find("```", at) + 3) - at);
-  EXPECT_NE(block.find("tune configs/vcm_tune_margins.json"), std::string::npos) << block;
+  EXPECT_NE(block.find("tune configs/vcm_tune_20khz.json"), std::string::npos) << block;
+  const json a = read_json(source_path("configs/vcm_tune_margins.json"));
+  const json b = read_json(source_path("configs/vcm_tune_20khz.json"));
+  EXPECT_EQ(a["spec"], b["spec"]);
+  EXPECT_EQ(b["implementation"]["sampling_frequency_hz"], 20000);
+  EXPECT_EQ(b["implementation"]["delay_samples"], 1);
 }
 
 // Bad goals: exit 2, the pointer in the message, no report.

@@ -1,7 +1,8 @@
 // `tune` on the sampled-data loop (docs/digital.md) through the CLI: the 50 kHz config
 // passes and its report's sampled figures are the export's of the same design (an
-// independent run of `export` on the tuned design), the 20 kHz one is an honest
-// infeasible naming its binding requirement, and bad input is exit 2; the plots of the
+// independent run of `export` on the tuned design), the 20 kHz one needs the controller
+// gains tuned too (with them fixed, an honest infeasible naming its binding requirement),
+// and bad input is exit 2; the plots of the
 // continuous and the sampled loop each mark their own margins.
 #include <gtest/gtest.h>
 
@@ -53,17 +54,47 @@ TEST(TuneSampledCli, FiftyKilohertzMeetsTheSpecAndExportAgrees) {
             j["implementation"]["margins"]["gain_crossings"].size());
 }
 
-TEST(TuneSampledCli, TwentyKilohertzIsInfeasibleWithTheBindingRequirement) {
+// 20 kHz with one sample of delay (issue 23): with the config's state feedback no design
+// meets the margins (tuning.sampled_gains fixed: an honest infeasible naming the binding
+// requirement); by default (auto) the controller gains are tuned too, the run exits 0,
+// and `export` of the tuned design with the tuned gains gives the same sampled margins,
+// every one of them met.
+TEST(TuneSampledCli, TwentyKilohertzMeetsTheSpecWithTheControllerGainsTuned) {
+  json fixed = read_json(source_path("configs/vcm_tune_20khz.json"));
+  fixed["tuning"]["sampled_gains"] = "fixed";
+  const std::string fdir = temp_dir("tune_20khz_fixed");
+  const CliResult f = run_cli("tune " + write_temp_config("fixed_20khz", fixed.dump()) + " -o '" + fdir + "' --quiet", fdir + "_run");
+  ASSERT_EQ(f.code, 1) << f.err;
+  const json fj = read_json(fdir + "/report.json");
+  EXPECT_EQ(fj["tuning"]["sampled"]["status"], "infeasible");
+  EXPECT_EQ(fj["tuning"]["sampled"]["controller_gains_tuned"], false);
+  ASSERT_TRUE(fj["tuning"]["sampled"]["binding"].is_object());
+  const std::string name = fj["tuning"]["sampled"]["binding"]["constraint"];
+  bool missed = false;
+  for (const json& c : fj["constraints"]) missed = missed || (c["name"] == name && !c["satisfied"].get<bool>());
+  EXPECT_TRUE(missed) << name;
+
   const std::string dir = temp_dir("tune_20khz");
   const CliResult r = run_cli("tune " + source_path("configs/vcm_tune_20khz.json") + " -o '" + dir + "' --quiet", dir + "_run");
-  ASSERT_EQ(r.code, 1) << r.err;
+  ASSERT_EQ(r.code, 0) << r.err;
   const json j = read_json(dir + "/report.json");
-  EXPECT_EQ(j["tuning"]["sampled"]["status"], "infeasible");
-  ASSERT_TRUE(j["tuning"]["sampled"]["binding"].is_object());
-  const std::string name = j["tuning"]["sampled"]["binding"]["constraint"];
-  bool missed = false;
-  for (const json& c : j["constraints"]) missed = missed || (c["name"] == name && !c["satisfied"].get<bool>());
-  EXPECT_TRUE(missed) << name;
+  EXPECT_EQ(j["tuning"]["sampled"]["controller_gains_tuned"], true);
+  EXPECT_EQ(j["design"]["controller_gains"], j["tuning"]["sampled"]["controller_gains"]);
+  for (const json& c : j["constraints"]) EXPECT_TRUE(c["satisfied"].get<bool>()) << c.dump();
+  json cfg = read_json(source_path("configs/vcm_tune_20khz.json"));
+  cfg["controller"] = {{"gains", j["design"]["controller_gains"]}};
+  cfg["design"] = {{"omega_o", j["design"]["omega_o"]}, {"zeta_n", j["design"]["zeta_n"]}, {"zeta_d", j["design"]["zeta_d"]}};
+  const std::string edir = temp_dir("export_20khz");
+  ASSERT_EQ(run_cli("export " + write_temp_config("tuned_20khz", cfg.dump()) + " -o '" + edir + "' --quiet", edir + "_run").code, 0);
+  const json e = read_json(edir + "/report.json");
+  for (const char* k : {"phase_margin_deg", "gain_margin_db"}) {
+    const double a = j["implementation"]["margins"][k].get<double>(), b = e["implementation"]["margins"][k].get<double>();
+    EXPECT_NEAR(a, b, 1e-6 * std::abs(b)) << k;
+  }
+  EXPECT_GE(e["implementation"]["margins"]["phase_margin_deg"].get<double>(), 30.0 - 0.01);
+  EXPECT_GE(std::abs(e["implementation"]["margins"]["gain_margin_db"].get<double>()), 6.0 - 0.01);
+  EXPECT_GE(e["implementation"]["modulus_margin"].get<double>(), 0.5 - 1e-4);
+  EXPECT_LE(e["implementation"]["gdy_peak_db"].get<double>(), -40.0 + 0.01);
 }
 
 TEST(TuneSampledCli, BadRateAndRobustGoalAreExit2) {

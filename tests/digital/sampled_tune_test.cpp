@@ -122,11 +122,9 @@ double own_spectral_radius(const implementation::DiscreteController& c, const Ow
   return M.eigenvalues().cwiseAbs().maxCoeff();
 }
 
-TEST(SampledTune, VcmAt50kHzMeetsTheSpecOnAnIndependentSampledModel) {
-  ASSERT_TRUE(continuous().has_design);
-  const SampledResult r = tune_sampled(test::vcm_structure(), test::vcm_disturbances(), margins_spec(), at(50000, 1),
-                                       continuous(), options());
-  ASSERT_TRUE(r.verified()) << r.message;
+// S_i, ||G_d^y|| up to Nyquist, the modulus and phase margins and |z| < 1 of a verified
+// design on the model built here.
+void expect_meets_on_own_model(const SampledResult& r) {
   const implementation::DiscreteController& c = r.controller;
   const OwnVcm p(c.sample_time);
   EXPECT_LT(own_spectral_radius(c, p), 1.0);
@@ -157,6 +155,47 @@ TEST(SampledTune, VcmAt50kHzMeetsTheSpecOnAnIndependentSampledModel) {
   EXPECT_LE(hinf, *s.hinf_db + 0.01);
   EXPECT_GE(mm, *s.modulus_margin_min - 1e-3);
   EXPECT_GE(pm, *s.phase_margin_min_deg - 0.05);
+}
+
+TEST(SampledTune, VcmAt50kHzMeetsTheSpecOnAnIndependentSampledModel) {
+  ASSERT_TRUE(continuous().has_design);
+  const SampledResult r = tune_sampled(test::vcm_structure(), test::vcm_disturbances(), margins_spec(), at(50000, 1),
+                                       continuous(), options());
+  ASSERT_TRUE(r.verified()) << r.message;
+  EXPECT_FALSE(r.gains_tuned);  // the config's gains suffice at 50 kHz
+  EXPECT_EQ(r.controller_gains, test::vcm_structure().k);
+  expect_meets_on_own_model(r);
+}
+
+// Issue 23's rate: 20 kHz with one sample of delay. With the config's state feedback
+// (k = 20 b0, 0.2 b0: a closed-loop pole at -4374 rad/s) no design meets the margins (the
+// least-violating one misses the gain margin); with the gains tuned too
+// (tuning.sampled_gains auto) the design meets the spec and every margin on the model
+// built here, and the assembled controller carries the tuned gains (its transfer tends to
+// the continuous C_F of the tuned structure as T -> 0 is the controller tests' oracle).
+TEST(SampledTune, VcmAt20kHzMeetsTheSpecWithTheControllerGainsTuned) {
+  ASSERT_TRUE(continuous().has_design);
+  tuning::TuningOptions fixed = options();
+  fixed.sampled_gains = tuning::SampledGains::fixed;
+  const SampledResult f =
+      tune_sampled(test::vcm_structure(), test::vcm_disturbances(), margins_spec(), at(20000, 1), continuous(), fixed);
+  EXPECT_FALSE(f.verified());
+  EXPECT_FALSE(f.gains_tuned);
+  ASSERT_TRUE(f.binding.has_value());
+  const SampledResult r = tune_sampled(test::vcm_structure(), test::vcm_disturbances(), margins_spec(), at(20000, 1),
+                                       continuous(), options());
+  ASSERT_TRUE(r.verified()) << r.message;
+  EXPECT_TRUE(r.gains_tuned);
+  ASSERT_EQ(r.controller_gains.size(), 2u);
+  EXPECT_NE(r.controller_gains, test::vcm_structure().k);
+  // The controller is the tuned structure's: rebuilt here from the gains, the same.
+  LoopStructure st = test::vcm_structure();
+  st.k = r.controller_gains;
+  const implementation::DiscreteController again =
+      implementation::discretise(ClosedLoop(st, r.design), 1.0 / 20000, at(20000, 1));
+  EXPECT_TRUE(again.assembled.D.isApprox(r.controller.assembled.D, 1e-12));
+  EXPECT_TRUE(again.assembled.C.isApprox(r.controller.assembled.C, 1e-12));
+  expect_meets_on_own_model(r);
 }
 
 TEST(SampledTune, TooLowARateIsInfeasibleWithTheBindingRequirementNamed) {
