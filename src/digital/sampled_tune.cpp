@@ -274,8 +274,8 @@ SampledResult tune_sampled(const LoopStructure& structure, const std::vector<Dis
       if (out_of_time()) break;
       run(origin, d, {});
     }
-  // The gains free (tuning.sampled_gains): from the best designs so far (else the starts),
-  // each with the structure's gains and with faster and slower closed-loop bandwidths.
+  // The gains free (tuning.sampled_gains): from the least-violating design so far (else
+  // the first start), with the structure's gains and with faster closed-loop bandwidths.
   const std::vector<double>& k0 = structure.k;
   const bool positive = !k0.empty() && std::all_of(k0.begin(), k0.end(), [](double k) { return k > 0.0; });
   const bool met = r.best_attempt >= 0 && r.attempts[static_cast<std::size_t>(r.best_attempt)].verified;
@@ -285,10 +285,10 @@ SampledResult tune_sampled(const LoopStructure& structure, const std::vector<Dis
     for (const SampledAttempt& a : r.attempts)
       if (a.has_design) done.push_back(&a);
     std::sort(done.begin(), done.end(), [](const SampledAttempt* a, const SampledAttempt* b) { return a->violation < b->violation; });
-    for (std::size_t i = 0; i < done.size() && designs.size() < 2; ++i) designs.emplace_back("gains:" + done[i]->origin, done[i]->design);
+    if (!done.empty()) designs.emplace_back("gains:" + done.front()->origin, done.front()->design);
     if (designs.empty())
       for (const auto& [origin, d] : starts_of(continuous, extra))
-        if (designs.size() < 2) designs.emplace_back("gains:" + origin, d);
+        if (designs.empty()) designs.emplace_back("gains:" + origin, d);
     const int n = structure.n;
     const double wc0 = std::pow(k0[0], 1.0 / n);
     std::vector<std::vector<double>> gain_starts{k0};

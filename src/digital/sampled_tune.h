@@ -75,8 +75,8 @@ void check_sampled_spec(const Spec& spec);
 // `extra` designs are tried first (a design passing at another rate). With
 // tuning_options.sampled_gains tuned (or auto, after no start met the spec with the
 // structure's gains) the control law's gains are variables too (ln k_j, within a factor
-// e^6 of the structure's, which must all be > 0): starts from the best designs found with
-// the structure's gains, each with those gains and with the gains of (s + w_c)^n
+// e^6 of the structure's, which must all be > 0): starts from the least-violating design
+// found with the structure's gains, with those gains and with the gains of (s + w_c)^n
 // (damping 0.7 for n = 2) at w_c = 1, 2, 4, 8 times the structure's |k_1|^(1/n). The robust
 // goal is not supported here (value sets are continuous): InvalidArgument at
 // spec.robust_variation.

@@ -6,6 +6,8 @@
 #include <set>
 
 #include "algebra/errors.h"
+#include "digital/sampled_tune.h"
+#include "io/implementation_config.h"
 #include "io/tuning_config.h"
 #include "robust/robust_check.h"
 
@@ -175,6 +177,13 @@ table::PointProblem point_problem(const TablePlan& plan, const PointConfig& pc) 
   p.tuning = pc.tuning;
   p.robust_ranges = workflow::robust_ranges(c.disturbances, pc.robust.variation);
   p.robust = pc.robust.options;
+  // A rate in the point's implementation section: the point on the sampled-data loop.
+  implementation::ImplementationOptions io = parse_implementation_options(c.implementation);
+  if (io.sampling_frequency_hz) {
+    io.validate();
+    if (p.spec) digital::check_sampled_spec(*p.spec);
+    p.sampled = io;
+  }
   return p;
 }
 

@@ -1,6 +1,8 @@
 #include "table/point.h"
 
 #include "algebra/errors.h"
+#include "digital/sampled_tune.h"
+#include "implementation/sampled_data.h"
 
 namespace rgeso::table {
 
@@ -37,17 +39,28 @@ PointResult evaluate_point(const PointProblem& p) {
     if (!p.design) throw InvalidArgument("design", "table mode margins needs a design in the config");
     ObserverDesign d = *p.design;
     r.loop.emplace(p.loop, d);
-    r.analysis = analyse(*r.loop);
-    if (p.spec) r.constraints = evaluate_constraints(*r.loop, *r.analysis, *p.spec, p.resonance_omegas);
+    const LoopAnalysis cont = analyse(*r.loop);
+    if (p.sampled) {
+      const implementation::DiscreteController c =
+          implementation::discretise(*r.loop, 1.0 / *p.sampled->sampling_frequency_hz, *p.sampled);
+      const implementation::SampledAnalysis a = implementation::analyse_sampled(
+          *r.loop, cont, c, p.spec ? &*p.spec : nullptr, p.resonance_omegas);
+      r.analysis = a.analysis;
+      r.constraints = a.constraints;
+    } else {
+      r.analysis = cont;
+      if (p.spec) r.constraints = evaluate_constraints(*r.loop, *r.analysis, *p.spec, p.resonance_omegas);
+    }
   } else {
     if (!p.spec) throw InvalidArgument("spec", "table mode tune needs a spec (the constraints of (52))");
-    r.tuning = tuning::tune(p.loop, p.disturbances, *p.spec, p.design, p.tuning);
+    r.tuning = p.sampled ? digital::tune_on_sampled_loop(p.loop, p.disturbances, *p.spec, *p.sampled, p.design, p.tuning)
+                         : tuning::tune(p.loop, p.disturbances, *p.spec, p.design, p.tuning);
     if (r.tuning->has_design) {
       r.loop.emplace(p.loop, r.tuning->design);
       r.analysis = *r.tuning->analysis;
       r.constraints = r.tuning->constraints;
-      // As `tune`: the robust check of a stable design with resonances.
-      if (r.loop->has_resonance() && r.analysis->poles.stable)
+      // As `tune`: the robust check of a stable design with resonances (continuous loops).
+      if (!p.sampled && r.loop->has_resonance() && r.analysis->poles.stable)
         r.robust = robust::check_family(*r.loop, p.robust_ranges, p.robust);
     }
   }

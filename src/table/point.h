@@ -1,6 +1,7 @@
 // One point of a gain table: the whole `tune` (problem (52) with every goal of the
 // spec, the independent re-check, margins, the robust check of the result) or the
-// analysis of a given design, on a parsed config. A point's result depends only on its problem (no state is carried from one
+// analysis of a given design, on a parsed config; on the sampled-data loop when the
+// config gives a sampling frequency. A point's result depends only on its problem (no state is carried from one
 // point to the next), so sharded, threaded and serial runs agree (docs/batch.md).
 // Units: rad/s, dB, seconds.
 #pragma once
@@ -10,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "implementation/options.h"
 #include "observer/analysis.h"
 #include "observer/loop.h"
 #include "observer/spec.h"
@@ -31,6 +33,12 @@ struct PointProblem {
   tuning::TuningOptions tuning;
   std::vector<Disturbance> robust_ranges;  // the family of the robust check
   robust::RobustOptions robust;
+  // With a sampling frequency: the point on the sampled-data loop (docs/digital.md), as
+  // `tune` and `export` do: tune mode tunes on it (the continuous tune, then the sampled
+  // one with the config's controller gains), margins mode analyses the design on it; the
+  // analysis and constraints are the sampled loop's, and no robust check (value sets are
+  // continuous; a robust goal is refused).
+  std::optional<implementation::ImplementationOptions> sampled;
 };
 
 // The verdict of a point, worst first when several apply.

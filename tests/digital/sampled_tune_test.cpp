@@ -204,6 +204,10 @@ TEST(SampledTune, TooLowARateIsInfeasibleWithTheBindingRequirementNamed) {
   EXPECT_EQ(r.status, tuning::Status::infeasible);
   ASSERT_TRUE(r.has_design);
   EXPECT_FALSE(r.verified());
+  // tuning.sampled_gains auto: the gains were tuned too before the verdict.
+  bool tried_gains = false;
+  for (const SampledAttempt& a : r.attempts) tried_gains = tried_gains || !a.controller_gains.empty();
+  EXPECT_TRUE(tried_gains);
   if (r.sampled.stable) {
     ASSERT_TRUE(r.binding.has_value());
     EXPECT_FALSE(r.binding->satisfied);
@@ -229,10 +233,12 @@ TEST(SampledTune, CallersStopEndsTheSampledSolve) {
   EXPECT_TRUE(s.trials.empty());
 }
 
+// The search's logic, with the config's gains (every rate's tune is then ~2 s).
 TEST(SampledTune, RateSearchBracketsTheLowestPassingRate) {
+  tuning::TuningOptions o = options();
+  o.sampled_gains = tuning::SampledGains::fixed;
   const RateSearch s = minimum_tuned_sampling_frequency(test::vcm_structure(), test::vcm_disturbances(),
-                                                        margins_spec(), at(0, 1), continuous(), options(), 6, 0.1,
-                                                        15000.0);
+                                                        margins_spec(), at(0, 1), continuous(), o, 6, 0.1, 15000.0);
   ASSERT_TRUE(s.found);
   EXPECT_TRUE(s.best.verified());
   EXPECT_DOUBLE_EQ(s.best.sampling_frequency_hz, s.minimum_sampling_frequency_hz);

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <limits>
 
+#include "implementation/controller.h"
+#include "implementation/sampled_data.h"
 #include "observer/analysis.h"
 #include "table/cell.h"
 #include "vcm_fixture.h"
@@ -94,6 +96,51 @@ TEST(Cell, MidpointDesignIsTheCornersMean) {
   const LoopAnalysis direct = analyse(ClosedLoop(test::vcm_structure(), m));
   EXPECT_EQ(c.result->analysis->poles.stable, direct.poles.stable);
   EXPECT_EQ(c.status_name(), to_string(c.result->status));
+}
+
+// With a sampling frequency the midpoint's design is analysed on the sampled-data loop:
+// its margins and constraints are the export's sampled analysis of the same design (run
+// here through implementation:: directly), not the continuous loop's.
+TEST(Cell, OnTheSampledLoopTheMidpointIsTheExportsAnalysis) {
+  const Grid g({{10.0, 20.0}});
+  std::vector<PointDesign> ds;
+  for (double w : {700.0, 740.0}) {
+    const ObserverDesign x = test::table4_design(w);
+    PointDesign d;
+    d.has_design = true;
+    d.omega_o = x.omega_o;
+    for (const auto& r : x.resonances) {
+      d.zeta_n.push_back(r.zeta_n);
+      d.zeta_d.push_back(r.zeta_d);
+    }
+    ds.push_back(d);
+  }
+  implementation::ImplementationOptions io;
+  io.sampling_frequency_hz = 5000;
+  io.delay_samples = 1;
+  const Spec spec = test::vcm_spec();
+  auto sampled_problem = [&](const std::vector<double>& m) {
+    PointProblem p = vcm_problem(m);
+    p.spec = spec;
+    p.sampled = io;
+    return p;
+  };
+  const CellCheck c = check_cell(g, {0}, ds, 10.0, true, sampled_problem);
+  ASSERT_EQ(c.status, CellStatus::checked);
+  ASSERT_TRUE(c.result && c.result->loop && c.result->analysis);
+  const ClosedLoop loop(test::vcm_structure(), c.result->loop->design());
+  const implementation::DiscreteController dc = implementation::discretise(loop, 1.0 / 5000, io);
+  const implementation::SampledAnalysis a =
+      implementation::analyse_sampled(loop, analyse(loop), dc, &spec, std::vector<double>{200, 400, 600});
+  ASSERT_EQ(c.result->constraints.size(), a.constraints.size());
+  for (std::size_t i = 0; i < a.constraints.size(); ++i) EXPECT_DOUBLE_EQ(c.result->constraints[i].value, a.constraints[i].value) << i;
+  EXPECT_EQ(c.result->analysis->poles.stable, a.stable);
+  ASSERT_TRUE(a.analysis.margins.phase_margin_deg && c.result->analysis->margins.phase_margin_deg);
+  EXPECT_DOUBLE_EQ(*c.result->analysis->margins.phase_margin_deg, *a.analysis.margins.phase_margin_deg);
+  // At 5 kHz with a sample of delay the sampled loop differs from the continuous one.
+  const LoopAnalysis cont = analyse(loop);
+  ASSERT_TRUE(cont.margins.phase_margin_deg);
+  EXPECT_GT(std::abs(*cont.margins.phase_margin_deg - *a.analysis.margins.phase_margin_deg), 1.0);
 }
 
 }  // namespace
