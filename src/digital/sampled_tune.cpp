@@ -279,7 +279,9 @@ SampledResult tune_sampled(const LoopStructure& structure, const std::vector<Dis
   const std::vector<double>& k0 = structure.k;
   const bool positive = !k0.empty() && std::all_of(k0.begin(), k0.end(), [](double k) { return k > 0.0; });
   const bool met = r.best_attempt >= 0 && r.attempts[static_cast<std::size_t>(r.best_attempt)].verified;
-  if (positive && (mode == tuning::SampledGains::tuned || (mode == tuning::SampledGains::automatic && !met))) {
+  const bool gains_phase =
+      positive && (mode == tuning::SampledGains::tuned || (mode == tuning::SampledGains::automatic && !met));
+  if (gains_phase) {
     std::vector<std::pair<std::string, ObserverDesign>> designs;
     std::vector<const SampledAttempt*> done;
     for (const SampledAttempt& a : r.attempts)
@@ -341,7 +343,8 @@ SampledResult tune_sampled(const LoopStructure& structure, const std::vector<Dis
     r.status = Clock::now() >= cx.deadline || stopped ? tuning::Status::budget_ended : tuning::Status::infeasible;
     r.binding = most_violated(r.sampled);
     r.message = std::string(stopped ? "stopped by the caller (tuning stop): " : "") +
-                "no design found meeting the spec on the sampled loop at " + format_value(fs) + " Hz";
+                "no design found meeting the spec on the sampled loop at " + format_value(fs) + " Hz" +
+                (gains_phase ? " (the controller gains tuned too)" : "");
     if (!r.sampled.stable) r.message += ": the least-violating design is unstable";
     else if (r.binding)
       r.message += ": the least-violating design misses " + to_string(r.binding->kind) +
