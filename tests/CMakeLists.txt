@@ -174,6 +174,7 @@ rgeso_long_tests(digital
   SampledTune.TooLowARateIsInfeasibleWithTheBindingRequirementNamed
   SampledTune.TradeoffPointsMeetTheirLimitsOnTheSampledLoop
   SampledTune.VcmAt50kHzMeetsTheSpecOnAnIndependentSampledModel
+  SampledTune.VcmAt20kHzMeetsTheSpecWithTheControllerGainsTuned
   SampledTune.FractionalDelayDesignMeetsTheSpecOnAnIndependentModel
   SampledTune.CallersStopEndsTheSampledSolve)
 
@@ -223,7 +224,7 @@ add_dependencies(cli_tests rgeso-tune)
 rgeso_long_tests(cli
   AllConfigs.EachShippedConfigRunsAndReports
   TuneSampledCli.FiftyKilohertzMeetsTheSpecAndExportAgrees
-  TuneSampledCli.TwentyKilohertzIsInfeasibleWithTheBindingRequirement
+  TuneSampledCli.TwentyKilohertzMeetsTheSpecWithTheControllerGainsTuned
   TuneSampledCli.BadRateAndRobustGoalAreExit2
   SummaryCli.InfeasibleStatusIsPrintedOnce
   TuneCli.InfeasibleSpecExitsOneAndNamesTheConstraint
