@@ -22,8 +22,9 @@ endfunction()
 # labels AREA and `long`. They run in every plain `ctest`; the sanitizer stage of .ci/run
 # leaves them out (`-LE long`), because under the sanitizers each takes 20 s to 4 min
 # (docs/architecture.md, Tooling: the list, the rule and the figures). The labels are set
-# by a ctest include file read after the discovered tests'; a name that no longer exists
-# makes ctest fail ("could not find test"), so the list cannot go stale silently.
+# by a ctest include file read after the discovered tests'. ctest ignores a name that no
+# longer exists (measured: a renamed test kept its old entry and ran unlabelled), so a
+# rename must be carried here by hand.
 function(rgeso_long_tests area)
   set(_script "")
   foreach(_name IN LISTS ARGN)
