@@ -96,23 +96,28 @@ TEST(Polynomial, InclusionRadiiHoldTheRootsAndAreOfTheSizeOfTheError) {
   for (double r : q.inclusion_radii({{-1, 0}})) EXPECT_EQ(r, INFINITY);  // not N approximations
 }
 
-// A near-triple cluster that double precision cannot isolate: roots -100000, -100001,
-// -100002 (relative spacing 1e-5) beside -1 and -3 + 4j, -3 - 4j. Every coefficient is an
-// integer below 2^53, so the polynomial is exact and its roots are known. Near the
-// cluster the rounding bound of p, eps sum |c_k| |z|^k (~ 2e-16 x 8e30), divided by the
-// products of the distances to the other roots (~ 2 x 1e15), is ~ 1 -- the cluster's
-// spacing: double's disks meet. In extended precision it is ~ 4e-4, so each root gets an
-// isolating disk within 1e-6 relative, and the disk holds the root. Away from the
-// cluster the polished roots are the exact ones to a few units in the last place.
+// A near-triple cluster that double precision cannot isolate: roots -65536, -65537,
+// -65538 (relative spacing 1.5e-5) beside -1 and -3 + 4j, -3 - 4j. Every coefficient is
+// an integer below 2^53 (asserted), so the stored polynomial is the exact one and its
+// roots are known. Near the cluster the rounding bound of p, ~ 30 eps sum |c_k| |z|^k
+// (sum ~ 8 |z|^6 = 6e29), over the products of the distances to the other roots
+// (~ 2 |z|^3 = 6e14), is ~ 10 against the cluster's spacing of 1: double's disks meet. In
+// extended precision it is ~ 5e-3, so each root gets an isolating disk within 1e-6
+// relative, and the disk holds the root (the cluster's polished roots stay ~2e-5 off, the
+// extended evaluation's own noise there; the others polish to the exact roots to a few
+// units in the last place).
 TEST(Polynomial, ExtendedEvaluationIsolatesANearTripleCluster) {
   if (std::numeric_limits<long double>::digits <= std::numeric_limits<double>::digits)
     GTEST_SKIP() << "long double is double here: no extended evaluation";
-  const std::vector<cplx> roots = {{-100000, 0}, {-100001, 0}, {-100002, 0}, {-1, 0}, {-3, 4}, {-3, -4}};
+  const std::vector<cplx> roots = {{-65536, 0}, {-65537, 0}, {-65538, 0}, {-1, 0}, {-3, 4}, {-3, -4}};
   const Polynomial p = Polynomial::from_roots(roots);
-  for (double c : p.coefficients()) ASSERT_EQ(c, std::round(c)) << "coefficients must be exact integers";
+  for (double c : p.coefficients()) {
+    ASSERT_EQ(c, std::round(c)) << "coefficients must be exact integers";
+    ASSERT_LT(std::abs(c), 9007199254740992.0) << "and below 2^53";
+  }
   std::vector<cplx> z;
   for (const cplx& r : roots) z.push_back(p.polished_root(r + 1e-7 * std::abs(r)));  // a start 1e-7 off
-  for (std::size_t i = 3; i < roots.size(); ++i)
+  for (std::size_t i = 3; i < roots.size(); ++i)  // away from the cluster
     EXPECT_LE(std::abs(z[i] - roots[i]), 8 * std::numeric_limits<double>::epsilon() * std::abs(roots[i])) << roots[i];
   const std::vector<double> rad = p.inclusion_radii(z);
   for (std::size_t i = 0; i < roots.size(); ++i) {
