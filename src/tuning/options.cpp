@@ -16,16 +16,10 @@ std::string to_string(Status s) {
   return "failed";
 }
 
-std::string to_string(SampledGains g) {
-  switch (g) {
-    case SampledGains::fixed: return "fixed";
-    case SampledGains::automatic: return "auto";
-    case SampledGains::tuned: return "tuned";
-  }
-  return "auto";
-}
-
 namespace {
+
+constexpr EnumName<SampledGains> kSampledGains[] = {
+    {SampledGains::fixed, "fixed"}, {SampledGains::automatic, "auto"}, {SampledGains::tuned, "tuned"}};
 
 // Every algorithm with its name, in the order the error message lists them.
 constexpr EnumName<GlobalAlgorithm> kAlgorithms[] = {{GlobalAlgorithm::crs2_lm, "crs2_lm"},
@@ -37,6 +31,7 @@ constexpr EnumName<GlobalAlgorithm> kAlgorithms[] = {{GlobalAlgorithm::crs2_lm, 
 }  // namespace
 
 std::string to_string(GlobalAlgorithm a) { return enum_name(kAlgorithms, a); }
+std::string to_string(SampledGains g) { return enum_name(kSampledGains, g); }
 
 GlobalAlgorithm global_algorithm_from_string(const std::string& name) {
   return enum_value(kAlgorithms, name, "tuning.global_algorithm");
