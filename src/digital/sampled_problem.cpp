@@ -139,7 +139,7 @@ std::vector<double> SampledProblem::controller_gains(const std::vector<double>& 
 }
 
 std::unique_ptr<SampledPoint> SampledProblem::at(const std::vector<double>& x) const {
-  return at(design(x), x.size() > design_variables_ ? controller_gains(x) : std::vector<double>{});
+  return at(design(x), controller_gains(x));
 }
 
 void SampledProblem::values(const std::vector<double>& x, std::vector<double>& g, std::vector<char>* found) const {

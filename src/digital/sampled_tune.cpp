@@ -282,15 +282,14 @@ SampledResult tune_sampled(const LoopStructure& structure, const std::vector<Dis
   const bool gains_phase =
       positive && (mode == tuning::SampledGains::tuned || (mode == tuning::SampledGains::automatic && !met));
   if (gains_phase) {
-    std::vector<std::pair<std::string, ObserverDesign>> designs;
-    std::vector<const SampledAttempt*> done;
+    // The start: the least-violating attempt so far (the first of equal ones), else the
+    // first of the starts.
+    const SampledAttempt* least = nullptr;
     for (const SampledAttempt& a : r.attempts)
-      if (a.has_design) done.push_back(&a);
-    std::sort(done.begin(), done.end(), [](const SampledAttempt* a, const SampledAttempt* b) { return a->violation < b->violation; });
-    if (!done.empty()) designs.emplace_back("gains:" + done.front()->origin, done.front()->design);
-    if (designs.empty())
-      for (const auto& [origin, d] : starts_of(continuous, extra))
-        if (designs.empty()) designs.emplace_back("gains:" + origin, d);
+      if (a.has_design && (!least || a.violation < least->violation)) least = &a;
+    std::optional<std::pair<std::string, ObserverDesign>> from;
+    if (least) from.emplace("gains:" + least->origin, least->design);
+    else if (const auto s = starts_of(continuous, extra); !s.empty()) from.emplace("gains:" + s.front().first, s.front().second);
     const int n = structure.n;
     const double wc0 = std::pow(k0[0], 1.0 / n);
     std::vector<std::vector<double>> gain_starts{k0};
@@ -298,17 +297,16 @@ SampledResult tune_sampled(const LoopStructure& structure, const std::vector<Dis
     // The phase ends one attempt after its first verified design (the next start may
     // lower w_o; more seldom do: docs/digital.md).
     int after_verified = -1;
-    for (const auto& [origin, d] : designs)
-      for (const std::vector<double>& k : gain_starts) {
-        if (out_of_time() || after_verified >= 1) break;
-        bool inside = k.size() == k0.size();
-        for (std::size_t j = 0; inside && j < k.size(); ++j)
-          inside = k[j] > 0.0 && std::abs(std::log(k[j] / k0[j])) < kGainBox;
-        if (!inside) continue;
-        run(origin, d, k);
-        if (after_verified >= 0) ++after_verified;
-        else if (r.attempts.back().verified) after_verified = 0;
-      }
+    for (const std::vector<double>& k : gain_starts) {
+      if (!from || out_of_time() || after_verified >= 1) break;
+      bool inside = k.size() == k0.size();
+      for (std::size_t j = 0; inside && j < k.size(); ++j)
+        inside = k[j] > 0.0 && std::abs(std::log(k[j] / k0[j])) < kGainBox;
+      if (!inside) continue;
+      run(from->first, from->second, k);
+      if (after_verified >= 0) ++after_verified;
+      else if (r.attempts.back().verified) after_verified = 0;
+    }
   }
   if (r.best_attempt < 0) {
     r.status = stopped ? tuning::Status::budget_ended : tuning::Status::failed;
@@ -389,15 +387,18 @@ tuning::Result tune_on_sampled_loop(const LoopStructure& structure, const std::v
   return r;
 }
 
+implementation::SampledAnalysis analyse_on_sampled_loop(const ClosedLoop& loop, const Spec* spec,
+                                                        const std::vector<double>& design_frequencies,
+                                                        const implementation::ImplementationOptions& options) {
+  const implementation::DiscreteController c =
+      implementation::discretise(loop, 1.0 / *options.sampling_frequency_hz, options);
+  return implementation::analyse_sampled(loop, analyse(loop), c, spec, design_frequencies);
+}
+
 bool meets_on_sampled_loop(const LoopStructure& structure, const ObserverDesign& d, const Spec& spec,
                            const std::vector<double>& design_frequencies,
                            const implementation::ImplementationOptions& options) {
-  const ClosedLoop loop(structure, d);
-  const implementation::DiscreteController c =
-      implementation::discretise(loop, 1.0 / *options.sampling_frequency_hz, options);
-  const implementation::SampledAnalysis a =
-      implementation::analyse_sampled(loop, analyse(loop), c, &spec, design_frequencies);
-  return verified(a);
+  return verified(analyse_on_sampled_loop(ClosedLoop(structure, d), &spec, design_frequencies, options));
 }
 
 tuning::Domain sampled_domain(const LoopStructure& structure, const std::vector<Disturbance>& disturbances,

@@ -97,6 +97,13 @@ tuning::Result tune_on_sampled_loop(const LoopStructure& structure, const std::v
                                     const std::optional<ObserverDesign>& start,
                                     const tuning::TuningOptions& tuning_options);
 
+// The export's sampled analysis of a loop at options.sampling_frequency_hz (required): the
+// loop discretised with the options, closed with the ZOH plant and the delay; constraints
+// of spec (when given) at the design frequencies.
+implementation::SampledAnalysis analyse_on_sampled_loop(const ClosedLoop& loop, const Spec* spec,
+                                                        const std::vector<double>& design_frequencies,
+                                                        const implementation::ImplementationOptions& options);
+
 // Whether design d meets every requirement of spec on the sampled loop (the export's
 // sampled analysis, stability included).
 bool meets_on_sampled_loop(const LoopStructure& structure, const ObserverDesign& d, const Spec& spec,

@@ -2,7 +2,6 @@
 
 #include "algebra/errors.h"
 #include "digital/sampled_tune.h"
-#include "implementation/sampled_data.h"
 
 namespace rgeso::table {
 
@@ -39,16 +38,13 @@ PointResult evaluate_point(const PointProblem& p) {
     if (!p.design) throw InvalidArgument("design", "table mode margins needs a design in the config");
     ObserverDesign d = *p.design;
     r.loop.emplace(p.loop, d);
-    const LoopAnalysis cont = analyse(*r.loop);
     if (p.sampled) {
-      const implementation::DiscreteController c =
-          implementation::discretise(*r.loop, 1.0 / *p.sampled->sampling_frequency_hz, *p.sampled);
-      const implementation::SampledAnalysis a = implementation::analyse_sampled(
-          *r.loop, cont, c, p.spec ? &*p.spec : nullptr, p.resonance_omegas);
+      const implementation::SampledAnalysis a =
+          digital::analyse_on_sampled_loop(*r.loop, p.spec ? &*p.spec : nullptr, p.resonance_omegas, *p.sampled);
       r.analysis = a.analysis;
       r.constraints = a.constraints;
     } else {
-      r.analysis = cont;
+      r.analysis = analyse(*r.loop);
       if (p.spec) r.constraints = evaluate_constraints(*r.loop, *r.analysis, *p.spec, p.resonance_omegas);
     }
   } else {
