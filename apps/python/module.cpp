@@ -19,7 +19,7 @@
 #include "io/json_reader.h"
 #include "io/report.h"
 #include "io/robust_config.h"
-#include "io/table_config.h"
+#include "io/command_setup.h"
 #include "json_to_python.h"
 
 namespace py = pybind11;
@@ -124,7 +124,7 @@ py::object py_robust_check(const py::object& config) {
   const ConfigText c = config_text(config);
   return run_released([&] {
     const io::Config cfg = io::parse_config(c.text);
-    return io::robust_check_output(cfg, c.path, io::parse_robust_options(cfg.robust));
+    return io::robust_check_output(cfg, c.path, cfg.robust);
   });
 }
 
@@ -132,7 +132,7 @@ py::object py_export(const py::object& config) {
   const ConfigText c = config_text(config);
   return run_released([&] {
     const io::Config cfg = io::parse_config(c.text);
-    implementation::ImplementationOptions opt = io::parse_implementation_options(cfg.implementation);
+    implementation::ImplementationOptions opt = cfg.implementation;
     opt.validate();
     return io::export_output(cfg, c.path, opt);
   });
@@ -158,8 +158,8 @@ py::object py_table_point(const py::object& config, long long index) {
   io::json report;
   {
     py::gil_scoped_release nogil;
-    (void)io::parse_config(c.text);  // the base config itself must be valid
-    const io::TablePlan plan = io::plan_table(c.text);
+    const io::Config base = io::parse_config(c.text);  // the base config itself must be valid
+    const io::TablePlan& plan = base.table_plan();
     if (index < 0 || static_cast<std::size_t>(index) >= plan.grid.size())
       throw py::index_error("table point " + std::to_string(index) + " is outside the table's " +
                             std::to_string(plan.grid.size()) + " points");

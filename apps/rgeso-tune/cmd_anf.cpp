@@ -6,7 +6,6 @@
 #include "app.h"
 #include "commands.h"
 #include "estimation/requirement.h"
-#include "io/anf_config.h"
 #include "io/anf_report.h"
 
 namespace rgeso::app {
@@ -15,7 +14,7 @@ namespace {
 
 int run_anf(const CommonOptions& o) {
   const io::Config cfg = load_config(o.config_path);
-  const estimation::CampaignOptions options = io::parse_anf_options(cfg.anf, cfg.disturbances);
+  const estimation::CampaignOptions options = cfg.anf_options();
   const estimation::CampaignResult result = estimation::run_campaign(options);
   Outputs out;
   out.report = report_header(o, "anf");

@@ -4,7 +4,7 @@
 // the direct and YK designs agree; 1 when not; 2 bad input; 3 numerical failure.
 #include "app.h"
 #include "commands.h"
-#include "io/bsf_config.h"
+#include "io/command_setup.h"
 #include "io/commands.h"
 
 namespace rgeso::app {

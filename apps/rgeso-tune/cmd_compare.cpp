@@ -18,7 +18,6 @@
 #include "io/dob_config.h"
 #include "io/plots.h"
 #include "io/report.h"
-#include "io/tuning_config.h"
 #include "io/tuning_report.h"
 #include "tuning/realisation.h"
 
@@ -59,14 +58,14 @@ comparison::Context methods_context(const io::Config& cfg, const ObserverDesign&
   ctx.disturbances = cfg.disturbances;
   ctx.spec = *cfg.spec;
   if (std::find(names.begin(), names.end(), "bsf") != names.end()) {
-    const io::BsfSetup s = io::bsf_setup(cfg);
+    const io::BsfSetup& s = cfg.bsf_section();
     (void)io::design_of(s);
     ctx.bsf_plant = s.plant;
     ctx.bsf_options = s.options;
   }
   if (std::find(names.begin(), names.end(), "dob") != names.end()) {
-    const io::CompareDobSetup s = io::compare_dob_setup(cfg);
-    io::check_compare_dob(s, cfg);
+    const io::CompareDobSetup& s = cfg.dob_section();
+    io::check_compare_dob(s);
     ctx.dob_plant = s.plant;
     ctx.dob_options = s.options;
   }
@@ -123,7 +122,7 @@ int run_compare(const CommonOptions& o, const std::optional<std::string>& method
   if (cfg.design) {
     g.design = cfg.closed_loop_of_design().design();
   } else {
-    g.options = io::parse_tuning_options(cfg.tuning);
+    g.options = cfg.tuning;
     g.tuned = tune_config(o, cfg, g.options);
     if (!g.tuned->has_design) return report_tuning_failure(o, "compare", cfg, *g.tuned, g.options);
     g.design = g.tuned->design;

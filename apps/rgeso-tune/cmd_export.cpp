@@ -42,7 +42,7 @@ ImplementationOptions options_of(const CommonOptions& o, const ExportCli& cli, i
   if (cli.delay && (*cli.delay < 0 || *cli.delay > 100))
     throw InvalidArgument("implementation.delay_samples", "must be in [0, 100], got " + std::to_string(*cli.delay));
   cfg = load_config(o.config_path);
-  ImplementationOptions opt = io::parse_implementation_options(cfg.implementation);
+  ImplementationOptions opt = cfg.implementation;
   if (fs_flag) opt.sampling_frequency_hz = *fs_flag;
   if (method_flag) opt.method = *method_flag;
   // The flag is the whole delay in samples: it replaces delay_s as well.

@@ -47,7 +47,7 @@ std::vector<double> checked_flags(const RobustCli& cli) {
 
 // The config's "robust" section with the flags laid over it.
 workflow::RobustRunOptions options_of(const io::Config& cfg, const RobustCli& cli, const std::vector<double>& sweep) {
-  workflow::RobustRunOptions s = io::parse_robust_options(cfg.robust);
+  workflow::RobustRunOptions s = cfg.robust;
   if (cli.variation) s.variation = cli.variation;
   if (cli.jobs) s.options.jobs = *cli.jobs;
   if (!sweep.empty()) s.sweep = sweep;

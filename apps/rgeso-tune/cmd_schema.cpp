@@ -6,7 +6,7 @@
 
 #include "app.h"
 #include "commands.h"
-#include "io/dob_config.h"
+#include "io/command_setup.h"
 
 namespace rgeso::app {
 

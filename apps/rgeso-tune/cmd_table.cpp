@@ -45,14 +45,6 @@ struct TableFlags {
   bool resume = false;
 };
 
-std::string read_text(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw io::ConfigError("", "cannot read config file '" + path + "'");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
 std::string point_path(const fs::path& dir, std::size_t i) { return (dir / kPointsDirectory / (std::to_string(i) + ".json")).string(); }
 
 // The point report in `path` when it is a complete report of point i of this plan.
@@ -202,9 +194,8 @@ struct TableRun {
 };
 
 TableRun plan_run(const CommonOptions& o, const TableFlags& f) {
-  const std::string text = read_text(o.config_path);
-  (void)load_config(o.config_path);  // the base config itself must be valid
-  TableRun r{io::plan_table(text), {}, 1, 1, {}, {}, {}};
+  const io::Config base = load_config(o.config_path);  // the base config itself must be valid
+  TableRun r{base.table_plan(), {}, 1, 1, {}, {}, {}};
   if (!f.shard.empty()) table::parse_shard(f.shard, r.k, r.n);
   if (f.jobs < 1 || f.jobs > 1024)
     throw InvalidArgument("table.jobs", "must be an integer in [1, 1024], got " + std::to_string(f.jobs));

@@ -14,11 +14,9 @@
 #include "app.h"
 #include "commands.h"
 #include "digital/sampled_tune.h"
-#include "io/implementation_config.h"
 #include "io/plots.h"
 #include "io/tradeoff_config.h"
 #include "io/tradeoff_report.h"
-#include "io/tuning_config.h"
 #include "tuning/tradeoff.h"
 
 namespace rgeso::app {
@@ -34,7 +32,7 @@ struct TradeoffCli {
 tuning::TradeoffResult sweep(const io::Config& cfg, const workflow::TradeoffOptions& s,
                              const std::optional<ObserverDesign>& start, const tuning::TuningOptions& opt,
                              std::string& domain) {
-  const implementation::ImplementationOptions io_opt = io::parse_implementation_options(cfg.implementation);
+  const implementation::ImplementationOptions io_opt = cfg.implementation;
   domain = io_opt.sampling_frequency_hz ? "sampled" : "continuous";
   if (!io_opt.sampling_frequency_hz)
     return tuning::tradeoff(cfg.loop, cfg.disturbances, *cfg.spec, s.goal, s.values, start, opt);
@@ -49,13 +47,13 @@ int run_tradeoff(const CommonOptions& o, const TradeoffCli& cli) {
   if (!cli.values.empty()) flag_values = io::parse_tradeoff_values(cli.values);
   const io::Config cfg = load_config(o.config_path);
   if (!cfg.spec) throw io::ConfigError("/spec", "tradeoff needs a spec (the goal is one of its keys)");
-  workflow::TradeoffOptions s = io::parse_tradeoff_options(cfg.tradeoff);
+  workflow::TradeoffOptions s = cfg.tradeoff;
   if (!cli.goal.empty()) s.goal = cli.goal;
   if (!flag_values.empty()) s.values = flag_values;
   if (s.goal.empty()) throw InvalidArgument("tradeoff.goal", "required: give --goal KEY or the config's tradeoff.goal");
   if (s.values.empty())
     throw InvalidArgument("tradeoff.values", "required: give --values A:B:STEPS or the config's tradeoff.values");
-  tuning::TuningOptions opt = io::parse_tuning_options(cfg.tuning);
+  tuning::TuningOptions opt = cfg.tuning;
   Spec probe = *cfg.spec;
   const std::string unit = tuning::find_goal(probe, s.goal).unit;
   std::optional<ObserverDesign> start;

@@ -9,14 +9,11 @@
 
 #include "app.h"
 #include "commands.h"
-#include "io/anf_config.h"
 #include "io/bsf_config.h"
 #include "io/dob_config.h"
 #include "io/format.h"
-#include "io/implementation_config.h"
 #include "io/json_reader.h"
-#include "io/simulation_config.h"
-#include "io/tradeoff_config.h"
+#include "io/command_setup.h"
 
 namespace rgeso::app {
 
@@ -88,16 +85,13 @@ std::function<void(const io::Config&)> builtin_requirements(const std::string& n
       throw io::ConfigError("/dob", "dob needs a config with plant.state_space, a dob section and no b0 (docs/dob.md); "
                                     "the dob section of an RGESO config is compare --methods dob's (docs/compare.md)");
     };
-  if (name == "bsf") return [](const io::Config& c) { (void)io::design_of(io::bsf_setup(c)); };
+  if (name == "bsf") return [](const io::Config& c) { (void)io::design_of(c.bsf_section()); };
   if (name == "export")
-    return [](const io::Config& c) {
-      (void)c.closed_loop_of_design();
-      if (!c.implementation.is_null()) (void)io::parse_implementation_options(c.implementation);
-    };
+    return [](const io::Config& c) { (void)c.closed_loop_of_design(); };
   if (name == "simulate") return [](const io::Config& c) { io::check_simulation(c); };
   if (name == "table")
     return [](const io::Config& c) {
-      if (c.form.table.is_null()) throw io::ConfigError("/table", "table needs a table section (docs/batch.md)");
+      if (!c.table) throw io::ConfigError("/table", "table needs a table section (docs/batch.md)");
     };
   return {};
 }

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "io/table_config.h"
+#include "io/command_setup.h"
 
 namespace rgeso::app {
 

@@ -8,6 +8,7 @@ rgeso_add_area(io
     digital_report.cpp
     bsf_report.cpp
     commands.cpp
+    command_setup.cpp
     config.cpp
     dob_config.cpp
     dob_report.cpp

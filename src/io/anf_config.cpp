@@ -37,9 +37,17 @@ void default_prefilter_edges(CampaignOptions& o) {
 
 }  // namespace
 
-CampaignOptions parse_anf_options(const json& anf, const std::vector<Disturbance>& disturbances) {
+CampaignOptions read_anf_section(const json& anf, const std::vector<Disturbance>& disturbances) {
   CampaignOptions o = from_disturbances(disturbances);
   read_fields(anf, "/anf", o);
+  return o;
+}
+
+CampaignOptions parse_anf_options(const json& anf, const std::vector<Disturbance>& disturbances) {
+  return resolve_anf_options(read_anf_section(anf, disturbances));
+}
+
+CampaignOptions resolve_anf_options(CampaignOptions o) {
   default_prefilter_edges(o);
   try {
     o.validate();

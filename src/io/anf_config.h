@@ -17,6 +17,13 @@ namespace rgeso::io {
 // Prefilter edges left at 0 are set from the ranges (docs/anf.md).
 estimation::CampaignOptions parse_anf_options(const json& anf, const std::vector<Disturbance>& disturbances);
 
+// The two steps of parse_anf_options: the section as written (prefilter edges 0 where it
+// leaves them to the ranges), and the edges set at the options' sample time plus the
+// options' validate(). A command that runs the ANF at another sample time (export: the
+// controller's) resolves the written options again with that sample time.
+estimation::CampaignOptions read_anf_section(const json& anf, const std::vector<Disturbance>& disturbances);
+estimation::CampaignOptions resolve_anf_options(estimation::CampaignOptions written);
+
 // The section's fields of `o` (parse_anf_options reads them back).
 json anf_options_json(const estimation::CampaignOptions& o);
 

@@ -3,16 +3,11 @@
 #include <set>
 
 #include "algebra/errors.h"
-#include "io/config.h"
 #include "io/fields_json.h"
 
 namespace rgeso::io {
 
-namespace {
-
-// The section read through its visit() list; attenuation_db given as one number applies
-// to every disturbance; the frequencies and the Nyquist bounds come from the disturbances.
-bsf::BsfOptions read_options(const json& section, const std::vector<Disturbance>& disturbances) {
+bsf::BsfOptions read_bsf_options(const json& section, const std::vector<Disturbance>& disturbances) {
   bsf::BsfOptions o;
   std::set<std::string> scalars;
   FieldReader r(section, "/bsf", &scalars);
@@ -25,6 +20,8 @@ bsf::BsfOptions read_options(const json& section, const std::vector<Disturbance>
   }
   return o;
 }
+
+namespace {
 
 Origins origins(const BsfSetup& s) {
   Origins o{{"bsf.frequencies", "/disturbances"}, {"bsf.highest", "/disturbances"}};
@@ -54,29 +51,22 @@ void continuous_plant(BsfSetup& s, const Polynomial& num, const Polynomial& den)
 
 }  // namespace
 
-BsfSetup parse_bsf_config(const std::string& text) {
-  const json root = parse_json_strict(text);
-  if (root.is_object() && root.contains("b0")) return bsf_setup(parse_config(text));
-  BsfConfigForm f;
-  FieldReader reader(root, "");
-  f.visit(reader);
-  reader.finish();
+BsfSetup bsf_setup(const std::string& name, const Polynomial& num, const Polynomial& den,
+                   const std::vector<Disturbance>& disturbances, const bsf::BsfOptions& options) {
   BsfSetup s;
-  s.name = f.name;
-  s.disturbances = disturbance_ranges(f.disturbances);
-  const json& section = root.at("bsf");
-  s.options = read_options(section, s.disturbances);
-  const bool continuous = !f.plant.num.empty() || !f.plant.den.empty();
-  if (continuous && f.plant.discrete) throw ConfigError("/plant", "give either num and den or discrete, not both");
-  if (!continuous && !f.plant.discrete) throw ConfigError("/plant", "needs num and den, or discrete");
-  if (continuous) {
-    if (f.plant.num.empty()) throw missing_key("/plant/num");
-    if (f.plant.den.empty()) throw missing_key("/plant/den");
-    if (f.plant.den[0] == 0.0) throw ConfigError("/plant/den/0", "leading coefficient must be non-zero");
-    continuous_plant(s, Polynomial::from_descending(f.plant.num), Polynomial::from_descending(f.plant.den));
-    return s;
-  }
-  const DiscretePlantForm& p = *f.plant.discrete;
+  s.name = name;
+  s.disturbances = disturbances;
+  s.options = options;
+  continuous_plant(s, num, den);
+  return s;
+}
+
+BsfSetup bsf_setup(const std::string& name, const DiscretePlantForm& p, const std::vector<Disturbance>& disturbances,
+                   const bsf::BsfOptions& options) {
+  BsfSetup s;
+  s.name = name;
+  s.disturbances = disturbances;
+  s.options = options;
   s.discrete_plant = true;
   const double fs = p.sampling_frequency_hz;
   if (s.options.sampling_frequency_hz != 0.0 && s.options.sampling_frequency_hz != fs)
@@ -88,17 +78,6 @@ BsfSetup parse_bsf_config(const std::string& text) {
   } catch (const InvalidArgument& e) {
     throw_config_error(e, origins(s));
   }
-  return s;
-}
-
-BsfSetup bsf_setup(const Config& cfg) {
-  if (cfg.bsf.is_null()) throw ConfigError("/bsf", "this command needs a bsf section (docs/bsf.md)");
-  BsfSetup s;
-  s.name = cfg.name;
-  s.disturbances = cfg.disturbances;
-  if (s.disturbances.empty()) throw ConfigError("/disturbances", "the bsf design needs at least one disturbance");
-  s.options = read_options(cfg.bsf, s.disturbances);
-  continuous_plant(s, cfg.loop.plant_num, cfg.loop.plant_den);
   return s;
 }
 

@@ -1,7 +1,8 @@
 // The config of `rgeso-tune bsf` (docs/bsf.md): the "bsf" section (bsf::BsfOptions, read
 // through its visit() list) with the plant and the disturbances. Two forms:
 //  - a full rgeso config (it has "b0") with a "bsf" section: parse_config validates it
-//    all and bsf_setup() takes its continuous plant (ZOH at bsf.sampling_frequency_hz);
+//    all and holds the section's setup (Config::bsf: its continuous plant by ZOH at
+//    bsf.sampling_frequency_hz);
 //  - a bsf-only config: name, description, plant ({num, den} or {discrete: {a, b, d,
 //    sampling_frequency_hz}}, z^-1 polynomials in ascending powers), disturbances, bsf.
 // Errors are ConfigError naming the JSON pointer.
@@ -11,8 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "algebra/polynomial.h"
 #include "bsf/design.h"
-#include "io/config.h"
 #include "io/json_reader.h"
 #include "observer/spec.h"
 
@@ -68,11 +69,19 @@ struct BsfSetup {
   bool discrete_plant = false;  // given as plant.discrete
 };
 
-// Either form of the text (above); validates the options and the plant.
-BsfSetup parse_bsf_config(const std::string& text);
+// The section `section` read through bsf::BsfOptions' visit() list; attenuation_db given
+// as one number applies to every disturbance; the frequencies and the Nyquist bounds
+// come from the disturbances. ConfigError at /bsf/...
+bsf::BsfOptions read_bsf_options(const json& section, const std::vector<Disturbance>& disturbances);
 
-// The bsf section of a parsed full config (ConfigError at /bsf when it has none).
-BsfSetup bsf_setup(const Config& cfg);
+// The setup of the options on the continuous plant num/den (ZOH at
+// bsf.sampling_frequency_hz, required then) or on a discrete plant (plant.discrete).
+// ConfigError at the pointer of the offending key. The whole text of either form is read
+// by parse_bsf_config (io/command_setup.h).
+BsfSetup bsf_setup(const std::string& name, const Polynomial& num, const Polynomial& den,
+                   const std::vector<Disturbance>& disturbances, const bsf::BsfOptions& options);
+BsfSetup bsf_setup(const std::string& name, const DiscretePlantForm& plant, const std::vector<Disturbance>& disturbances,
+                   const bsf::BsfOptions& options);
 
 // The design of a setup: bsf::design with its InvalidArgument mapped to the config's
 // pointers (plant.a -> /plant/den or /plant/discrete/a, bsf.frequencies -> /disturbances).

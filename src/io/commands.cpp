@@ -22,7 +22,7 @@
 #include "io/report.h"
 #include "io/robust_config.h"
 #include "io/robust_report.h"
-#include "io/simulation_config.h"
+#include "io/command_setup.h"
 #include "io/simulation_report.h"
 #include "io/table_report.h"
 #include "io/tuning_config.h"
@@ -119,7 +119,7 @@ std::optional<implementation::ImplementationOptions> sampled_options(const Confi
                                                                      bool& auto_rate) {
   std::optional<std::optional<double>> fs_flag;
   if (!fs.empty()) fs_flag = parse_sampling_frequency(fs);
-  implementation::ImplementationOptions opt = parse_implementation_options(cfg.implementation);
+  implementation::ImplementationOptions opt = cfg.implementation;
   if (fs_flag) opt.sampling_frequency_hz = *fs_flag;
   auto_rate = fs_flag && !fs_flag->has_value();
   if (!auto_rate && !opt.sampling_frequency_hz) return std::nullopt;
@@ -209,11 +209,11 @@ CommandOutput tune_sampled(const Config& cfg, const std::string& config_path, tu
 CommandOutput tune_output(const Config& cfg, const std::string& config_path, const std::string& fs,
                           const TuneHooks& hooks) {
   const auto t0 = std::chrono::steady_clock::now();
-  tuning::TuningOptions opt = parse_tuning_options(cfg.tuning);
+  tuning::TuningOptions opt = cfg.tuning;
   bool auto_rate = false;
   if (const auto io_opt = sampled_options(cfg, fs, auto_rate))
     return tune_sampled(cfg, config_path, opt, *io_opt, auto_rate, hooks);
-  workflow::RobustRunOptions rs = parse_robust_options(cfg.robust);
+  workflow::RobustRunOptions rs = cfg.robust;
   const double budget = opt.max_seconds;
   if (cfg.loop.observer == ObserverType::rgeso) opt.max_seconds = kTunerShare * budget;
   const tuning::Result r = tune_config(cfg, opt, rs.options, hooks);
@@ -278,11 +278,7 @@ namespace {
 void add_anf_and_warnings(const Config& cfg, workflow::ExportRun& run) {
   using implementation::Precision;
   run.warnings = float_warnings(run);
-  if (!cfg.anf.is_null()) {
-    json a = cfg.anf;
-    a["sample_time"] = run.controller.sample_time;
-    run.anf = implementation::anf_export(parse_anf_options(a, cfg.disturbances));
-  }
+  if (const auto a = cfg.anf_at_sample_time(run.controller.sample_time)) run.anf = implementation::anf_export(*a);
   if (run.anf && run.options.precision == Precision::single_precision &&
       run.anf->method != estimation::Method::cascaded_rpe)
     run.warnings.push_back("the direct ANF (" + estimation::to_string(run.anf->method) +
@@ -315,8 +311,7 @@ void add_export_files(const Config& cfg, const ClosedLoop& loop, const workflow:
 
 CommandOutput export_output(const Config& cfg, const std::string& config_path,
                             const implementation::ImplementationOptions& options) {
-  // The anf section is checked before any work (read again at the controller's sample time).
-  if (!cfg.anf.is_null()) (void)parse_anf_options(cfg.anf, cfg.disturbances);
+  // The anf section was checked by parse_config (it is resolved again at the controller's sample time).
   const ClosedLoop loop = cfg.closed_loop_of_design();
   workflow::ExportRun run = workflow::run_export(loop, cfg.disturbances, cfg.spec ? &*cfg.spec : nullptr,
                                                  cfg.resonance_frequencies(), options);
@@ -370,8 +365,7 @@ json simulation_series_json(const simulation::Result& r) {
 
 CommandOutput simulate_output(const Config& cfg, const std::string& config_path,
                               const std::optional<simulation::CampaignOptions>& campaign) {
-  if (!cfg.simulation.is_null() &&
-      parse_simulation_options(cfg.simulation).controller == simulation::LoopController::bsf) {
+  if (cfg.simulation && cfg.simulation->controller == simulation::LoopController::bsf) {
     if (campaign) throw ConfigError("/simulation/controller", "--campaign runs the rgeso controller only");
     return simulate_bsf(cfg, config_path);
   }

@@ -16,7 +16,7 @@
 #include "io/bsf_config.h"
 #include "io/config.h"
 #include "io/dob_config.h"
-#include "io/table_config.h"
+#include "io/command_setup.h"
 #include "robust/robust_check.h"
 #include "simulation/campaign.h"
 #include "tuning/tune.h"

@@ -351,23 +351,18 @@ Config parse_config(const std::string& text) {
   if (f.spec) c.spec = build_spec(*f.spec, scalars, N);
   if (f.design) c.design = build_design(*f.design, f.observer.type, N);
   if (c.spec) check_goals(*c.spec, c.loop);
-  c.robust = f.robust;
-  c.tuning = f.tuning;
-  c.anf = f.anf;
-  c.bsf = f.bsf;
-  c.implementation = f.implementation;
-  // Every section present is validated, whichever command runs: a config is valid or
-  // not as a whole (docs/config.md), never valid for one command only because that
-  // command ignores a broken section.
-  if (!c.robust.is_null()) (void)parse_robust_options(c.robust);
-  if (!c.anf.is_null()) (void)parse_anf_options(c.anf, c.disturbances);
-  if (!c.tuning.is_null()) (void)parse_tuning_options(c.tuning);
-  if (!c.implementation.is_null()) (void)parse_implementation_options(c.implementation);
-  c.tradeoff = f.tradeoff;
-  if (!c.tradeoff.is_null()) (void)parse_tradeoff_options(c.tradeoff);
-  c.dob = f.dob;
-  c.simulation = f.simulation;
-  if (!c.simulation.is_null()) (void)parse_simulation_options(c.simulation);
+  // Every section present is parsed here, once, whichever command runs: a config is
+  // valid or not as a whole (docs/config.md), never valid for one command only because
+  // that command ignores a broken section.
+  c.robust = parse_robust_options(f.robust);
+  if (!f.anf.is_null()) {
+    c.anf_as_written = read_anf_section(f.anf, c.disturbances);
+    c.anf = resolve_anf_options(*c.anf_as_written);
+  }
+  c.tuning = parse_tuning_options(f.tuning);
+  c.implementation = parse_implementation_options(f.implementation);
+  c.tradeoff = parse_tradeoff_options(f.tradeoff);
+  if (!f.simulation.is_null()) c.simulation = parse_simulation_options(f.simulation);
 
   // Rules the library enforces on the assembled structure.
   try {
@@ -375,34 +370,68 @@ Config parse_config(const std::string& text) {
     if (c.spec) c.spec->validate(N);
     if (c.design) (void)c.closed_loop_of_design();
     // The schedules against the disturbances' ranges (every command, not simulate's only).
-    if (!c.simulation.is_null()) simulation::check_schedules(parse_simulation_options(c.simulation), c.disturbances);
+    if (c.simulation) simulation::check_schedules(*c.simulation, c.disturbances);
   } catch (const InvalidArgument& e) {
     throw_config_error(e);
   }
   check_closed_loop_speed(c);
-  if (!c.bsf.is_null()) (void)bsf_setup(c);  // the bsf section's options and plant rules
-  if (!c.dob.is_null()) (void)compare_dob_setup(c);  // the dob section's options and the derived plant
+  if (!f.bsf.is_null()) {  // the bsf section's options and plant rules
+    if (c.disturbances.empty()) throw ConfigError("/disturbances", "the bsf design needs at least one disturbance");
+    c.bsf = bsf_setup(c.name, c.loop.plant_num, c.loop.plant_den, c.disturbances,
+                      read_bsf_options(f.bsf, c.disturbances));
+  }
+  if (!f.dob.is_null())  // the dob section's options and the derived plant
+    c.dob = compare_dob_setup(f.dob, c.loop.plant_num, c.loop.plant_den, c.loop.q, c.disturbances);
   // The table section's keys and the config keys its pointers name (io/table_config.h),
   // on the config as given, once the rest is known to be sound.
   if (!f.table.is_null()) {
     if (robust_ranges) root["spec"]["robust_variation"] = "ranges";
-    (void)plan_table(root);
+    c.table = std::make_shared<const TablePlan>(plan_table(root));
   }
   return c;
+}
+
+const BsfSetup& Config::bsf_section() const {
+  if (!bsf) throw ConfigError("/bsf", "this command needs a bsf section (docs/bsf.md)");
+  return *bsf;
+}
+
+const CompareDobSetup& Config::dob_section() const {
+  if (!dob) throw ConfigError("/dob", "compare --methods dob needs a dob section (docs/compare.md)");
+  return *dob;
+}
+
+const simulation::SimulationOptions& Config::simulation_section() const {
+  if (!simulation) throw ConfigError("/simulation", "simulate needs a simulation section with at least duration_s");
+  return *simulation;
+}
+
+const TablePlan& Config::table_plan() const {
+  if (!table) throw ConfigError("/table", "the table command needs a table section");
+  return *table;
+}
+
+estimation::CampaignOptions Config::anf_options() const { return anf ? *anf : parse_anf_options(json(), disturbances); }
+
+std::optional<estimation::CampaignOptions> Config::anf_at_sample_time(double T) const {
+  if (!anf_as_written) return std::nullopt;
+  estimation::CampaignOptions o = *anf_as_written;
+  o.anf.sample_time = T;
+  return resolve_anf_options(o);
 }
 
 json config_json(const Config& c) {
   ConfigForm f = c.form;
   f.disturbances = c.disturbances;
   f.spec = c.spec;
-  if (!f.robust.is_null()) f.robust = robust_options_json(parse_robust_options(f.robust));
-  if (!f.tuning.is_null()) f.tuning = tuning_options_json(parse_tuning_options(f.tuning));
-  if (!f.anf.is_null()) f.anf = anf_options_json(parse_anf_options(f.anf, c.disturbances));
-  if (!f.bsf.is_null()) f.bsf = bsf_options_json(bsf_setup(c).options);
-  if (!f.implementation.is_null()) f.implementation = implementation_options_json(parse_implementation_options(f.implementation));
-  if (!f.tradeoff.is_null()) f.tradeoff = tradeoff_options_json(parse_tradeoff_options(f.tradeoff));
-  if (!f.dob.is_null()) f.dob = write_fields(compare_dob_setup(c).options);
-  if (!f.simulation.is_null()) f.simulation = simulation_options_json(parse_simulation_options(f.simulation));
+  if (!f.robust.is_null()) f.robust = robust_options_json(c.robust);
+  if (!f.tuning.is_null()) f.tuning = tuning_options_json(c.tuning);
+  if (c.anf) f.anf = anf_options_json(*c.anf);
+  if (c.bsf) f.bsf = bsf_options_json(c.bsf->options);
+  if (!f.implementation.is_null()) f.implementation = implementation_options_json(c.implementation);
+  if (!f.tradeoff.is_null()) f.tradeoff = tradeoff_options_json(c.tradeoff);
+  if (c.dob) f.dob = write_fields(c.dob->options);
+  if (c.simulation) f.simulation = simulation_options_json(*c.simulation);
   json out = write_fields(f);
   if (c.spec && c.spec->robust_ranges) out["spec"]["robust_variation"] = "ranges";
   return out;

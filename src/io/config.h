@@ -3,6 +3,7 @@
 // ConfigError naming the JSON pointer of the offending key and the rule.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -12,6 +13,8 @@
 #include "dob/options.h"
 #include "estimation/monte_carlo.h"
 #include "implementation/options.h"
+#include "io/bsf_config.h"
+#include "io/dob_config.h"
 #include "io/json_reader.h"
 #include "io/robust_config.h"
 #include "io/table_settings.h"
@@ -22,6 +25,8 @@
 #include "tuning/options.h"
 
 namespace rgeso::io {
+
+struct TablePlan;  // io/table_config.h
 
 struct DesignInput {
   double omega_o = 0.0;
@@ -122,16 +127,31 @@ struct Config {
   std::vector<Disturbance> disturbances;
   std::optional<Spec> spec;            // lists expanded to one value per disturbance
   std::optional<DesignInput> design;
-  // Sections owned by other commands, validated by their parsers (robust_config,
-  // tuning_config, anf_config); null when absent.
-  json robust;
-  json tuning;
-  json anf;
-  json bsf;
-  json implementation;
-  json tradeoff;
-  json dob;  // compare --methods dob (io/dob_config.h: compare_dob_setup)
-  json simulation;
+  // The sections of the commands, each parsed once by parse_config (docs/config.md: a
+  // config is valid or not as a whole). An absent section gives the defaults, or nullopt
+  // where the section's presence matters (form.<key> is null then).
+  workflow::RobustRunOptions robust;
+  tuning::TuningOptions tuning;
+  std::optional<estimation::CampaignOptions> anf;  // frequencies and bounds from the disturbances
+  std::optional<estimation::CampaignOptions> anf_as_written;  // before the prefilter's defaults (io/anf_config.h)
+  std::optional<BsfSetup> bsf;                     // options and the plant by ZOH at bsf's f_s
+  implementation::ImplementationOptions implementation;
+  workflow::TradeoffOptions tradeoff;
+  std::optional<CompareDobSetup> dob;  // compare --methods dob
+  std::optional<simulation::SimulationOptions> simulation;
+  std::shared_ptr<const TablePlan> table;  // the table section's plan (null without one)
+
+  // The section a command needs: ConfigError at its pointer without it.
+  const BsfSetup& bsf_section() const;
+  const CompareDobSetup& dob_section() const;
+  const simulation::SimulationOptions& simulation_section() const;
+  const TablePlan& table_plan() const;
+  // The anf section's options, or the defaults with the disturbances' frequencies and
+  // ranges without one (ConfigError at /disturbances without disturbances).
+  estimation::CampaignOptions anf_options() const;
+  // The anf section's options with the ANF at sample time T (the prefilter edges the
+  // section leaves to the ranges set at T); nullopt without an anf section.
+  std::optional<estimation::CampaignOptions> anf_at_sample_time(double T) const;
 
   // Frequencies of the resonances and of S_i, P_i (spec.design_frequencies; nominal
   // without a spec).

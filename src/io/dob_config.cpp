@@ -9,14 +9,19 @@ namespace rgeso::io {
 
 namespace {
 
-// dob.R written as a matrix must be w x w, w the rank of (13), known from the design.
-void check_R_size(const json& dob_section, const dob::DobDesign& d) {
-  if (!dob_section.is_object() || !dob_section.contains("R") || !dob_section.at("R").is_array()) return;
-  const std::size_t k = dob_section.at("R").size();
+// dob.R written as a matrix (k rows) must be w x w, w the rank of (13), known from the design.
+void check_R_size(std::optional<std::size_t> written_rows, const dob::DobDesign& d) {
+  if (!written_rows) return;
+  const std::size_t k = *written_rows;
   if (k != static_cast<std::size_t>(d.w))
     throw ConfigError("/dob/R", "is a " + std::to_string(k) + " x " + std::to_string(k) + " matrix, but R I_w has w = " +
                                     std::to_string(d.w) + " for this plant (the rank of (13), docs/dob.md); give " +
                                     (d.w == 0 ? "a number" : std::to_string(d.w) + " x " + std::to_string(d.w) + " or a number"));
+}
+
+std::optional<std::size_t> written_R_rows(const json& dob_section) {
+  if (!dob_section.is_object() || !dob_section.contains("R") || !dob_section.at("R").is_array()) return std::nullopt;
+  return dob_section.at("R").size();
 }
 
 }  // namespace
@@ -49,7 +54,7 @@ DobConfig parse_dob_config(const json& doc) {
   c.options = c.form.dob;
   if (doc.at("dob").is_object() && doc.at("dob").contains("R") && doc.at("dob").at("R").is_array()) {
     try {
-      check_R_size(doc.at("dob"), dob::design_dob(c.plant, c.options));
+      check_R_size(written_R_rows(doc.at("dob")), dob::design_dob(c.plant, c.options));
     } catch (const InvalidArgument& e) {
       throw_config_error(e);
     }
@@ -66,49 +71,42 @@ json dob_config_schema() {
   return s;
 }
 
-json every_config_schema() {
-  json a = config_schema(), b = dob_config_schema();
-  for (json* s : {&a, &b}) s->erase("$schema");
-  return json{{"$schema", "https://json-schema.org/draft/2020-12/schema"},
-              {"title", "rgeso-tune config (an RGESO config, or a dob config with plant.state_space)"},
-              {"type", "object"},
-              {"oneOf", json::array({a, b})}};
-}
-
-CompareDobSetup compare_dob_setup(const Config& c) {
-  if (c.dob.is_null()) throw ConfigError("/dob", "compare --methods dob needs a dob section (docs/compare.md)");
+CompareDobSetup compare_dob_setup(const json& section, const Polynomial& plant_num, const Polynomial& plant_den,
+                                  int q, const std::vector<Disturbance>& disturbances) {
   CompareDobSetup s;
-  if (c.dob.is_object() && c.dob.contains("simulation"))
+  if (section.is_object() && section.contains("simulation"))
     throw ConfigError("/dob/simulation",
                       "not used in an RGESO config: the simulation is the dob command's, in a config with "
                       "plant.state_space (docs/dob.md)");
-  read_fields(c.dob, "/dob", s.options);
+  read_fields(section, "/dob", s.options);
   if (!s.options.controller)
     throw ConfigError("/dob/controller",
                       "required in an RGESO config: compare --methods dob closes the DOB's loop with the nominal "
                       "control (37) (docs/compare.md)");
-  if (!c.dob.contains("omega"))
-    for (const Disturbance& d : c.disturbances) s.options.omega.push_back(d.frequency);
+  if (!section.contains("omega"))
+    for (const Disturbance& d : disturbances) s.options.omega.push_back(d.frequency);
+  s.measured_derivatives = q;
+  s.written_R_rows = written_R_rows(section);
   try {
     s.options.validate();
-    s.plant = dob::controllable_form(c.loop.plant_num, c.loop.plant_den, c.loop.q, "measured_derivatives");
+    s.plant = dob::controllable_form(plant_num, plant_den, q, "measured_derivatives");
   } catch (const InvalidArgument& e) {
     throw_config_error(e);
   }
   return s;
 }
 
-void check_compare_dob(const CompareDobSetup& s, const Config& c) {
+void check_compare_dob(const CompareDobSetup& s) {
   try {
     const dob::DobDesign d = dob::design_dob(s.plant, s.options);
-    check_R_size(c.dob, d);
+    check_R_size(s.written_R_rows, d);
     (void)dob::prop_observer(d);
     (void)dob::nominal_gains(d.plant, *s.options.controller, d.rank_tolerance);
   } catch (const InvalidArgument& e) {
     if (e.field() != "dob") throw_config_error(e);
     throw ConfigError("/dob", e.rule() + " (the DOB's plant: the controllable form of plant.num / plant.den, n = " +
                                   std::to_string(s.plant.n()) + ", with y, ..., y^(q-1) measured, q = " +
-                                  "measured_derivatives = " + std::to_string(c.loop.q) + "; docs/compare.md)");
+                                  "measured_derivatives = " + std::to_string(s.measured_derivatives) + "; docs/compare.md)");
   }
 }
 

@@ -6,12 +6,15 @@
 // state-space form of the config's transfer-function plant (compare_dob_setup).
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 
+#include "algebra/polynomial.h"
 #include "dob/options.h"
 #include "dob/plant.h"
-#include "io/config.h"
 #include "io/json_reader.h"
+#include "observer/spec.h"
 
 namespace rgeso::io {
 
@@ -64,11 +67,6 @@ json dob_config_json(const DobConfig& c);
 // The JSON Schema (draft 2020-12) of a dob config, from the same declarations.
 json dob_config_schema();
 
-// What `rgeso-tune schema` prints: oneOf the config schema (config_schema()) and the dob
-// config schema, each with its title (a document matches at most one: a dob config has
-// no b0, an RGESO config requires it).
-json every_config_schema();
-
 // The DOB of `compare --methods dob` in an RGESO config (docs/compare.md): the options of
 // the `dob` section (dob.omega absent: the disturbances' frequencies, one harmonic per
 // disturbance; dob.controller required; dob.simulation not allowed, it is the dob
@@ -78,12 +76,15 @@ json every_config_schema();
 struct CompareDobSetup {
   dob::Plant plant;
   dob::DobOptions options;
+  int measured_derivatives = 0;                // q
+  std::optional<std::size_t> written_R_rows;  // dob.R given as a matrix: its rows
 };
-CompareDobSetup compare_dob_setup(const Config& c);
+CompareDobSetup compare_dob_setup(const json& section, const Polynomial& plant_num, const Polynomial& plant_den,
+                                  int measured_derivatives, const std::vector<Disturbance>& disturbances);
 
 // Builds the design of `s` and its nominal control (what the dob row needs), so that a
 // plant without a low-order DOB of this form is bad input named at /dob before any row
 // is computed; ConfigError with the design's rule and the plant's dimensions.
-void check_compare_dob(const CompareDobSetup& s, const Config& c);
+void check_compare_dob(const CompareDobSetup& s);
 
 }  // namespace rgeso::io

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "io/json_reader.h"
-#include "io/simulation_config.h"
+#include "io/command_setup.h"
 #include "simulation/bsf_loop.h"
 #include "simulation/campaign.h"
 #include "simulation/simulate.h"

@@ -10,12 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "io/config.h"
-#include "io/robust_config.h"
+#include "io/json_reader.h"
 #include "io/table_settings.h"
 #include "table/grid.h"
-#include "table/point.h"
-#include "tuning/options.h"
 
 namespace rgeso::io {
 
@@ -55,24 +52,5 @@ json point_config_json(const TablePlan& plan, const std::vector<double>& x);
 
 // "point 3 (/disturbances/0/frequency = 190, /b0 = 22390)".
 std::string point_label(const TablePlan& plan, const std::string& what, const std::vector<double>& x);
-
-// The parsed config of point x with its tuning and robust sections. A config error is
-// rethrown at the same pointer with the label first, e.g. "/disturbances/0/min: table
-// point 3 (/disturbances/0/frequency = 250): must satisfy min <= frequency <= max".
-struct PointConfig {
-  Config config;
-  tuning::TuningOptions tuning;
-  workflow::RobustRunOptions robust;
-};
-PointConfig parse_point_config(const TablePlan& plan, const std::vector<double>& x, const std::string& label);
-
-// Every point config of the grid parsed up front (and, with validate_between, every
-// cell midpoint's), before any work: the first invalid one throws as above.
-std::vector<PointConfig> check_points(const TablePlan& plan);
-
-// What the library evaluates for a point: the table's mode, the config's structure,
-// spec and design (margins: analysed; tune: an extra start, the only warm start), the
-// tuning options and the robust family (the disturbances' min/max or robust.variation).
-table::PointProblem point_problem(const TablePlan& plan, const PointConfig& pc);
 
 }  // namespace rgeso::io

@@ -267,7 +267,7 @@ json point_report(const TablePlan& plan, std::size_t index, const std::string& c
   } else {
     rep = report_header(command, config_path);
   }
-  if (r.tuning) rep["tuning"] = tuning_json(*r.tuning, pc.tuning);
+  if (r.tuning) rep["tuning"] = tuning_json(*r.tuning, pc.config.tuning);
   if (r.robust) rep["robust"] = robust_json(*r.robust);
   rep["point"] = point_key(plan, index, table::to_string(r.status));
   return rep;

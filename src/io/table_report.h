@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "io/table_config.h"
+#include "io/command_setup.h"
 #include "table/point.h"
 
 namespace rgeso::io {

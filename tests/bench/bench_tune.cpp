@@ -169,7 +169,7 @@ void BM_TuneShippedConfig(benchmark::State& state) {
   text << f.rdbuf();
   const io::Config cfg = io::parse_config(text.str());
   const Spec& sp = *cfg.spec;
-  const tuning::TuningOptions opt = io::parse_tuning_options(cfg.tuning);
+  const tuning::TuningOptions& opt = cfg.tuning;
   const tuning::Certifier certify =
       workflow::certifier_of(sp, cfg.disturbances, {});
   tuning::Result r;

@@ -11,7 +11,7 @@
 #include "io/commands.h"
 #include "io/config.h"
 #include "io/dob_config.h"
-#include "io/implementation_config.h"
+#include "io/tuning_config.h"
 #include "io/robust_config.h"
 #include "robust/robust_check.h"
 
@@ -119,12 +119,15 @@ void cap_keys(io::json& section, const Caps& caps) {
   }
 }
 
-// `cfg` with its tuning and robust sections on the budgets above.
+// `cfg` with its tuning and robust sections (as written) on the budgets above.
 io::Config tune_budget(io::Config cfg) {
-  cap_keys(cfg.tuning, kTuningCaps);
-  cap_keys(cfg.robust, kRobustCaps);
-  if (cfg.robust["max_seconds"] == 0) cfg.robust["max_seconds"] = 0.3;  // 0 is no budget
-  cfg.robust["certified_variation"] = false;
+  io::json tuning = cfg.form.tuning, robust = cfg.form.robust;
+  cap_keys(tuning, kTuningCaps);
+  cap_keys(robust, kRobustCaps);
+  if (robust["max_seconds"] == 0) robust["max_seconds"] = 0.3;  // 0 is no budget
+  robust["certified_variation"] = false;
+  cfg.tuning = io::parse_tuning_options(tuning);
+  cfg.robust = io::parse_robust_options(robust);
   return cfg;
 }
 
@@ -145,17 +148,16 @@ void config_stages(const io::Config& cfg, Outcomes& out) {
     at(Stage::margins) = attempt([&] { (void)io::margins_output(cfg, kPath); });
     if (cfg.loop.observer == ObserverType::rgeso && !cfg.disturbances.empty())
       at(Stage::robust) = attempt([&] {
-        const workflow::RobustRunOptions s = io::parse_robust_options(cfg.robust);
-        (void)robust::check_family(cfg.closed_loop_of_design(), cfg.disturbances, tight_budget(s.options));
+        (void)robust::check_family(cfg.closed_loop_of_design(), cfg.disturbances, tight_budget(cfg.robust.options));
       });
   }
-  if (!cfg.bsf.is_null()) at(Stage::bsf) = attempt([&] { (void)io::bsf_output(io::bsf_setup(cfg), kPath); });
-  if (cfg.design && !cfg.implementation.is_null()) {
+  if (cfg.bsf) at(Stage::bsf) = attempt([&] { (void)io::bsf_output(*cfg.bsf, kPath); });
+  if (cfg.design && !cfg.form.implementation.is_null()) {
     // The export command's options without flags (apps/rgeso-tune/cmd_export.cpp); without
     // a rate it searches one (--fs auto), which is not run.
     implementation::ImplementationOptions o;
     at(Stage::exporting) = attempt([&] {
-      o = io::parse_implementation_options(cfg.implementation);
+      o = cfg.implementation;
       o.validate();
     });
     if (at(Stage::exporting) == Outcome::answer)

@@ -140,12 +140,12 @@ TEST(RoundTrip, GeneratedVariants) {
 
   // The values that differ from the defaults survive the trip.
   const Config c = parse_config(config_json(parse_config(j.dump())).dump());
-  const tuning::TuningOptions t = parse_tuning_options(c.tuning);
+  const tuning::TuningOptions& t = c.tuning;
   EXPECT_EQ(t.starts, 7);
   EXPECT_EQ(t.global_algorithm, tuning::GlobalAlgorithm::isres);
   EXPECT_FALSE(t.exact_hessian);
   EXPECT_EQ(t.seed, 4294967295u);
-  const workflow::RobustRunOptions r = parse_robust_options(c.robust);
+  const workflow::RobustRunOptions& r = c.robust;
   EXPECT_EQ(r.variation, 0.2);
   ASSERT_EQ(r.sweep.size(), 3u);
   EXPECT_DOUBLE_EQ(r.sweep[2], 0.3);
@@ -153,7 +153,8 @@ TEST(RoundTrip, GeneratedVariants) {
   EXPECT_EQ(r.delay_options.pade_order, 6);
   ASSERT_TRUE(r.perturbation);
   EXPECT_EQ(r.perturbation->samples, 10);
-  const estimation::CampaignOptions a = parse_anf_options(c.anf, c.disturbances);
+  ASSERT_TRUE(c.anf);
+  const estimation::CampaignOptions& a = *c.anf;
   EXPECT_EQ(a.methods, std::vector<estimation::Method>{estimation::Method::sgn});
   EXPECT_EQ(a.supervision, std::vector<bool>{true});
   EXPECT_EQ(a.anf.delta_max, 10);
@@ -227,10 +228,7 @@ TEST(Schema, RejectsWhatTheReaderRejects) {
     EXPECT_FALSE(test::schema_errors(s, j).empty()) << ptr << " = " << value.dump() << " passes the schema";
     bool rejected = false;
     try {
-      const Config c = parse_config(j.dump());
-      (void)parse_tuning_options(c.tuning);
-      (void)parse_robust_options(c.robust);
-      (void)parse_anf_options(c.anf, c.disturbances);
+      (void)parse_config(j.dump());  // every section is parsed there
     } catch (const ConfigError& e) {
       rejected = true;
     }

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "io/table_config.h"
+#include "io/command_setup.h"
 #include "test_util.h"
 
 namespace rgeso::io {
