@@ -2,6 +2,7 @@
 # Only this area sees nlohmann-json (its headers expose the json type, hence PUBLIC).
 rgeso_add_area(io
   SOURCES
+    analysis_result.cpp
     anf_config.cpp
     anf_report.cpp
     bsf_config.cpp

@@ -1,5 +1,7 @@
 #include "io/fields_json.h"
 
+#include "io/result_fields.h"
+
 #include "estimation/anf.h"
 #include "implementation/options.h"
 #include "simulation/options.h"
@@ -47,6 +49,9 @@ RGESO_ENUM_VALUES(ObserverType, ObserverType::rgeso, ObserverType::geso)
 RGESO_ENUM_VALUES(StateFeedback, StateFeedback::measured, StateFeedback::observer)
 RGESO_ENUM_VALUES(ReferencePath, ReferencePath::derivatives, ReferencePath::position)
 RGESO_ENUM_VALUES(DesignFrequencies, DesignFrequencies::nominal, DesignFrequencies::max)
+#define RGESO_CONSTRAINT_KIND_VALUE(kind, at_frequency) ConstraintKind::kind,
+RGESO_ENUM_VALUES(ConstraintKind, RGESO_CONSTRAINT_KINDS(RGESO_CONSTRAINT_KIND_VALUE))
+#undef RGESO_CONSTRAINT_KIND_VALUE
 using implementation::DiscretisationMethod;
 using implementation::Precision;
 RGESO_ENUM_VALUES(DiscretisationMethod, DiscretisationMethod::tustin, DiscretisationMethod::zoh)
@@ -144,6 +149,18 @@ std::string markdown_key_table(const std::vector<KeyRow>& rows) {
   for (const KeyRow& r : rows)
     t += "| `" + r.key + "` | " + cell(r.type) + " | " + cell(r.default_value) + " | " + (r.unit.empty() ? "-" : r.unit) +
          " | " + cell(r.doc) + " |\n";
+  return t;
+}
+
+std::string markdown_result_table(const std::vector<ResultKeyRow>& rows) {
+  auto cell = [](std::string s) {
+    std::string out;
+    for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
+    return out;
+  };
+  std::string t = "| key | type | unit | meaning |\n|---|---|---|---|\n";
+  for (const ResultKeyRow& r : rows)
+    t += "| `" + r.key + "` | " + cell(r.type) + " | " + (r.unit.empty() ? "-" : r.unit) + " | " + cell(r.doc) + " |\n";
   return t;
 }
 

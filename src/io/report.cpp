@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <sstream>
 
+#include "io/analysis_result.h"
 #include "io/json_reader.h"
+#include "io/result_fields.h"
 #include "observer/warnings.h"
 
 namespace rgeso::io {
@@ -23,98 +25,24 @@ json report_header(const std::string& command, const std::string& config_path) {
   return json{{"tool", tool_json()}, {"command", command}, {"config", escape_control(config_path)}};
 }
 
-json design_json(const ClosedLoop& loop) {
-  json d;
-  d["observer"] = to_string(loop.structure().observer);
-  d["omega_o"] = loop.design().omega_o;
-  json zn = json::array(), zd = json::array(), w = json::array(), kr = json::array();
-  for (const auto& r : loop.design().resonances) {
-    zn.push_back(r.zeta_n);
-    zd.push_back(r.zeta_d);
-    w.push_back(r.omega);
-    kr.push_back(20.0 * std::log10(r.zeta_n / r.zeta_d));
-  }
-  d["zeta_n"] = zn;
-  d["zeta_d"] = zd;
-  d["resonance_frequencies"] = w;
-  d["resonant_peak_db"] = kr;  // 20 log10 k_ir, k_ir = zeta_n / zeta_d (8)
-  d["controller_gains"] = loop.structure().k;
-  const auto& l = loop.observer_gains();
-  d["observer_gains"] = std::vector<double>(l.begin() + 1, l.end());
-  d["state_feedback"] = to_string(loop.structure().feedback);
-  d["reference"] = to_string(loop.structure().reference);
-  d["plant_states"] = loop.structure().n_o;
-  d["disturbance_states"] = loop.structure().m;
-  return d;
-}
+json design_json(const ClosedLoop& loop) { return write_result(design_result(loop)); }
 
-json closed_loop_json(const ClosedLoopPoles& p) {
-  json poles = json::array();
-  for (const auto& x : p.poles) poles.push_back(json::array({x.real(), x.imag()}));
-  return json{{"stable", p.stable},
-              {"spectral_abscissa", p.spectral_abscissa},
-              {"poles", poles},
-              {"pole_cross_check", p.cross_check_discrepancy}};
-}
+json closed_loop_json(const ClosedLoopPoles& p) { return write_result(p); }
 
-json margins_json(const Margins& m) {
-  json g = json::array(), ph = json::array();
-  for (const auto& c : m.gain_crossings)
-    g.push_back({{"frequency", c.frequency}, {"phase_margin_deg", c.phase_margin_deg}, {"tangential", c.tangential}});
-  for (const auto& c : m.phase_crossings)
-    ph.push_back({{"frequency", c.frequency}, {"gain_margin_db", c.gain_margin_db}, {"tangential", c.tangential}});
-  return json{{"gain_margin_db", opt(m.gain_margin_db)},
-              {"gain_margin_frequency", opt(m.gain_margin_frequency)},
-              {"phase_margin_deg", opt(m.phase_margin_deg)},
-              {"crossover_frequency", opt(m.crossover_frequency)},
-              {"delay_margin_s", opt(m.delay_margin_s)},
-              {"sampling_frequency_hz", opt(m.sampling_frequency_hz)},
-              {"gain_crossings", g},
-              {"phase_crossings", ph}};
-}
+json margins_json(const Margins& m) { return write_result(m); }
 
-json disk_margin_json(const DiskMargin& d) {
-  return json{{"alpha", number_or_null(d.alpha)},
-              {"gain_low_db", number_or_null(d.gain_low_db)},
-              {"gain_high_db", number_or_null(d.gain_high_db)},
-              {"phase_deg", number_or_null(d.phase_deg)},
-              {"frequency", number_or_null(d.frequency)}};
-}
+json disk_margin_json(const DiskMargin& d) { return write_result(d); }
 
 json constraints_json(const std::vector<ConstraintValue>& cs) {
   json a = json::array();
-  for (const auto& c : cs) {
-    json j{{"name", to_string(c.kind)}, {"satisfied", c.satisfied}, {"active", c.active}, {"violation", c.violation}};
-    if (c.index >= 0) j["index"] = c.index;
-    if (at_frequency(c.kind)) j["frequency"] = c.frequency;
-    if (c.in_db) {
-      j["value_db"] = number_or_null(c.value);
-      j["limit_db"] = c.limit;
-    } else {
-      j["value"] = number_or_null(c.value);
-      j["limit"] = c.limit;
-    }
-    a.push_back(j);
-  }
+  for (const ConstraintResult& c : constraint_results(cs)) a.push_back(write_result(c));
   return a;
 }
 
 json analysis_report(const std::string& command, const std::string& config_path, const ClosedLoop& loop,
                      const LoopAnalysis& a, const std::vector<ConstraintValue>& constraints) {
   json r = report_header(command, config_path);
-  r["design"] = design_json(loop);
-  r["closed_loop"] = closed_loop_json(a.poles);
-  r["margins"] = margins_json(a.margins);
-  // A peak at w -> inf (the limit, docs/margins.md) has an infinite frequency: null.
-  r["hinf"] = json{{"gdy_peak_db", number_or_null(20.0 * std::log10(a.gdy_peak.gain))},
-                   {"frequency", number_or_null(a.gdy_peak.frequency)}};
-  r["margins"]["modulus_margin"] = number_or_null(1.0 / a.sensitivity_peak.gain);
-  r["margins"]["sensitivity_peak_db"] = number_or_null(20.0 * std::log10(a.sensitivity_peak.gain));
-  r["margins"]["sensitivity_peak_frequency"] = number_or_null(a.sensitivity_peak.frequency);
-  r["margins"]["disk_margin"] = disk_margin_json(a.disk_margin);
-  r["warnings"] = robustness_warnings(a);
-  r["constraints"] = constraints_json(constraints);
-  r["spec_met"] = all_satisfied(constraints);
+  r.update(write_result(analysis_result(loop, a, constraints)));
   return r;
 }
 

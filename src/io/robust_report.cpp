@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "io/format.h"
+#include "io/result_fields.h"
 
 namespace rgeso::io {
 
@@ -18,22 +19,37 @@ json cplx_list(const std::vector<cplx>& z) {
 
 }  // namespace
 
+template <>
+const std::vector<robust::Verdict>& enum_values<robust::Verdict>() {
+  static const std::vector<robust::Verdict> v{robust::Verdict::robustly_stable, robust::Verdict::inconclusive,
+                                              robust::Verdict::not_robust};
+  return v;
+}
+
+RobustSummaryResult robust_summary_result(const RobustResult& r) {
+  RobustSummaryResult s;
+  s.verdict = r.verdict;
+  s.reason = r.reason;
+  s.variation = r.variation;
+  s.certified_variation = r.certified_variation;
+  s.certified_variation_probes = r.certified_variation_probes;
+  s.min_margin = r.min_margin;
+  s.critical_frequency = r.critical_frequency;
+  s.tolerance = r.tolerance;
+  s.min_angular_gap_rad = r.min_angular_gap;
+  s.angular_gap_frequency = r.angular_gap_frequency;
+  s.plain_hull_sufficient = r.plain_hull_sufficient;
+  s.invariant_degree = r.invariant_degree;
+  s.nominal_stable = r.nominal_stable;
+  s.nominal_spectral_abscissa = r.nominal_spectral_abscissa;
+  s.members_checked = r.members_checked;
+  s.budget_ended = r.budget_ended;
+  s.seconds = r.seconds;
+  return s;
+}
+
 json robust_json(const RobustResult& r) {
-  json j;
-  j["verdict"] = robust::to_string(r.verdict);
-  j["reason"] = r.reason;
-  j["variation"] = r.variation;
-  j["certified_variation"] = r.certified_variation ? json(*r.certified_variation) : json(nullptr);
-  j["certified_variation_probes"] = r.certified_variation_probes;
-  j["min_margin"] = number_or_null(r.min_margin);
-  j["critical_frequency"] = number_or_null(r.critical_frequency);
-  j["tolerance"] = number_or_null(r.tolerance);
-  j["min_angular_gap_rad"] = number_or_null(r.min_angular_gap);
-  j["angular_gap_frequency"] = number_or_null(r.angular_gap_frequency);
-  j["plain_hull_sufficient"] = r.plain_hull_sufficient;
-  j["invariant_degree"] = r.invariant_degree;
-  j["nominal_stable"] = r.nominal_stable;
-  j["nominal_spectral_abscissa"] = number_or_null(r.nominal_spectral_abscissa);
+  json j = write_result(robust_summary_result(r));
   json ranges = json::array();
   for (const auto& d : r.ranges) ranges.push_back(json{{"frequency", d.frequency}, {"min", d.min}, {"max", d.max}});
   j["ranges"] = ranges;
@@ -63,7 +79,6 @@ json robust_json(const RobustResult& r) {
                            {"spectral_abscissa", number_or_null(r.worst_case->spectral_abscissa)}, {"source", r.worst_case->source}};
   else
     j["worst_case"] = nullptr;
-  j["members_checked"] = r.members_checked;
   if (r.counter_example) {
     const auto& c = *r.counter_example;
     j["counter_example"] = json{{"omega", c.omega}, {"source", c.source}, {"spectral_abscissa", c.spectral_abscissa},
@@ -71,8 +86,6 @@ json robust_json(const RobustResult& r) {
   } else {
     j["counter_example"] = nullptr;
   }
-  j["budget_ended"] = r.budget_ended;
-  j["seconds"] = r.seconds;
   return j;
 }
 

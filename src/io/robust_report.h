@@ -17,8 +17,47 @@
 
 namespace rgeso::io {
 
-// The report key "robust": verdict, variation, certified_variation, min_margin,
-// critical_frequency and the diagnostics of docs/robust.md.
+// The scalar keys of "robust", declared once (io/result_fields.h): written by
+// robust_json, read back by the table from its point reports.
+struct RobustSummaryResult {
+  robust::Verdict verdict = robust::Verdict::inconclusive;
+  std::string reason;
+  double variation = 0.0;
+  std::optional<double> certified_variation;
+  int certified_variation_probes = 0;
+  double min_margin = 0.0, critical_frequency = 0.0, tolerance = 0.0, min_angular_gap_rad = 0.0,
+         angular_gap_frequency = 0.0;
+  bool plain_hull_sufficient = false, invariant_degree = false, nominal_stable = false;
+  double nominal_spectral_abscissa = 0.0;
+  std::size_t members_checked = 0;
+  bool budget_ended = false;
+  double seconds = 0.0;
+
+  template <class A>
+  void visit(A& a) {
+    a("verdict", verdict, "robustly_stable, inconclusive or not_robust");
+    a("reason", reason, "one sentence: why this verdict");
+    a("variation", variation, "the F of the box (53), or the largest relative half-width of its ranges");
+    a("certified_variation", certified_variation, "the largest certified F (null unless requested or none)");
+    a("certified_variation_probes", certified_variation_probes, "checks the search for it ran");
+    a("min_margin", min_margin, "the plain hull test (57) on the whole box: smallest signed margin of the origin");
+    a("critical_frequency", critical_frequency, "where", "rad/s");
+    a("tolerance", tolerance, "the hull tolerance there");
+    a("min_angular_gap_rad", min_angular_gap_rad, "smallest largest angular gap of the vertex values (> pi: excluded)", "rad");
+    a("angular_gap_frequency", angular_gap_frequency, "where", "rad/s");
+    a("plain_hull_sufficient", plain_hull_sufficient, "every sampled full-box hull excludes the origin");
+    a("invariant_degree", invariant_degree, "(56): every member has the nominal degree and leading coefficient");
+    a("nominal_stable", nominal_stable, "the nominal member is stable");
+    a("nominal_spectral_abscissa", nominal_spectral_abscissa, "its max Re p", "rad/s");
+    a("members_checked", members_checked, "pole computations of members");
+    a("budget_ended", budget_ended, "the time budget ended before the check was complete");
+    a("seconds", seconds, "wall time", "s");
+  }
+};
+RobustSummaryResult robust_summary_result(const robust::RobustResult& r);
+
+// The report key "robust": the summary above with the ranges, coverage, uncovered bands,
+// worst case and counter-example of docs/robust.md.
 json robust_json(const robust::RobustResult& r);
 json plant_perturbation_json(const robust::PlantPerturbationResult& r);
 json delay_json(const robust::DelayResult& r);

@@ -7,9 +7,11 @@
 #include <limits>
 #include <sstream>
 
+#include "io/analysis_result.h"
 #include "io/format.h"
 #include "io/json_reader.h"
 #include "io/report.h"
+#include "io/result_fields.h"
 #include "io/robust_report.h"
 #include "io/svg.h"
 #include "io/tuning_report.h"
@@ -29,10 +31,6 @@ json point_key(const TablePlan& plan, std::size_t index, const std::string& stat
   return json{{"index", index}, {"axes", axes}, {"config_hash", plan.hash}, {"mode", table::to_string(plan.settings.mode)}, {"status", status}};
 }
 
-double num(const json& j, const json::json_pointer& p) {
-  return j.contains(p) && j.at(p).is_number() ? j.at(p).get<double>() : kNaN;
-}
-
 // The values of one point that the table lists (NaN when absent).
 struct Row {
   std::string status = "error";
@@ -41,26 +39,55 @@ struct Row {
   std::string robust;  // verdict, "" when not checked
 };
 
-Row row_of(const json& r, std::size_t N) {
+// The point report's keys the table lists, read through their declarations
+// (io/analysis_result.h, io/robust_report.h).
+struct PointResult {
+  std::string status = "error";
+  std::optional<AnalysisResult> analysis;  // with a design
+  std::optional<RobustSummaryResult> robust;
+};
+
+PointResult point_result(const json& r) {
+  PointResult p;
+  p.status = r.at("point").at("status").get<std::string>();
+  if (r.contains("design")) {
+    AnalysisResult a;
+    a.design.omega_o = kNaN;  // a report without them lists none
+    a.margins.modulus_margin = kNaN;
+    read_result(r, "", a);
+    p.analysis = a;
+  }
+  if (r.contains("robust")) {
+    RobustSummaryResult v;
+    read_result(r.at("robust"), "/robust", v);
+    p.robust = v;
+  }
+  return p;
+}
+
+Row row_of(const json& report, std::size_t N) {
+  const PointResult p = point_result(report);
   Row w;
-  w.status = r.at("point").at("status").get<std::string>();
+  w.status = p.status;
   table::PointDesign& d = w.design;
   d.omega_o = kNaN;
   d.zeta_n.assign(N, kNaN);
   d.zeta_d.assign(N, kNaN);
-  if (r.contains("design")) {
+  if (p.analysis) {
+    const AnalysisResult& a = *p.analysis;
     d.has_design = true;
-    d.omega_o = num(r, "/design/omega_o"_json_pointer);
+    d.omega_o = a.design.omega_o;
     for (std::size_t i = 0; i < N; ++i) {
-      d.zeta_n[i] = num(r, json::json_pointer("/design/zeta_n/" + std::to_string(i)));
-      d.zeta_d[i] = num(r, json::json_pointer("/design/zeta_d/" + std::to_string(i)));
+      if (i < a.design.zeta_n.size()) d.zeta_n[i] = a.design.zeta_n[i];
+      if (i < a.design.zeta_d.size()) d.zeta_d[i] = a.design.zeta_d[i];
     }
-    w.gm = num(r, "/margins/gain_margin_db"_json_pointer);
-    w.pm = num(r, "/margins/phase_margin_deg"_json_pointer);
-    w.dm = num(r, "/margins/delay_margin_s"_json_pointer);
-    w.mm = num(r, "/margins/modulus_margin"_json_pointer);
+    const Margins& m = a.margins.margins;
+    w.gm = m.gain_margin_db.value_or(kNaN);
+    w.pm = m.phase_margin_deg.value_or(kNaN);
+    w.dm = m.delay_margin_s.value_or(kNaN);
+    w.mm = a.margins.modulus_margin;
   }
-  if (r.contains("robust")) w.robust = r["robust"].value("verdict", "");
+  if (p.robust) w.robust = robust::to_string(p.robust->verdict);
   return w;
 }
 

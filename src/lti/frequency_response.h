@@ -67,16 +67,29 @@ struct Peak {
 // limit is the supremum).
 Peak peak_gain(const Response& g, const std::vector<Sample>& samples, std::optional<double> at_infinity = {});
 
+// The result structs below declare their report keys in visit() (io/result_fields.h).
 struct GainCrossing {
   double frequency = 0.0;        // rad/s, |L| = 1
   double phase_margin_deg = 0.0; // 180 + arg L, wrapped into (-180, 180]
   bool tangential = false;       // |L| touches 1 without crossing
+  template <class A>
+  void visit(A& a) {
+    a("frequency", frequency, "where |L| = 1", "rad/s");
+    a("phase_margin_deg", phase_margin_deg, "180 + arg L, wrapped into (-180, 180]", "deg");
+    a("tangential", tangential, "|L| touches 1 without crossing");
+  }
 };
 
 struct PhaseCrossing {
   double frequency = 0.0;      // rad/s, L on the negative real axis
   double gain_margin_db = 0.0; // -20 log10 |L|
   bool tangential = false;
+  template <class A>
+  void visit(A& a) {
+    a("frequency", frequency, "where L is on the negative real axis", "rad/s");
+    a("gain_margin_db", gain_margin_db, "-20 log10 |L|", "dB");
+    a("tangential", tangential, "L touches the negative real axis without crossing");
+  }
 };
 
 struct Margins {
@@ -89,6 +102,17 @@ struct Margins {
   std::optional<double> crossover_frequency;    // W_c of that crossing
   std::optional<double> delay_margin_s;         // min_k PM_k / W_k with PM_k in [0, 360)
   std::optional<double> sampling_frequency_hz;  // W_c / pi ("Shannon" f_s of the paper)
+  template <class A>
+  void visit(A& a) {
+    a("gain_margin_db", gain_margin_db, "the phase crossing's GM nearest 0 dB (null = infinite: no phase crossing)", "dB");
+    a("gain_margin_frequency", gain_margin_frequency, "where", "rad/s");
+    a("phase_margin_deg", phase_margin_deg, "the gain crossing's PM of smallest magnitude (null: no gain crossing)", "deg");
+    a("crossover_frequency", crossover_frequency, "W_c of that crossing", "rad/s");
+    a("delay_margin_s", delay_margin_s, "min over the gain crossings of PM_k / W_k, PM_k in [0, 360)", "s");
+    a("sampling_frequency_hz", sampling_frequency_hz, "W_c / pi, the paper's sampling rule", "Hz");
+    a.list("gain_crossings", gain_crossings, "every gain crossing (docs/margins.md)");
+    a.list("phase_crossings", phase_crossings, "every phase crossing");
+  }
 };
 
 // Symmetric disk margin (docs/margins.md): alpha = 1/||S - 1/2||_inf with S = 1/(1 + L).
@@ -100,6 +124,14 @@ struct DiskMargin {
   double gain_high_db = 0.0;  // 20 log10 (1 + alpha/2)/(1 - alpha/2); +inf when alpha >= 2
   double phase_deg = 0.0;     // 2 atan(alpha/2)
   double frequency = 0.0;     // rad/s where |S - 1/2| peaks (0 or +inf for its limits)
+  template <class A>
+  void visit(A& a) {
+    a("alpha", alpha, "1/||S - 1/2||_inf, the symmetric disk margin (0 for an unstable loop)");
+    a("gain_low_db", gain_low_db, "lower end of the gains it tolerates (null = infinite, alpha >= 2)", "dB");
+    a("gain_high_db", gain_high_db, "upper end (null = infinite, alpha >= 2)", "dB");
+    a("phase_deg", phase_deg, "the phases it tolerates, 2 atan(alpha/2)", "deg");
+    a("frequency", frequency, "where |S - 1/2| peaks (null: the limit at infinity)", "rad/s");
+  }
 };
 
 // The gain interval and phase of a disk margin alpha >= 0 (a = 0: no margin, 0 dB, 0 deg).

@@ -35,6 +35,16 @@ struct ClosedLoopPoles {
   double spectral_abscissa = 0.0;      // max Re p
   double cross_check_discrepancy = 0.0;  // max over poles of the certified relative accuracy
   bool stable = false;
+  template <class A>
+  void visit(A& a) {  // report keys (io/result_fields.h)
+    a("stable", stable, "every closed-loop pole in Re p < 0");
+    a("spectral_abscissa", spectral_abscissa, "max Re p", "rad/s");
+    a("poles", poles, "the closed-loop poles", "rad/s");
+    a("pole_cross_check", cross_check_discrepancy,
+      "the relative accuracy every pole is certified to, at most 1e-6: per pole the smaller of its eigenvalue "
+      "condition bound, kappa times the backward error of the balanced state-space eigenpair, and its "
+      "disagreement with the polished root of the characteristic polynomial");
+  }
 };
 
 // Throws NumericalError when the eigen solver fails or a pole is certified neither by its

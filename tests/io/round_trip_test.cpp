@@ -4,6 +4,7 @@
 // declarations'.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,7 +13,10 @@
 #include "io/anf_config.h"
 #include "io/config.h"
 #include "io/dob_config.h"
+#include "io/analysis_result.h"
 #include "io/fields_json.h"
+#include "io/result_fields.h"
+#include "io/robust_report.h"
 #include "io/robust_config.h"
 #include "io/tuning_config.h"
 #include "simulation/options.h"
@@ -275,6 +279,82 @@ TEST(DocsTables, MatchTheDeclarations) {
       continue;
     }
     EXPECT_EQ(actual, expected) << t.doc << ": regenerate with RGESO_UPDATE_DOCS=1 ./build/tests/io_tests";
+  }
+}
+
+// The report-key tables in docs/report.md come from the result declarations the same way
+// (between `<!-- results: NAME -->` and `<!-- /results -->`).
+TEST(DocsTables, ReportKeysMatchTheResultDeclarations) {
+  const std::vector<std::pair<const char*, std::vector<ResultKeyRow>>> tables = {
+      {"analysis", result_keys<AnalysisResult>("")}, {"robust", result_keys<RobustSummaryResult>("robust")}};
+  const bool update = std::getenv("RGESO_UPDATE_DOCS") != nullptr;
+  const fs::path path = fs::path(RGESO_SOURCE_DIR) / "docs/report.md";
+  std::string text = slurp(path);
+  for (const auto& [name, rows] : tables) {
+    const std::string open = std::string("<!-- results: ") + name + " -->\n", close = "<!-- /results -->";
+    const std::size_t a = text.find(open);
+    ASSERT_NE(a, std::string::npos) << "docs/report.md has no " << open;
+    const std::size_t b = text.find(close, a);
+    ASSERT_NE(b, std::string::npos);
+    const std::string expected = markdown_result_table(rows);
+    const std::string actual = text.substr(a + open.size(), b - a - open.size());
+    if (update) text.replace(a + open.size(), b - a - open.size(), expected);
+    else EXPECT_EQ(actual, expected) << "docs/report.md: regenerate with RGESO_UPDATE_DOCS=1 ./build/tests/io_tests";
+  }
+  if (update) std::ofstream(path) << text;
+}
+
+// A result written through its declaration reads back the same (the table's path), with
+// null for the non-finite numbers and absent keys left out.
+TEST(ResultFields, WriteAndReadBackAnAnalysis) {
+  AnalysisResult r;
+  r.design.omega_o = 1234.5;
+  r.design.zeta_n = {1e6, 2e6};
+  r.design.observer = ObserverType::geso;
+  r.closed_loop.poles = {{-1.0, 2.0}, {-3.0, 0.0}};
+  r.closed_loop.stable = true;
+  r.margins.margins.gain_margin_db = 6.5;
+  r.margins.margins.gain_crossings = {{100.0, 45.0, false}, {300.0, -10.0, true}};
+  r.margins.modulus_margin = 0.5;
+  r.margins.sensitivity_peak_frequency = INFINITY;
+  r.margins.disk_margin.alpha = 0.7;
+  r.warnings = {"w"};
+  ConstraintResult c;
+  c.name = ConstraintKind::phase_margin;
+  c.value = 31.0;
+  c.limit = 30.0;
+  r.constraints = {c};
+  const json j = write_result(r);
+  EXPECT_TRUE(j["margins"]["phase_margin_deg"].is_null());              // an empty optional
+  EXPECT_TRUE(j["margins"]["sensitivity_peak_frequency"].is_null());    // +inf
+  EXPECT_FALSE(j["constraints"][0].contains("index"));                  // `when`: left out
+  EXPECT_EQ(j["closed_loop"]["poles"][0], json::array({-1.0, 2.0}));
+  EXPECT_EQ(j["constraints"][0]["name"], "phase_margin");
+  AnalysisResult back;
+  read_result(j, "", back);
+  EXPECT_EQ(back.design.omega_o, 1234.5);
+  EXPECT_EQ(back.design.zeta_n, r.design.zeta_n);
+  EXPECT_EQ(back.design.observer, ObserverType::geso);
+  EXPECT_EQ(back.closed_loop.poles, r.closed_loop.poles);
+  EXPECT_EQ(back.margins.margins.gain_margin_db, 6.5);
+  EXPECT_FALSE(back.margins.margins.phase_margin_deg);
+  ASSERT_EQ(back.margins.margins.gain_crossings.size(), 2u);
+  EXPECT_TRUE(back.margins.margins.gain_crossings[1].tangential);
+  EXPECT_TRUE(std::isnan(back.margins.sensitivity_peak_frequency));  // null reads back as NaN
+  EXPECT_EQ(back.margins.disk_margin.alpha, 0.7);
+  ASSERT_EQ(back.constraints.size(), 1u);
+  EXPECT_EQ(back.constraints[0].name, ConstraintKind::phase_margin);
+  EXPECT_FALSE(back.constraints[0].index);
+  EXPECT_EQ(back.constraints[0].value, 31.0);
+  EXPECT_EQ(write_result(back), j);  // the second trip is exact
+  // A wrong type is named at its pointer.
+  json bad = j;
+  bad["margins"]["disk_margin"]["alpha"] = "x";
+  try {
+    read_result(bad, "", back);
+    ADD_FAILURE() << "read a string as a number";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.pointer(), "/margins/disk_margin/alpha");
   }
 }
 
