@@ -20,6 +20,7 @@ rgeso_add_area(io
     json_reader.cpp
     plots.cpp
     report.cpp
+    result_tables.cpp
     robust_config.cpp
     robust_report.cpp
     simulation_config.cpp

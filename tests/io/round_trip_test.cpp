@@ -16,6 +16,7 @@
 #include "io/analysis_result.h"
 #include "io/fields_json.h"
 #include "io/result_fields.h"
+#include "io/result_tables.h"
 #include "io/robust_report.h"
 #include "io/robust_config.h"
 #include "io/tuning_config.h"
@@ -282,26 +283,27 @@ TEST(DocsTables, MatchTheDeclarations) {
   }
 }
 
-// The report-key tables in docs/report.md come from the result declarations the same way
-// (between `<!-- results: NAME -->` and `<!-- /results -->`).
+// The report-key tables in docs/ come from the result declarations the same way
+// (between `<!-- results: NAME -->` and `<!-- /results -->`; io/result_tables.h).
 TEST(DocsTables, ReportKeysMatchTheResultDeclarations) {
-  const std::vector<std::pair<const char*, std::vector<ResultKeyRow>>> tables = {
-      {"analysis", result_keys<AnalysisResult>("")}, {"robust", result_keys<RobustSummaryResult>("robust")}};
   const bool update = std::getenv("RGESO_UPDATE_DOCS") != nullptr;
-  const fs::path path = fs::path(RGESO_SOURCE_DIR) / "docs/report.md";
-  std::string text = slurp(path);
-  for (const auto& [name, rows] : tables) {
-    const std::string open = std::string("<!-- results: ") + name + " -->\n", close = "<!-- /results -->";
+  for (const ResultTable& t : result_tables()) {
+    const fs::path path = fs::path(RGESO_SOURCE_DIR) / t.doc;
+    std::string text = slurp(path);
+    const std::string open = "<!-- results: " + t.name + " -->\n", close = "<!-- /results -->";
     const std::size_t a = text.find(open);
-    ASSERT_NE(a, std::string::npos) << "docs/report.md has no " << open;
+    ASSERT_NE(a, std::string::npos) << t.doc << " has no " << open;
     const std::size_t b = text.find(close, a);
-    ASSERT_NE(b, std::string::npos);
-    const std::string expected = markdown_result_table(rows);
+    ASSERT_NE(b, std::string::npos) << t.doc;
+    const std::string expected = markdown_result_table(t.rows);
     const std::string actual = text.substr(a + open.size(), b - a - open.size());
-    if (update) text.replace(a + open.size(), b - a - open.size(), expected);
-    else EXPECT_EQ(actual, expected) << "docs/report.md: regenerate with RGESO_UPDATE_DOCS=1 ./build/tests/io_tests";
+    if (update && actual != expected) {
+      text.replace(a + open.size(), b - a - open.size(), expected);
+      std::ofstream(path) << text;
+      continue;
+    }
+    EXPECT_EQ(actual, expected) << t.doc << ": regenerate with RGESO_UPDATE_DOCS=1 ./build/tests/io_tests";
   }
-  if (update) std::ofstream(path) << text;
 }
 
 // A result written through its declaration reads back the same (the table's path), with
