@@ -20,18 +20,6 @@ void require(bool ok, const char* field, const std::string& rule, double value) 
 
 }  // namespace
 
-namespace {
-// Each method's name in configs and reports.
-constexpr std::pair<Method, const char*> kMethodNames[] = {
-    {Method::rlm, "rlm"}, {Method::sgn, "sgn"}, {Method::cascaded_rpe, "cascaded_rpe"}};
-}  // namespace
-
-std::string to_string(Method m) {
-  for (const auto& [method, name] : kMethodNames)
-    if (method == m) return name;
-  return "unknown";
-}
-
 Method method_from_string(const std::string& name) {
   std::string names;
   for (const auto& [method, n] : kMethodNames) {
@@ -41,7 +29,6 @@ Method method_from_string(const std::string& name) {
   throw InvalidArgument("anf.methods", "must be one of " + names + ", got \"" + name + "\"");
 }
 
-std::string to_string(CascadedGradient g) { return g == CascadedGradient::exact ? "exact" : "printed"; }
 
 CascadedGradient cascaded_gradient_from_string(const std::string& name) {
   if (name == "exact") return CascadedGradient::exact;

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "algebra/enum_names.h"
 #include "estimation/prefilter.h"
 
 namespace rgeso::estimation {
@@ -26,7 +27,10 @@ enum class Method {
   sgn,           // the same with the LM term off (delta = 0): stochastic Gauss-Newton
   cascaded_rpe,  // cascade of second-order ANFs with RPE adaptation, A(33)-(38)
 };
-std::string to_string(Method m);
+// Its names, in the order messages list them (algebra/enum_names.h: the one table).
+inline constexpr EnumName<Method> kMethodNames[] = {{Method::rlm, "rlm"}, {Method::sgn, "sgn"}, {Method::cascaded_rpe, "cascaded_rpe"}};
+constexpr const auto& enum_names(Method) { return kMethodNames; }
+inline std::string to_string(Method v) { return enum_name(kMethodNames, v); }
 // Throws rgeso::InvalidArgument("anf.methods", ...) for an unknown name.
 Method method_from_string(const std::string& name);
 
@@ -40,7 +44,10 @@ enum class CascadedGradient {
   // only to document that it does not converge. Off by default.
   printed,
 };
-std::string to_string(CascadedGradient g);
+// Its names, in the order messages list them (algebra/enum_names.h: the one table).
+inline constexpr EnumName<CascadedGradient> kCascadedGradientNames[] = {{CascadedGradient::exact, "exact"}, {CascadedGradient::printed, "printed"}};
+constexpr const auto& enum_names(CascadedGradient) { return kCascadedGradientNames; }
+inline std::string to_string(CascadedGradient v) { return enum_name(kCascadedGradientNames, v); }
 CascadedGradient cascaded_gradient_from_string(const std::string& name);
 
 // Parameters of the estimators. Defaults are the paper's Table 1 (identical for the RLM

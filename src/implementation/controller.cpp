@@ -99,9 +99,6 @@ ObserverRow output_on_states(const StateSpace& b, const std::vector<Polynomial>&
 
 }  // namespace
 
-std::string to_string(DiscretisationMethod m) { return m == DiscretisationMethod::tustin ? "tustin" : "zoh"; }
-std::string to_string(Precision p) { return p == Precision::double_precision ? "double" : "float"; }
-std::string to_string(Compensation c) { return c == Compensation::none ? "none" : "predictor"; }
 
 ImplementationOptions::Delay ImplementationOptions::delay_at(double T) const {
   Delay d;
@@ -177,10 +174,6 @@ std::vector<double> predictor_taps(const std::vector<double>& omega, double T, i
     pi[0] = i0;
   }
   return pr;  // the imaginary parts vanish up to rounding (conjugate nodes and values)
-}
-
-std::string to_string(SectionForm f) {
-  return f == SectionForm::direct ? "direct" : f == SectionForm::delta ? "delta" : "auto";
 }
 
 Section resonant_section(DiscretisationMethod method, double T, const Resonance& r) {

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "algebra/enum_names.h"
 #include "algebra/fields.h"
 
 namespace rgeso::implementation {
@@ -13,12 +14,18 @@ namespace rgeso::implementation {
 // factor prewarped at its own w_i; zoh: every block step-invariant (exact pole map).
 enum class DiscretisationMethod { tustin,
                                   zoh };
-std::string to_string(DiscretisationMethod m);
+// Its names, in the order messages list them (algebra/enum_names.h: the one table).
+inline constexpr EnumName<DiscretisationMethod> kDiscretisationMethodNames[] = {{DiscretisationMethod::tustin, "tustin"}, {DiscretisationMethod::zoh, "zoh"}};
+constexpr const auto& enum_names(DiscretisationMethod) { return kDiscretisationMethodNames; }
+inline std::string to_string(DiscretisationMethod v) { return enum_name(kDiscretisationMethodNames, v); }
 
 // The floating-point type of the generated C code (the tool itself always runs double).
 enum class Precision { double_precision,
                        single_precision };
-std::string to_string(Precision p);  // "double", "float"
+// Its names, in the order messages list them (algebra/enum_names.h: the one table).
+inline constexpr EnumName<Precision> kPrecisionNames[] = {{Precision::double_precision, "double"}, {Precision::single_precision, "float"}};
+constexpr const auto& enum_names(Precision) { return kPrecisionNames; }
+inline std::string to_string(Precision v) { return enum_name(kPrecisionNames, v); }
 
 // The form of the resonant sections in the generated C (docs/implementation.md, "Which
 // form when w_i T is small"): direct (transposed direct form II, b/a coefficients),
@@ -27,7 +34,10 @@ std::string to_string(Precision p);  // "double", "float"
 enum class SectionForm { direct,
                          delta,
                          automatic };
-std::string to_string(SectionForm f);  // "direct", "delta", "auto"
+// Its names, in the order messages list them (algebra/enum_names.h: the one table).
+inline constexpr EnumName<SectionForm> kSectionFormNames[] = {{SectionForm::direct, "direct"}, {SectionForm::delta, "delta"}, {SectionForm::automatic, "auto"}};
+constexpr const auto& enum_names(SectionForm) { return kSectionFormNames; }
+inline std::string to_string(SectionForm v) { return enum_name(kSectionFormNames, v); }
 
 // The observer's answer to the computation delay (docs/implementation.md, "The
 // delay-compensated controller"): none (the control law and the observer both use the
@@ -37,7 +47,10 @@ std::string to_string(SectionForm f);  // "direct", "delta", "auto"
 // P(e^{j w_i T}) = 1 / D(e^{j w_i T}) at every resonance, D the delay line's transfer).
 enum class Compensation { none,
                           predictor };
-std::string to_string(Compensation c);  // "none", "predictor"
+// Its names, in the order messages list them (algebra/enum_names.h: the one table).
+inline constexpr EnumName<Compensation> kCompensationNames[] = {{Compensation::none, "none"}, {Compensation::predictor, "predictor"}};
+constexpr const auto& enum_names(Compensation) { return kCompensationNames; }
+inline std::string to_string(Compensation v) { return enum_name(kCompensationNames, v); }
 
 // w_i T below which `auto` takes the delta form: the direct form keeps the pole in
 // 1 + a1 + a2 ~ (w_i T)^2, losing 2 log10(1 / (w_i T)) digits: 4 of float's 7 at 1e-2,

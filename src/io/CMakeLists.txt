@@ -33,11 +33,13 @@ rgeso_add_area(io
     tuning_config.cpp
     tuning_report.cpp
   HEADERS
+    analysis_result.h
     anf_config.h
     anf_report.h
     bsf_config.h
     digital_report.h
     bsf_report.h
+    command_setup.h
     commands.h
     config.h
     dob_config.h
@@ -49,6 +51,8 @@ rgeso_add_area(io
     json_reader.h
     plots.h
     report.h
+    result_fields.h
+    result_tables.h
     robust_config.h
     robust_report.h
     simulation_config.h
@@ -56,7 +60,6 @@ rgeso_add_area(io
     svg.h
     table_config.h
     table_report.h
-    table_settings.h
     tradeoff_config.h
     tradeoff_report.h
     tuning_config.h

@@ -17,7 +17,7 @@
 #include "io/dob_config.h"
 #include "io/json_reader.h"
 #include "io/robust_config.h"
-#include "io/table_settings.h"
+#include "table/options.h"
 #include "io/tradeoff_config.h"
 #include "observer/loop.h"
 #include "observer/spec.h"

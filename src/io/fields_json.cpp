@@ -29,44 +29,6 @@ void throw_config_error(const InvalidArgument& e, const Origins& origins) {
   throw ConfigError(field_location(e.field(), origins), e.rule());
 }
 
-// The enums that appear in a config, each value listed once.
-#define RGESO_ENUM_VALUES(E, ...)                  \
-  template <>                                      \
-  const std::vector<E>& enum_values<E>() {         \
-    static const std::vector<E> values{__VA_ARGS__}; \
-    return values;                                 \
-  }
-using tuning::GlobalAlgorithm;
-using estimation::CascadedGradient;
-using estimation::Method;
-RGESO_ENUM_VALUES(GlobalAlgorithm, GlobalAlgorithm::crs2_lm, GlobalAlgorithm::isres, GlobalAlgorithm::direct_l,
-                  GlobalAlgorithm::esch, GlobalAlgorithm::mlsl_lds)
-RGESO_ENUM_VALUES(tuning::SampledGains, tuning::SampledGains::fixed, tuning::SampledGains::automatic,
-                  tuning::SampledGains::tuned)
-RGESO_ENUM_VALUES(Method, Method::rlm, Method::sgn, Method::cascaded_rpe)
-RGESO_ENUM_VALUES(CascadedGradient, CascadedGradient::exact, CascadedGradient::printed)
-RGESO_ENUM_VALUES(ObserverType, ObserverType::rgeso, ObserverType::geso)
-RGESO_ENUM_VALUES(StateFeedback, StateFeedback::measured, StateFeedback::observer)
-RGESO_ENUM_VALUES(ReferencePath, ReferencePath::derivatives, ReferencePath::position)
-RGESO_ENUM_VALUES(DesignFrequencies, DesignFrequencies::nominal, DesignFrequencies::max)
-#define RGESO_CONSTRAINT_KIND_VALUE(kind, at_frequency) ConstraintKind::kind,
-RGESO_ENUM_VALUES(ConstraintKind, RGESO_CONSTRAINT_KINDS(RGESO_CONSTRAINT_KIND_VALUE))
-#undef RGESO_CONSTRAINT_KIND_VALUE
-using implementation::DiscretisationMethod;
-using implementation::Precision;
-RGESO_ENUM_VALUES(DiscretisationMethod, DiscretisationMethod::tustin, DiscretisationMethod::zoh)
-using simulation::Interpolation;
-using simulation::PlantMode;
-RGESO_ENUM_VALUES(PlantMode, PlantMode::zoh, PlantMode::continuous)
-RGESO_ENUM_VALUES(Interpolation, Interpolation::step, Interpolation::linear)
-RGESO_ENUM_VALUES(simulation::LoopController, simulation::LoopController::rgeso, simulation::LoopController::bsf)
-RGESO_ENUM_VALUES(simulation::BsfRedesign, simulation::BsfRedesign::adaptive, simulation::BsfRedesign::self_tuning)
-RGESO_ENUM_VALUES(Precision, Precision::double_precision, Precision::single_precision)
-RGESO_ENUM_VALUES(implementation::Compensation, implementation::Compensation::none,
-                  implementation::Compensation::predictor)
-RGESO_ENUM_VALUES(implementation::SectionForm, implementation::SectionForm::direct, implementation::SectionForm::delta,
-                  implementation::SectionForm::automatic)
-#undef RGESO_ENUM_VALUES
 
 double FieldReader::scaled_identity(const json& j, const std::string& ptr) {
   const std::size_t k = j.size();

@@ -36,10 +36,18 @@ std::string field_location(const std::string& field, const Origins& origins = {}
 
 // ---- enums ----------------------------------------------------------------------------
 
-// Every value of an enum that appears in a config (specialised in fields_json.cpp); its
-// names are to_string(value).
+// Every value of an enum that appears in a config or a report, in the order of the
+// library's one names table (enum_names(E), found by argument-dependent lookup;
+// algebra/enum_names.h); its names are to_string(value).
 template <class E>
-const std::vector<E>& enum_values();
+const std::vector<E>& enum_values() {
+  static const std::vector<E> values = [] {
+    std::vector<E> v;
+    for (const auto& entry : enum_names(E{})) v.push_back(entry.first);
+    return v;
+  }();
+  return values;
+}
 
 template <class E>
 std::string enum_names(const char* quote = "\"") {

@@ -19,13 +19,6 @@ json cplx_list(const std::vector<cplx>& z) {
 
 }  // namespace
 
-template <>
-const std::vector<robust::Verdict>& enum_values<robust::Verdict>() {
-  static const std::vector<robust::Verdict> v{robust::Verdict::robustly_stable, robust::Verdict::inconclusive,
-                                              robust::Verdict::not_robust};
-  return v;
-}
-
 RobustSummaryResult robust_summary_result(const RobustResult& r) {
   RobustSummaryResult s;
   s.verdict = r.verdict;

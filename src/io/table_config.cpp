@@ -13,11 +13,6 @@
 
 namespace rgeso::io {
 
-template <>
-const std::vector<table::Mode>& enum_values<table::Mode>() {
-  static const std::vector<table::Mode> v{table::Mode::tune, table::Mode::margins};
-  return v;
-}
 
 std::string config_hash(const json& config) {
   std::uint64_t h = 14695981039346656037ull;  // FNV-1a offset basis

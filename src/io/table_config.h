@@ -11,7 +11,8 @@
 #include <vector>
 
 #include "io/json_reader.h"
-#include "io/table_settings.h"
+#include "io/fields_json.h"
+#include "table/options.h"
 #include "table/grid.h"
 
 namespace rgeso::io {

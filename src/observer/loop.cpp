@@ -7,9 +7,6 @@
 
 namespace rgeso {
 
-std::string to_string(ObserverType t) { return t == ObserverType::geso ? "geso" : "rgeso"; }
-std::string to_string(StateFeedback f) { return f == StateFeedback::measured ? "measured" : "observer"; }
-std::string to_string(ReferencePath r) { return r == ReferencePath::derivatives ? "derivatives" : "position"; }
 
 namespace {
 

@@ -19,13 +19,17 @@
 #include <string>
 #include <vector>
 
+#include "algebra/enum_names.h"
 #include "algebra/polynomial.h"
 #include "lti/frequency_response.h"
 
 namespace rgeso {
 
 enum class ObserverType { geso, rgeso };
-std::string to_string(ObserverType t);
+// Its names, in the order messages list them (algebra/enum_names.h: the one table).
+inline constexpr EnumName<ObserverType> kObserverTypeNames[] = {{ObserverType::rgeso, "rgeso"}, {ObserverType::geso, "geso"}};
+constexpr const auto& enum_names(ObserverType) { return kObserverTypeNames; }
+inline std::string to_string(ObserverType v) { return enum_name(kObserverTypeNames, v); }
 
 // Where the control law (19) takes x_hat_1..x_hat_n from.
 //   measured: x_hat_i = y^(i-1) for the measured i <= q, the observer for i > q
@@ -33,13 +37,19 @@ std::string to_string(ObserverType t);
 //   observer: every state the observer carries (i > n - n_o) from the observer, as in
 //             (48)-(50) and the realisation (11)-(12); the others measured.
 enum class StateFeedback { measured, observer };
-std::string to_string(StateFeedback f);
+// Its names, in the order messages list them (algebra/enum_names.h: the one table).
+inline constexpr EnumName<StateFeedback> kStateFeedbackNames[] = {{StateFeedback::measured, "measured"}, {StateFeedback::observer, "observer"}};
+constexpr const auto& enum_names(StateFeedback) { return kStateFeedbackNames; }
+inline std::string to_string(StateFeedback v) { return enum_name(kStateFeedbackNames, v); }
 
 // The reference path of (19)/(50): `derivatives` uses r, r', ..., r^(n-1) with the gains
 // k_1..k_n (C_R of (50) as printed); `position` uses k_1 r only, which gives the desired
 // closed loop (47) k_1/(s^2 + k_2 s + k_1) that the paper's Figs. 3 and 7 show.
 enum class ReferencePath { derivatives, position };
-std::string to_string(ReferencePath r);
+// Its names, in the order messages list them (algebra/enum_names.h: the one table).
+inline constexpr EnumName<ReferencePath> kReferencePathNames[] = {{ReferencePath::derivatives, "derivatives"}, {ReferencePath::position, "position"}};
+constexpr const auto& enum_names(ReferencePath) { return kReferencePathNames; }
+inline std::string to_string(ReferencePath v) { return enum_name(kReferencePathNames, v); }
 
 // What the user fixes: plant, nominal input gain, structure of observer and control law.
 struct LoopStructure {

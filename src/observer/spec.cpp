@@ -6,7 +6,6 @@
 
 namespace rgeso {
 
-std::string to_string(DesignFrequencies d) { return d == DesignFrequencies::nominal ? "nominal" : "max"; }
 
 void Spec::validate(std::size_t n) const {
   check_fields(*this, "spec");
@@ -29,18 +28,11 @@ std::vector<double> design_frequencies(const std::vector<Disturbance>& d, Design
 }
 
 namespace {
-struct KindInfo {
-  ConstraintKind kind;
-  const char* name;
-  bool at_frequency;
+constexpr bool kAtFrequency[] = {
+#define RGESO_CONSTRAINT_KIND_AT(kind, at_frequency) at_frequency,
+    RGESO_CONSTRAINT_KINDS(RGESO_CONSTRAINT_KIND_AT)
+#undef RGESO_CONSTRAINT_KIND_AT
 };
-constexpr KindInfo kKinds[] = {
-#define RGESO_CONSTRAINT_KIND_INFO(kind, at_frequency) {ConstraintKind::kind, #kind, at_frequency},
-    RGESO_CONSTRAINT_KINDS(RGESO_CONSTRAINT_KIND_INFO)
-#undef RGESO_CONSTRAINT_KIND_INFO
-};
-
-const KindInfo& info(ConstraintKind k) { return kKinds[static_cast<std::size_t>(k)]; }
 
 double db(cplx g) { return 20.0 * std::log10(std::abs(g)); }
 
@@ -67,15 +59,13 @@ ConstraintValue bound(ConstraintKind kind, int index, double freq, double value,
 }
 }  // namespace
 
-std::string to_string(ConstraintKind k) { return info(k).name; }
-
-bool at_frequency(ConstraintKind k) { return info(k).at_frequency; }
+bool at_frequency(ConstraintKind k) { return kAtFrequency[static_cast<std::size_t>(k)]; }
 
 ConstraintKind constraint_kind_from_string(const std::string& name) {
   std::string names;
-  for (const KindInfo& k : kKinds) {
-    if (name == k.name) return k.kind;
-    names += std::string(names.empty() ? "" : ", ") + k.name;
+  for (const auto& [kind, text] : kConstraintKindNames) {
+    if (name == text) return kind;
+    names += std::string(names.empty() ? "" : ", ") + text;
   }
   throw InvalidArgument("constraint", "must be one of " + names + ", got \"" + name + "\"");
 }

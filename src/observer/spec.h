@@ -6,13 +6,17 @@
 #include <string>
 #include <vector>
 
+#include "algebra/enum_names.h"
 #include "algebra/fields.h"
 #include "observer/analysis.h"
 
 namespace rgeso {
 
 enum class DesignFrequencies { nominal, max };
-std::string to_string(DesignFrequencies d);
+// Its names, in the order messages list them (algebra/enum_names.h: the one table).
+inline constexpr EnumName<DesignFrequencies> kDesignFrequenciesNames[] = {{DesignFrequencies::nominal, "nominal"}, {DesignFrequencies::max, "max"}};
+constexpr const auto& enum_names(DesignFrequencies) { return kDesignFrequenciesNames; }
+inline std::string to_string(DesignFrequencies v) { return enum_name(kDesignFrequenciesNames, v); }
 
 struct Disturbance {
   double frequency = 0.0;  // nominal w_i, rad/s
@@ -122,7 +126,14 @@ enum class ConstraintKind {
 #undef RGESO_CONSTRAINT_KIND_ENUM
 };
 // The kind's name in report.json and report.md (the enumerator's name).
-std::string to_string(ConstraintKind k);
+// Its names (algebra/enum_names.h), from the list above.
+inline constexpr EnumName<ConstraintKind> kConstraintKindNames[] = {
+#define RGESO_CONSTRAINT_KIND_NAME(kind, at_frequency) {ConstraintKind::kind, #kind},
+    RGESO_CONSTRAINT_KINDS(RGESO_CONSTRAINT_KIND_NAME)
+#undef RGESO_CONSTRAINT_KIND_NAME
+};
+constexpr const auto& enum_names(ConstraintKind) { return kConstraintKindNames; }
+inline std::string to_string(ConstraintKind k) { return enum_name(kConstraintKindNames, k); }
 // Throws InvalidArgument("constraint", ...) for a name that is no kind.
 ConstraintKind constraint_kind_from_string(const std::string& name);
 // True when the constraint is evaluated at a frequency (false: omega_min, stability).

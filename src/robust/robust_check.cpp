@@ -16,15 +16,6 @@
 
 namespace rgeso::robust {
 
-std::string to_string(Verdict v) {
-  switch (v) {
-    case Verdict::robustly_stable: return "robustly_stable";
-    case Verdict::not_robust: return "not_robust";
-    case Verdict::inconclusive: break;
-  }
-  return "inconclusive";
-}
-
 std::string to_string(GapCause c) {
   switch (c) {
     case GapCause::constant_term: return "constant_term";

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "algebra/enum_names.h"
 #include "algebra/fields.h"
 #include "observer/analysis.h"
 #include "observer/spec.h"
@@ -26,7 +27,10 @@
 namespace rgeso::robust {
 
 enum class Verdict { robustly_stable, inconclusive, not_robust };
-std::string to_string(Verdict v);
+// Its names, in the order messages list them (algebra/enum_names.h: the one table).
+inline constexpr EnumName<Verdict> kVerdictNames[] = {{Verdict::robustly_stable, "robustly_stable"}, {Verdict::inconclusive, "inconclusive"}, {Verdict::not_robust, "not_robust"}};
+constexpr const auto& enum_names(Verdict) { return kVerdictNames; }
+inline std::string to_string(Verdict v) { return enum_name(kVerdictNames, v); }
 
 struct RobustOptions {
   int points_per_decade = 30;        // initial log-spaced frequency grid on [v_lo, v_hi] (refined where needed)

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "algebra/enum_names.h"
 #include "algebra/fields.h"
 #include "estimation/anf.h"
 
@@ -20,25 +21,37 @@ namespace rgeso::simulation {
 // disturbance held over each sub-step (evaluated at the sub-step's midpoint).
 enum class PlantMode { zoh,
                        continuous };
-std::string to_string(PlantMode m);
+// Its names, in the order messages list them (algebra/enum_names.h: the one table).
+inline constexpr EnumName<PlantMode> kPlantModeNames[] = {{PlantMode::zoh, "zoh"}, {PlantMode::continuous, "continuous"}};
+constexpr const auto& enum_names(PlantMode) { return kPlantModeNames; }
+inline std::string to_string(PlantMode v) { return enum_name(kPlantModeNames, v); }
 
 // How a disturbance's frequency moves between its schedule points: held until the next
 // time (step) or linear in time (drift).
 enum class Interpolation { step,
                            linear };
-std::string to_string(Interpolation m);
+// Its names, in the order messages list them (algebra/enum_names.h: the one table).
+inline constexpr EnumName<Interpolation> kInterpolationNames[] = {{Interpolation::step, "step"}, {Interpolation::linear, "linear"}};
+constexpr const auto& enum_names(Interpolation) { return kInterpolationNames; }
+inline std::string to_string(Interpolation v) { return enum_name(kInterpolationNames, v); }
 
 // The controller of the loop: the discrete RGESO controller of the implementation section,
 // or Landau's indirect adaptive BSF loop on the bsf section's design (bsf_loop.h).
 enum class LoopController { rgeso,
                             bsf };
-std::string to_string(LoopController c);
+// Its names, in the order messages list them (algebra/enum_names.h: the one table).
+inline constexpr EnumName<LoopController> kLoopControllerNames[] = {{LoopController::rgeso, "rgeso"}, {LoopController::bsf, "bsf"}};
+constexpr const auto& enum_names(LoopController) { return kLoopControllerNames; }
+inline std::string to_string(LoopController v) { return enum_name(kLoopControllerNames, v); }
 
 // The BSF loop's redesigns: at every ANF sample whose estimate moved (adaptive), or when an
 // estimate moved by more than the threshold from the last design's (self-tuning).
 enum class BsfRedesign { adaptive,
                          self_tuning };
-std::string to_string(BsfRedesign m);
+// Its names, in the order messages list them (algebra/enum_names.h: the one table).
+inline constexpr EnumName<BsfRedesign> kBsfRedesignNames[] = {{BsfRedesign::adaptive, "adaptive"}, {BsfRedesign::self_tuning, "self_tuning"}};
+constexpr const auto& enum_names(BsfRedesign) { return kBsfRedesignNames; }
+inline std::string to_string(BsfRedesign v) { return enum_name(kBsfRedesignNames, v); }
 
 // Above this many samples (duration_s / T) a simulation is refused (bad input): 10^7
 // samples of a few doubles each are already ~1 GB of time series.

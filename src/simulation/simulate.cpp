@@ -223,10 +223,6 @@ std::unique_ptr<estimation::FrequencyEstimator> loop_estimator(estimation::Metho
   return estimation::make_estimator(method, anf, start, b);
 }
 
-std::string to_string(PlantMode m) { return m == PlantMode::zoh ? "zoh" : "continuous"; }
-std::string to_string(LoopController c) { return c == LoopController::rgeso ? "rgeso" : "bsf"; }
-std::string to_string(BsfRedesign m) { return m == BsfRedesign::adaptive ? "adaptive" : "self_tuning"; }
-std::string to_string(Interpolation m) { return m == Interpolation::step ? "step" : "linear"; }
 
 double schedule_frequency(const DisturbanceSignal& s, double nominal, double t) {
   if (s.times.empty()) return nominal;

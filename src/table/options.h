@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "algebra/enum_names.h"
 #include "algebra/fields.h"
 
 namespace rgeso::table {
@@ -18,7 +19,10 @@ enum class Mode {
   tune,     // the whole `tune`: (52) with the spec's goals, margins, robust check
   margins,  // the analysis of the config's `design` (as `margins`)
 };
-std::string to_string(Mode m);
+// Its names, in the order messages list them (algebra/enum_names.h: the one table).
+inline constexpr EnumName<Mode> kModeNames[] = {{Mode::tune, "tune"}, {Mode::margins, "margins"}};
+constexpr const auto& enum_names(Mode) { return kModeNames; }
+inline std::string to_string(Mode v) { return enum_name(kModeNames, v); }
 
 // A key set from an axis value x: value = factor * x (for example a disturbance's
 // min and max as fixed fractions of its frequency).

@@ -5,7 +5,6 @@
 
 namespace rgeso::table {
 
-std::string to_string(Mode m) { return m == Mode::tune ? "tune" : "margins"; }
 
 std::string to_string(PointStatus s) {
   switch (s) {

@@ -16,25 +16,8 @@ std::string to_string(Status s) {
   return "failed";
 }
 
-namespace {
-
-constexpr EnumName<SampledGains> kSampledGains[] = {
-    {SampledGains::fixed, "fixed"}, {SampledGains::automatic, "auto"}, {SampledGains::tuned, "tuned"}};
-
-// Every algorithm with its name, in the order the error message lists them.
-constexpr EnumName<GlobalAlgorithm> kAlgorithms[] = {{GlobalAlgorithm::crs2_lm, "crs2_lm"},
-                                                     {GlobalAlgorithm::isres, "isres"},
-                                                     {GlobalAlgorithm::direct_l, "direct_l"},
-                                                     {GlobalAlgorithm::esch, "esch"},
-                                                     {GlobalAlgorithm::mlsl_lds, "mlsl_lds"}};
-
-}  // namespace
-
-std::string to_string(GlobalAlgorithm a) { return enum_name(kAlgorithms, a); }
-std::string to_string(SampledGains g) { return enum_name(kSampledGains, g); }
-
 GlobalAlgorithm global_algorithm_from_string(const std::string& name) {
-  return enum_value(kAlgorithms, name, "tuning.global_algorithm");
+  return enum_value(kGlobalAlgorithmNames, name, "tuning.global_algorithm");
 }
 
 void TuningOptions::validate() const {

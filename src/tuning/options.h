@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 
+#include "algebra/enum_names.h"
 #include "algebra/fields.h"
 
 namespace rgeso::tuning {
@@ -20,7 +21,10 @@ enum class GlobalAlgorithm {
   esch,      // GN_ESCH: evolutionary strategy
   mlsl_lds,  // G_MLSL_LDS: multi-level single linkage on a Sobol sequence, LN_BOBYQA locally
 };
-std::string to_string(GlobalAlgorithm a);
+// Its names, in the order messages list them (algebra/enum_names.h: the one table).
+inline constexpr EnumName<GlobalAlgorithm> kGlobalAlgorithmNames[] = {{GlobalAlgorithm::crs2_lm, "crs2_lm"}, {GlobalAlgorithm::isres, "isres"}, {GlobalAlgorithm::direct_l, "direct_l"}, {GlobalAlgorithm::esch, "esch"}, {GlobalAlgorithm::mlsl_lds, "mlsl_lds"}};
+constexpr const auto& enum_names(GlobalAlgorithm) { return kGlobalAlgorithmNames; }
+inline std::string to_string(GlobalAlgorithm v) { return enum_name(kGlobalAlgorithmNames, v); }
 // Throws InvalidArgument("tuning.global_algorithm", ...) for an unknown name.
 GlobalAlgorithm global_algorithm_from_string(const std::string& name);
 
@@ -30,7 +34,10 @@ GlobalAlgorithm global_algorithm_from_string(const std::string& name);
 // closed-loop bandwidths), automatic ("auto": fixed, then tuned when no design meets the
 // spec with the config's gains).
 enum class SampledGains { fixed, automatic, tuned };
-std::string to_string(SampledGains g);  // "fixed", "auto", "tuned"
+// Its names, in the order messages list them (algebra/enum_names.h: the one table).
+inline constexpr EnumName<SampledGains> kSampledGainsNames[] = {{SampledGains::fixed, "fixed"}, {SampledGains::automatic, "auto"}, {SampledGains::tuned, "tuned"}};
+constexpr const auto& enum_names(SampledGains) { return kSampledGainsNames; }
+inline std::string to_string(SampledGains v) { return enum_name(kSampledGainsNames, v); }
 
 // What one tuning run concluded (docs/tuning.md, "Statuses").
 enum class Status {
