@@ -192,6 +192,7 @@ rgeso_add_test_program(io
     io/config_test.cpp
     io/dob_forms_test.cpp
     io/mutation_test.cpp
+    io/report_results_test.cpp
     io/report_test.cpp
     io/round_trip_test.cpp
     io/svg_test.cpp)

@@ -336,7 +336,7 @@ CommandOutput simulate_bsf(const Config& cfg, const std::string& config_path) {
       simulation::simulate_bsf(s.bsf.plant, s.bsf.options, cfg.disturbances, s.options, s.anf);
   CommandOutput out;
   out.report = report_header("simulate", config_path);
-  out.report["simulation"] = bsf_simulation_json(s, r);
+  out.report["simulation"] = write_result(bsf_simulation_result(s, r));
   out.markdown = "# " + report_title(cfg, config_path, "Landau's indirect adaptive BSF loop in simulation") + "\n\n" +
                  bsf_simulation_markdown(s, r);
   out.files["simulation.csv"] = bsf_simulation_csv(r);
@@ -376,12 +376,13 @@ CommandOutput simulate_output(const Config& cfg, const std::string& config_path,
   CommandOutput out;
   out.report = report_header("simulate", config_path);
   out.report["design"] = design_json(s.loop);
-  out.report["simulation"] = simulation_json(s, r);
+  SimulationResult sim = simulation_result(s, r);
+  if (camp) sim.campaign = campaign_result(*campaign, *camp);
+  out.report["simulation"] = write_result(sim);
   out.markdown = "# " + report_title(cfg, config_path, "the adaptive loop in simulation") + "\n\n" + simulation_markdown(s, r);
   out.files = simulation_plots(r);
   out.files["simulation.csv"] = simulation_csv(r, csv_stride(r));
   if (camp) {
-    out.report["simulation"]["campaign"] = campaign_json(*campaign, *camp);
     out.markdown += campaign_markdown(*camp);
     out.files["campaign.csv"] = campaign_csv(*camp);
   }

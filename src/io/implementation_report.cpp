@@ -14,38 +14,47 @@ namespace {
 
 using implementation::DiscreteController;
 
-json matrix_json(const Eigen::MatrixXd& M) {
-  json a = json::array();
-  for (Eigen::Index i = 0; i < M.rows(); ++i) {
-    json r = json::array();
-    for (Eigen::Index j = 0; j < M.cols(); ++j) r.push_back(M(i, j));
-    a.push_back(r);
-  }
+std::vector<std::vector<double>> rows_of(const Eigen::MatrixXd& M) {
+  std::vector<std::vector<double>> a(static_cast<std::size_t>(M.rows()));
+  for (Eigen::Index i = 0; i < M.rows(); ++i)
+    for (Eigen::Index j = 0; j < M.cols(); ++j) a[static_cast<std::size_t>(i)].push_back(M(i, j));
   return a;
 }
 
-json sections_json(const DiscreteController& c) {
-  json a = json::array();
-  for (const auto& s : c.sections) a.push_back(json::array({s.b0, s.b1, s.b2, s.a1, s.a2}));
+json matrix_json(const Eigen::MatrixXd& M) { return ResultWriter::value(rows_of(M)); }
+
+StateSpaceResult state_space_result(const DiscreteStateSpace& s) {
+  return {rows_of(s.A), rows_of(s.B), rows_of(s.C), rows_of(s.D)};
+}
+
+std::vector<std::vector<double>> sections_of(const DiscreteController& c) {
+  std::vector<std::vector<double>> a;
+  for (const auto& s : c.sections) a.push_back({s.b0, s.b1, s.b2, s.a1, s.a2});
   return a;
 }
 
-json delta_json(const DiscreteController& c) {
-  json a = json::array();
+std::vector<std::vector<double>> delta_sections_of(const DiscreteController& c) {
+  std::vector<std::vector<double>> a;
   for (const auto& r : c.resonances) {
     const auto d = implementation::resonant_delta_section(c.method, c.sample_time, r);
-    a.push_back(json::array({d.g0, d.g1, d.g2, d.d1, d.d2}));
+    a.push_back({d.g0, d.g1, d.g2, d.d1, d.d2});
   }
   return a;
 }
 
-json sampled_closed_loop_json(const implementation::SampledAnalysis& s) {
-  json poles = json::array();
-  for (const cplx& z : s.poles) poles.push_back(json::array({z.real(), z.imag()}));
-  return json{{"stable", s.stable},
-              {"spectral_radius", s.spectral_radius},
-              {"spectral_abscissa_equivalent", number_or_null(s.analysis.poles.spectral_abscissa)},
-              {"poles", poles}};
+SampledClosedLoopResult sampled_closed_loop_result(const implementation::SampledAnalysis& s) {
+  return {s.stable, s.spectral_radius, s.analysis.poles.spectral_abscissa, s.poles};
+}
+
+ContinuousLoopResult continuous_result(const LoopAnalysis& a, const std::vector<ConstraintValue>& cs) {
+  return {a.margins, 20.0 * std::log10(a.gdy_peak.gain), 1.0 / a.sensitivity_peak.gain, a.poles, constraint_results(cs)};
+}
+
+RoundedResult rounded_result(const workflow::ExportRun& f) {
+  RoundedResult r{f.rounded->analysis.margins, sampled_closed_loop_result(*f.rounded),
+                  constraint_results(f.rounded->constraints), f.rounded_degradation.failed, {}};
+  for (const auto& s : f.shifts) r.section_centres.push_back({s.index, s.omega, s.centre_double, s.centre_float});
+  return r;
 }
 
 std::string fmt(const std::optional<double>& v, const char* f = "%.4g") { return v ? format_number(*v, f) : "-"; }
@@ -87,65 +96,45 @@ std::vector<std::string> float_warnings(const workflow::ExportRun& f) {
   return w;
 }
 
-json implementation_json(const workflow::ExportRun& f) {
+ImplementationResult implementation_result(const workflow::ExportRun& f) {
   const DiscreteController& c = f.controller;
-  json j{{"sampling_frequency_hz", *f.options.sampling_frequency_hz},
-         {"method", implementation::to_string(f.options.method)},
-         {"delay_samples", c.delay_samples},
-         {"delay_s", (c.delay_samples + c.delay_fraction) * c.sample_time},
-         {"compensation", implementation::to_string(c.compensation)},
-         {"predictor", c.predictor},
-         {"precision", implementation::to_string(f.options.precision)},
-         {"section_form", implementation::to_string(f.section_form)},
-         {"sample_time", c.sample_time},
-         {"sections", sections_json(c)},
-         {"delta_sections", delta_json(c)},
-         {"state_space",
-          {{"A", matrix_json(c.assembled.A)},
-           {"B", matrix_json(c.assembled.B)},
-           {"C", matrix_json(c.assembled.C)},
-           {"D", matrix_json(c.assembled.D)}}},
-         {"margins", margins_json(f.sampled.analysis.margins)},
-         {"gdy_peak_db", 20.0 * std::log10(f.sampled.analysis.gdy_peak.gain)},
-         {"gdy_peak_frequency", f.sampled.analysis.gdy_peak.frequency},
-         {"modulus_margin", 1.0 / f.sampled.analysis.sensitivity_peak.gain},
-         {"closed_loop", sampled_closed_loop_json(f.sampled)},
-         {"constraints", constraints_json(f.sampled.constraints)},
-         {"continuous",
-          {{"margins", margins_json(f.continuous.margins)},
-           {"gdy_peak_db", 20.0 * std::log10(f.continuous.gdy_peak.gain)},
-           {"modulus_margin", 1.0 / f.continuous.sensitivity_peak.gain},
-           {"closed_loop", closed_loop_json(f.continuous.poles)},
-           {"constraints", constraints_json(f.continuous_constraints)}}},
-         {"requirements_failed", f.degradation.failed},
-         {"warnings", f.warnings}};
-  j["continuous_rule_sampling_frequency_hz"] = number_or_null(f.continuous.margins.sampling_frequency_hz.value_or(NAN));
+  const implementation::SampledAnalysis& d = f.sampled;
+  ImplementationResult r;
+  r.sampling_frequency_hz = *f.options.sampling_frequency_hz;
+  r.method = f.options.method;
+  r.delay_samples = c.delay_samples;
+  r.delay_s = (c.delay_samples + c.delay_fraction) * c.sample_time;
+  r.compensation = c.compensation;
+  r.predictor = c.predictor;
+  r.precision = f.options.precision;
+  r.section_form = f.section_form;
+  r.sample_time = c.sample_time;
+  r.sections = sections_of(c);
+  r.delta_sections = delta_sections_of(c);
+  r.state_space = state_space_result(c.assembled);
+  r.margins = d.analysis.margins;
+  r.gdy_peak_db = 20.0 * std::log10(d.analysis.gdy_peak.gain);
+  r.gdy_peak_frequency = d.analysis.gdy_peak.frequency;
+  r.modulus_margin = 1.0 / d.analysis.sensitivity_peak.gain;
+  r.closed_loop = sampled_closed_loop_result(d);
+  r.constraints = constraint_results(d.constraints);
+  r.continuous = continuous_result(f.continuous, f.continuous_constraints);
+  r.requirements_failed = f.degradation.failed;
+  r.warnings = f.warnings;
+  r.continuous_rule_sampling_frequency_hz = f.continuous.margins.sampling_frequency_hz;
   if (f.search) {
-    j["minimum_sampling_frequency_hz"] = f.search->found ? json(f.search->sampling_frequency_hz) : json(nullptr);
-    j["search"] = {{"found", f.search->found},
-                   {"lower_bound_hz", f.search->lower_bound_hz},
-                   {"highest_tried_hz", f.search->sampling_frequency_hz},
-                   {"highest_failing_hz", f.search->highest_failing_hz},
-                   {"evaluations", f.search->evaluations}};
+    const implementation::SearchResult& s = *f.search;
+    r.minimum_sampling_frequency_hz = s.found ? std::optional<double>(s.sampling_frequency_hz) : std::nullopt;
+    r.search = FsSearchResult{s.found, s.lower_bound_hz, s.sampling_frequency_hz, s.highest_failing_hz, s.evaluations};
   }
-  if (f.rounded) {
-    json sh = json::array();
-    for (const auto& s : f.shifts)
-      sh.push_back({{"index", s.index}, {"omega", s.omega}, {"centre_double", s.centre_double}, {"centre_float", s.centre_float}});
-    j["rounded"] = {{"margins", margins_json(f.rounded->analysis.margins)},
-                    {"closed_loop", sampled_closed_loop_json(*f.rounded)},
-                    {"constraints", constraints_json(f.rounded->constraints)},
-                    {"requirements_failed", f.rounded_degradation.failed},
-                    {"section_centres", sh}};
-  }
+  if (f.rounded) r.rounded = rounded_result(f);
   if (f.anf)
-    j["anf"] = {{"method", estimation::to_string(f.anf->method)},
-                {"supervision", f.anf->options.supervision},
-                {"notches", f.anf->omega_initial.size()},
-                {"sample_time", f.anf->options.sample_time},
-                {"files", {"anf.h", "anf.c", "anf.json", "anf_vectors.csv"}}};
-  return j;
+    r.anf = AnfFilesResult{f.anf->method, f.anf->options.supervision, f.anf->omega_initial.size(),
+                           f.anf->options.sample_time, {"anf.h", "anf.c", "anf.json", "anf_vectors.csv"}};
+  return r;
 }
+
+json implementation_json(const workflow::ExportRun& f) { return write_result(implementation_result(f)); }
 
 std::string implementation_markdown(const workflow::ExportRun& f) {
   const Margins& mc = f.continuous.margins;

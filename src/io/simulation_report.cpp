@@ -14,42 +14,28 @@ namespace {
 using simulation::Result;
 using simulation::Run;
 
-json optional_json(const std::optional<double>& v) { return v ? number_or_null(*v) : json(nullptr); }
-
-json changes_json(const std::vector<simulation::ChangeFigures>& cs) {
-  json changes = json::array();
-  for (const simulation::ChangeFigures& c : cs)
-    changes.push_back({{"time_s", c.change.time_s},
-                       {"end_s", c.change.end_s},
-                       {"from", c.change.from},
-                       {"to", c.change.to},
-                       {"kind", simulation::to_string(c.change.kind)},
-                       {"settling_time_s", optional_json(c.settling_time_s)},
-                       {"settled", c.settled},
-                       {"max_lag", optional_json(c.max_lag)},
-                       {"attenuation_db", optional_json(c.attenuation_db)}});
-  return changes;
-}
-
-
 double max_abs(const std::vector<double>& v) {
   double m = 0.0;
   for (double x : v) m = std::max(m, std::abs(x));
   return m;
 }
 
-json run_json(const Run& run) {
-  json j{{"rms_residual", run.rms_residual},
-         {"attenuation_db", number_or_null(run.attenuation_db)},
-         {"max_abs_u", max_abs(run.u)},
-         {"set_frequency_calls", run.retunes},
-         {"final_frequencies", run.final_frequency}};
-  if (!run.settling_time.empty()) {
-    json ts = json::array();
-    for (const auto& t : run.settling_time) ts.push_back(optional_json(t));
-    j["settling_time_s"] = ts;
+SimulationRunResult run_result(const Run& run) {
+  SimulationRunResult x{run.rms_residual, run.attenuation_db, max_abs(run.u), run.retunes, run.final_frequency, {}};
+  if (!run.settling_time.empty()) x.settling_time_s = run.settling_time;
+  return x;
+}
+
+SimulationDisturbanceResult disturbance_result(const Result& r, std::size_t i) {
+  SimulationDisturbanceResult d;
+  d.final_true_frequency = r.true_frequency[i].back();
+  d.change_time_s = r.change_time[i];
+  if (r.adaptive) {
+    d.settling_time_s = r.adaptive->settling_time[i];
+    d.final_estimate = r.adaptive->final_frequency[i];
+    d.changes = change_results(r.changes[i]);
   }
-  return j;
+  return d;
 }
 
 std::string fmt(double x, const char* f = "%.4g") { return format_number(x, f); }
@@ -89,43 +75,36 @@ std::string lines(const std::string& title, const std::string& ylabel, const std
 
 std::size_t csv_stride(const Result& r) { return std::max<std::size_t>(1, (r.samples - 1 + kCsvRows - 2) / (kCsvRows - 1)); }
 
-json simulation_json(const SimulationSetup& s, const Result& r) {
+std::vector<ChangeResult> change_results(const std::vector<simulation::ChangeFigures>& cs) {
+  std::vector<ChangeResult> out;
+  for (const simulation::ChangeFigures& c : cs)
+    out.push_back({c.change.time_s, c.change.end_s, c.change.from, c.change.to, c.change.kind, c.settling_time_s,
+                   c.settled, c.max_lag, c.attenuation_db});
+  return out;
+}
+
+SimulationResult simulation_result(const SimulationSetup& s, const Result& r) {
   const simulation::SimulationOptions& o = s.options;
-  json dist = json::array();
-  for (std::size_t i = 0; i < r.true_frequency.size(); ++i) {
-    json d{{"final_true_frequency", r.true_frequency[i].back()}, {"change_time_s", r.change_time[i]}};
-    if (r.adaptive) {
-      d["settling_time_s"] = optional_json(r.adaptive->settling_time[i]);
-      d["final_estimate"] = r.adaptive->final_frequency[i];
-      d["changes"] = changes_json(r.changes[i]);
-    }
-    dist.push_back(d);
-  }
-  json j{{"controller", "rgeso"},
-         {"sampling_frequency_hz", *s.implementation.sampling_frequency_hz},
-         {"method", implementation::to_string(s.implementation.method)},
-         {"delay_samples", s.controller.delay_samples},
-         {"compensation", implementation::to_string(s.controller.compensation)},
-         {"duration_s", o.duration_s},
-         {"samples", r.samples},
-         {"plant", simulation::to_string(o.plant)},
-         {"substeps", o.plant == simulation::PlantMode::continuous ? o.substeps : 1},
-         {"anf",
-          {{"enabled", o.anf},
-           {"method", estimation::to_string(o.anf_method)},
-           {"supervision", o.supervision},
-           {"sample_time", o.anf ? json(static_cast<double>(simulation::anf_decimation(s.anf, r.sample_time)) * r.sample_time)
-                                 : json(nullptr)}}},
-         {"settling_tolerance", o.settling_tolerance},
-         {"window", {{"start_s", r.window_start}, {"end_s", r.window_end}}},
-         {"rms_disturbance", r.rms_disturbance},
-         {"disturbances", dist},
-         {"adaptive", r.adaptive ? run_json(*r.adaptive) : json(nullptr)},
-         {"fixed", r.fixed ? run_json(*r.fixed) : json(nullptr)},
-         {"residual_ratio", optional_json(r.residual_ratio)},
-         {"residual_ratio_db", r.residual_ratio && *r.residual_ratio > 0 ? number_or_null(20 * std::log10(*r.residual_ratio))
-                                                                         : json(nullptr)},
-         {"settled_before_window", r.adaptive ? json(r.settled_before_window) : json(nullptr)}};
+  SimulationResult j;
+  j.sampling_frequency_hz = *s.implementation.sampling_frequency_hz;
+  j.method = s.implementation.method;
+  j.delay_samples = s.controller.delay_samples;
+  j.compensation = s.controller.compensation;
+  j.duration_s = o.duration_s;
+  j.samples = r.samples;
+  j.plant = o.plant;
+  j.substeps = o.plant == simulation::PlantMode::continuous ? o.substeps : 1;
+  j.anf = {o.anf, o.anf_method, o.supervision, std::nullopt};
+  if (o.anf) j.anf.sample_time = static_cast<double>(simulation::anf_decimation(s.anf, r.sample_time)) * r.sample_time;
+  j.settling_tolerance = o.settling_tolerance;
+  j.window = {r.window_start, r.window_end};
+  j.rms_disturbance = r.rms_disturbance;
+  for (std::size_t i = 0; i < r.true_frequency.size(); ++i) j.disturbances.push_back(disturbance_result(r, i));
+  if (r.adaptive) j.adaptive = run_result(*r.adaptive);
+  if (r.fixed) j.fixed = run_result(*r.fixed);
+  j.residual_ratio = r.residual_ratio;
+  if (r.residual_ratio && *r.residual_ratio > 0) j.residual_ratio_db = 20 * std::log10(*r.residual_ratio);
+  if (r.adaptive) j.settled_before_window = r.settled_before_window;
   return j;
 }
 
@@ -197,9 +176,9 @@ std::string simulation_summary(const Result& r) {
 
 namespace {
 
-json distribution_json(const simulation::Distribution& d) {
-  if (d.count == 0) return json{{"count", 0}, {"min", nullptr}, {"median", nullptr}, {"p90", nullptr}, {"max", nullptr}};
-  return json{{"count", d.count}, {"min", d.min}, {"median", d.median}, {"p90", d.p90}, {"max", d.max}};
+DistributionResult distribution_result(const simulation::Distribution& d) {
+  if (d.count == 0) return {0, NAN, NAN, NAN, NAN};
+  return {d.count, d.min, d.median, d.p90, d.max};
 }
 
 std::string distribution_cell(const simulation::Distribution& d, double scale, const char* f) {
@@ -210,17 +189,18 @@ std::string distribution_cell(const simulation::Distribution& d, double scale, c
 
 }  // namespace
 
-json campaign_json(const simulation::CampaignOptions& o, const simulation::CampaignResult& r) {
-  json levels = json::array();
+template <>
+const std::vector<simulation::ChangeKind>& enum_values<simulation::ChangeKind>() {
+  static const std::vector<simulation::ChangeKind> v{simulation::ChangeKind::step, simulation::ChangeKind::ramp};
+  return v;
+}
+
+CampaignSummaryResult campaign_result(const simulation::CampaignOptions& o, const simulation::CampaignResult& r) {
+  CampaignSummaryResult c{o.runs, o.seed, o.step_fraction, o.ramp_rate, o.hold_s, {}};
   for (const simulation::CampaignLevel& l : r.levels)
-    levels.push_back({{"noise_std", l.noise_std},
-                      {"runs", l.runs},
-                      {"settled", l.settled},
-                      {"step_settling_s", distribution_json(l.step_settling_s)},
-                      {"ramp_max_lag", distribution_json(l.ramp_max_lag)},
-                      {"attenuation_lost_db", distribution_json(l.lost_db)}});
-  return json{{"runs_per_level", o.runs},        {"seed", o.seed},         {"step_fraction", o.step_fraction},
-              {"ramp_rate", o.ramp_rate},        {"hold_s", o.hold_s},     {"levels", levels}};
+    c.levels.push_back({l.noise_std, l.runs, l.settled, distribution_result(l.step_settling_s),
+                        distribution_result(l.ramp_max_lag), distribution_result(l.lost_db)});
+  return c;
 }
 
 std::string campaign_markdown(const simulation::CampaignResult& r) {
@@ -253,42 +233,26 @@ std::string campaign_csv(const simulation::CampaignResult& r) {
   return o.str();
 }
 
-json bsf_simulation_json(const BsfSimulationSetup& s, const simulation::BsfLoopResult& r) {
+BsfSimulationResult bsf_simulation_result(const BsfSimulationSetup& s, const simulation::BsfLoopResult& r) {
   const simulation::SimulationOptions& o = s.options;
-  json dist = json::array();
-  bool settled = true;
+  BsfSimulationResult j;
+  j.sampling_frequency_hz = 1.0 / r.sample_time;
+  j.duration_s = o.duration_s;
+  j.samples = r.t.size();
+  j.anf = {o.anf_method, o.supervision, r.sample_time, o.redesign, o.redesign_threshold};
+  j.settling_tolerance = o.settling_tolerance;
+  j.window = {r.window_start, r.t.back()};
+  j.attenuation_definition = "10 log10(sum |y at w_i|^2 / sum |d at w_i|^2) over the window";
+  j.settled_before_window = true;
   for (std::size_t i = 0; i < r.true_frequency.size(); ++i) {
-    dist.push_back({{"final_true_frequency", r.true_frequency[i].back()},
-                    {"final_estimate", r.adaptive.final_frequency[i]},
-                    {"changes", changes_json(r.changes[i])}});
+    j.disturbances.push_back({r.true_frequency[i].back(), r.adaptive.final_frequency[i], change_results(r.changes[i])});
     for (const auto& c : r.changes[i])
-      if (!c.settled || c.change.time_s + c.settling_time_s.value_or(0.0) > r.window_start) settled = false;
+      if (!c.settled || c.change.time_s + c.settling_time_s.value_or(0.0) > r.window_start)
+        j.settled_before_window = false;
   }
-  auto run = [](const simulation::BsfLoopRun& x, bool adaptive) {
-    json j{{"attenuation_db", number_or_null(x.attenuation_db)}, {"final_frequencies", x.final_frequency}};
-    if (adaptive) {
-      j["redesigns"] = x.redesigns;
-      j["redesign_time_us"] = x.redesign_time_us;
-    }
-    return j;
-  };
-  return json{{"controller", "bsf"},
-              {"sampling_frequency_hz", 1.0 / r.sample_time},
-              {"duration_s", o.duration_s},
-              {"samples", r.t.size()},
-              {"anf",
-               {{"method", estimation::to_string(o.anf_method)},
-                {"supervision", o.supervision},
-                {"sample_time", r.sample_time},
-                {"redesign", simulation::to_string(o.redesign)},
-                {"redesign_threshold", o.redesign_threshold}}},
-              {"settling_tolerance", o.settling_tolerance},
-              {"window", {{"start_s", r.window_start}, {"end_s", r.t.back()}}},
-              {"attenuation_definition", "10 log10(sum |y at w_i|^2 / sum |d at w_i|^2) over the window"},
-              {"disturbances", dist},
-              {"adaptive", run(r.adaptive, true)},
-              {"fixed", run(r.fixed, false)},
-              {"settled_before_window", settled}};
+  j.adaptive = {r.adaptive.attenuation_db, r.adaptive.final_frequency, r.adaptive.redesigns, r.adaptive.redesign_time_us};
+  j.fixed = {r.fixed.attenuation_db, r.fixed.final_frequency, std::nullopt, std::nullopt};
+  return j;
 }
 
 std::string bsf_simulation_markdown(const BsfSimulationSetup& s, const simulation::BsfLoopResult& r) {
