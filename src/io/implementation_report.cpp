@@ -6,7 +6,6 @@
 
 #include "estimation/prefilter.h"
 #include "io/format.h"
-#include "io/report.h"
 
 namespace rgeso::io {
 
