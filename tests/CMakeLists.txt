@@ -194,7 +194,8 @@ rgeso_add_test_program(io
     io/mutation_test.cpp
     io/report_test.cpp
     io/round_trip_test.cpp
-    io/svg_test.cpp)
+    io/svg_test.cpp
+    io/tuning_results_test.cpp)
 # report_test compares the report header with the project version.
 target_compile_definitions(io_tests PRIVATE RGESO_VERSION_STRING="${PROJECT_VERSION}")
 

@@ -21,6 +21,7 @@
 #include "io/plots.h"
 #include "io/report.h"
 #include "io/robust_config.h"
+#include "io/result_fields.h"
 #include "io/robust_report.h"
 #include "io/command_setup.h"
 #include "io/simulation_report.h"
@@ -142,16 +143,6 @@ workflow::ExportRun export_view(const digital::SampledResult& r, implementation:
   return run;
 }
 
-// The report keys `tuning` of a run on the sampled loop.
-json sampled_tuning_keys(const tuning::Result& c, const tuning::TuningOptions& opt, const digital::SampledResult& r,
-                         const digital::RateSearch* search) {
-  json t = tuning_json(c, opt);
-  t["domain"] = "sampled";
-  t["sampled"] = sampled_tuning_json(r);
-  if (search) t["sampling_frequency_search"] = rate_search_json(*search);
-  return t;
-}
-
 CommandOutput sampled_output(const Config& cfg, const std::string& config_path, const tuning::Result& c,
                              const tuning::TuningOptions& opt, const implementation::ImplementationOptions& io_opt,
                              const digital::SampledResult& r, const digital::RateSearch* search) {
@@ -177,9 +168,7 @@ CommandOutput sampled_output(const Config& cfg, const std::string& config_path, 
   // sampled loop's beside it, as export writes them.
   out.files = analysis_plots(loop, cfg, r.continuous);
   out.files.merge(sampled_plots(loop, cfg, view));
-  if (search)
-    out.report["implementation"]["minimum_sampling_frequency_hz"] =
-        search->found ? json(search->minimum_sampling_frequency_hz) : json(nullptr);
+  if (search) out.report["implementation"].update(write_result(rate_search_summary_result(*search)));
   out.report["realisation"] = realisation_json(rgeso_realisation(loop));
   out.markdown += "\n" + sampled_tuning_markdown(r, search) + "\n" + tuning_markdown(c);
   out.summary = tuning_summary(c) + sampled_tuning_summary(r, search) +

@@ -4,65 +4,93 @@
 
 #include "io/format.h"
 #include "io/report.h"
+#include "io/result_fields.h"
+#include "io/tuning_report.h"
 
 namespace rgeso::io {
 
 namespace {
 
-json attempt_json(const digital::SampledAttempt& a) {
-  json j{{"origin", a.origin},
-         {"start_omega_o", a.start_omega_o},
-         {"ipopt_status", a.ipopt_status},
-         {"converged", a.converged},
-         {"iterations", a.iterations},
-         {"exchange_rounds", a.exchange_rounds},
-         {"rows", a.rows},
-         {"verified", a.verified},
-         {"violation", a.violation}};
-  j["omega_o"] = a.has_design ? json(a.design.omega_o) : json(nullptr);
-  if (!a.controller_gains.empty()) j["controller_gains"] = a.controller_gains;
-  if (!a.error.empty()) j["error"] = a.error;
-  return j;
+SampledAttemptResult attempt_result(const digital::SampledAttempt& a) {
+  SampledAttemptResult t;
+  t.origin = a.origin;
+  t.start_omega_o = a.start_omega_o;
+  t.ipopt_status = a.ipopt_status;
+  t.converged = a.converged;
+  t.iterations = a.iterations;
+  t.exchange_rounds = a.exchange_rounds;
+  t.rows = a.rows;
+  t.verified = a.verified;
+  t.violation = a.violation;
+  if (a.has_design) t.omega_o = a.design.omega_o;
+  if (!a.controller_gains.empty()) t.controller_gains = a.controller_gains;
+  if (!a.error.empty()) t.error = a.error;
+  return t;
 }
 
 std::string binding_text(const ConstraintValue& c) {
   return to_string(c.kind) + (c.index >= 0 ? " " + std::to_string(c.index + 1) : "");
 }
 
+// `tuning.sampled.binding`: an object or null (a declared section is always an object).
+json binding_json(const digital::SampledResult& r) {
+  if (!r.binding) return nullptr;
+  return write_result(SampledBindingResult{r.binding->kind, r.binding->index, r.binding->value, r.binding->limit});
+}
+
 }  // namespace
 
+SampledTuningResult sampled_tuning_result(const digital::SampledResult& r) {
+  SampledTuningResult t;
+  SampledSolveResult& s = t.sampled;
+  s.status = r.status;
+  s.message = r.message;
+  s.sampling_frequency_hz = r.sampling_frequency_hz;
+  s.iterations = r.iterations;
+  s.seconds = r.seconds;
+  s.best_attempt = r.best_attempt;
+  for (const digital::SampledAttempt& a : r.attempts) s.attempts.push_back(attempt_result(a));
+  if (r.has_design) s.controller_gains = r.controller_gains;
+  s.controller_gains_tuned = r.gains_tuned;
+  return t;
+}
+
+std::vector<RateTrialResult> rate_trial_results(const digital::RateSearch& s) {
+  std::vector<RateTrialResult> out;
+  for (const digital::RateTrial& t : s.trials) {
+    RateTrialResult x{t.sampling_frequency_hz, t.status, t.passed, std::nullopt, std::nullopt};
+    if (t.omega_o > 0.0) x.omega_o = t.omega_o;
+    if (!t.binding.empty()) x.binding = t.binding;
+    out.push_back(x);
+  }
+  return out;
+}
+
+RateSearchSummaryResult rate_search_summary_result(const digital::RateSearch& s) {
+  RateSearchSummaryResult r;
+  if (s.found) r.minimum_sampling_frequency_hz = s.minimum_sampling_frequency_hz;
+  return r;
+}
+
 json sampled_tuning_json(const digital::SampledResult& r) {
-  json j{{"status", tuning::to_string(r.status)},
-         {"message", r.message},
-         {"sampling_frequency_hz", r.sampling_frequency_hz},
-         {"iterations", r.iterations},
-         {"seconds", r.seconds},
-         {"best_attempt", r.best_attempt},
-         {"attempts", json::array()}};
-  j["controller_gains"] = r.has_design ? json(r.controller_gains) : json(nullptr);
-  j["controller_gains_tuned"] = r.gains_tuned;
-  for (const digital::SampledAttempt& a : r.attempts) j["attempts"].push_back(attempt_json(a));
-  if (r.binding)
-    j["binding"] = {{"constraint", to_string(r.binding->kind)},
-                    {"index", r.binding->index},
-                    {"value", number_or_null(r.binding->value)},
-                    {"limit", r.binding->limit}};
-  else
-    j["binding"] = nullptr;
+  json j = write_result(sampled_tuning_result(r).sampled);
+  j["binding"] = binding_json(r);
   return j;
 }
 
 json rate_search_json(const digital::RateSearch& s) {
   json a = json::array();
-  for (const digital::RateTrial& t : s.trials) {
-    json j{{"sampling_frequency_hz", t.sampling_frequency_hz},
-           {"status", tuning::to_string(t.status)},
-           {"passed", t.passed}};
-    j["omega_o"] = t.omega_o > 0.0 ? json(t.omega_o) : json(nullptr);
-    j["binding"] = t.binding.empty() ? json(nullptr) : json(t.binding);
-    a.push_back(j);
-  }
+  for (const RateTrialResult& t : rate_trial_results(s)) a.push_back(write_result(t));
   return a;
+}
+
+json sampled_tuning_keys(const tuning::Result& c, const tuning::TuningOptions& opt, const digital::SampledResult& r,
+                         const digital::RateSearch* search) {
+  json t = tuning_json(c, opt);
+  t.update(write_result(sampled_tuning_result(r)));
+  t["sampled"]["binding"] = binding_json(r);
+  if (search) t["sampling_frequency_search"] = rate_search_json(*search);
+  return t;
 }
 
 std::string sampled_tuning_summary(const digital::SampledResult& r, const digital::RateSearch* search) {

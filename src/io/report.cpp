@@ -8,16 +8,10 @@
 #include "io/analysis_result.h"
 #include "io/json_reader.h"
 #include "io/result_fields.h"
+#include "io/tuning_report.h"
 #include "observer/warnings.h"
 
 namespace rgeso::io {
-
-namespace {
-template <class T>
-json opt(const std::optional<T>& v) {
-  return v ? number_or_null(*v) : json(nullptr);
-}
-}  // namespace
 
 json tool_json() { return json{{"name", "rgeso-tune"}, {"version", RGESO_VERSION_STRING}}; }
 
@@ -156,29 +150,7 @@ std::string analysis_summary(const ClosedLoop& loop, const LoopAnalysis& a, cons
 
 json method_rows_json(const std::vector<comparison::Row>& rows, const std::vector<double>& band_fractions) {
   json a = json::array();
-  for (const auto& r : rows) {
-    a.push_back({{"method", r.method},
-                 {"family", r.family},
-                 {"time_domain", r.time_domain},
-                 {"output_response", r.output_response},
-                 {"input_response", r.input_response},
-                 {"output_db", r.output_db},
-                 {"input_db", r.input_db},
-                 {"output_band_db", r.output_band_db},
-                 {"input_band_db", r.input_band_db},
-                 {"band_fraction", band_fractions},
-                 {"worst_amplification_db", number_or_null(r.worst_amplification_db)},
-                 {"worst_amplification_frequency", number_or_null(r.worst_amplification_frequency)},
-                 {"top_frequency", number_or_null(r.top_frequency)},
-                 {"modulus_margin", number_or_null(r.modulus_margin)},
-                 {"gain_margin_db", opt(r.gain_margin_db)},
-                 {"phase_margin_deg", opt(r.phase_margin_deg)},
-                 {"delay_margin_s", opt(r.delay_margin_s)},
-                 {"controller_order", r.controller_order},
-                 {"redesign_system_size", r.redesign_system_size},
-                 {"redesign", r.redesign},
-                 {"stable", r.stable}});
-  }
+  for (const auto& r : rows) a.push_back(write_result(method_row_result(r, band_fractions)));
   return a;
 }
 

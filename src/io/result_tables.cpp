@@ -1,6 +1,9 @@
 #include "io/result_tables.h"
 
 #include "io/analysis_result.h"
+#include "io/digital_report.h"
+#include "io/tradeoff_report.h"
+#include "io/tuning_report.h"
 #include "io/robust_report.h"
 
 namespace rgeso::io {
@@ -9,6 +12,15 @@ std::vector<ResultTable> result_tables() {
   return {
       {"docs/report.md", "analysis", result_keys<AnalysisResult>("")},
       {"docs/report.md", "robust", result_keys<RobustSummaryResult>("robust")},
+      {"docs/tuning.md", "tuning", result_keys<TuningResult>("tuning")},
+      {"docs/tuning.md", "realisation", result_keys<RealisationResult>("realisation")},
+      {"docs/tuning.md", "tradeoff", result_keys<TradeoffReportResult>("tradeoff")},
+      {"docs/tuning.md", "comparison", result_keys<ComparisonEntryResult>("comparison[i]")},
+      {"docs/compare.md", "compare_methods", result_keys<MethodRowResult>("comparison[i]")},
+      {"docs/digital.md", "sampled_tuning", result_keys<SampledTuningResult>("tuning")},
+      {"docs/digital.md", "sampled_binding", result_keys<SampledBindingResult>("tuning.sampled.binding")},
+      {"docs/digital.md", "rate_search", result_keys<RateTrialResult>("tuning.sampling_frequency_search[i]")},
+      {"docs/digital.md", "rate_search_minimum", result_keys<RateSearchSummaryResult>("implementation")},
   };
 }
 

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "io/format.h"
+#include "io/result_fields.h"
 
 namespace rgeso::io {
 
@@ -20,33 +21,32 @@ std::size_t resonances(const tuning::TradeoffResult& r) {
 
 }  // namespace
 
-json tradeoff_json(const tuning::TradeoffResult& r, const std::string& unit) {
-  json points = json::array();
+TradeoffReportResult tradeoff_result(const tuning::TradeoffResult& r, const std::string& unit) {
+  TradeoffReportResult t{r.goal, unit, {}, r.consistency_solves, r.budget_ended, r.seconds};
   for (const auto& p : r.points) {
-    json zn = json::array(), zd = json::array();
-    if (p.has_design)
+    TradeoffPointResult q;
+    q.limit = p.limit;
+    q.status = p.status;
+    if (p.has_design) {
+      q.omega_o = p.design.omega_o;
+      q.zeta_n.emplace();
+      q.zeta_d.emplace();
       for (const auto& res : p.design.resonances) {
-        zn.push_back(number_or_null(res.zeta_n));
-        zd.push_back(number_or_null(res.zeta_d));
+        q.zeta_n->push_back(res.zeta_n);
+        q.zeta_d->push_back(res.zeta_d);
       }
-    points.push_back({{"limit", number_or_null(p.limit)},
-                      {"status", tuning::to_string(p.status)},
-                      {"omega_o", p.has_design ? number_or_null(p.design.omega_o) : json(nullptr)},
-                      {"zeta_n", p.has_design ? zn : json(nullptr)},
-                      {"zeta_d", p.has_design ? zd : json(nullptr)},
-                      {"feasible", p.feasible},
-                      {"origin", p.origin},
-                      {"message", p.message},
-                      {"iterations", p.iterations},
-                      {"seconds", p.seconds}});
+    }
+    q.feasible = p.feasible;
+    q.origin = p.origin;
+    q.message = p.message;
+    q.iterations = p.iterations;
+    q.seconds = p.seconds;
+    t.points.push_back(q);
   }
-  return {{"goal", r.goal},
-          {"unit", unit},
-          {"points", points},
-          {"consistency_solves", r.consistency_solves},
-          {"budget_ended", r.budget_ended},
-          {"seconds", r.seconds}};
+  return t;
 }
+
+json tradeoff_json(const tuning::TradeoffResult& r, const std::string& unit) { return write_result(tradeoff_result(r, unit)); }
 
 std::string tradeoff_markdown(const tuning::TradeoffResult& r, const std::string& unit) {
   std::ostringstream o;

@@ -5,111 +5,124 @@
 #include <sstream>
 
 #include "io/report.h"
+#include "io/result_fields.h"
 
 namespace rgeso::io {
 
 namespace {
 
-json matrix(const Eigen::MatrixXd& m) {
-  json rows = json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    json row = json::array();
-    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(number_or_null(m(i, j)));
-    rows.push_back(row);
-  }
+std::vector<std::vector<double>> rows_of(const Eigen::MatrixXd& m) {
+  std::vector<std::vector<double>> rows(static_cast<std::size_t>(m.rows()));
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j) rows[static_cast<std::size_t>(i)].push_back(m(i, j));
   return rows;
 }
 
-// margins_json with margins.disk_margin, as every analysing command reports them.
-json margins_with_disk(const LoopAnalysis& a) {
-  json m = margins_json(a.margins);
-  m["disk_margin"] = disk_margin_json(a.disk_margin);
-  return m;
+TuningAttemptResult attempt_result(const tuning::Attempt& a) {
+  TuningAttemptResult t;
+  t.origin = a.origin;
+  t.candidate = a.candidate;
+  t.start_omega_o = a.start_omega_o;
+  t.start_merit = a.start_merit;
+  if (!a.ipopt_status.empty()) {
+    t.ipopt_status = a.ipopt_status;
+    t.ipopt_code = a.ipopt_code;
+  }
+  t.converged = a.converged;
+  t.iterations = a.iterations;
+  t.evaluations = a.evaluations;
+  t.exchange_rounds = a.exchange_rounds;
+  t.hinf_points = a.hinf_points;
+  t.verified = a.verified;
+  t.violation = a.violation;
+  if (a.has_design) t.omega_o = a.design.omega_o;
+  if (!a.error.empty()) t.error = a.error;
+  return t;
+}
+
+ComparisonEntryResult entry_result(const comparison::Comparison& e) {
+  ComparisonEntryResult c;
+  c.observer = e.observer;
+  c.type = e.structure.observer;
+  c.plant_states = e.structure.n_o;
+  c.disturbance_states = e.structure.m;
+  c.omega_o = e.design.omega_o;
+  c.margins = {e.analysis.margins, e.analysis.disk_margin};
+  c.stable = e.analysis.poles.stable;
+  c.spectral_abscissa = e.analysis.poles.spectral_abscissa;
+  c.gdy_peak_db = 20.0 * std::log10(e.analysis.gdy_peak.gain);
+  c.gdy_at_compare_db = e.gdy_at_compare_db;
+  c.gry_bandwidth = e.gry_bandwidth;
+  for (const auto& [w, g] : e.noise_gain_db) c.noise.gain_db.push_back({w, g});
+  c.noise.peak_db = e.noise_peak_db;
+  c.noise.peak_frequency = e.noise_peak_frequency;
+  c.noise.band_max = comparison::kNoiseBandMax;
+  c.noise.derivative_gain_db = e.noise_derivative_gain_db;
+  return c;
 }
 
 }  // namespace
 
-json tuning_json(const tuning::Result& r, const tuning::TuningOptions& o) {
-  json attempts = json::array(), codes = json::array();
-  for (const auto& a : r.attempts) {
-    json j{{"origin", a.origin},
-           {"candidate", a.candidate},
-           {"start_omega_o", number_or_null(a.start_omega_o)},
-           {"start_merit", number_or_null(a.start_merit)},
-           {"ipopt_status", a.ipopt_status.empty() ? json(nullptr) : json(a.ipopt_status)},
-           {"ipopt_code", a.ipopt_status.empty() ? json(nullptr) : json(a.ipopt_code)},
-           {"converged", a.converged},
-           {"iterations", a.iterations},
-           {"evaluations", a.evaluations},
-           {"exchange_rounds", a.exchange_rounds},
-           {"hinf_points", a.hinf_points},
-           {"verified", a.verified},
-           {"violation", number_or_null(a.violation)}};
-    j["omega_o"] = a.has_design ? number_or_null(a.design.omega_o) : json(nullptr);
-    if (!a.error.empty()) j["error"] = a.error;
-    attempts.push_back(j);
-    codes.push_back(a.ipopt_status.empty() ? json(nullptr) : json(a.ipopt_code));
+template <>
+const std::vector<tuning::Status>& enum_values<tuning::Status>() {
+  using tuning::Status;
+  static const std::vector<Status> v{Status::optimal, Status::infeasible, Status::failed, Status::budget_ended,
+                                     Status::feasible};
+  return v;
+}
+
+TuningResult tuning_result(const tuning::Result& r, const tuning::TuningOptions& o) {
+  TuningResult t;
+  t.status = r.status;
+  t.message = r.message;
+  t.global_solver = "nlopt " + tuning::to_string(o.global_algorithm) + " + LD_SLSQP";
+  t.iterations = r.iterations;
+  t.evaluations = r.evaluations;
+  t.seconds = r.seconds;
+  t.starts_tried = r.starts_tried;
+  t.best_attempt = r.best_attempt;
+  t.seed = o.seed;
+  t.omega_o_max = r.omega_o_max;
+  t.global = {r.global_status, r.global_code, r.global_evaluations, r.global_seconds};
+  for (const tuning::Attempt& a : r.attempts) {
+    t.attempts.push_back(attempt_result(a));
+    t.solver_codes.push_back(t.attempts.back().ipopt_code);
   }
-  json t{{"status", tuning::to_string(r.status)},
-              {"message", r.message},
-              {"solver", "ipopt"},
-              {"global_solver", "nlopt " + tuning::to_string(o.global_algorithm) + " + LD_SLSQP"},
-              {"iterations", r.iterations},
-              {"evaluations", r.evaluations},
-              {"seconds", r.seconds},
-              {"starts_tried", r.starts_tried},
-              {"best_attempt", r.best_attempt},
-              {"solver_codes", codes},
-              {"seed", o.seed},
-              {"omega_o_max", r.omega_o_max},
-              {"global",
-               {{"status", r.global_status},
-                {"code", r.global_code},
-                {"evaluations", r.global_evaluations},
-                {"seconds", r.global_seconds}}},
-              {"attempts", attempts}};
   if (r.certificate) {
-    t["robust_rounds"] = r.robust_rounds;
-    t["robust_members"] = r.robust_members;
-    t["robust_verdict"] = r.certificate->verdict;
+    t.robust_rounds = r.robust_rounds;
+    t.robust_members = r.robust_members;
+    t.robust_verdict = r.certificate->verdict;
   }
   return t;
 }
 
-json realisation_json(const RgesoRealisation& r) {
-  json j{{"n", r.n}, {"plant_states", r.n_o}, {"disturbance_states", r.m}, {"resonances", r.N},
-         {"input_derivative", r.input_derivative}, {"alpha", r.alpha}, {"beta", r.beta}};
-  // The matrices of (11) (z-realisation) and (12) (the observer's M), as lists of rows.
-  const std::pair<const char*, const Eigen::MatrixXd*> matrices[] = {
-      {"A_z", &r.A_z}, {"B_1z", &r.B_1z}, {"B_2z", &r.B_2z}, {"C_z", &r.C_z}, {"D_1z", &r.D_1z},
-      {"A_M", &r.A_M}, {"B_1M", &r.B_1M}, {"B_2M", &r.B_2M}, {"L_M", &r.L_M}};
-  for (const auto& [name, m] : matrices) j[name] = matrix(*m);
+RealisationResult realisation_result(const RgesoRealisation& r) {
+  RealisationResult j{r.n, r.n_o, r.m, r.N, r.input_derivative, r.alpha, r.beta, rows_of(r.A_z), rows_of(r.B_1z),
+                      rows_of(r.B_2z), rows_of(r.C_z), rows_of(r.D_1z), rows_of(r.A_M), rows_of(r.B_1M),
+                      rows_of(r.B_2M), rows_of(r.L_M)};
   return j;
 }
 
+std::vector<ComparisonEntryResult> comparison_results(const comparison::CompareResult& c) {
+  std::vector<ComparisonEntryResult> out;
+  for (const auto& e : c.entries) out.push_back(entry_result(e));
+  return out;
+}
+
+MethodRowResult method_row_result(const comparison::Row& r, const std::vector<double>& band_fractions) {
+  return {r.method, r.family, r.time_domain, r.output_response, r.input_response, r.output_db, r.input_db,
+          r.output_band_db, r.input_band_db, band_fractions, r.worst_amplification_db,
+          r.worst_amplification_frequency, r.top_frequency, r.modulus_margin, r.gain_margin_db, r.phase_margin_deg,
+          r.delay_margin_s, r.controller_order, r.redesign_system_size, r.redesign, r.stable};
+}
+
+json tuning_json(const tuning::Result& r, const tuning::TuningOptions& o) { return write_result(tuning_result(r, o)); }
+
+json realisation_json(const RgesoRealisation& r) { return write_result(realisation_result(r)); }
+
 json comparison_json(const comparison::CompareResult& c) {
   json list = json::array();
-  for (const auto& e : c.entries) {
-    json gains = json::array();
-    for (const auto& [w, g] : e.noise_gain_db) gains.push_back({{"frequency", w}, {"gain_db", number_or_null(g)}});
-    list.push_back({{"observer", e.observer},
-                    {"type", to_string(e.structure.observer)},
-                    {"plant_states", e.structure.n_o},
-                    {"disturbance_states", e.structure.m},
-                    {"omega_o", e.design.omega_o},
-                    {"margins", margins_with_disk(e.analysis)},
-                    {"stable", e.analysis.poles.stable},
-                    {"spectral_abscissa", e.analysis.poles.spectral_abscissa},
-                    {"gdy_peak_db", 20.0 * std::log10(e.analysis.gdy_peak.gain)},
-                    {"gdy_at_compare_db", number_or_null(e.gdy_at_compare_db)},
-                    {"gry_bandwidth", number_or_null(e.gry_bandwidth)},
-                    {"noise",
-                     {{"gain_db", gains},
-                      {"peak_db", number_or_null(e.noise_peak_db)},
-                      {"peak_frequency", number_or_null(e.noise_peak_frequency)},
-                      {"band_max", comparison::kNoiseBandMax},
-                      {"derivative_gain_db", number_or_null(e.noise_derivative_gain_db)}}}});
-  }
+  for (const ComparisonEntryResult& e : comparison_results(c)) list.push_back(write_result(e));
   return list;
 }
 
