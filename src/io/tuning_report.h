@@ -40,7 +40,7 @@ struct TuningAttemptResult {
 
   template <class A>
   void visit(A& a) {
-    a("origin", origin, "global, config, structured, continuation or role (docs/tuning.md)");
+    a("origin", origin, "where the start came from: config, structured, continuation, global, role, robust, ... (docs/tuning.md, \"Report keys\")");
     a("candidate", candidate, "global: the candidate's index; role: the permuted attempt's; else -1");
     a("start_omega_o", start_omega_o, "w_o of the starting point", "rad/s");
     a("start_merit", start_merit, "the global phase's merit of the start");
@@ -91,7 +91,7 @@ struct TuningResult {
 
   template <class A>
   void visit(A& a) {
-    a("status", status, "optimal, feasible, infeasible, budget_ended or failed (docs/tuning.md, \"Outcomes\")");
+    a("status", status, "optimal, feasible, infeasible, budget_ended or failed (docs/tuning.md, \"Statuses and exit codes\")");
     a("message", message, "one line: what the tuner found");
     a("solver", solver, "the local solver: ipopt");
     a("global_solver", global_solver, "the global phase: nlopt <tuning.global_algorithm> + LD_SLSQP");
@@ -196,7 +196,7 @@ struct ComparisonEntryResult {
     a("plant_states", plant_states, "n_o");
     a("disturbance_states", disturbance_states, "m");
     a("omega_o", omega_o, "w_o (the GESOs': from (66))", "rad/s");
-    a.section("margins", margins, "margins at the plant input (the keys of the analysis report's margins)");
+    a.section("margins", margins, "margins at the plant input: the analysis report's margins without the modulus margin and |S| peak");
     a("stable", stable, "every closed-loop pole in Re p < 0");
     a("spectral_abscissa", spectral_abscissa, "max Re p", "rad/s");
     a("gdy_peak_db", gdy_peak_db, "||G_d^y||_inf", "dB");
