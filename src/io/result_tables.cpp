@@ -2,6 +2,9 @@
 
 #include "io/analysis_result.h"
 #include "io/implementation_report.h"
+#include "io/digital_report.h"
+#include "io/tradeoff_report.h"
+#include "io/tuning_report.h"
 #include "io/robust_report.h"
 #include "io/simulation_report.h"
 
@@ -14,6 +17,15 @@ std::vector<ResultTable> result_tables() {
       {"docs/implementation.md", "implementation", result_keys<ImplementationResult>("implementation")},
       {"docs/implementation.md", "simulation", result_keys<SimulationResult>("simulation")},
       {"docs/implementation.md", "bsf_simulation", result_keys<BsfSimulationResult>("simulation")},
+      {"docs/tuning.md", "tuning", result_keys<TuningResult>("tuning")},
+      {"docs/tuning.md", "realisation", result_keys<RealisationResult>("realisation")},
+      {"docs/tuning.md", "tradeoff", result_keys<TradeoffReportResult>("tradeoff")},
+      {"docs/tuning.md", "comparison", result_keys<ComparisonEntryResult>("comparison[i]")},
+      {"docs/compare.md", "compare_methods", result_keys<MethodRowResult>("comparison[i]")},
+      {"docs/digital.md", "sampled_tuning", result_keys<SampledTuningResult>("tuning")},
+      {"docs/digital.md", "sampled_binding", result_keys<SampledBindingResult>("tuning.sampled.binding")},
+      {"docs/digital.md", "rate_search", result_keys<RateTrialResult>("tuning.sampling_frequency_search[i]")},
+      {"docs/digital.md", "rate_search_minimum", result_keys<RateSearchSummaryResult>("implementation")},
   };
 }
 
