@@ -6,6 +6,7 @@
 #include "estimation/requirement.h"
 #include "io/format.h"
 #include "io/plots.h"
+#include "io/result_fields.h"
 
 namespace rgeso::io {
 namespace {
@@ -14,80 +15,47 @@ using estimation::CampaignOptions;
 using estimation::CampaignResult;
 using estimation::Method;
 
-// The keys that name a Monte Carlo case and count its runs (Table 2 rows, Table 3 cells).
+// The keys that name a Monte Carlo case (Table 2 rows, Table 3 cells).
 template <class Case>
-json case_json(const Case& c) {
-  return json{{"method", estimation::to_string(c.method)},
-              {"supervision", c.supervision},
-              {"snr_db", c.snr_db},
-              {"runs", c.runs},
-              {"converged", c.converged}};
+AnfCaseResult case_result(const Case& c) {
+  return {c.method, c.supervision, c.snr_db, c.runs, c.converged};
 }
 
-json list_or_null(const std::vector<double>& v) {
-  json a = json::array();
-  for (double x : v) a.push_back(number_or_null(x));
-  return a;
+AnfParametersResult anf_parameters_result(const estimation::AnfOptions& o) {
+  AnfParametersResult p{o.lambda_0, o.lambda_r, o.lambda_inf, o.gamma_0, o.gamma_r, o.gamma_inf,  o.p_0,
+                        o.delta_0,  o.epsilon,  o.kappa,      o.delta_max, o.cascaded_gradient, {}};
+  p.prefilter.enabled = o.prefilter.enabled;
+  if (o.prefilter.enabled) {
+    p.prefilter.low = o.prefilter.low;
+    p.prefilter.high = o.prefilter.high;
+  }
+  return p;
 }
 
 }  // namespace
 
-json anf_json(const CampaignOptions& o, const CampaignResult& result) {
-  json a;
-  a["sample_time"] = o.anf.sample_time;
-  a["samples"] = o.samples;
-  a["runs"] = o.runs;
-  a["seed"] = o.seed;
-  a["threads"] = result.threads;
-  a["frequencies"] = o.frequencies;
-  a["omega_min"] = o.bounds.omega_min;
-  a["omega_max"] = o.bounds.omega_max;
-  a["initial_fraction"] = o.initial_fraction;
-  a["tolerance"] = o.tolerance;
-  json p;
-  p["lambda_0"] = o.anf.lambda_0;
-  p["lambda_r"] = o.anf.lambda_r;
-  p["lambda_inf"] = o.anf.lambda_inf;
-  p["gamma_0"] = o.anf.gamma_0;
-  p["gamma_r"] = o.anf.gamma_r;
-  p["gamma_inf"] = o.anf.gamma_inf;
-  p["p_0"] = o.anf.p_0;
-  p["delta_0"] = o.anf.delta_0;
-  p["epsilon"] = o.anf.epsilon;
-  p["kappa"] = o.anf.kappa;
-  p["delta_max"] = number_or_null(o.anf.delta_max);
-  p["cascaded_gradient"] = estimation::to_string(o.anf.cascaded_gradient);
-  p["prefilter"] = o.anf.prefilter.enabled
-                       ? json{{"enabled", true}, {"low", o.anf.prefilter.low}, {"high", o.anf.prefilter.high}}
-                       : json{{"enabled", false}};
-  a["parameters"] = p;
-  json results = json::array();
-  for (const auto& c : result.results) {
-    json j = case_json(c);
-    j["final_relative_error_median"] = number_or_null(c.final_relative_error_median);
-    j["final_relative_error_max"] = number_or_null(c.final_relative_error_max);
-    j["final_frequency_mean"] = list_or_null(c.final_frequency_mean);
-    results.push_back(j);
-  }
-  a["results"] = results;
-  json tracking = json::array();
-  for (const auto& t : result.tracking) {
-    json j = case_json(t);
-    j["rate"] = t.rate;
-    j["finite_runs"] = t.finite_runs;
-    j["bias_sd"] = list_or_null(t.bias_sd);
-    j["bias_mean"] = list_or_null(t.bias_mean);
-    tracking.push_back(j);
-  }
-  a["tracking"] = tracking;
-  json failed = json::array();
-  for (const auto* c : estimation::unconverged_supervised_cases(result))
-    failed.push_back(case_json(*c));
-  a["requirement"] = {{"name", "supervised_runs_all_converge"},
-                      {"satisfied", estimation::anf_requirement_met(result)},
-                      {"failed_cases", failed}};
+AnfResult anf_result(const CampaignOptions& o, const CampaignResult& result) {
+  AnfResult a;
+  a.sample_time = o.anf.sample_time;
+  a.samples = o.samples;
+  a.runs = o.runs;
+  a.seed = o.seed;
+  a.threads = result.threads;
+  a.frequencies = o.frequencies;
+  a.omega_min = o.bounds.omega_min;
+  a.omega_max = o.bounds.omega_max;
+  a.initial_fraction = o.initial_fraction;
+  a.tolerance = o.tolerance;
+  a.parameters = anf_parameters_result(o.anf);
+  for (const auto& c : result.results)
+    a.results.push_back({case_result(c), c.final_relative_error_median, c.final_relative_error_max, c.final_frequency_mean});
+  for (const auto& t : result.tracking) a.tracking.push_back({case_result(t), t.rate, t.finite_runs, t.bias_sd, t.bias_mean});
+  a.requirement.satisfied = estimation::anf_requirement_met(result);
+  for (const auto* c : estimation::unconverged_supervised_cases(result)) a.requirement.failed_cases.push_back(case_result(*c));
   return a;
 }
+
+json anf_json(const CampaignOptions& o, const CampaignResult& result) { return write_result(anf_result(o, result)); }
 
 std::string anf_markdown(const std::string& title, const CampaignOptions& o, const CampaignResult& r) {
   std::ostringstream m;

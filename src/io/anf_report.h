@@ -4,7 +4,9 @@
 // rad/s, s, dB as in docs/anf.md; non-finite numbers are written as null.
 #pragma once
 
+#include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,8 +15,130 @@
 
 namespace rgeso::io {
 
-// The value of the report key "anf": parameters, `results` (Table 2), `tracking`
-// (Table 3) and `requirement` (estimation/requirement.h).
+// The report key "anf", declared once (io/result_fields.h).
+// The ANF parameters of Table 1 the campaign ran with.
+struct AnfParametersResult {
+  double lambda_0 = 0.0, lambda_r = 0.0, lambda_inf = 0.0, gamma_0 = 0.0, gamma_r = 0.0, gamma_inf = 0.0, p_0 = 0.0,
+         delta_0 = 0.0, epsilon = 0.0, kappa = 0.0, delta_max = 0.0;
+  estimation::CascadedGradient cascaded_gradient = estimation::CascadedGradient::exact;
+  struct Prefilter {
+    bool enabled = false;
+    std::optional<double> low, high;
+    template <class A>
+    void visit(A& a) {
+      a("enabled", enabled, "the band-pass before the ANF is on");
+      a.when("low", low, "its high-pass cut-off (when enabled)", "rad/s");
+      a.when("high", high, "its low-pass cut-off (when enabled)", "rad/s");
+    }
+  } prefilter;
+  template <class A>
+  void visit(A& a) {
+    a("lambda_0", lambda_0, "forgetting factor lambda(0), (28) and (45)");
+    a("lambda_r", lambda_r, "time constant of the lambda transient (45)");
+    a("lambda_inf", lambda_inf, "steady forgetting factor lambda(inf) (45)");
+    a("gamma_0", gamma_0, "notch pole radius gamma(0), (23) and (45)");
+    a("gamma_r", gamma_r, "time constant of the gamma transient (45)");
+    a("gamma_inf", gamma_inf, "steady pole radius gamma(inf) (45)");
+    a("p_0", p_0, "P(0) = p_0 I (39)");
+    a("delta_0", delta_0, "LM damping delta(0) (41), RLM only");
+    a("epsilon", epsilon, "threshold of the delta rule (44)");
+    a("kappa", kappa, "factor of the delta rule (44)");
+    a("delta_max", delta_max, "upper bound on delta (deviation; null: no bound)");
+    a("cascaded_gradient", cascaded_gradient, "A(36): exact or printed");
+    a.section("prefilter", prefilter, "the optional band-pass (Section 4)");
+  }
+};
+
+// The keys that name a Monte Carlo case and count its runs (Table 2 rows, Table 3 cells).
+struct AnfCaseResult {
+  estimation::Method method = estimation::Method::rlm;
+  bool supervision = false;
+  double snr_db = 0.0;
+  std::size_t runs = 0, converged = 0;
+  template <class A>
+  void visit(A& a) {
+    a("method", method, "rlm, sgn or cascaded_rpe");
+    a("supervision", supervision, "theta clamped into the bounds (46)");
+    a("snr_db", snr_db, "signal-to-noise ratio", "dB");
+    a("runs", runs, "runs of the case");
+    a("converged", converged, "runs with every final relative error below the tolerance");
+  }
+};
+
+// One row of Table 2.
+struct AnfConvergenceResult {
+  AnfCaseResult id;
+  double final_relative_error_median = 0.0, final_relative_error_max = 0.0;
+  std::vector<double> final_frequency_mean;
+  template <class A>
+  void visit(A& a) {
+    a.flatten(id);
+    a("final_relative_error_median", final_relative_error_median, "median over runs of max_i |omega_hat - omega| / omega");
+    a("final_relative_error_max", final_relative_error_max, "the worst run (null when one diverged)");
+    a("final_frequency_mean", final_frequency_mean, "per sorted frequency, the mean final estimate over finite runs", "rad/s");
+  }
+};
+
+// One cell group of Table 3.
+struct AnfTrackingResult {
+  AnfCaseResult id;
+  double rate = 0.0;
+  std::size_t finite_runs = 0;
+  std::vector<double> bias_sd, bias_mean;
+  template <class A>
+  void visit(A& a) {
+    a.flatten(id);
+    a("rate", rate, "frequency ramp rate", "rad/s^2");
+    a("finite_runs", finite_runs, "runs whose estimates stayed finite (the statistics use these)");
+    a("bias_sd", bias_sd, "per frequency, standard deviation of the final bias", "rad/s");
+    a("bias_mean", bias_mean, "per frequency, mean final bias", "rad/s");
+  }
+};
+
+struct AnfRequirementResult {
+  std::string name = "supervised_runs_all_converge";
+  bool satisfied = false;
+  std::vector<AnfCaseResult> failed_cases;
+  template <class A>
+  void visit(A& a) {
+    a("name", name, "supervised_runs_all_converge");
+    a("satisfied", satisfied, "every supervised run converged (exit 1 otherwise)");
+    a.list("failed_cases", failed_cases, "the supervised cases with a run that did not converge");
+  }
+};
+
+struct AnfResult {
+  double sample_time = 0.0;
+  std::size_t samples = 0, runs = 0;
+  std::uint64_t seed = 0;
+  unsigned threads = 1;
+  std::vector<double> frequencies, omega_min, omega_max;
+  double initial_fraction = 0.0, tolerance = 0.0;
+  AnfParametersResult parameters;
+  std::vector<AnfConvergenceResult> results;
+  std::vector<AnfTrackingResult> tracking;
+  AnfRequirementResult requirement;
+  template <class A>
+  void visit(A& a) {
+    a("sample_time", sample_time, "dT", "s");
+    a("samples", samples, "samples per run");
+    a("runs", runs, "runs per case");
+    a("seed", seed, "master seed");
+    a("threads", threads, "threads actually used");
+    a("frequencies", frequencies, "the true omega_i*", "rad/s");
+    a("omega_min", omega_min, "supervision lower bounds omega_i^- (46)", "rad/s");
+    a("omega_max", omega_max, "supervision upper bounds omega_i^+ (46)", "rad/s");
+    a("initial_fraction", initial_fraction, "theta(0) = initial_fraction theta*");
+    a("tolerance", tolerance, "convergence: every final relative error below it");
+    a.section("parameters", parameters, "the ANF parameters (Table 1)");
+    a.list("results", results, "convergence counts, one row of Table 2 per case");
+    a.list("tracking", tracking, "tracking of ramping frequencies, Table 3");
+    a.section("requirement", requirement, "the requirement (estimation/requirement.h)");
+  }
+};
+AnfResult anf_result(const estimation::CampaignOptions& options, const estimation::CampaignResult& result);
+
+// The value of the report key "anf": write_result of anf_result.
 json anf_json(const estimation::CampaignOptions& options, const estimation::CampaignResult& result);
 
 // report.md body and the stdout summary.

@@ -13,75 +13,60 @@ namespace {
 
 double db(double g) { return 20.0 * std::log10(g); }
 
-json coefficients(const Polynomial& p) { return p.coefficients(); }
+}  // namespace
 
-json poles_json(const std::vector<cplx>& z) {
-  json a = json::array();
-  for (const cplx& x : z) a.push_back(json::array({x.real(), x.imag()}));
-  return a;
+BezoutResult bezout_result(const bsf::BezoutSolution& b, int paper_size) {
+  return {"Sylvester matrix, columns scaled to unit 2-norm, column-pivoted Householder QR, one step of iterative refinement",
+          paper_size, b.dimension, b.relative_residual, b.reciprocal_condition};
+}
+
+json bezout_json(const bsf::BezoutSolution& b, int paper_size) { return write_result(bezout_result(b, paper_size)); }
+
+namespace {
+
+void design_into(BsfResult& j, const bsf::Design& d) {
+  j.sampling_frequency_hz = 1.0 / d.plant.sample_time;
+  j.a = d.plant.a.coefficients();
+  j.b = d.plant.b.coefficients();
+  j.d = d.plant.d;
+  j.r = d.direct.r.coefficients();
+  j.s = d.direct.s.coefficients();
+  j.q = d.yk.q.coefficients();
+  j.p = d.p.coefficients();
+  j.p0 = d.central.p0.coefficients();
+  j.r0 = d.central.r0.coefficients();
+  j.s0 = d.central.s0.coefficients();
+  j.s_bsf = d.s_bsf.coefficients();
+  j.p_bsf = d.p_bsf.coefficients();
+  for (const auto& f : d.filters)
+    j.filters.push_back({f.omega, f.attenuation_db, f.zeta_n, f.zeta_d, f.num.coefficients(), f.den.coefficients()});
+  j.bezout_size_direct = d.direct.paper_size;
+  j.bezout_size_yk = d.yk.paper_size;
+  j.bezout = {bezout_result(d.central.bezout, d.direct.paper_size - 2 * static_cast<int>(d.filters.size())),
+              bezout_result(d.direct.bezout, d.direct.paper_size), bezout_result(d.yk.bezout, d.yk.paper_size)};
+  j.yk_direct_difference = d.yk_direct_difference;
+}
+
+void analysis_into(BsfResult& j, const bsf::Analysis& a) {
+  j.nyquist_frequency = a.nyquist;
+  for (const auto& p : a.attenuation) j.attenuation.push_back({p.frequency, p.value_db, p.target_db, p.filter_db, p.central_db});
+  for (const auto& b : a.bands) j.bands.push_back({b.lo, b.hi});
+  j.max_amplification_db = db(a.max_amplification.gain);
+  j.max_amplification_frequency = a.max_amplification.frequency;
+  j.margins = {a.margins, a.modulus_margin, db(a.syp_peak.gain), a.syp_peak.frequency, db(a.sup_peak.gain), a.sup_peak.frequency};
+  j.closed_loop = {a.poles.stable, a.poles.spectral_radius, a.poles.eigenvalues, a.poles.expected, a.poles.discrepancy};
 }
 
 }  // namespace
 
-json bezout_json(const bsf::BezoutSolution& b, int paper_size) {
-  return json{{"method",
-               "Sylvester matrix, columns scaled to unit 2-norm, column-pivoted Householder QR, one step of "
-               "iterative refinement"},
-              {"paper_size", paper_size},
-              {"dimension", b.dimension},
-              {"relative_residual", b.relative_residual},
-              {"reciprocal_condition", b.reciprocal_condition}};
-}
-
-json bsf_json(const bsf::Design& d, const bsf::Analysis& a) {
-  json j;
-  j["sampling_frequency_hz"] = 1.0 / d.plant.sample_time;
-  j["nyquist_frequency"] = a.nyquist;
-  j["a"] = coefficients(d.plant.a);
-  j["b"] = coefficients(d.plant.b);
-  j["d"] = d.plant.d;
-  j["r"] = coefficients(d.direct.r);
-  j["s"] = coefficients(d.direct.s);
-  j["q"] = coefficients(d.yk.q);
-  j["p"] = coefficients(d.p);
-  j["p0"] = coefficients(d.central.p0);
-  j["r0"] = coefficients(d.central.r0);
-  j["s0"] = coefficients(d.central.s0);
-  j["s_bsf"] = coefficients(d.s_bsf);
-  j["p_bsf"] = coefficients(d.p_bsf);
-  json filters = json::array();
-  for (const auto& f : d.filters)
-    filters.push_back({{"frequency", f.omega}, {"attenuation_db", f.attenuation_db}, {"zeta_n", f.zeta_n}, {"zeta_d", f.zeta_d}, {"num", coefficients(f.num)}, {"den", coefficients(f.den)}});
-  j["filters"] = filters;
-  j["bezout_size_direct"] = d.direct.paper_size;
-  j["bezout_size_yk"] = d.yk.paper_size;
-  j["bezout"] = json{{"central", bezout_json(d.central.bezout, d.direct.paper_size - 2 * static_cast<int>(d.filters.size()))},
-                     {"direct", bezout_json(d.direct.bezout, d.direct.paper_size)},
-                     {"yk", bezout_json(d.yk.bezout, d.yk.paper_size)}};
-  j["yk_direct_difference"] = d.yk_direct_difference;
-  json att = json::array();
-  for (const auto& p : a.attenuation)
-    att.push_back({{"frequency", p.frequency}, {"value_db", number_or_null(p.value_db)}, {"target_db", p.target_db}, {"filter_db", number_or_null(p.filter_db)}, {"central_db", number_or_null(p.central_db)}});
-  j["attenuation"] = att;
-  json bands = json::array();
-  for (const auto& b : a.bands) bands.push_back({{"lo", b.lo}, {"hi", b.hi}});
-  j["bands"] = bands;
-  j["max_amplification_db"] = number_or_null(db(a.max_amplification.gain));
-  j["max_amplification_frequency"] = a.max_amplification.frequency;
-  j["margins"] = margins_json(a.margins);
-  j["margins"].erase("sampling_frequency_hz");  // W_c / pi has no meaning for a sampled loop
-  j["margins"]["modulus_margin"] = number_or_null(a.modulus_margin);
-  j["margins"]["syp_peak_db"] = number_or_null(db(a.syp_peak.gain));
-  j["margins"]["syp_peak_frequency"] = number_or_null(a.syp_peak.frequency);
-  j["margins"]["sup_peak_db"] = number_or_null(db(a.sup_peak.gain));
-  j["margins"]["sup_peak_frequency"] = number_or_null(a.sup_peak.frequency);
-  j["closed_loop"] = json{{"stable", a.poles.stable},
-                          {"spectral_radius", a.poles.spectral_radius},
-                          {"poles", poles_json(a.poles.eigenvalues)},
-                          {"expected_poles", poles_json(a.poles.expected)},
-                          {"pole_cross_check", a.poles.discrepancy}};
+BsfResult bsf_result(const bsf::Design& d, const bsf::Analysis& a) {
+  BsfResult j;
+  design_into(j, d);
+  analysis_into(j, a);
   return j;
 }
+
+json bsf_json(const bsf::Design& d, const bsf::Analysis& a) { return write_result(bsf_result(d, a)); }
 
 std::string bsf_markdown(const std::string& title, const bsf::Design& d, const bsf::Analysis& a) {
   std::ostringstream o;

@@ -6,68 +6,63 @@
 #include "io/format.h"
 #include "io/plots.h"
 #include "io/report.h"
+#include "io/result_fields.h"
 
 namespace rgeso::io {
 namespace {
 
-json matrix_json(const Eigen::MatrixXd& M) {
-  json rows = json::array();
-  for (Eigen::Index i = 0; i < M.rows(); ++i) {
-    json r = json::array();
-    for (Eigen::Index j = 0; j < M.cols(); ++j) r.push_back(number_or_null(M(i, j)));
-    rows.push_back(r);
-  }
+MatrixRows rows_of(const Eigen::MatrixXd& M) {
+  MatrixRows rows(static_cast<std::size_t>(M.rows()));
+  for (Eigen::Index i = 0; i < M.rows(); ++i)
+    for (Eigen::Index j = 0; j < M.cols(); ++j) rows[static_cast<std::size_t>(i)].push_back(M(i, j));
   return rows;
-}
-
-json vector_json(const std::vector<double>& v) {
-  json a = json::array();
-  for (double x : v) a.push_back(number_or_null(x));
-  return a;
-}
-
-json complex_list(const std::vector<cplx>& v) {
-  json a = json::array();
-  for (const cplx& z : v) a.push_back(json::array({z.real(), z.imag()}));
-  return a;
 }
 
 double db(double ratio) { return 20.0 * std::log10(ratio); }
 
-json loop_json(const dob::DobLoopAnalysis& a, const std::vector<double>& omega) {
-  json j;
-  j["method"] = dob::to_string(a.method);
-  j["controller_gains"] = {{"K", matrix_json(a.gains.K)}, {"k0", a.gains.k0}, {"tracked_output", a.gains.tracked_output}};
-  j["observer_order"] = a.observer_order;
-  j["controller_order"] = a.controller_order;
-  j["closed_loop"] = {{"stable", a.stable}, {"spectral_abscissa", a.spectral_abscissa}, {"poles", complex_list(a.poles)}};
-  j["margins"] = margins_json(a.margins);
-  json at = json::array();
-  for (std::size_t k = 0; k < omega.size(); ++k)
-    at.push_back({{"frequency", omega[k]}, {"value_db", number_or_null(db(a.gdy_at_harmonics[k]))}});
-  j["gdy"] = {{"peak_db", number_or_null(db(a.gdy_peak.gain))},
-              {"peak_frequency", number_or_null(a.gdy_peak.frequency)},
-              {"dc_db", number_or_null(db(a.gdy_dc))},
-              {"at_harmonics", at}};
+DobLoopResult loop_result(const dob::DobLoopAnalysis& a, const std::vector<double>& omega) {
+  DobLoopResult j;
+  j.method = a.method;
+  j.controller_gains = {rows_of(a.gains.K), a.gains.k0, a.gains.tracked_output};
+  j.observer_order = a.observer_order;
+  j.controller_order = a.controller_order;
+  j.closed_loop = {a.stable, a.spectral_abscissa, a.poles};
+  j.margins = a.margins;
+  j.gdy = {db(a.gdy_peak.gain), a.gdy_peak.frequency, db(a.gdy_dc), {}};
+  for (std::size_t k = 0; k < omega.size(); ++k) j.gdy.at_harmonics.push_back({omega[k], db(a.gdy_at_harmonics[k])});
   return j;
 }
 
-json simulation_json(const dob::TimeResponse& s) {
-  json j;
-  j["step"] = s.step;
-  j["true_b_ratio"] = number_or_null(s.true_b_ratio);
-  json runs = json::array();
+DobSimulationResult simulation_result(const dob::TimeResponse& s) {
+  DobSimulationResult j{s.step, s.true_b_ratio, {}};
   for (const auto& r : s.runs)
-    runs.push_back({{"method", dob::to_string(r.method)},
-                    {"observer_order", r.observer_order},
-                    {"stable", r.stable},
-                    {"peak_error", number_or_null(r.peak_error)},
-                    {"rms_error", number_or_null(r.rms_error)},
-                    {"peak_velocity_error", number_or_null(r.peak_velocity_error)},
-                    {"rms_velocity_error", number_or_null(r.rms_velocity_error)},
-                    {"harmonic_residual", vector_json(r.harmonic_residual)}});
-  j["runs"] = runs;
+    j.runs.push_back({r.method, r.observer_order, r.stable, r.peak_error, r.rms_error, r.peak_velocity_error,
+                      r.rms_velocity_error, r.harmonic_residual});
   return j;
+}
+
+void design_into(DobResult& j, const dob::DobDesign& d) {
+  j.U = rows_of(d.U);
+  j.V = rows_of(d.V);
+  j.Q = rows_of(d.Q);
+  j.R = rows_of(d.R);
+  j.S = rows_of(d.S);
+  j.rank = d.w;
+  j.order = d.order;
+  j.full_order = d.full_order;
+  j.reduced_order = d.reduced_order;
+  j.lower_than_reduced = d.lower_than_reduced;
+  j.condition_19 = d.condition_19;
+  j.condition_17 = d.condition_17;
+  j.residual_17a = d.residual_17a;
+  j.residual_17b = d.residual_17b;
+  j.R_target = d.R_target;
+  j.R_target_reached = d.R_target_reached;
+  j.R_eigenvalues = d.R_eigenvalues;
+  j.model = {d.model.omega, d.model.tau, d.model.alpha, d.model.order, rows_of(d.model.A_delta), rows_of(d.model.B_delta)};
+  j.F_pinv = rows_of(d.F_pinv);
+  j.N_c = rows_of(d.N_c);
+  j.observer = {rows_of(d.observer.A), rows_of(d.observer.B), rows_of(d.observer.C), rows_of(d.observer.D)};
 }
 
 std::string range_text(const dob::BRatioRange& r) {
@@ -76,48 +71,17 @@ std::string range_text(const dob::BRatioRange& r) {
 
 }  // namespace
 
-json dob_json(const DobOutcome& o) {
-  const dob::DobDesign& d = o.design;
-  json j;
-  j["U"] = matrix_json(d.U);
-  j["V"] = matrix_json(d.V);
-  j["Q"] = matrix_json(d.Q);
-  j["R"] = matrix_json(d.R);
-  j["S"] = matrix_json(d.S);
-  j["rank"] = d.w;
-  j["order"] = d.order;
-  j["full_order"] = d.full_order;
-  j["reduced_order"] = d.reduced_order;
-  j["lower_than_reduced"] = d.lower_than_reduced;
-  j["condition_19"] = d.condition_19;
-  j["condition_17"] = d.condition_17;
-  j["residual_17a"] = d.residual_17a;
-  j["residual_17b"] = d.residual_17b;
-  j["R_target"] = d.R_target;
-  j["R_target_reached"] = d.R_target_reached;
-  j["R_eigenvalues"] = complex_list(d.R_eigenvalues);
-  if (o.b_ratio) {
-    j["b_ratio_range"] = json::array({o.b_ratio->lo, number_or_null(o.b_ratio->hi)});
-  } else {
-    j["b_ratio_range"] = nullptr;
-    j["b_ratio_not_applicable"] = o.b_ratio_reason;
-  }
-  j["model"] = {{"omega", d.model.omega},
-                {"tau", d.model.tau},
-                {"alpha", d.model.alpha},
-                {"order", d.model.order},
-                {"A_delta", matrix_json(d.model.A_delta)},
-                {"B_delta", matrix_json(d.model.B_delta)}};
-  j["F_pinv"] = matrix_json(d.F_pinv);
-  j["N_c"] = matrix_json(d.N_c);
-  j["observer"] = {{"A", matrix_json(d.observer.A)},
-                   {"B", matrix_json(d.observer.B)},
-                   {"C", matrix_json(d.observer.C)},
-                   {"D", matrix_json(d.observer.D)}};
-  if (o.loop) j["loop"] = loop_json(*o.loop, d.model.omega);
-  if (o.simulation) j["simulation"] = simulation_json(*o.simulation);
+DobResult dob_result(const DobOutcome& o) {
+  DobResult j;
+  design_into(j, o.design);
+  if (o.b_ratio) j.b_ratio_range = std::vector<double>{o.b_ratio->lo, o.b_ratio->hi};
+  else j.b_ratio_not_applicable = o.b_ratio_reason;
+  if (o.loop) j.loop = loop_result(*o.loop, o.design.model.omega);
+  if (o.simulation) j.simulation = simulation_result(*o.simulation);
   return j;
 }
+
+json dob_json(const DobOutcome& o) { return write_result(dob_result(o)); }
 
 std::string dob_markdown(const std::string& title, const DobOutcome& o) {
   const dob::DobDesign& d = o.design;

@@ -9,14 +9,18 @@
 //   }
 // Values: numbers (a non-finite double is null), std::optional<number> (null when
 // empty), integers, bools, strings, enums (their to_string names), vectors of numbers or
-// strings, complex vectors ([re, im] pairs). `when` leaves the key out when the optional
-// is empty; list and section nest declared structs.
+// strings, complex vectors ([re, im] pairs), JSON as it is (a config embedded), and declared structs themselves (an object),
+// so std::optional<S> is null (or, with `when`, absent) and std::vector<S> a list of
+// objects. `when` leaves the key out when the optional is empty; list and section nest
+// declared structs.
 #pragma once
 
 #include <complex>
+#include <initializer_list>
 #include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -29,6 +33,15 @@ namespace rgeso::io {
 namespace detail {
 template <class T> struct is_complex : std::false_type {};
 template <class T> struct is_complex<std::complex<T>> : std::true_type {};
+// A declared result struct: one with a visit() template (no archive is instantiated).
+struct AnyArchive {};
+template <class T, class = void> struct is_declared : std::false_type {};
+template <class T>
+struct is_declared<T, std::void_t<decltype(std::declval<T&>().visit(std::declval<AnyArchive&>()))>> : std::true_type {};
+// The declared struct inside an optional or a vector, if any.
+template <class T> struct declared_inner { using type = T; static constexpr const char* suffix = ""; };
+template <class T> struct declared_inner<std::optional<T>> : declared_inner<T> {};
+template <class T> struct declared_inner<std::vector<T>> { using type = T; static constexpr const char* suffix = "[i]"; };
 }  // namespace detail
 
 // Writes every declared key of a result.
@@ -69,12 +82,19 @@ class ResultWriter {
 
   template <class T>
   static json value(const T& v) {
-    if constexpr (std::is_floating_point_v<T>) {
+    if constexpr (std::is_same_v<T, json>) {
+      return v;
+    } else if constexpr (std::is_floating_point_v<T>) {
       return number_or_null(static_cast<double>(v));
     } else if constexpr (std::is_same_v<T, bool> || std::is_integral_v<T> || std::is_same_v<T, std::string>) {
       return v;
     } else if constexpr (std::is_enum_v<T>) {
       return to_string(v);
+    } else if constexpr (detail::is_declared<T>::value) {
+      json o = json::object();
+      ResultWriter w(o);
+      const_cast<T&>(v).visit(w);
+      return o;
     } else if constexpr (detail::is_optional<T>::value) {
       return v ? value(*v) : json(nullptr);
     } else if constexpr (detail::is_complex<T>::value) {
@@ -143,7 +163,9 @@ class ResultReader {
 
   template <class T>
   static void read(const json& x, const std::string& p, T& v) {
-    if constexpr (std::is_floating_point_v<T>) {
+    if constexpr (std::is_same_v<T, json>) {
+      v = x;
+    } else if constexpr (std::is_floating_point_v<T>) {
       if (x.is_null()) v = std::numeric_limits<T>::quiet_NaN();
       else if (x.is_number()) v = x.get<T>();
       else throw ConfigError(p, "must be a number or null in a report");
@@ -166,6 +188,10 @@ class ResultReader {
       v = x.get<std::string>();
     } else if constexpr (std::is_enum_v<T>) {
       v = parse_enum<T>(x, p);
+    } else if constexpr (detail::is_declared<T>::value) {
+      if (!x.is_object()) throw ConfigError(p, "must be an object in a report");
+      ResultReader r(x, p);
+      v.visit(r);
     } else if constexpr (detail::is_complex<T>::value) {
       if (!x.is_array() || x.size() != 2) throw ConfigError(p, "must be a pair [re, im] in a report");
       typename T::value_type re{}, im{};
@@ -194,6 +220,44 @@ void read_result(const json& j, const std::string& pointer, T& out) {
   out.visit(r);
 }
 
+// An archive that passes every declaration on to `a` but the keys in `skip`: a result
+// that writes a declared struct's keys less some (`Excluding<A> e(a, {"k"}); m.visit(e);`).
+template <class A>
+class Excluding {
+ public:
+  Excluding(A& a, std::initializer_list<const char*> skip) : a_(a), skip_(skip) {}
+
+  template <class T>
+  void operator()(const char* key, T& v, const char* doc, const char* unit = "") {
+    if (!skipped(key)) a_(key, v, doc, unit);
+  }
+  template <class T>
+  void when(const char* key, T& v, const char* doc, const char* unit = "") {
+    if (!skipped(key)) a_.when(key, v, doc, unit);
+  }
+  template <class S>
+  void section(const char* key, S& sub, const char* doc) {
+    if (!skipped(key)) a_.section(key, sub, doc);
+  }
+  template <class S>
+  void list(const char* key, S& items, const char* doc) {
+    if (!skipped(key)) a_.list(key, items, doc);
+  }
+  template <class S>
+  void flatten(S& sub) {
+    sub.visit(*this);
+  }
+
+ private:
+  bool skipped(const char* key) const {
+    for (const char* k : skip_)
+      if (std::string_view(k) == key) return true;
+    return false;
+  }
+  A& a_;
+  std::vector<const char*> skip_;
+};
+
 // One row of a report-key table.
 struct ResultKeyRow {
   std::string key, type, unit, doc;
@@ -207,10 +271,12 @@ class ResultDocs {
   template <class T>
   void operator()(const char* key, T& /*v*/, const char* doc, const char* unit = "") {
     rows_.push_back({path(key), type_name<T>(), unit, doc});
+    nested<T>(key);
   }
   template <class T>
   void when(const char* key, std::optional<T>& /*v*/, const char* doc, const char* unit = "") {
     rows_.push_back({path(key), type_name<T>() + " (or absent)", unit, doc});
+    nested<T>(key);
   }
   template <class S>
   void section(const char* key, S& /*sub*/, const char* doc) {
@@ -234,14 +300,27 @@ class ResultDocs {
  private:
   std::string path(const char* key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
 
+  // The rows of a declared struct held as a value (alone, in an optional or a vector).
+  template <class T>
+  void nested(const char* key) {
+    using D = detail::declared_inner<T>;
+    if constexpr (detail::is_declared<typename D::type>::value) {
+      typename D::type d{};
+      ResultDocs inner(rows_, path(key) + D::suffix);
+      d.visit(inner);
+    }
+  }
+
   template <class T>
   static std::string type_name() {
-    if constexpr (std::is_floating_point_v<T>) return "number";
+    if constexpr (std::is_same_v<T, json>) return "JSON";
+    else if constexpr (std::is_floating_point_v<T>) return "number";
     else if constexpr (detail::is_optional<T>::value) return type_name<typename T::value_type>() + " or null";
     else if constexpr (std::is_same_v<T, bool>) return "boolean";
     else if constexpr (std::is_integral_v<T>) return "integer";
     else if constexpr (std::is_same_v<T, std::string>) return "string";
     else if constexpr (std::is_enum_v<T>) return "string";
+    else if constexpr (detail::is_declared<T>::value) return "object";
     else if constexpr (detail::is_complex<T>::value) return "[re, im]";
     else return "array of " + type_name<typename T::value_type>();
   }

@@ -9,16 +9,6 @@ namespace rgeso::io {
 
 using robust::RobustResult;
 
-namespace {
-
-json cplx_list(const std::vector<cplx>& z) {
-  json a = json::array();
-  for (const cplx& p : z) a.push_back(json::array({p.real(), p.imag()}));
-  return a;
-}
-
-}  // namespace
-
 template <>
 const std::vector<robust::Verdict>& enum_values<robust::Verdict>() {
   static const std::vector<robust::Verdict> v{robust::Verdict::robustly_stable, robust::Verdict::inconclusive,
@@ -48,70 +38,54 @@ RobustSummaryResult robust_summary_result(const RobustResult& r) {
   return s;
 }
 
-json robust_json(const RobustResult& r) {
-  json j = write_result(robust_summary_result(r));
-  json ranges = json::array();
-  for (const auto& d : r.ranges) ranges.push_back(json{{"frequency", d.frequency}, {"min", d.min}, {"max", d.max}});
-  j["ranges"] = ranges;
-  json gaps = json::array();
-  for (std::size_t i = 0; i < r.coverage.gaps.size() && i < 20; ++i)
-    gaps.push_back(json::array({number_or_null(r.coverage.gaps[i].first), number_or_null(r.coverage.gaps[i].second)}));
-  j["coverage"] = json{{"certified", r.coverage.certified},
-                       {"low_end", number_or_null(r.coverage.low_end)},
-                       {"high_start", number_or_null(r.coverage.high_start)},
-                       {"intervals", r.coverage.intervals},
-                       {"tests", r.coverage.tests},
-                       {"box_splits", r.coverage.box_splits},
-                       {"max_depth", r.coverage.max_depth},
-                       {"gap_count", r.coverage.gaps.size()},
-                       {"gaps", gaps},
-                       {"factor_intervals", r.coverage.factor_intervals},
-                       {"joint_intervals", r.coverage.joint_intervals}};
-  json uncovered = json::array();
-  for (const auto& b : r.coverage.uncovered) {
-    json causes = json::array();
-    for (const auto c : b.causes) causes.push_back(robust::to_string(c));
-    uncovered.push_back(json{{"from", number_or_null(b.from)}, {"to", number_or_null(b.to)}, {"causes", causes}});
-  }
-  j["uncovered"] = uncovered;
-  if (r.worst_case)
-    j["worst_case"] = json{{"omega", r.worst_case->omega}, {"frequency", number_or_null(r.worst_case->frequency)},
-                           {"spectral_abscissa", number_or_null(r.worst_case->spectral_abscissa)}, {"source", r.worst_case->source}};
-  else
-    j["worst_case"] = nullptr;
+RobustDetailsResult robust_details_result(const RobustResult& r) {
+  RobustDetailsResult d;
+  for (const auto& x : r.ranges) d.ranges.push_back({x.frequency, x.min, x.max});
+  const robust::Coverage& c = r.coverage;
+  d.coverage = {c.certified, c.low_end, c.high_start, c.intervals, c.tests, c.box_splits, c.max_depth, c.gaps.size(),
+                {}, c.factor_intervals, c.joint_intervals};
+  for (std::size_t i = 0; i < c.gaps.size() && i < 20; ++i) d.coverage.gaps.push_back({c.gaps[i].first, c.gaps[i].second});
+  for (const auto& b : c.uncovered) d.uncovered.push_back({b.from, b.to, b.causes});
+  if (r.worst_case) d.worst_case = WorstCaseResult{r.worst_case->omega, r.worst_case->frequency, r.worst_case->spectral_abscissa, r.worst_case->source};
   if (r.counter_example) {
-    const auto& c = *r.counter_example;
-    j["counter_example"] = json{{"omega", c.omega}, {"source", c.source}, {"spectral_abscissa", c.spectral_abscissa},
-                                {"poles", cplx_list(c.poles)}};
-  } else {
-    j["counter_example"] = nullptr;
+    const auto& x = *r.counter_example;
+    d.counter_example = CounterExampleResult{x.omega, x.source, x.spectral_abscissa, x.poles};
   }
-  return j;
+  return d;
 }
 
-json plant_perturbation_json(const robust::PlantPerturbationResult& r) {
-  json j{{"fraction", r.fraction},   {"samples", r.samples},     {"corners", r.corners},
-         {"seed", r.seed},           {"stable", r.stable},       {"unstable", r.unstable},
-         {"all_stable", r.all_stable()}, {"worst_spectral_abscissa", number_or_null(r.worst_spectral_abscissa)}};
-  if (r.first_unstable)
-    j["first_unstable"] = json{{"num", r.first_unstable->num}, {"den", r.first_unstable->den},
-                               {"spectral_abscissa", r.first_unstable->spectral_abscissa}, {"order", "ascending"}};
-  else
-    j["first_unstable"] = nullptr;
-  return j;
+RobustReportResult robust_report_result(const RobustResult& r) { return {robust_summary_result(r), robust_details_result(r)}; }
+
+json robust_json(const RobustResult& r) { return write_result(robust_report_result(r)); }
+
+PlantPerturbationReport plant_perturbation_report(const robust::PlantPerturbationResult& r) {
+  PlantPerturbationReport p;
+  p.fraction = r.fraction;
+  p.samples = r.samples;
+  p.corners = r.corners;
+  p.seed = r.seed;
+  p.stable = r.stable;
+  p.unstable = r.unstable;
+  p.all_stable = r.all_stable();
+  p.worst_spectral_abscissa = r.worst_spectral_abscissa;
+  if (r.first_unstable) p.first_unstable = PerturbedPlantResult{r.first_unstable->num, r.first_unstable->den, r.first_unstable->spectral_abscissa};
+  return p;
 }
 
-json delay_json(const robust::DelayResult& r) {
-  json j;
-  j["delay_margin_s"] = r.delay_margin_s ? json(*r.delay_margin_s) : json(nullptr);
-  j["delay_tolerance_s"] = r.delay_tolerance_s ? json(*r.delay_tolerance_s) : json(nullptr);
-  j["ratio"] = r.delay_margin_s && r.delay_tolerance_s && *r.delay_margin_s > 0 ? json(*r.delay_tolerance_s / *r.delay_margin_s)
-                                                                                : json(nullptr);
-  j["stable_below_margin"] = r.stable_below;
-  j["unstable_above_margin"] = r.unstable_above;
-  j["pade_order"] = r.pade_order;
-  return j;
+json plant_perturbation_json(const robust::PlantPerturbationResult& r) { return write_result(plant_perturbation_report(r)); }
+
+DelayReport delay_report(const robust::DelayResult& r) {
+  DelayReport d;
+  d.delay_margin_s = r.delay_margin_s;
+  d.delay_tolerance_s = r.delay_tolerance_s;
+  if (r.delay_margin_s && r.delay_tolerance_s && *r.delay_margin_s > 0) d.ratio = *r.delay_tolerance_s / *r.delay_margin_s;
+  d.stable_below_margin = r.stable_below;
+  d.unstable_above_margin = r.unstable_above;
+  d.pade_order = r.pade_order;
+  return d;
 }
+
+json delay_json(const robust::DelayResult& r) { return write_result(delay_report(r)); }
 
 std::string value_set_csv(const std::vector<robust::ValueSetSample>& samples) {
   std::ostringstream o;
@@ -197,15 +171,18 @@ std::string robust_markdown(const RobustResult& r, const std::vector<RobustResul
   return o.str();
 }
 
-json robust_run_json(const workflow::RobustRun& run) {
-  json j = robust_json(run.result);
+RobustRunResult robust_run_result(const workflow::RobustRun& run) {
+  RobustRunResult r;
+  r.check = robust_report_result(run.result);
   if (!run.sweep.empty()) {
-    j["sweep"] = json::array();
-    for (const auto& e : run.sweep) j["sweep"].push_back(robust_json(e));
+    r.extras.sweep.emplace();
+    for (const auto& e : run.sweep) r.extras.sweep->push_back(robust_report_result(e));
   }
-  if (run.monte_carlo) j["plant_monte_carlo"] = plant_perturbation_json(*run.monte_carlo);
-  if (run.delay) j["delay"] = delay_json(*run.delay);
-  return j;
+  if (run.monte_carlo) r.extras.plant_monte_carlo = plant_perturbation_report(*run.monte_carlo);
+  if (run.delay) r.extras.delay = delay_report(*run.delay);
+  return r;
 }
+
+json robust_run_json(const workflow::RobustRun& run) { return write_result(robust_run_result(run)); }
 
 }  // namespace rgeso::io

@@ -25,16 +25,22 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 json point_key(const TablePlan& plan, std::size_t index, const std::string& status) {
-  const auto x = plan.grid.point(index);
-  json axes = json::array();
-  for (std::size_t k = 0; k < x.size(); ++k) axes.push_back({{"pointer", plan.pointers[k]}, {"value", x[k]}});
-  return json{{"index", index}, {"axes", axes}, {"config_hash", plan.hash}, {"mode", table::to_string(plan.settings.mode)}, {"status", status}};
+  return write_result(point_key_result(plan, index, status));
+}
+
+std::vector<AxisValueResult> axis_values(const TablePlan& plan, const std::vector<double>& x) {
+  std::vector<AxisValueResult> v;
+  for (std::size_t k = 0; k < x.size(); ++k) v.push_back({plan.pointers[k], x[k]});
+  return v;
 }
 
 // The values of one point that the table lists (NaN when absent).
 struct Row {
   std::string status = "error";
+  PointKeyResult point;
   table::PointDesign design;  // NaN without a design
+  std::vector<double> observer_gains, controller_gains;
+  bool spec_met = true;
   double gm = kNaN, pm = kNaN, dm = kNaN, mm = kNaN;
   std::string robust;  // verdict, "" when not checked
 };
@@ -42,18 +48,19 @@ struct Row {
 // The point report's keys the table lists, read through their declarations
 // (io/analysis_result.h, io/robust_report.h).
 struct PointResult {
-  std::string status = "error";
+  PointKeyResult point;
   std::optional<AnalysisResult> analysis;  // with a design
   std::optional<RobustSummaryResult> robust;
 };
 
 PointResult point_result(const json& r) {
   PointResult p;
-  p.status = r.at("point").at("status").get<std::string>();
+  read_result(r.at("point"), "/point", p.point);
   if (r.contains("design")) {
     AnalysisResult a;
     a.design.omega_o = kNaN;  // a report without them lists none
     a.margins.modulus_margin = kNaN;
+    a.spec_met = true;
     read_result(r, "", a);
     p.analysis = a;
   }
@@ -68,7 +75,8 @@ PointResult point_result(const json& r) {
 Row row_of(const json& report, std::size_t N) {
   const PointResult p = point_result(report);
   Row w;
-  w.status = p.status;
+  w.status = p.point.status;
+  w.point = p.point;
   table::PointDesign& d = w.design;
   d.omega_o = kNaN;
   d.zeta_n.assign(N, kNaN);
@@ -86,6 +94,9 @@ Row row_of(const json& report, std::size_t N) {
     w.pm = m.phase_margin_deg.value_or(kNaN);
     w.dm = m.delay_margin_s.value_or(kNaN);
     w.mm = a.margins.modulus_margin;
+    w.observer_gains = a.design.observer_gains;
+    w.controller_gains = a.design.controller_gains;
+    w.spec_met = a.spec_met;
   }
   if (p.robust) w.robust = robust::to_string(p.robust->verdict);
   return w;
@@ -175,7 +186,7 @@ struct CellCheck {
   std::vector<double> midpoint;    // axis values
   std::string status;              // ok, unstable, spec_violated, corner_failed, not_checked, ...
   std::vector<std::string> basin;  // quantities whose corner values jump basins
-  json report;
+  CellReportResult report;
 };
 
 CellCheck check_cell(const TablePlan& plan, const std::vector<std::size_t>& cell, const std::vector<Row>& rows) {
@@ -193,64 +204,100 @@ CellCheck check_cell(const TablePlan& plan, const std::vector<std::size_t>& cell
   c.midpoint = t.midpoint;
   c.status = t.status_name();
   c.basin = t.basin;
-  json mid = json::array();
-  for (std::size_t k = 0; k < t.midpoint.size(); ++k) mid.push_back({{"pointer", plan.pointers[k]}, {"value", t.midpoint[k]}});
-  c.report = json{{"cell", c.id}, {"corners", t.corners}, {"midpoint", mid}};
-  if (t.status == table::CellStatus::corner_failed) {
-    c.report["status"] = c.status;
-    return c;
-  }
-  c.report["basin_jump"] = !c.basin.empty();
-  c.report["basin_quantities"] = c.basin;
-  c.report["status"] = c.status;
+  c.report.cell = c.id;
+  c.report.corners = t.corners;
+  c.report.midpoint = axis_values(plan, t.midpoint);
+  c.report.status = c.status;
+  if (t.status == table::CellStatus::corner_failed) return c;
+  c.report.basin_jump = !c.basin.empty();
+  c.report.basin_quantities = c.basin;
   if (t.status != table::CellStatus::checked) return c;
   const table::PointResult& r = *t.result;
-  c.report["design"] = design_json(*r.loop);
-  c.report["closed_loop"] = {{"stable", r.analysis->poles.stable}, {"spectral_abscissa", r.analysis->poles.spectral_abscissa}};
-  json m = margins_json(r.analysis->margins);
-  m.erase("gain_crossings");
-  m.erase("phase_crossings");
-  m["modulus_margin"] = number_or_null(1.0 / r.analysis->sensitivity_peak.gain);
-  c.report["margins"] = m;
-  c.report["constraints"] = constraints_json(r.constraints);
-  c.report["spec_met"] = all_satisfied(r.constraints);
+  c.report.design = design_result(*r.loop);
+  c.report.closed_loop = CellClosedLoopResult{r.analysis->poles.stable, r.analysis->poles.spectral_abscissa};
+  c.report.margins = CellMarginsResult{r.analysis->margins, 1.0 / r.analysis->sensitivity_peak.gain};
+  c.report.constraints = constraint_results(r.constraints);
+  c.report.spec_met = all_satisfied(r.constraints);
   return c;
+}
+
+// margins.<key> of a checked cell when it is a finite number.
+std::optional<double> cell_margin(const CellReportResult& c, const std::string& key) {
+  if (!c.margins) return std::nullopt;
+  const Margins& m = c.margins->margins;
+  const std::optional<double> v = key == "gain_margin_db"     ? m.gain_margin_db
+                                  : key == "phase_margin_deg" ? m.phase_margin_deg
+                                  : key == "delay_margin_s"   ? m.delay_margin_s
+                                                              : std::optional<double>(c.margins->modulus_margin);
+  return v && std::isfinite(*v) ? v : std::nullopt;
 }
 
 // The smallest value of margins.<key> over the checked cells with a stable midpoint
 // ("abs": of |value|).
-json worst_over(const std::vector<CellCheck>& cells, const std::string& key, bool abs) {
-  json best = nullptr;
+std::optional<WorstValueResult> worst_over(const std::vector<CellCheck>& cells, const std::string& key, bool abs) {
+  std::optional<WorstValueResult> best;
   double bv = std::numeric_limits<double>::infinity();
   for (const auto& c : cells) {
     // Margins of an unstable loop mean nothing: only stable midpoints count.
-    if (!c.report.contains("margins") || !c.report["closed_loop"]["stable"].get<bool>()) continue;
-    const json& v = c.report["margins"][key];
-    if (!v.is_number()) continue;
-    const double x = abs ? std::fabs(v.get<double>()) : v.get<double>();
+    const std::optional<double> v = cell_margin(c.report, key);
+    if (!v || !c.report.closed_loop->stable) continue;
+    const double x = abs ? std::fabs(*v) : *v;
     if (x < bv) {
       bv = x;
-      best = {{"value", v}, {"cell", c.id}};
+      best = WorstValueResult{*v, c.id};
     }
   }
   return best;
 }
 
-json worst_constraint(const std::vector<CellCheck>& cells) {
-  json best = nullptr;
+std::optional<WorstConstraintResult> worst_constraint(const std::vector<CellCheck>& cells) {
+  std::optional<WorstConstraintResult> best;
   double bv = -std::numeric_limits<double>::infinity();
   for (const auto& c : cells) {
-    if (!c.report.contains("constraints")) continue;
-    for (const json& k : c.report["constraints"]) {
-      const double v = k.value("violation", 0.0);
-      if (v > bv) {
-        bv = v;
-        best = k;
-        best["cell"] = c.id;
+    if (!c.report.constraints) continue;
+    for (const ConstraintResult& k : *c.report.constraints)
+      if (k.violation > bv) {
+        bv = k.violation;
+        best = WorstConstraintResult{k, c.id};
       }
-    }
   }
   return best;
+}
+
+TableWorstResult worst_result(const std::vector<CellCheck>& cells) {
+  return {worst_over(cells, "gain_margin_db", true), worst_over(cells, "phase_margin_deg", false),
+          worst_over(cells, "delay_margin_s", false), worst_over(cells, "modulus_margin", false), worst_constraint(cells)};
+}
+
+TablePointResult table_point_result(const Row& r) {
+  TablePointResult p;
+  p.point = r.point;
+  if (r.design.has_design) {
+    p.design = TablePointDesignResult{r.design.omega_o, r.design.zeta_n, r.design.zeta_d, r.observer_gains, r.controller_gains};
+    p.margins = TablePointMarginsResult{r.gm, r.pm, r.dm, r.mm};
+    p.spec_met = r.spec_met;
+  }
+  if (!r.robust.empty()) p.robust_verdict = r.robust;
+  return p;
+}
+
+TableFileResult table_file_result(const TablePlan& plan, const std::string& config_path, const std::vector<Row>& rows,
+                                  const std::vector<CellCheck>& cells, const TableWorstResult& worst, const TableOutputs& t) {
+  TableFileResult f;
+  f.tool = tool_json();
+  f.config = escape_control(config_path);
+  f.config_hash = plan.hash;
+  f.mode = table::to_string(plan.settings.mode);
+  for (std::size_t k = 0; k < plan.grid.dimensions(); ++k) {
+    TableAxisResult a{plan.pointers[k], plan.grid.axes()[k], {}};
+    for (const auto& x : plan.settings.axes[k].follow) a.follow.push_back({x.pointer, x.factor});
+    f.axes.push_back(a);
+  }
+  for (const Row& r : rows) f.points.push_back(table_point_result(r));
+  f.validation = {plan.settings.validate_between, plan.settings.basin_ratio, cells.size(), t.cell_violations, t.basin_jumps, worst};
+  for (const auto& c : cells) f.cells.push_back(c.report);
+  f.ok = t.ok();
+  return f;
 }
 
 std::string plot_name(const std::string& q, std::size_t axis) { return "table_" + q + "_axis" + std::to_string(axis) + ".svg"; }
@@ -300,10 +347,21 @@ json point_report(const TablePlan& plan, std::size_t index, const std::string& c
   return rep;
 }
 
+PointKeyResult point_key_result(const TablePlan& plan, std::size_t index, const std::string& status) {
+  PointKeyResult k;
+  k.index = index;
+  k.axes = axis_values(plan, plan.grid.point(index));
+  k.config_hash = plan.hash;
+  k.mode = table::to_string(plan.settings.mode);
+  k.status = status;
+  return k;
+}
+
 json point_error_report(const TablePlan& plan, std::size_t index, const std::string& config_path, const std::string& message) {
   json rep = report_header(table::to_string(plan.settings.mode), config_path);
-  rep["point"] = point_key(plan, index, "error");
-  rep["point"]["error"] = message;
+  PointKeyResult k = point_key_result(plan, index, "error");
+  k.error = message;
+  rep["point"] = write_result(k);
   return rep;
 }
 
@@ -317,13 +375,15 @@ bool is_point_of(const json& j, const TablePlan& plan, std::size_t index) {
 }
 
 json shard_manifest(const TablePlan& plan, const std::string& config_path, int k, int n) {
-  return json{{"tool", tool_json()},
-              {"config", escape_control(config_path)},
-              {"config_hash", plan.hash},
-              {"shard", {{"k", k}, {"n", n}}},
-              {"points", plan.grid.size()},
-              {"indices", table::shard_indices(plan.grid.size(), k, n)},
-              {"config_json", plan.base}};
+  ShardManifestResult m;
+  m.tool = tool_json();
+  m.config = escape_control(config_path);
+  m.config_hash = plan.hash;
+  m.shard = {k, n};
+  m.points = plan.grid.size();
+  m.indices = table::shard_indices(plan.grid.size(), k, n);
+  m.config_json = plan.base;
+  return write_result(m);
 }
 
 TableOutputs table_outputs(const TablePlan& plan, const std::string& config_path, const std::vector<json>& points) {
@@ -365,45 +425,11 @@ TableOutputs table_outputs(const TablePlan& plan, const std::string& config_path
     if (!c.basin.empty()) t.basin_jumps.push_back(c.id);
   }
 
-  // table.json
-  json axes = json::array();
-  for (std::size_t k = 0; k < d; ++k) {
-    json f = json::array();
-    for (const auto& x : plan.settings.axes[k].follow) f.push_back({{"pointer", x.pointer}, {"factor", x.factor}});
-    axes.push_back({{"pointer", plan.pointers[k]}, {"values", plan.grid.axes()[k]}, {"follow", f}});
-  }
-  json pts = json::array();
-  for (std::size_t i = 0; i < P; ++i) {
-    const Row& r = rows[i];
-    json p = points[i]["point"];
-    p.erase("config_hash");
-    p.erase("mode");
-    if (r.design.has_design) {
-      p["design"] = {{"omega_o", number_or_null(r.design.omega_o)}, {"zeta_n", points[i]["design"]["zeta_n"]}, {"zeta_d", points[i]["design"]["zeta_d"]}, {"observer_gains", points[i]["design"]["observer_gains"]}, {"controller_gains", points[i]["design"]["controller_gains"]}};
-      p["margins"] = {{"gain_margin_db", number_or_null(r.gm)}, {"phase_margin_deg", number_or_null(r.pm)}, {"delay_margin_s", number_or_null(r.dm)}, {"modulus_margin", number_or_null(r.mm)}};
-      p["spec_met"] = points[i].value("spec_met", true);
-    }
-    if (!r.robust.empty()) p["robust_verdict"] = r.robust;
-    pts.push_back(p);
-  }
-  json cj = json::array();
-  for (const auto& c : cells) cj.push_back(c.report);
-  json validation = {{"validate_between", plan.settings.validate_between},
-                     {"basin_ratio", plan.settings.basin_ratio},
-                     {"cells", cells.size()},
-                     {"violations", t.cell_violations},
-                     {"basin_jumps", t.basin_jumps},
-                     {"worst", {{"gain_margin_db", worst_over(cells, "gain_margin_db", true)}, {"phase_margin_deg", worst_over(cells, "phase_margin_deg", false)}, {"delay_margin_s", worst_over(cells, "delay_margin_s", false)}, {"modulus_margin", worst_over(cells, "modulus_margin", false)}, {"constraint", worst_constraint(cells)}}}};
-  t.summary = {{"config_hash", plan.hash},
-               {"mode", table::to_string(plan.settings.mode)},
-               {"points", P},
-               {"errors", t.errors},
-               {"not_ok", t.not_ok},
-               {"cell_violations", t.cell_violations},
-               {"basin_jumps", t.basin_jumps},
-               {"worst", validation["worst"]},
-               {"ok", t.ok()}};
-  json tj = {{"tool", tool_json()}, {"command", "table"}, {"config", escape_control(config_path)}, {"config_hash", plan.hash}, {"mode", table::to_string(plan.settings.mode)}, {"axes", axes}, {"points", pts}, {"validation", validation}, {"cells", cj}, {"ok", t.ok()}};
+  // table.json and the report key `table`.
+  const TableWorstResult worst = worst_result(cells);
+  t.summary = write_result(TableSummaryResult{plan.hash, table::to_string(plan.settings.mode), P, t.errors, t.not_ok,
+                                              t.cell_violations, t.basin_jumps, worst, t.ok()});
+  const json tj = write_result(table_file_result(plan, config_path, rows, cells, worst, t));
   t.files["table.json"] = tj.dump(2) + "\n";
   t.files["gain_table.h"] = gain_table_h(plan, config_path, rows);
 
@@ -439,8 +465,8 @@ TableOutputs table_outputs(const TablePlan& plan, const std::string& config_path
       std::string mid;
       for (std::size_t k = 0; k < d; ++k) mid += (k ? ", " : "") + format_number(c.midpoint[k]);
       auto mg = [&](const char* key, const char* fmt) {
-        if (!c.report.contains("margins") || !c.report["margins"][key].is_number()) return std::string("-");
-        return format_number(c.report["margins"][key].get<double>(), fmt);
+        const std::optional<double> v = cell_margin(c.report, key);
+        return v ? format_number(*v, fmt) : std::string("-");
       };
       std::string basin;
       for (const auto& b : c.basin) basin += (basin.empty() ? "" : ", ") + b;
