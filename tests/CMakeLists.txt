@@ -193,6 +193,7 @@ rgeso_add_test_program(io
     io/dob_forms_test.cpp
     io/mutation_test.cpp
     io/report_test.cpp
+    io/result_report_test.cpp
     io/round_trip_test.cpp
     io/svg_test.cpp)
 # report_test compares the report header with the project version.

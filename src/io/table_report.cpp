@@ -28,7 +28,7 @@ json point_key(const TablePlan& plan, std::size_t index, const std::string& stat
   return write_result(point_key_result(plan, index, status));
 }
 
-std::vector<AxisValueResult> axis_values(const TablePlan& plan, const std::vector<double>& x) {
+std::vector<AxisValueResult> axis_points(const TablePlan& plan, const std::vector<double>& x) {
   std::vector<AxisValueResult> v;
   for (std::size_t k = 0; k < x.size(); ++k) v.push_back({plan.pointers[k], x[k]});
   return v;
@@ -206,7 +206,7 @@ CellCheck check_cell(const TablePlan& plan, const std::vector<std::size_t>& cell
   c.basin = t.basin;
   c.report.cell = c.id;
   c.report.corners = t.corners;
-  c.report.midpoint = axis_values(plan, t.midpoint);
+  c.report.midpoint = axis_points(plan, t.midpoint);
   c.report.status = c.status;
   if (t.status == table::CellStatus::corner_failed) return c;
   c.report.basin_jump = !c.basin.empty();
@@ -350,7 +350,7 @@ json point_report(const TablePlan& plan, std::size_t index, const std::string& c
 PointKeyResult point_key_result(const TablePlan& plan, std::size_t index, const std::string& status) {
   PointKeyResult k;
   k.index = index;
-  k.axes = axis_values(plan, plan.grid.point(index));
+  k.axes = axis_points(plan, plan.grid.point(index));
   k.config_hash = plan.hash;
   k.mode = table::to_string(plan.settings.mode);
   k.status = status;
