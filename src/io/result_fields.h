@@ -9,10 +9,11 @@
 //   }
 // Values: numbers (a non-finite double is null), std::optional<number> (null when
 // empty), integers, bools, strings, enums (their to_string names), vectors of numbers or
-// strings, complex vectors ([re, im] pairs), JSON as it is (a config embedded), and declared structs themselves (an object),
-// so std::optional<S> is null (or, with `when`, absent) and std::vector<S> a list of
-// objects. `when` leaves the key out when the optional is empty; list and section nest
-// declared structs.
+// strings, complex vectors ([re, im] pairs), JSON as it is (a config embedded), and
+// declared structs themselves (an object), so std::optional<S> is null (or, with `when`,
+// absent) and std::vector<S> a list of objects. `when` leaves the key out when the
+// optional is empty; list and section nest declared structs. Excluding (below) passes a
+// declared struct's keys on less some.
 #pragma once
 
 #include <complex>
