@@ -194,6 +194,7 @@ rgeso_add_test_program(io
     io/mutation_test.cpp
     io/report_results_test.cpp
     io/report_test.cpp
+    io/result_report_test.cpp
     io/round_trip_test.cpp
     io/svg_test.cpp
     io/tuning_results_test.cpp)

@@ -1,12 +1,16 @@
 #include "io/result_tables.h"
 
 #include "io/analysis_result.h"
-#include "io/implementation_report.h"
+#include "io/anf_report.h"
+#include "io/bsf_report.h"
 #include "io/digital_report.h"
-#include "io/tradeoff_report.h"
-#include "io/tuning_report.h"
+#include "io/dob_report.h"
+#include "io/implementation_report.h"
 #include "io/robust_report.h"
 #include "io/simulation_report.h"
+#include "io/table_report.h"
+#include "io/tradeoff_report.h"
+#include "io/tuning_report.h"
 
 namespace rgeso::io {
 
@@ -26,6 +30,15 @@ std::vector<ResultTable> result_tables() {
       {"docs/digital.md", "sampled_binding", result_keys<SampledBindingResult>("tuning.sampled.binding")},
       {"docs/digital.md", "rate_search", result_keys<RateTrialResult>("tuning.sampling_frequency_search[i]")},
       {"docs/digital.md", "rate_search_minimum", result_keys<RateSearchSummaryResult>("implementation")},
+      {"docs/robust.md", "robust_details", result_keys<RobustDetailsResult>("robust")},
+      {"docs/robust.md", "robust_check", result_keys<RobustRunExtras>("robust")},
+      {"docs/anf.md", "anf", result_keys<AnfResult>("anf")},
+      {"docs/bsf.md", "bsf", result_keys<BsfResult>("bsf")},
+      {"docs/dob.md", "dob", result_keys<DobResult>("dob")},
+      {"docs/batch.md", "point", result_keys<PointKeyResult>("point")},
+      {"docs/batch.md", "shard", result_keys<ShardManifestResult>("")},
+      {"docs/batch.md", "table_summary", result_keys<TableSummaryResult>("table")},
+      {"docs/batch.md", "table_json", result_keys<TableFileResult>("")},
   };
 }
 

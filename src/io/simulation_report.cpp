@@ -189,12 +189,6 @@ std::string distribution_cell(const simulation::Distribution& d, double scale, c
 
 }  // namespace
 
-template <>
-const std::vector<simulation::ChangeKind>& enum_values<simulation::ChangeKind>() {
-  static const std::vector<simulation::ChangeKind> v{simulation::ChangeKind::step, simulation::ChangeKind::ramp};
-  return v;
-}
-
 CampaignSummaryResult campaign_result(const simulation::CampaignOptions& o, const simulation::CampaignResult& r) {
   CampaignSummaryResult c{o.runs, o.seed, o.step_fraction, o.ramp_rate, o.hold_s, {}};
   for (const simulation::CampaignLevel& l : r.levels)

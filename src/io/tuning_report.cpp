@@ -63,14 +63,6 @@ ComparisonEntryResult entry_result(const comparison::Comparison& e) {
 
 }  // namespace
 
-template <>
-const std::vector<tuning::Status>& enum_values<tuning::Status>() {
-  using tuning::Status;
-  static const std::vector<Status> v{Status::optimal, Status::infeasible, Status::failed, Status::budget_ended,
-                                     Status::feasible};
-  return v;
-}
-
 TuningResult tuning_result(const tuning::Result& r, const tuning::TuningOptions& o) {
   TuningResult t;
   t.status = r.status;

@@ -7,8 +7,6 @@
 
 namespace rgeso::simulation {
 
-std::string to_string(ChangeKind k) { return k == ChangeKind::step ? "step" : "ramp"; }
-
 std::vector<Change> schedule_changes(const DisturbanceSignal& s, double start_frequency) {
   std::vector<Change> out;
   const std::vector<double>& f = s.frequencies;

@@ -20,13 +20,17 @@
 #include <string>
 #include <vector>
 
+#include "algebra/enum_names.h"
 #include "simulation/options.h"
 
 namespace rgeso::simulation {
 
 enum class ChangeKind { step,
                         ramp };
-std::string to_string(ChangeKind k);
+// Its names, in the order messages list them (algebra/enum_names.h: the one table).
+inline constexpr EnumName<ChangeKind> kChangeKindNames[] = {{ChangeKind::step, "step"}, {ChangeKind::ramp, "ramp"}};
+constexpr const auto& enum_names(ChangeKind) { return kChangeKindNames; }
+inline std::string to_string(ChangeKind v) { return enum_name(kChangeKindNames, v); }
 
 struct Change {
   double time_s = 0.0;  // s; when the true frequency starts to move

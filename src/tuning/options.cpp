@@ -5,17 +5,6 @@
 
 namespace rgeso::tuning {
 
-std::string to_string(Status s) {
-  switch (s) {
-    case Status::optimal: return "optimal";
-    case Status::infeasible: return "infeasible";
-    case Status::failed: return "failed";
-    case Status::budget_ended: return "budget_ended";
-    case Status::feasible: return "feasible";
-  }
-  return "failed";
-}
-
 GlobalAlgorithm global_algorithm_from_string(const std::string& name) {
   return enum_value(kGlobalAlgorithmNames, name, "tuning.global_algorithm");
 }

@@ -47,7 +47,10 @@ enum class Status {
   budget_ended,  // tuning.max_seconds ended first: the best verified design so far (else the least-violating one, else none)
   feasible,    // the lowest re-checked design meeting every constraint, but no local solve converged there: not a proven local optimum
 };
-std::string to_string(Status s);
+// Its names, in the order messages list them (algebra/enum_names.h: the one table).
+inline constexpr EnumName<Status> kStatusNames[] = {{Status::optimal, "optimal"}, {Status::infeasible, "infeasible"}, {Status::failed, "failed"}, {Status::budget_ended, "budget_ended"}, {Status::feasible, "feasible"}};
+constexpr const auto& enum_names(Status) { return kStatusNames; }
+inline std::string to_string(Status v) { return enum_name(kStatusNames, v); }
 
 // Progress of the global phase, for a caller that wants to show it (the CLI does on a tty).
 struct Progress {
