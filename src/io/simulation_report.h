@@ -47,8 +47,6 @@ struct ChangeResult {
   }
 };
 std::vector<ChangeResult> change_results(const std::vector<simulation::ChangeFigures>& cs);
-template <>
-const std::vector<simulation::ChangeKind>& enum_values<simulation::ChangeKind>();  // for the reader
 
 struct WindowResult {
   double start_s = 0.0, end_s = 0.0;

@@ -20,9 +20,6 @@ namespace rgeso::io {
 // The report keys below are declared once (io/result_fields.h): report.json is written
 // from these declarations and the key tables of docs/tuning.md from the same visit().
 
-// The tuner's statuses, for reading a report's `status` back (ResultReader).
-template <>
-const std::vector<tuning::Status>& enum_values<tuning::Status>();
 
 // One local attempt of `tuning.attempts`.
 struct TuningAttemptResult {
