@@ -18,6 +18,7 @@
 #include "io/dob_config.h"
 #include "io/plots.h"
 #include "io/report.h"
+#include "io/result_fields.h"
 #include "io/tuning_report.h"
 #include "tuning/realisation.h"
 
@@ -81,7 +82,7 @@ int run_methods(const CommonOptions& o, const io::Config& cfg, const Rgeso& g, c
   const LoopAnalysis a = analyse(rgeso);
   const std::vector<ConstraintValue> cs = evaluate_constraints(rgeso, a, *cfg.spec, cfg.resonance_frequencies());
   Outputs out = analysis_outputs(o, "compare", cfg, rgeso, a, cs, "compare --methods " + methods);
-  out.report["methods"] = names;
+  out.report.update(io::write_result(io::MethodNamesResult{names}));
   out.report["comparison"] = io::method_rows_json(rows, bands);
   if (g.tuned) out.report["tuning"] = io::tuning_json(*g.tuned, g.options);
   out.markdown += "\n" + io::method_rows_markdown(rows, cfg.disturbances, bands);
@@ -100,8 +101,7 @@ int run_observers(const CommonOptions& o, const io::Config& cfg, const Rgeso& g)
   const std::vector<ConstraintValue> cs = evaluate_constraints(rgeso, a, *cfg.spec, cfg.resonance_frequencies());
   Outputs out = analysis_outputs(o, "compare", cfg, rgeso, a, cs, "compare (RGESO)");
   out.report["comparison"] = io::comparison_json(c);
-  out.report["comparison_frequency"] = c.compare_frequency;
-  out.report["comparison_limit_db"] = c.compare_limit_db;
+  out.report.update(io::write_result(io::ComparisonPointResult{c.compare_frequency, c.compare_limit_db}));
   out.report["realisation"] = io::realisation_json(rgeso_realisation(rgeso));
   if (g.tuned) out.report["tuning"] = io::tuning_json(*g.tuned, g.options);
   out.markdown += "\n" + io::comparison_markdown(c) + (g.tuned ? "\n" + io::tuning_markdown(*g.tuned) : std::string());

@@ -27,6 +27,7 @@
 #include "output_dir.h"
 #include "io/commands.h"
 #include "io/report.h"
+#include "io/result_fields.h"
 #include "io/table_config.h"
 #include "io/table_report.h"
 #include "table/grid.h"
@@ -210,16 +211,16 @@ TableRun plan_run(const CommonOptions& o, const TableFlags& f) {
 
 // A shard's outputs: its own points' verdicts; the table files come from `merge`.
 int emit_shard(const CommonOptions& o, const TableRun& r, Outputs& out) {
-  std::vector<std::size_t> errors, not_ok;
+  io::ShardReportResult s{r.k, r.n, r.plan.hash, r.mine.size(), r.todo.size(), r.resumed(), {}, {}};
   for (std::size_t i : r.mine) {
-    const io::json p = io::json::parse(std::ifstream(point_path(r.dir, i)));
-    const std::string s = p["point"]["status"];
-    if (s == "error" || s == "failed") errors.push_back(i);
-    else if (s != "ok") not_ok.push_back(i);
+    io::PointKeyResult p;
+    io::read_result(io::json::parse(std::ifstream(point_path(r.dir, i))).at("point"), "/point", p);
+    if (p.status == "error" || p.status == "failed") s.errors.push_back(i);
+    else if (p.status != "ok") s.not_ok.push_back(i);
   }
-  out.report["shard"] = {{"k", r.k},           {"n", r.n},         {"config_hash", r.plan.hash},
-                         {"points", r.mine.size()}, {"computed", r.todo.size()}, {"resumed", r.resumed()},
-                         {"errors", errors},   {"not_ok", not_ok}};
+  out.report["shard"] = io::write_result(s);
+  const std::vector<std::size_t>& errors = s.errors;
+  const std::vector<std::size_t>& not_ok = s.not_ok;
   say(o, "table shard " + std::to_string(r.k) + "/" + std::to_string(r.n) + ": " + std::to_string(r.mine.size()) +
              " points (" + std::to_string(r.resumed()) + " resumed), " + std::to_string(errors.size()) + " failed, " +
              std::to_string(not_ok.size()) + " missing requirements; join the shards with rgeso-tune merge\n");

@@ -63,8 +63,7 @@ int run_tradeoff(const CommonOptions& o, const TradeoffCli& cli) {
 
   Outputs out;
   out.report = report_header(o, "tradeoff");
-  out.report["tradeoff"] = io::tradeoff_json(r, unit);
-  out.report["tradeoff"]["domain"] = domain;
+  out.report["tradeoff"] = io::tradeoff_json(r, unit, domain);
   out.markdown = "# " + report_title(cfg, o, "trade-off of spec." + r.goal) + "\n\n" + io::tradeoff_markdown(r, unit);
   out.files["tradeoff.csv"] = io::tradeoff_csv(r);
   out.files["tradeoff.svg"] = io::tradeoff_svg(r, unit);

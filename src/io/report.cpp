@@ -13,10 +13,10 @@
 
 namespace rgeso::io {
 
-json tool_json() { return json{{"name", "rgeso-tune"}, {"version", RGESO_VERSION_STRING}}; }
+json tool_json() { return write_result(ReportHeaderResult::Tool{"rgeso-tune", RGESO_VERSION_STRING}); }
 
 json report_header(const std::string& command, const std::string& config_path) {
-  return json{{"tool", tool_json()}, {"command", command}, {"config", escape_control(config_path)}};
+  return write_result(ReportHeaderResult{{"rgeso-tune", RGESO_VERSION_STRING}, command, escape_control(config_path)});
 }
 
 json design_json(const ClosedLoop& loop) { return write_result(design_result(loop)); }

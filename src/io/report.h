@@ -18,6 +18,23 @@ json tool_json();
 
 // The keys every report starts with: tool (name, version), command, config (the path
 // as given, through escape_control: bytes outside UTF-8 as \xff).
+struct ReportHeaderResult {
+  struct Tool {
+    std::string name, version;
+    template <class A>
+    void visit(A& a) {
+      a("name", name, "rgeso-tune");
+      a("version", version, "the program's version");
+    }
+  } tool;
+  std::string command, config;
+  template <class A>
+  void visit(A& a) {
+    a.section("tool", tool, "the program");
+    a("command", command, "the subcommand");
+    a("config", config, "the config path as given (a byte outside UTF-8 as \\xff, a control character as its JSON escape)");
+  }
+};
 json report_header(const std::string& command, const std::string& config_path);
 
 json design_json(const ClosedLoop& loop);

@@ -6,6 +6,7 @@
 #include "io/digital_report.h"
 #include "io/dob_report.h"
 #include "io/implementation_report.h"
+#include "io/report.h"
 #include "io/robust_report.h"
 #include "io/simulation_report.h"
 #include "io/table_report.h"
@@ -16,6 +17,7 @@ namespace rgeso::io {
 
 std::vector<ResultTable> result_tables() {
   return {
+      {"docs/report.md", "header", result_keys<ReportHeaderResult>("")},
       {"docs/report.md", "analysis", result_keys<AnalysisResult>("")},
       {"docs/report.md", "robust", result_keys<RobustSummaryResult>("robust")},
       {"docs/implementation.md", "implementation", result_keys<ImplementationResult>("implementation")},
@@ -26,6 +28,8 @@ std::vector<ResultTable> result_tables() {
       {"docs/tuning.md", "tradeoff", result_keys<TradeoffReportResult>("tradeoff")},
       {"docs/tuning.md", "comparison", result_keys<ComparisonEntryResult>("comparison[i]")},
       {"docs/compare.md", "compare_methods", result_keys<MethodRowResult>("comparison[i]")},
+      {"docs/compare.md", "compare_names", result_keys<MethodNamesResult>("")},
+      {"docs/tuning.md", "compare_point", result_keys<ComparisonPointResult>("")},
       {"docs/digital.md", "sampled_tuning", result_keys<SampledTuningResult>("tuning")},
       {"docs/digital.md", "sampled_binding", result_keys<SampledBindingResult>("tuning.sampled.binding")},
       {"docs/digital.md", "rate_search", result_keys<RateTrialResult>("tuning.sampling_frequency_search[i]")},
@@ -38,6 +42,7 @@ std::vector<ResultTable> result_tables() {
       {"docs/batch.md", "point", result_keys<PointKeyResult>("point")},
       {"docs/batch.md", "shard", result_keys<ShardManifestResult>("")},
       {"docs/batch.md", "table_summary", result_keys<TableSummaryResult>("table")},
+      {"docs/batch.md", "shard_report", result_keys<ShardReportResult>("shard")},
       {"docs/batch.md", "table_json", result_keys<TableFileResult>("")},
   };
 }

@@ -111,6 +111,25 @@ struct TableWorstResult {
   }
 };
 
+// The report key `shard` of `table --shard K/N`.
+struct ShardReportResult {
+  int k = 0, n = 0;
+  std::string config_hash;
+  std::size_t points = 0, computed = 0, resumed = 0;
+  std::vector<std::size_t> errors, not_ok;
+  template <class A>
+  void visit(A& a) {
+    a("k", k, "this shard, 0-based");
+    a("n", n, "the number of shards");
+    a("config_hash", config_hash, "hash of the table's config");
+    a("points", points, "points of this shard");
+    a("computed", computed, "points evaluated by this run");
+    a("resumed", resumed, "points kept from an earlier run (--resume)");
+    a("errors", errors, "points whose evaluation failed");
+    a("not_ok", not_ok, "points that miss a requirement");
+  }
+};
+
 // The report key `table`.
 struct TableSummaryResult {
   std::string config_hash, mode;

@@ -21,8 +21,9 @@ std::size_t resonances(const tuning::TradeoffResult& r) {
 
 }  // namespace
 
-TradeoffReportResult tradeoff_result(const tuning::TradeoffResult& r, const std::string& unit) {
-  TradeoffReportResult t{r.goal, unit, {}, r.consistency_solves, r.budget_ended, r.seconds};
+TradeoffReportResult tradeoff_result(const tuning::TradeoffResult& r, const std::string& unit,
+                                     const std::string& domain) {
+  TradeoffReportResult t{r.goal, unit, domain, {}, r.consistency_solves, r.budget_ended, r.seconds};
   for (const auto& p : r.points) {
     TradeoffPointResult q;
     q.limit = p.limit;
@@ -46,7 +47,9 @@ TradeoffReportResult tradeoff_result(const tuning::TradeoffResult& r, const std:
   return t;
 }
 
-json tradeoff_json(const tuning::TradeoffResult& r, const std::string& unit) { return write_result(tradeoff_result(r, unit)); }
+json tradeoff_json(const tuning::TradeoffResult& r, const std::string& unit, const std::string& domain) {
+  return write_result(tradeoff_result(r, unit, domain));
+}
 
 std::string tradeoff_markdown(const tuning::TradeoffResult& r, const std::string& unit) {
   std::ostringstream o;

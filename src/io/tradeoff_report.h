@@ -39,9 +39,9 @@ struct TradeoffPointResult {
   }
 };
 
-// Report key `tradeoff` (without `domain`, which the command adds).
+// Report key `tradeoff`.
 struct TradeoffReportResult {
-  std::string goal, unit;
+  std::string goal, unit, domain = "continuous";
   std::vector<TradeoffPointResult> points;
   int consistency_solves = 0;
   bool budget_ended = false;
@@ -55,12 +55,14 @@ struct TradeoffReportResult {
     a("consistency_solves", consistency_solves, "re-solves from a neighbour's design in the consistency pass");
     a("budget_ended", budget_ended, "tuning.max_seconds ended before the sweep did");
     a("seconds", seconds, "wall time of the sweep", "s");
+    a("domain", domain, "continuous, or sampled when the implementation section gives a rate (docs/digital.md)");
   }
 };
-TradeoffReportResult tradeoff_result(const tuning::TradeoffResult& r, const std::string& unit);
+TradeoffReportResult tradeoff_result(const tuning::TradeoffResult& r, const std::string& unit,
+                                     const std::string& domain = "continuous");
 
 // tradeoff_result through its declaration.
-json tradeoff_json(const tuning::TradeoffResult& r, const std::string& unit);
+json tradeoff_json(const tuning::TradeoffResult& r, const std::string& unit, const std::string& domain = "continuous");
 
 // "## Trade-off" with the table of the points (infeasible ones marked).
 std::string tradeoff_markdown(const tuning::TradeoffResult& r, const std::string& unit);

@@ -251,6 +251,24 @@ json realisation_json(const RgesoRealisation& r);
 // Report key `comparison`: one object per observer (GESO_1..4, RGESO).
 json comparison_json(const comparison::CompareResult& c);
 
+// The keys `compare` writes beside `comparison`: where the observers are compared
+// (plain compare), and the method names as given (compare --methods).
+struct ComparisonPointResult {
+  double comparison_frequency = 0.0, comparison_limit_db = 0.0;
+  template <class A>
+  void visit(A& a) {
+    a("comparison_frequency", comparison_frequency, "where the observers' G_d^y are compared", "rad/s");
+    a("comparison_limit_db", comparison_limit_db, "the attenuation they are held to there", "dB");
+  }
+};
+struct MethodNamesResult {
+  std::vector<std::string> methods;
+  template <class A>
+  void visit(A& a) {
+    a("methods", methods, "the method names as given (compare --methods)");
+  }
+};
+
 // What the tuner's message says beyond its status: tuning::Result::message without a
 // leading "<status>: " (the message names the status itself, and people should read
 // it once).
