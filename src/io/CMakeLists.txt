@@ -52,7 +52,6 @@ rgeso_add_area(io
     plots.h
     report.h
     result_fields.h
-    result_optional.h
     result_tables.h
     robust_config.h
     robust_report.h

@@ -13,7 +13,7 @@
 #include "implementation/options.h"
 #include "io/analysis_result.h"
 #include "io/json_reader.h"
-#include "io/result_optional.h"
+#include "io/result_fields.h"
 #include "workflow/export_run.h"
 
 namespace rgeso::io {
@@ -181,9 +181,9 @@ struct ImplementationResult {
       "W_c / pi of the continuous loop (null without a gain crossing)", "Hz");
     a.when("minimum_sampling_frequency_hz", minimum_sampling_frequency_hz,
            "the lowest f_s meeting the requirements (--fs auto; null when none up to the top of the scan)", "Hz");
-    optional_section(a, "search", search, "the --fs auto search (absent without it)");
-    optional_section(a, "rounded", rounded, "precision float: the loop with rounded coefficients (absent with double)");
-    optional_section(a, "anf", anf, "the ANF of estimation in C (absent without an anf section)");
+    a.when("search", search, "the --fs auto search (absent without it)");
+    a.when("rounded", rounded, "precision float: the loop with rounded coefficients (absent with double)");
+    a.when("anf", anf, "the ANF of estimation in C (absent without an anf section)");
   }
 };
 ImplementationResult implementation_result(const workflow::ExportRun& f);

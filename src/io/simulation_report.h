@@ -9,7 +9,7 @@
 
 #include "io/json_reader.h"
 #include "io/command_setup.h"
-#include "io/result_optional.h"
+#include "io/result_fields.h"
 #include "simulation/bsf_loop.h"
 #include "simulation/campaign.h"
 #include "simulation/simulate.h"
@@ -88,7 +88,7 @@ struct SimulationDisturbanceResult {
            "settled)",
            "s");
     a.when("final_estimate", final_estimate, "adaptive run: the frequency in use at the end", "rad/s");
-    optional_list(a, "changes", changes, "adaptive run: every change of w_i and how the run followed it");
+    a.when("changes", changes, "adaptive run: every change of w_i and how the run followed it");
   }
 };
 
@@ -198,13 +198,13 @@ struct SimulationResult {
     a.section("window", window, "the attenuation window");
     a("rms_disturbance", rms_disturbance, "RMS of d at the plant input over the window");
     a.list("disturbances", disturbances, "one per disturbance of the config");
-    nullable_section(a, "adaptive", adaptive, "the run with the ANF (null when not run)");
-    nullable_section(a, "fixed", fixed, "the run at the design's frequencies throughout (null when not run)");
+    a("adaptive", adaptive, "the run with the ANF (null when not run)");
+    a("fixed", fixed, "the run at the design's frequencies throughout (null when not run)");
     a("residual_ratio", residual_ratio, "RMS residual adaptive / fixed (null unless both ran)");
     a("residual_ratio_db", residual_ratio_db, "20 log10 of it", "dB");
     a("settled_before_window", settled_before_window,
       "every estimate settled before the window and every change settled (null without the adaptive run)");
-    optional_section(a, "campaign", campaign, "the tracking campaign (with --campaign)");
+    a.when("campaign", campaign, "the tracking campaign (with --campaign)");
   }
 };
 // Without the campaign (commands add it).

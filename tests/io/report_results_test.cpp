@@ -1,6 +1,6 @@
 // The export's and simulate's report keys, declared once (io/implementation_report.h,
 // io/simulation_report.h) and written through io/result_fields.h: the keys a report
-// leaves out or writes as null when a part did not run (io/result_optional.h), the
+// leaves out or writes as null when a part did not run (a.when and a(...) on optional sections), the
 // figures the builders derive, and the read-back. The shipped configs' reports are the
 // same as before the declarations (tests/tools/report_snapshot.sh); these cases cover the
 // parts the shipped configs do not reach (precision float, a failed --fs auto search, a
