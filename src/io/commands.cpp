@@ -33,6 +33,7 @@
 #include "tuning/realisation.h"
 #include "workflow/export_run.h"
 #include "workflow/robust_goal.h"
+#include "workflow/tune_run.h"
 
 namespace rgeso::io {
 
@@ -82,17 +83,36 @@ CommandOutput margins_output(const Config& cfg, const std::string& config_path) 
   return out;
 }
 
+namespace {
+
+// The tune request of the config (ConfigError at /spec without a spec): its structure,
+// disturbances, spec, design as a start, tuning and robust options, and the hooks.
+workflow::TuneRequest tune_request(const Config& cfg, const TuneHooks& hooks) {
+  if (!cfg.spec) throw ConfigError("/spec", "tune needs a spec (the constraints of (52))");
+  workflow::TuneRequest q;
+  q.loop = cfg.loop;
+  q.disturbances = cfg.disturbances;
+  q.spec = *cfg.spec;
+  if (cfg.design) q.start = cfg.closed_loop(*cfg.design).design();
+  q.tuning = cfg.tuning;
+  if (hooks.progress) q.tuning.progress = hooks.progress;
+  if (hooks.stop) q.tuning.stop = hooks.stop;
+  q.robust = cfg.robust;
+  q.on_tuned = hooks.tuned;
+  return q;
+}
+
+}  // namespace
+
 tuning::Result tune_config(const Config& cfg, tuning::TuningOptions& opt, const robust::RobustOptions& robust_options,
                            const TuneHooks& hooks) {
-  if (!cfg.spec) throw ConfigError("/spec", "tune needs a spec (the constraints of (52))");
-  if (hooks.progress) opt.progress = hooks.progress;
-  if (hooks.stop) opt.stop = hooks.stop;
-  std::optional<ObserverDesign> start;
-  if (cfg.design) start = cfg.closed_loop(*cfg.design).design();
-  const tuning::Certifier certify = workflow::certifier_of(*cfg.spec, cfg.disturbances, robust_options);
-  tuning::Result r = tuning::tune(cfg.loop, cfg.disturbances, *cfg.spec, start, opt, certify);
-  if (hooks.tuned) hooks.tuned(r);
-  return r;
+  workflow::TuneRequest q = tune_request(cfg, hooks);
+  q.tuning = opt;
+  if (hooks.progress) q.tuning.progress = hooks.progress;
+  if (hooks.stop) q.tuning.stop = hooks.stop;
+  opt = q.tuning;
+  q.robust.options = robust_options;
+  return workflow::run_tuner(q);
 }
 
 CommandOutput tuning_failure_output(const std::string& command, const std::string& config_path, const Config& cfg,
@@ -109,11 +129,6 @@ CommandOutput tuning_failure_output(const std::string& command, const std::strin
 
 namespace {
 
-// Share of tuning.max_seconds the tuner may spend when the robust check of its result
-// follows; the check gets what is left (at least the rest), so the budget bounds the
-// whole command.
-constexpr double kTunerShare = 0.8;
-
 // The implementation section with fs laid over it; nullopt: tune in continuous time
 // (no rate given). `auto_rate` is set for fs auto.
 std::optional<implementation::ImplementationOptions> sampled_options(const Config& cfg, const std::string& fs,
@@ -126,21 +141,6 @@ std::optional<implementation::ImplementationOptions> sampled_options(const Confi
   if (!auto_rate && !opt.sampling_frequency_hz) return std::nullopt;
   opt.validate();
   return opt;
-}
-
-// The sampled design as the export sees it: the continuous and sampled analyses side by
-// side (report key `implementation`).
-workflow::ExportRun export_view(const digital::SampledResult& r, implementation::ImplementationOptions opt) {
-  workflow::ExportRun run;
-  opt.sampling_frequency_hz = r.sampling_frequency_hz;
-  run.options = opt;
-  run.continuous = r.continuous;
-  run.continuous_constraints = r.continuous_constraints;
-  run.controller = r.controller;
-  run.sampled = r.sampled;
-  run.degradation = implementation::compare(r.continuous, r.continuous_constraints, r.sampled);
-  run.section_form = implementation::resolve_section_form(run.controller, opt.precision, opt.section_form);
-  return run;
 }
 
 CommandOutput sampled_output(const Config& cfg, const std::string& config_path, const tuning::Result& c,
@@ -162,7 +162,7 @@ CommandOutput sampled_output(const Config& cfg, const std::string& config_path, 
                                       r.gains_tuned ? "design and controller gains tuned on the sampled-data loop"
                                                     : "design tuned on the sampled-data loop");
   out.report["tuning"] = sampled_tuning_keys(c, opt, r, search);
-  const workflow::ExportRun view = export_view(r, io_opt);
+  const workflow::ExportRun view = workflow::export_view(r, io_opt);
   out.report["implementation"] = implementation_json(view);
   // The analysis plots of the continuous loop (its own margins on its own L) and the
   // sampled loop's beside it, as export writes them.
@@ -177,60 +177,32 @@ CommandOutput sampled_output(const Config& cfg, const std::string& config_path, 
   return out;
 }
 
-// tune with a rate (implementation.sampling_frequency_hz or fs): the continuous tune
-// seeds the solve on the sampled loop (docs/digital.md).
-CommandOutput tune_sampled(const Config& cfg, const std::string& config_path, tuning::TuningOptions& opt,
-                           const implementation::ImplementationOptions& io_opt, bool auto_rate, const TuneHooks& hooks) {
-  if (cfg.spec) digital::check_sampled_spec(*cfg.spec);
-  const tuning::Result c = tune_config(cfg, opt, {}, hooks);
-  if (!c.has_design) return tuning_failure_output("tune", config_path, cfg, c, opt);
-  if (!auto_rate) {
-    const digital::SampledResult r = digital::tune_sampled(cfg.loop, cfg.disturbances, *cfg.spec, io_opt, c, opt);
-    return sampled_output(cfg, config_path, c, opt, io_opt, r, nullptr);
-  }
-  const digital::RateSearch s =
-      digital::minimum_tuned_sampling_frequency(cfg.loop, cfg.disturbances, *cfg.spec, io_opt, c, opt);
-  return sampled_output(cfg, config_path, c, opt, io_opt, s.best, &s);
-}
-
 }  // namespace
 
 CommandOutput tune_output(const Config& cfg, const std::string& config_path, const std::string& fs,
                           const TuneHooks& hooks) {
-  const auto t0 = std::chrono::steady_clock::now();
-  tuning::TuningOptions opt = cfg.tuning;
   bool auto_rate = false;
-  if (const auto io_opt = sampled_options(cfg, fs, auto_rate))
-    return tune_sampled(cfg, config_path, opt, *io_opt, auto_rate, hooks);
-  workflow::RobustRunOptions rs = cfg.robust;
-  const double budget = opt.max_seconds;
-  if (cfg.loop.observer == ObserverType::rgeso) opt.max_seconds = kTunerShare * budget;
-  const tuning::Result r = tune_config(cfg, opt, rs.options, hooks);
-  opt.max_seconds = budget;  // the report shows the configured budget
-  rs.options.deadline =
-      t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(budget));
-  if (!r.has_design) return tuning_failure_output("tune", config_path, cfg, r, opt);
+  const auto sampled = sampled_options(cfg, fs, auto_rate);
+  workflow::TuneRequest q = tune_request(cfg, hooks);
+  q.sampled = sampled;
+  q.auto_rate = auto_rate;
+  const workflow::TuneRun run = workflow::run_tune(q);
+  const tuning::Result& r = run.continuous;
+  if (!r.has_design) return tuning_failure_output("tune", config_path, cfg, r, q.tuning);
+  if (run.on_sampled_loop)
+    return sampled_output(cfg, config_path, r, q.tuning, *q.sampled, *run.sampled, run.search ? &*run.search : nullptr);
   const ClosedLoop loop(cfg.loop, r.design);
   const LoopAnalysis& a = *r.analysis;
   CommandOutput out = analysis_output("tune", config_path, cfg, loop, a, r.constraints, "tuned design");
-  out.report["tuning"] = tuning_json(r, opt);
+  out.report["tuning"] = tuning_json(r, q.tuning);
   out.report["realisation"] = realisation_json(rgeso_realisation(loop));
   out.markdown += "\n" + tuning_markdown(r);
-  bool robust_ok = true;
-  if (loop.has_resonance() && a.poles.stable) {
-    // With a robust goal the report's check is over the goal's box.
-    const robust::RobustResult rr =
-        workflow::check_tuned_design(loop, &*cfg.spec, cfg.disturbances, rs.variation, rs.options);
-    out.report["robust"] = robust_json(rr);
-    out.markdown += "\n" + robust_markdown(rr, {}, std::nullopt, std::nullopt);
-    robust_ok = rr.verdict == robust::Verdict::robustly_stable;
+  if (run.robust) {
+    out.report["robust"] = robust_json(*run.robust);
+    out.markdown += "\n" + robust_markdown(*run.robust, {}, std::nullopt, std::nullopt);
   }
   out.summary = tuning_summary(r) + analysis_summary(loop, a, r.constraints);
-  // budget_ended or feasible with a verified design that meets every requirement is still a pass.
-  const bool ok = (r.status == tuning::Status::optimal || r.status == tuning::Status::feasible ||
-                   r.status == tuning::Status::budget_ended) &&
-                  a.poles.stable && all_satisfied(r.constraints) && robust_ok;
-  out.verdict = ok ? Verdict::ok : Verdict::requirement;
+  out.verdict = run.ok() ? Verdict::ok : Verdict::requirement;
   return out;
 }
 

@@ -7,12 +7,15 @@ rgeso_add_area(workflow
     export_run.cpp
     robust_goal.cpp
     robust_run.cpp
+    tune_run.cpp
   HEADERS
     export_run.h
     robust_goal.h
     robust_run.h
     tradeoff_options.h
+    tune_run.h
   PUBLIC_LIBS
+    rgeso_digital
     rgeso_implementation
     rgeso_robust
     rgeso_tuning)
