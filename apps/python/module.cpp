@@ -120,6 +120,13 @@ py::object py_tune(const py::object& config, const py::object& progress, const p
   return r;
 }
 
+py::object py_compare(const py::object& config, const py::object& methods) {
+  const ConfigText c = config_text(config);
+  std::optional<std::string> list;
+  if (!methods.is_none()) list = methods.cast<std::string>();
+  return run_released([&] { return io::compare_output(io::parse_config(c.text), c.path, list); });
+}
+
 py::object py_robust_check(const py::object& config) {
   const ConfigText c = config_text(config);
   return run_released([&] {
@@ -221,6 +228,9 @@ PYBIND11_MODULE(rgeso, m) {
         "The report of `rgeso-tune tune` plus `responses`. progress(dict) is called during the search; "
         "returning False or raising stops it (status budget_ended; a raised exception is raised again). "
         "fs: the --fs flag (Hz, or 'auto').");
+  m.def("compare", &py_compare, py::arg("config"), py::arg("methods") = py::none(),
+        "The report of `rgeso-tune compare`; methods: the --methods list ('rgeso,geso,bsf,dob'), or None for "
+        "GESO_1..4 against the RGESO.");
   m.def("robust_check", &py_robust_check, py::arg("config"), "The report of `rgeso-tune robust-check`.");
   m.def("export", &py_export, py::arg("config"), "The report of `rgeso-tune export`.");
   m.def("simulate", &py_simulate, py::arg("config"), "The report of `rgeso-tune simulate` plus `series`.");

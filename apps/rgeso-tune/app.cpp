@@ -78,13 +78,6 @@ std::string report_title(const io::Config& cfg, const CommonOptions& o, const st
   return io::report_title(cfg, o.config_path, what);
 }
 
-Outputs analysis_outputs(const CommonOptions& o, const std::string& command, const io::Config& cfg,
-                         const ClosedLoop& loop, const LoopAnalysis& a, const std::vector<ConstraintValue>& cs,
-                         const std::string& what) {
-  io::CommandOutput c = io::analysis_output(command, o.config_path, cfg, loop, a, cs, what);
-  return {std::move(c.report), std::move(c.markdown), std::move(c.files)};
-}
-
 void say(const CommonOptions& o, const std::string& text) {
   if (o.quiet) return;
   (o.json ? std::cerr : std::cout) << text << std::flush;

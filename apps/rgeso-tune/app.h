@@ -108,19 +108,8 @@ int fail(int code, const std::string& message);
 // The message (without the "rgeso-tune: " prefix) of the last failure guarded() printed.
 const std::string& last_error();
 
-// The analysis outputs of `margins`, `tune` and `compare`: the analysis report keys, a
-// report.md titled report_title(cfg, o, what) and the Bode plots of the loop.
-Outputs analysis_outputs(const CommonOptions& o, const std::string& command, const io::Config& cfg,
-                         const ClosedLoop& loop, const LoopAnalysis& a, const std::vector<ConstraintValue>& cs,
-                         const std::string& what);
-
-// Shared by `tune` and `compare` (cmd_tune.cpp): the tuner run on the config's spec,
-// with a progress line on a terminal; and the report of a run that produced no design
-// (a solver failure is reported with its codes, never as a design; exit 3).
-// robust_options: those of the robust goal's certificate (spec.robust_variation).
-tuning::Result tune_config(const CommonOptions& o, const io::Config& cfg, tuning::TuningOptions& opt,
-                           const robust::RobustOptions& robust_options = {});
-int report_tuning_failure(const CommonOptions& o, const std::string& command, const io::Config& cfg,
-                          const tuning::Result& r, const tuning::TuningOptions& opt);
+// Shared by `tune` and `compare` (cmd_tune.cpp): the tuner's progress lines on a terminal
+// (stderr, not with --quiet).
+io::TuneHooks terminal_hooks(const CommonOptions& o);
 
 }  // namespace rgeso::app

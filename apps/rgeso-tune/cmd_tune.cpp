@@ -12,9 +12,6 @@
 
 namespace rgeso::app {
 
-namespace {
-
-// The progress lines on a terminal (stderr, not with --quiet).
 io::TuneHooks terminal_hooks(const CommonOptions& o) {
   io::TuneHooks h;
   if (o.quiet || !::isatty(STDERR_FILENO)) return h;
@@ -30,21 +27,13 @@ io::TuneHooks terminal_hooks(const CommonOptions& o) {
   return h;
 }
 
+namespace {
+
 int run_tune(const CommonOptions& o, const std::string& fs) {
   return emit_output(o, io::tune_output(load_config(o.config_path), o.config_path, fs, terminal_hooks(o)));
 }
 
 }  // namespace
-
-tuning::Result tune_config(const CommonOptions& o, const io::Config& cfg, tuning::TuningOptions& opt,
-                           const robust::RobustOptions& robust_options) {
-  return io::tune_config(cfg, opt, robust_options, terminal_hooks(o));
-}
-
-int report_tuning_failure(const CommonOptions& o, const std::string& command, const io::Config& cfg,
-                          const tuning::Result& r, const tuning::TuningOptions& opt) {
-  return emit_output(o, io::tuning_failure_output(command, o.config_path, cfg, r, opt));
-}
 
 Command tune_command() {
   auto setup = [](CLI::App& sub, const CommonOptions& common) -> Body {

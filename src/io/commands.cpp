@@ -1,5 +1,6 @@
 #include "io/commands.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -31,6 +32,7 @@
 #include "robust/value_set_plot.h"
 #include "table/point.h"
 #include "tuning/realisation.h"
+#include "workflow/compare_run.h"
 #include "workflow/export_run.h"
 #include "workflow/robust_goal.h"
 #include "workflow/tune_run.h"
@@ -202,6 +204,83 @@ CommandOutput tune_output(const Config& cfg, const std::string& config_path, con
     out.markdown += "\n" + robust_markdown(*run.robust, {}, std::nullopt, std::nullopt);
   }
   out.summary = tuning_summary(r) + analysis_summary(loop, a, r.constraints);
+  out.verdict = run.ok() ? Verdict::ok : Verdict::requirement;
+  return out;
+}
+
+namespace {
+
+// The comparison context of the config: the RGESO, and the bsf and dob inputs of the
+// methods that need them (bad input named by its config key; no low-order DOB for the
+// plant: exit 2 at /dob).
+comparison::Context compare_context(const Config& cfg, const ObserverDesign& design,
+                                    const std::optional<std::vector<std::string>>& names) {
+  comparison::Context ctx{cfg.loop, design, cfg.disturbances, *cfg.spec, {}, {}, {}, {}};
+  auto wants = [&](const char* m) { return names && std::find(names->begin(), names->end(), m) != names->end(); };
+  if (wants("bsf")) {
+    const BsfSetup& s = cfg.bsf_section();
+    (void)design_of(s);
+    ctx.bsf_plant = s.plant;
+    ctx.bsf_options = s.options;
+  }
+  if (wants("dob")) {
+    const CompareDobSetup& s = cfg.dob_section();
+    check_compare_dob(s);
+    ctx.dob_plant = s.plant;
+    ctx.dob_options = s.options;
+  }
+  return ctx;
+}
+
+// The report, Markdown, files and summary of a compare run.
+void add_compare_outputs(const Config& cfg, const ClosedLoop& rgeso, const workflow::CompareRun& run,
+                         const std::optional<std::vector<std::string>>& names, CommandOutput& out) {
+  if (names) {
+    out.report.update(write_result(MethodNamesResult{*names}));
+    out.report["comparison"] = method_rows_json(run.rows, run.band_fractions);
+    out.markdown += "\n" + method_rows_markdown(run.rows, cfg.disturbances, run.band_fractions);
+    out.files.merge(method_plots(run.rows, cfg.disturbances));
+    out.summary = method_rows_summary(run.rows);
+    return;
+  }
+  const comparison::CompareResult& c = *run.observers;
+  out.report["comparison"] = comparison_json(c);
+  out.report.update(write_result(ComparisonPointResult{c.compare_frequency, c.compare_limit_db}));
+  out.report["realisation"] = realisation_json(rgeso_realisation(rgeso));
+  out.markdown += "\n" + comparison_markdown(c);
+  out.files.merge(comparison_plots(c, cfg));
+  out.summary = comparison_summary(c);
+}
+
+}  // namespace
+
+CommandOutput compare_output(const Config& cfg, const std::string& config_path,
+                             const std::optional<std::string>& methods, const TuneHooks& hooks) {
+  if (!cfg.spec) throw ConfigError("/spec", "compare needs a spec (S_i of (66))");
+  if (cfg.loop.observer != ObserverType::rgeso)
+    throw ConfigError("/observer/type", "compare needs an rgeso observer (the GESOs are built from it)");
+  ObserverDesign design;
+  std::optional<tuning::Result> tuned;
+  tuning::TuningOptions opt = cfg.tuning;
+  if (cfg.design) {
+    design = cfg.closed_loop_of_design().design();
+  } else {
+    tuned = tune_config(cfg, opt, {}, hooks);
+    if (!tuned->has_design) return tuning_failure_output("compare", config_path, cfg, *tuned, opt);
+    design = tuned->design;
+  }
+  std::optional<std::vector<std::string>> names;
+  if (methods) names = workflow::split_methods(*methods);
+  const workflow::CompareRun run =
+      workflow::run_compare({compare_context(cfg, design, names), cfg.resonance_frequencies(), names});
+  const ClosedLoop rgeso(cfg.loop, design);
+  CommandOutput out = analysis_output("compare", config_path, cfg, rgeso, run.analysis, run.constraints,
+                                      names ? "compare --methods " + *methods : "compare (RGESO)");
+  add_compare_outputs(cfg, rgeso, run, names, out);
+  if (tuned) {
+    out.report["tuning"] = tuning_json(*tuned, opt);
+    if (!names) out.markdown += "\n" + tuning_markdown(*tuned);
+  }
   out.verdict = run.ok() ? Verdict::ok : Verdict::requirement;
   return out;
 }

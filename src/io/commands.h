@@ -77,6 +77,13 @@ tuning::Result tune_config(const Config& cfg, tuning::TuningOptions& opt, const 
 CommandOutput tuning_failure_output(const std::string& command, const std::string& config_path, const Config& cfg,
                                     const tuning::Result& r, const tuning::TuningOptions& opt);
 
+// `compare` (docs/tuning.md "Comparison", docs/compare.md): the RGESO of the config's
+// design (or, without one, the tuned design) against GESO_1..4 of (62), or with `methods`
+// ("rgeso,geso,bsf,dob") one method-neutral row per method. ConfigError at /spec without
+// a spec, at /observer/type for a geso, at /bsf or /dob for a method without its section.
+CommandOutput compare_output(const Config& cfg, const std::string& config_path,
+                             const std::optional<std::string>& methods, const TuneHooks& hooks = {});
+
 // `tune` (docs/tuning.md): solve (52), re-check, margins, robust check of the result; with
 // a sampling frequency (fs: "HZ" or "auto" as the --fs flag, or the implementation
 // section's sampling_frequency_hz) on the sampled-data loop (docs/digital.md).

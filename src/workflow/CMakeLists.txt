@@ -4,17 +4,20 @@
 # below io.
 rgeso_add_area(workflow
   SOURCES
+    compare_run.cpp
     export_run.cpp
     robust_goal.cpp
     robust_run.cpp
     tune_run.cpp
   HEADERS
+    compare_run.h
     export_run.h
     robust_goal.h
     robust_run.h
     tradeoff_options.h
     tune_run.h
   PUBLIC_LIBS
+    rgeso_comparison
     rgeso_digital
     rgeso_implementation
     rgeso_robust

@@ -183,6 +183,16 @@ def test_report_equals_the_cli(tmp_path, name, command, config, as_str):
     assert_arrays(name, actual)
 
 
+# compare in both forms, against the CLI's report.
+@pytest.mark.parametrize("methods", [None, "rgeso,geso"])
+def test_compare(tmp_path, methods):
+    config = CONFIGS / "vcm_paper.json"
+    actual = rgeso.compare(config, methods=methods)
+    flags = ["--methods", methods] if methods else []
+    assert_same(cli_report("compare", config, tmp_path, *flags), actual)
+    assert ("methods" in actual) == (methods is not None)
+
+
 def test_export(tmp_path):
     config = CONFIGS / "vcm_paper.json"
     actual = rgeso.export(config)
