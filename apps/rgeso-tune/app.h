@@ -33,7 +33,7 @@ struct CommonOptions {
 };
 
 // What a command produces; written only when the command completes.
-struct Outputs {
+struct Outputs {  // NOLINT(bugprone-exception-escape): implicit members of a struct holding nlohmann::json (its noexcept destructor's assertion path)
   io::json report;
   std::string markdown;                       // report.md ("" = none)
   std::map<std::string, std::string> files;   // other files (name -> contents), e.g. bode_gdy.svg

@@ -67,12 +67,8 @@ std::vector<std::string> arguments(CLI::App& app, int argc, char** argv) {
   return {args.rbegin(), args.rend()};
 }
 
-}  // namespace
-
-}  // namespace rgeso::app
-
-int main(int argc, char** argv) {
-  using namespace rgeso::app;
+// The whole command line: parse, run the subcommand (its errors go through guarded()).
+int run(int argc, char** argv) {
   install_signal_handling();  // before any thread starts: SIGINT/SIGTERM exit 130/143
   CLI::App app{"rgeso-tune: design and tuning of RGESO-based rejection of narrow-band disturbances", "rgeso-tune"};
   app.set_version_flag("--version", std::string("rgeso-tune ") + RGESO_VERSION);
@@ -92,4 +88,19 @@ int main(int argc, char** argv) {
     return fail(kBadInput, std::string("command line: ") + e.what() + " (see rgeso-tune --help)");
   }
   return rc;
+}
+
+}  // namespace
+
+}  // namespace rgeso::app
+
+int main(int argc, char** argv) {
+  using namespace rgeso::app;
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {  // outside any subcommand (setting up the command line)
+    return fail(kInternal, std::string("internal error: ") + e.what());
+  } catch (...) {
+    return fail(kInternal, "internal error");
+  }
 }

@@ -87,6 +87,7 @@ IntervalPeak interval_peak(const Response& g, double lo, double hi, const std::v
     if (x > lo && x < hi) w.push_back(x);
   w.push_back(hi);
   std::vector<double> v;
+  v.reserve(w.size());
   for (double x : w) v.push_back(std::abs(g(x)));
   IntervalPeak best;
   for (std::size_t i = 0; i < w.size(); ++i)

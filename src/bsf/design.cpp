@@ -177,12 +177,14 @@ std::vector<BandStopFilter> band_stop_filters(const BsfOptions& o, double sample
 
 Polynomial filter_numerator(const std::vector<BandStopFilter>& f) {
   std::vector<Polynomial> p;
+  p.reserve(f.size());
   for (const auto& x : f) p.push_back(x.num);
   return p.empty() ? Polynomial::constant(1.0) : product(p);
 }
 
 Polynomial filter_denominator(const std::vector<BandStopFilter>& f) {
   std::vector<Polynomial> p;
+  p.reserve(f.size());
   for (const auto& x : f) p.push_back(x.den);
   return p.empty() ? Polynomial::constant(1.0) : product(p);
 }

@@ -185,6 +185,7 @@ SampledAttempt solve_from(const Context& cx, const std::string& origin, const Ob
 std::vector<std::pair<std::string, ObserverDesign>> starts_of(const tuning::Result& c,
                                                               const std::vector<ObserverDesign>& extra) {
   std::vector<std::pair<std::string, ObserverDesign>> s;
+  s.reserve(extra.size());
   for (const ObserverDesign& d : extra) s.emplace_back("previous", d);
   if (c.has_design) {
     s.emplace_back("continuous", c.design);

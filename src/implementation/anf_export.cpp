@@ -420,6 +420,7 @@ typedef struct {
 
 std::vector<double> scaled(const std::vector<double>& v, double k) {
   std::vector<double> out;
+  out.reserve(v.size());
   for (double x : v) out.push_back(x * k);
   return out;
 }

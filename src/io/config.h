@@ -80,7 +80,7 @@ struct ObserverForm {
 };
 
 // The config as written (every key; the sections of other commands kept as JSON).
-struct ConfigForm {
+struct ConfigForm {  // NOLINT(bugprone-exception-escape): implicit members of a struct holding nlohmann::json (its noexcept destructor's assertion path)
   std::string name, description;
   PlantForm plant;
   double b0 = 0.0;
@@ -120,7 +120,7 @@ struct ConfigForm {
   }
 };
 
-struct Config {
+struct Config {  // NOLINT(bugprone-exception-escape): implicit members of a struct holding nlohmann::json (its noexcept destructor's assertion path)
   ConfigForm form;                     // as written
   std::string name;
   LoopStructure loop;                  // plant, b0, n, q, gains, observer structure

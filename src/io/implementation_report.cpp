@@ -279,6 +279,7 @@ json anf_json(const implementation::AnfExport& a, implementation::Precision prec
   const double T = a.options.sample_time;
   auto times = [&](const std::vector<double>& v) {
     std::vector<double> o;
+    o.reserve(v.size());
     for (double x : v) o.push_back(x * T);
     return o;
   };

@@ -77,6 +77,7 @@ std::size_t csv_stride(const Result& r) { return std::max<std::size_t>(1, (r.sam
 
 std::vector<ChangeResult> change_results(const std::vector<simulation::ChangeFigures>& cs) {
   std::vector<ChangeResult> out;
+  out.reserve(cs.size());
   for (const simulation::ChangeFigures& c : cs)
     out.push_back({c.change.time_s, c.change.end_s, c.change.from, c.change.to, c.change.kind, c.settling_time_s,
                    c.settled, c.max_lag, c.attenuation_db});

@@ -321,6 +321,7 @@ std::string quantity_plot(const TablePlan& plan, const std::string& name, std::s
     s.y.push_back(table::quantity(rows[i].design, q));
   }
   std::vector<LineSeries> list;
+  list.reserve(series.size());
   for (auto& [key, s] : series) list.push_back(s);
   PlotAxes ax;
   ax.title = name + " against " + plan.pointers[k];

@@ -50,7 +50,7 @@ struct PointKeyResult {
 PointKeyResult point_key_result(const TablePlan& plan, std::size_t index, const std::string& status);
 
 // DIR/shard.json.
-struct ShardManifestResult {
+struct ShardManifestResult {  // NOLINT(bugprone-exception-escape): implicit members of a struct holding nlohmann::json (its noexcept destructor's assertion path)
   json tool;
   std::string config, config_hash;
   struct Shard {
@@ -325,7 +325,7 @@ bool is_point_of(const json& j, const TablePlan& plan, std::size_t index);
 // config as written (merge re-plans the table from it).
 json shard_manifest(const TablePlan& plan, const std::string& config_path, int k, int n);
 
-struct TableOutputs {
+struct TableOutputs {  // NOLINT(bugprone-exception-escape): implicit members of a struct holding nlohmann::json (its noexcept destructor's assertion path)
   std::map<std::string, std::string> files;  // table.csv, table.json, gain_table.h, table.md, *.svg
   json summary;                              // the report key `table`
   std::vector<std::size_t> errors;           // points whose evaluation failed (status failed or error)

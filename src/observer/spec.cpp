@@ -23,6 +23,7 @@ void Spec::validate(std::size_t n) const {
 
 std::vector<double> design_frequencies(const std::vector<Disturbance>& d, DesignFrequencies which) {
   std::vector<double> w;
+  w.reserve(d.size());
   for (const auto& x : d) w.push_back(which == DesignFrequencies::nominal ? x.frequency : x.max);
   return w;
 }

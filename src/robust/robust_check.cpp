@@ -107,6 +107,7 @@ FrequencyBox box_of(const std::vector<Disturbance>& d) {
 
 std::vector<double> nominal_of(const std::vector<Disturbance>& d) {
   std::vector<double> w;
+  w.reserve(d.size());
   for (const auto& x : d) w.push_back(x.frequency);
   return w;
 }
@@ -399,6 +400,7 @@ RobustResult check_family(const ClosedLoop& loop, const std::vector<Disturbance>
     } else {
       const FactorBound factor(loop);
       std::vector<std::vector<cplx>> vertex_poles;
+      vertex_poles.reserve(vertices.size());
       for (const auto& w : vertices) vertex_poles.push_back(mem.at(w).poles);
       const CoverResult c = cover({loop, ev, factor, box, mem.at(ev.nominal()).poles, vertex_poles, opt});
       r.coverage = c.coverage;
@@ -451,6 +453,7 @@ VariationResult certified_variation(const ClosedLoop& loop, const std::vector<do
   probe.max_tests = std::max(1000, opt.max_tests / 100);
   probe.max_box_splits = opt.max_box_splits == 0 ? 0 : std::max(100, opt.max_box_splits / 100);
   std::vector<Disturbance> base;
+  base.reserve(nominal.size());
   for (double w : nominal) base.push_back({w, w, w});
   VariationResult out;
   // Every probe shares the caller's wall-clock end; a probe the budget cut short is no

@@ -190,7 +190,9 @@ std::vector<double> sweep_values(double a, double b, int steps) {
     std::snprintf(buf, sizeof buf, "%.12g", x);
     return std::strtod(buf, nullptr);
   };
-  for (int k = 0; k < steps; ++k) v.push_back(k == steps - 1 ? b : k == 0 ? a : round12(a + (b - a) * k / (steps - 1)));
+  v.reserve(steps);
+  for (int k = 0; k < steps; ++k) v.push_back(k == steps - 1 ? b : k == 0 ? a
+                                                                          : round12(a + (b - a) * k / (steps - 1)));
   return v;
 }
 

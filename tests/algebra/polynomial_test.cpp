@@ -74,6 +74,7 @@ TEST(Polynomial, InclusionRadiiHoldTheRootsAndAreOfTheSizeOfTheError) {
     const Polynomial p = Polynomial::from_roots(roots, 22390.0);
     for (double delta : {1e-12, 1e-9, 1e-7}) {
       std::vector<cplx> z;
+      z.reserve(roots.size());
       for (const cplx& r : roots) z.push_back(r + std::polar(delta * std::abs(r), ph(rng)));
       const std::vector<double> rad = p.inclusion_radii(z);
       ASSERT_EQ(rad.size(), roots.size());
@@ -116,6 +117,7 @@ TEST(Polynomial, ExtendedEvaluationIsolatesANearTripleCluster) {
     ASSERT_LT(std::abs(c), 9007199254740992.0) << "and below 2^53";
   }
   std::vector<cplx> z;
+  z.reserve(roots.size());
   for (const cplx& r : roots) z.push_back(p.polished_root(r + 1e-7 * std::abs(r)));  // a start 1e-7 off
   for (std::size_t i = 3; i < roots.size(); ++i)  // away from the cluster
     EXPECT_LE(std::abs(z[i] - roots[i]), 8 * std::numeric_limits<double>::epsilon() * std::abs(roots[i])) << roots[i];

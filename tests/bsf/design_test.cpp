@@ -54,6 +54,7 @@ DiscretePlant random_plant(std::mt19937_64& gen, int n, double T) {
   if (static_cast<int>(poles.size()) < n) poles.push_back(coef(gen) * 0.9);
   // A(z^-1) = prod (1 - p z^-1): the roots in x = z^-1 are 1 / p.
   std::vector<cplx> xr;
+  xr.reserve(poles.size());
   for (const cplx& p : poles) xr.push_back(1.0 / p);
   Polynomial a = Polynomial::from_roots(xr);
   std::vector<double> ac = (a * (1.0 / a[0])).coefficients();

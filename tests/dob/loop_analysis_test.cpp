@@ -50,6 +50,7 @@ struct FrequencyLoop {
 
 std::vector<double> log_grid(double lo, double hi, int n) {
   std::vector<double> g;
+  g.reserve(n);
   for (int i = 0; i < n; ++i) g.push_back(lo * std::pow(hi / lo, i / (n - 1.0)));
   return g;
 }

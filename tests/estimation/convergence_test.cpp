@@ -28,6 +28,7 @@ double final_relative_error(Method method, const std::vector<double>& omega, dou
   o.gamma_0 = o.gamma_inf = 0.95;
   o.p_0 = 1e-3;
   std::vector<double> w0;
+  w0.reserve(omega.size());
   for (double w : omega) w0.push_back(start_factor * w);
   auto est = make_estimator(method, o, w0);
   for (std::size_t k = 0; k < samples; ++k) {

@@ -331,6 +331,7 @@ TEST(Nyquist, MarksOfAnAnalyticLoop) {
   w.push_back(std::sqrt(k));
   std::sort(w.begin(), w.end());
   std::vector<cplx> z;
+  z.reserve(w.size());
   for (double x : w) z.push_back(L(x));
   NyquistMarks m;
   m.modulus_margin = mm;

@@ -148,6 +148,7 @@ TEST(Realisation, MatchesTheTransferFunctionAndItsPoles) {
   EXPECT_TRUE(Close(z[2], 0.9, 1e-14, 1e-15));
   const Eigen::EigenSolver<Eigen::MatrixXd> es(s.A);
   std::vector<double> e;
+  e.reserve(4);
   for (int i = 0; i < 4; ++i) e.push_back(es.eigenvalues()(i).real());
   std::sort(e.begin(), e.end());
   EXPECT_NEAR(e[0], -0.25, 1e-12);  // then the padding root at z = 0

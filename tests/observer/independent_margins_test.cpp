@@ -699,6 +699,7 @@ TEST(IndependentMargins, SeededRandomLoops) {
       c.k = controller_gains_from_bandwidth(c.n, wc, 0.7);
     } else {
       std::vector<cplx> kr;
+      kr.reserve(c.n);
       for (int i = 0; i < c.n; ++i) kr.push_back(-wc * logu(0.5, 2.0));
       const Polynomial kp = Polynomial::from_roots(kr);
       c.k.assign(kp.coefficients().begin(), kp.coefficients().end() - 1);
