@@ -241,6 +241,25 @@ TEST(Schema, RejectsWhatTheReaderRejects) {
   }
 }
 
+// The block between `<!-- OPEN -->` and `<!-- CLOSE -->` in `doc` holds `expected`; with
+// RGESO_UPDATE_DOCS=1 it is rewritten instead.
+void check_generated_block(const std::string& doc, const std::string& open_name, const std::string& close_name,
+                           const std::string& expected) {
+  const fs::path path = fs::path(RGESO_SOURCE_DIR) / doc;
+  std::string text = slurp(path);
+  const std::string open = "<!-- " + open_name + " -->\n", close = "<!-- " + close_name + " -->";
+  const std::size_t a = text.find(open);
+  ASSERT_NE(a, std::string::npos) << doc << " has no " << open;
+  const std::size_t b = text.find(close, a);
+  ASSERT_NE(b, std::string::npos) << doc;
+  const std::string actual = text.substr(a + open.size(), b - a - open.size());
+  if (std::getenv("RGESO_UPDATE_DOCS") != nullptr) {
+    if (actual != expected) std::ofstream(path) << text.replace(a + open.size(), b - a - open.size(), expected);
+    return;
+  }
+  EXPECT_EQ(actual, expected) << doc << ": regenerate with RGESO_UPDATE_DOCS=1 ./build/tests/io_tests";
+}
+
 // The key tables in docs/ are generated from the declarations. With RGESO_UPDATE_DOCS=1
 // the test rewrites them (between `<!-- keys: NAME -->` and `<!-- /keys -->`).
 TEST(DocsTables, MatchTheDeclarations) {
@@ -263,47 +282,14 @@ TEST(DocsTables, MatchTheDeclarations) {
   schema_of<table::TableOptions>(&tables[6].rows);
   schema_of<implementation::ImplementationOptions>(&tables[7].rows);
   schema_of<simulation::SimulationOptions>(&tables[8].rows);
-  const bool update = std::getenv("RGESO_UPDATE_DOCS") != nullptr;
-  for (const Table& t : tables) {
-    const fs::path path = fs::path(RGESO_SOURCE_DIR) / t.doc;
-    std::string text = slurp(path);
-    const std::string open = std::string("<!-- keys: ") + t.name + " -->\n", close = "<!-- /keys -->";
-    const std::size_t a = text.find(open);
-    ASSERT_NE(a, std::string::npos) << t.doc << " has no " << open;
-    const std::size_t b = text.find(close, a);
-    ASSERT_NE(b, std::string::npos) << t.doc;
-    const std::string expected = markdown_key_table(t.rows);
-    const std::string actual = text.substr(a + open.size(), b - a - open.size());
-    if (update && actual != expected) {
-      text.replace(a + open.size(), b - a - open.size(), expected);
-      std::ofstream(path) << text;
-      continue;
-    }
-    EXPECT_EQ(actual, expected) << t.doc << ": regenerate with RGESO_UPDATE_DOCS=1 ./build/tests/io_tests";
-  }
+  for (const Table& t : tables) check_generated_block(t.doc, "keys: " + std::string(t.name), "/keys", markdown_key_table(t.rows));
 }
 
 // The report-key tables in docs/ come from the result declarations the same way
 // (between `<!-- results: NAME -->` and `<!-- /results -->`; io/result_tables.h).
 TEST(DocsTables, ReportKeysMatchTheResultDeclarations) {
-  const bool update = std::getenv("RGESO_UPDATE_DOCS") != nullptr;
-  for (const ResultTable& t : result_tables()) {
-    const fs::path path = fs::path(RGESO_SOURCE_DIR) / t.doc;
-    std::string text = slurp(path);
-    const std::string open = "<!-- results: " + t.name + " -->\n", close = "<!-- /results -->";
-    const std::size_t a = text.find(open);
-    ASSERT_NE(a, std::string::npos) << t.doc << " has no " << open;
-    const std::size_t b = text.find(close, a);
-    ASSERT_NE(b, std::string::npos) << t.doc;
-    const std::string expected = markdown_result_table(t.rows);
-    const std::string actual = text.substr(a + open.size(), b - a - open.size());
-    if (update && actual != expected) {
-      text.replace(a + open.size(), b - a - open.size(), expected);
-      std::ofstream(path) << text;
-      continue;
-    }
-    EXPECT_EQ(actual, expected) << t.doc << ": regenerate with RGESO_UPDATE_DOCS=1 ./build/tests/io_tests";
-  }
+  for (const ResultTable& t : result_tables())
+    check_generated_block(t.doc, "results: " + t.name, "/results", markdown_result_table(t.rows));
 }
 
 // A result written through its declaration reads back the same (the table's path), with
