@@ -60,21 +60,11 @@ class ResultWriter {
   }
   template <class S>
   void section(const char* key, S& sub, const char* /*doc*/) {
-    json o = json::object();
-    ResultWriter w(o);
-    sub.visit(w);
-    out_[key] = o;
+    out_[key] = value(sub);  // an object
   }
   template <class S>
   void list(const char* key, std::vector<S>& items, const char* /*doc*/) {
-    json a = json::array();
-    for (S& x : items) {
-      json o = json::object();
-      ResultWriter w(o);
-      x.visit(w);
-      a.push_back(o);
-    }
-    out_[key] = a;
+    out_[key] = value(items);  // an array of objects
   }
   template <class S>
   void flatten(S& sub) {
