@@ -252,6 +252,14 @@ void read_fields(const json& j, const std::string& pointer, T& out) {
   r.finish();
 }
 
+// A section read into T's defaults (null: the defaults).
+template <class T>
+T read_section(const json& j, const std::string& pointer) {
+  T out;
+  read_fields(j, pointer, out);
+  return out;
+}
+
 // ---- writer ---------------------------------------------------------------------------
 
 // Writes every declared field (absent optionals are left out; +-infinity is null).

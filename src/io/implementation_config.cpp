@@ -8,9 +8,7 @@
 namespace rgeso::io {
 
 implementation::ImplementationOptions parse_implementation_options(const json& j) {
-  implementation::ImplementationOptions o;
-  read_fields(j, "/implementation", o);
-  return o;
+  return read_section<implementation::ImplementationOptions>(j, "/implementation");
 }
 
 json implementation_options_json(const implementation::ImplementationOptions& o) { return write_fields(o); }

@@ -5,9 +5,7 @@
 namespace rgeso::io {
 
 simulation::SimulationOptions parse_simulation_options(const json& j) {
-  simulation::SimulationOptions o;
-  read_fields(j, "/simulation", o);
-  return o;
+  return read_section<simulation::SimulationOptions>(j, "/simulation");
 }
 
 json simulation_options_json(const simulation::SimulationOptions& o) { return write_fields(o); }
