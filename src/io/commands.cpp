@@ -88,15 +88,16 @@ CommandOutput margins_output(const Config& cfg, const std::string& config_path) 
 namespace {
 
 // The tune request of the config (ConfigError at /spec without a spec): its structure,
-// disturbances, spec, design as a start, tuning and robust options, and the hooks.
-workflow::TuneRequest tune_request(const Config& cfg, const TuneHooks& hooks) {
+// disturbances, spec, design as a start, the tuning options `opt` with the hooks, the
+// robust options.
+workflow::TuneRequest tune_request(const Config& cfg, const tuning::TuningOptions& opt, const TuneHooks& hooks) {
   if (!cfg.spec) throw ConfigError("/spec", "tune needs a spec (the constraints of (52))");
   workflow::TuneRequest q;
   q.loop = cfg.loop;
   q.disturbances = cfg.disturbances;
   q.spec = *cfg.spec;
   if (cfg.design) q.start = cfg.closed_loop(*cfg.design).design();
-  q.tuning = cfg.tuning;
+  q.tuning = opt;
   if (hooks.progress) q.tuning.progress = hooks.progress;
   if (hooks.stop) q.tuning.stop = hooks.stop;
   q.robust = cfg.robust;
@@ -108,10 +109,7 @@ workflow::TuneRequest tune_request(const Config& cfg, const TuneHooks& hooks) {
 
 tuning::Result tune_config(const Config& cfg, tuning::TuningOptions& opt, const robust::RobustOptions& robust_options,
                            const TuneHooks& hooks) {
-  workflow::TuneRequest q = tune_request(cfg, hooks);
-  q.tuning = opt;
-  if (hooks.progress) q.tuning.progress = hooks.progress;
-  if (hooks.stop) q.tuning.stop = hooks.stop;
+  workflow::TuneRequest q = tune_request(cfg, opt, hooks);
   opt = q.tuning;
   q.robust.options = robust_options;
   return workflow::run_tuner(q);
@@ -185,7 +183,7 @@ CommandOutput tune_output(const Config& cfg, const std::string& config_path, con
                           const TuneHooks& hooks) {
   bool auto_rate = false;
   const auto sampled = sampled_options(cfg, fs, auto_rate);
-  workflow::TuneRequest q = tune_request(cfg, hooks);
+  workflow::TuneRequest q = tune_request(cfg, cfg.tuning, hooks);
   q.sampled = sampled;
   q.auto_rate = auto_rate;
   const workflow::TuneRun run = workflow::run_tune(q);
