@@ -20,20 +20,11 @@ void require(bool ok, const char* field, const std::string& rule, double value) 
 
 }  // namespace
 
-Method method_from_string(const std::string& name) {
-  std::string names;
-  for (const auto& [method, n] : kMethodNames) {
-    if (name == n) return method;
-    names += std::string(names.empty() ? "" : ", ") + n;
-  }
-  throw InvalidArgument("anf.methods", "must be one of " + names + ", got \"" + name + "\"");
-}
+Method method_from_string(const std::string& name) { return enum_value(kMethodNames, name, "anf.methods"); }
 
 
 CascadedGradient cascaded_gradient_from_string(const std::string& name) {
-  if (name == "exact") return CascadedGradient::exact;
-  if (name == "printed") return CascadedGradient::printed;
-  throw InvalidArgument("anf.cascaded_gradient", "must be exact or printed, got \"" + name + "\"");
+  return enum_value(kCascadedGradientNames, name, "anf.cascaded_gradient");
 }
 
 void AnfOptions::validate() const {

@@ -101,29 +101,42 @@ void SchemaWriter::add_object(const char* key, json s, const char* doc, const Ru
   if (rule.is_required) schema_["required"].push_back(key);
 }
 
-std::string markdown_key_table(const std::vector<KeyRow>& rows) {
-  auto cell = [](std::string s) {
-    std::string out;
-    for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
-    return out;
+namespace {
+
+// A Markdown table: the header's columns, then one row of cells each (| escaped).
+std::string markdown_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
+  auto line = [](const std::vector<std::string>& cells) {
+    std::string t = "|";
+    for (const std::string& c : cells) {
+      t += ' ';
+      for (char ch : c) t += ch == '|' ? std::string("\\|") : std::string(1, ch);
+      t += " |";
+    }
+    return t + "\n";
   };
-  std::string t = "| key | type | default | unit | meaning |\n|---|---|---|---|---|\n";
-  for (const KeyRow& r : rows)
-    t += "| `" + r.key + "` | " + cell(r.type) + " | " + cell(r.default_value) + " | " + (r.unit.empty() ? "-" : r.unit) +
-         " | " + cell(r.doc) + " |\n";
+  std::string t = line(header) + "|";
+  for (std::size_t i = 0; i < header.size(); ++i) t += "---|";
+  t += "\n";
+  for (const auto& r : rows) t += line(r);
   return t;
 }
 
+std::string unit_cell(const std::string& unit) { return unit.empty() ? "-" : unit; }
+
+}  // namespace
+
+std::string markdown_key_table(const std::vector<KeyRow>& rows) {
+  std::vector<std::vector<std::string>> cells;
+  cells.reserve(rows.size());
+  for (const KeyRow& r : rows) cells.push_back({"`" + r.key + "`", r.type, r.default_value, unit_cell(r.unit), r.doc});
+  return markdown_table({"key", "type", "default", "unit", "meaning"}, cells);
+}
+
 std::string markdown_result_table(const std::vector<ResultKeyRow>& rows) {
-  auto cell = [](std::string s) {
-    std::string out;
-    for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
-    return out;
-  };
-  std::string t = "| key | type | unit | meaning |\n|---|---|---|---|\n";
-  for (const ResultKeyRow& r : rows)
-    t += "| `" + r.key + "` | " + cell(r.type) + " | " + (r.unit.empty() ? "-" : r.unit) + " | " + cell(r.doc) + " |\n";
-  return t;
+  std::vector<std::vector<std::string>> cells;
+  cells.reserve(rows.size());
+  for (const ResultKeyRow& r : rows) cells.push_back({"`" + r.key + "`", r.type, unit_cell(r.unit), r.doc});
+  return markdown_table({"key", "type", "unit", "meaning"}, cells);
 }
 
 }  // namespace rgeso::io

@@ -63,12 +63,7 @@ ConstraintValue bound(ConstraintKind kind, int index, double freq, double value,
 bool at_frequency(ConstraintKind k) { return kAtFrequency[static_cast<std::size_t>(k)]; }
 
 ConstraintKind constraint_kind_from_string(const std::string& name) {
-  std::string names;
-  for (const auto& [kind, text] : kConstraintKindNames) {
-    if (name == text) return kind;
-    names += std::string(names.empty() ? "" : ", ") + text;
-  }
-  throw InvalidArgument("constraint", "must be one of " + names + ", got \"" + name + "\"");
+  return enum_value(kConstraintKindNames, name, "constraint");
 }
 
 std::vector<ConstraintValue> evaluate_constraints(const ClosedLoop& loop, const LoopAnalysis& a, const Spec& spec,
