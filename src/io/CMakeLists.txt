@@ -23,7 +23,6 @@ rgeso_add_area(io
     result_tables.cpp
     robust_config.cpp
     robust_report.cpp
-    simulation_config.cpp
     simulation_report.cpp
     svg.cpp
     table_config.cpp
@@ -55,7 +54,6 @@ rgeso_add_area(io
     result_tables.h
     robust_config.h
     robust_report.h
-    simulation_config.h
     simulation_report.h
     svg.h
     table_config.h

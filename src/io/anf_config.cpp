@@ -57,6 +57,4 @@ CampaignOptions resolve_anf_options(CampaignOptions o) {
   return o;
 }
 
-json anf_options_json(const CampaignOptions& o) { return write_fields(o); }
-
 }  // namespace rgeso::io

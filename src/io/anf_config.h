@@ -24,7 +24,4 @@ estimation::CampaignOptions parse_anf_options(const json& anf, const std::vector
 estimation::CampaignOptions read_anf_section(const json& anf, const std::vector<Disturbance>& disturbances);
 estimation::CampaignOptions resolve_anf_options(estimation::CampaignOptions written);
 
-// The section's fields of `o` (parse_anf_options reads them back).
-json anf_options_json(const estimation::CampaignOptions& o);
-
 }  // namespace rgeso::io

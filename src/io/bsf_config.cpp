@@ -89,6 +89,4 @@ bsf::Design design_of(const BsfSetup& s) {
   }
 }
 
-json bsf_options_json(const bsf::BsfOptions& o) { return write_fields(o); }
-
 }  // namespace rgeso::io

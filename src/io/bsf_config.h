@@ -87,7 +87,4 @@ BsfSetup bsf_setup(const std::string& name, const DiscretePlantForm& plant, cons
 // pointers (plant.a -> /plant/den or /plant/discrete/a, bsf.frequencies -> /disturbances).
 bsf::Design design_of(const BsfSetup& s);
 
-// The section's fields of `o` as JSON (read back by the parsers).
-json bsf_options_json(const bsf::BsfOptions& o);
-
 }  // namespace rgeso::io

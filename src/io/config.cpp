@@ -9,7 +9,6 @@
 #include "io/bsf_config.h"
 #include "io/dob_config.h"
 #include "io/implementation_config.h"
-#include "io/simulation_config.h"
 #include "io/table_config.h"
 #include "io/fields_json.h"
 #include "io/tuning_config.h"
@@ -360,9 +359,9 @@ Config parse_config(const std::string& text) {
     c.anf = resolve_anf_options(*c.anf_as_written);
   }
   c.tuning = parse_tuning_options(f.tuning);
-  c.implementation = parse_implementation_options(f.implementation);
+  c.implementation = read_section<implementation::ImplementationOptions>(f.implementation, "/implementation");
   c.tradeoff = parse_tradeoff_options(f.tradeoff);
-  if (!f.simulation.is_null()) c.simulation = parse_simulation_options(f.simulation);
+  if (!f.simulation.is_null()) c.simulation = read_section<simulation::SimulationOptions>(f.simulation, "/simulation");
 
   // Rules the library enforces on the assembled structure.
   try {
@@ -424,14 +423,14 @@ json config_json(const Config& c) {
   ConfigForm f = c.form;
   f.disturbances = c.disturbances;
   f.spec = c.spec;
-  if (!f.robust.is_null()) f.robust = robust_options_json(c.robust);
-  if (!f.tuning.is_null()) f.tuning = tuning_options_json(c.tuning);
-  if (c.anf) f.anf = anf_options_json(*c.anf);
-  if (c.bsf) f.bsf = bsf_options_json(c.bsf->options);
-  if (!f.implementation.is_null()) f.implementation = implementation_options_json(c.implementation);
-  if (!f.tradeoff.is_null()) f.tradeoff = tradeoff_options_json(c.tradeoff);
+  if (!f.robust.is_null()) f.robust = write_fields(c.robust);
+  if (!f.tuning.is_null()) f.tuning = write_fields(c.tuning);
+  if (c.anf) f.anf = write_fields(*c.anf);
+  if (c.bsf) f.bsf = write_fields(c.bsf->options);
+  if (!f.implementation.is_null()) f.implementation = write_fields(c.implementation);
+  if (!f.tradeoff.is_null()) f.tradeoff = write_fields(c.tradeoff);
   if (c.dob) f.dob = write_fields(c.dob->options);
-  if (c.simulation) f.simulation = simulation_options_json(*c.simulation);
+  if (c.simulation) f.simulation = write_fields(*c.simulation);
   json out = write_fields(f);
   if (c.spec && c.spec->robust_ranges) out["spec"]["robust_variation"] = "ranges";
   return out;

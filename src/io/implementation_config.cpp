@@ -7,12 +7,6 @@
 
 namespace rgeso::io {
 
-implementation::ImplementationOptions parse_implementation_options(const json& j) {
-  return read_section<implementation::ImplementationOptions>(j, "/implementation");
-}
-
-json implementation_options_json(const implementation::ImplementationOptions& o) { return write_fields(o); }
-
 std::optional<double> parse_sampling_frequency(const std::string& text) {
   if (text == "auto") return std::nullopt;
   const std::string field = "implementation.sampling_frequency_hz";

@@ -1,6 +1,6 @@
-// The config's optional "implementation" section (docs/implementation.md):
-// implementation::ImplementationOptions read and written through its visit() list, and
-// the --fs flag ("auto" or a number in Hz).
+// The --fs flag of tune and export ("auto" or a number in Hz). The config's
+// "implementation" section is read and written through the visit() list of
+// implementation::ImplementationOptions (io/fields_json.h: read_section, write_fields).
 #pragma once
 
 #include <optional>
@@ -10,13 +10,6 @@
 #include "io/json_reader.h"
 
 namespace rgeso::io {
-
-// `implementation` is the config's "implementation" value (null = every default). Throws
-// ConfigError naming the JSON pointer (e.g. /implementation/delay_samples) for unknown
-// keys, wrong types and values that break a rule.
-implementation::ImplementationOptions parse_implementation_options(const json& implementation);
-
-json implementation_options_json(const implementation::ImplementationOptions& o);
 
 // --fs: "auto" -> nullopt (search), else a finite number > 0; throws
 // InvalidArgument("implementation.sampling_frequency_hz", rule).

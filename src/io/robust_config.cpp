@@ -36,8 +36,6 @@ workflow::RobustRunOptions parse_robust_options(const json& j) {
   return s;
 }
 
-json robust_options_json(const workflow::RobustRunOptions& s) { return write_fields(s); }
-
 std::vector<double> parse_sweep(const std::string& text) {
   const std::string option = "robust.sweep";
   const std::string rule = "expected F1:F2:STEP with 0 <= F1 <= F2 < 1 and STEP > 0, got '" + text + "'";

@@ -18,9 +18,6 @@ namespace rgeso::io {
 // non-finite numbers and values that break a rule.
 workflow::RobustRunOptions parse_robust_options(const json& robust);
 
-// Every field of `s` (the section as parse_robust_options reads it back).
-json robust_options_json(const workflow::RobustRunOptions& s);
-
 // "F1:F2:STEP" (0 <= F1 <= F2 < 1, STEP > 0) -> F1, F1 + STEP, ..., <= F2 (at most 1000
 // values). Throws InvalidArgument("robust.sweep", rule).
 std::vector<double> parse_sweep(const std::string& text);

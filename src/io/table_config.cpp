@@ -13,7 +13,6 @@
 
 namespace rgeso::io {
 
-
 std::string config_hash(const json& config) {
   std::uint64_t h = 14695981039346656037ull;  // FNV-1a offset basis
   for (const unsigned char c : config.dump()) {

@@ -27,8 +27,6 @@ workflow::TradeoffOptions parse_tradeoff_options(const json& section) {
   return s;
 }
 
-json tradeoff_options_json(const workflow::TradeoffOptions& s) { return write_fields(s); }
-
 std::vector<double> parse_tradeoff_values(const std::string& text) {
   const std::string field = "tradeoff.values";
   const std::string rule = "expected A:B:STEPS with finite A, B and an integer STEPS in [1, 1000], got '" + text + "'";

@@ -15,9 +15,6 @@ namespace rgeso::io {
 // wrong types, non-finite numbers, an empty or over-long list.
 workflow::TradeoffOptions parse_tradeoff_options(const json& section);
 
-// Every field of `s`.
-json tradeoff_options_json(const workflow::TradeoffOptions& s);
-
 // "A:B:STEPS" (finite A and B, integer STEPS in [1, 1000]) -> A, ..., B in STEPS equal
 // steps (STEPS = 1: A alone). Throws InvalidArgument("tradeoff.values", rule).
 std::vector<double> parse_tradeoff_values(const std::string& text);

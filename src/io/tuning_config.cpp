@@ -15,6 +15,4 @@ tuning::TuningOptions parse_tuning_options(const json& section, const std::strin
   return o;
 }
 
-json tuning_options_json(const tuning::TuningOptions& o) { return write_fields(o); }
-
 }  // namespace rgeso::io

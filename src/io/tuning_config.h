@@ -15,7 +15,4 @@ namespace rgeso::io {
 // pointer, e.g. /tuning/starts.
 tuning::TuningOptions parse_tuning_options(const json& section, const std::string& pointer = "/tuning");
 
-// Every field of `o` (the section as parse_tuning_options reads it back).
-json tuning_options_json(const tuning::TuningOptions& o);
-
 }  // namespace rgeso::io

@@ -169,7 +169,7 @@ TEST(RoundTrip, GeneratedVariants) {
   EXPECT_FALSE(a.tracking);
   EXPECT_EQ(a.trace_points, 10u);
   // delta_max: +infinity is written as null and read back as +infinity.
-  EXPECT_TRUE(anf_options_json(estimation::CampaignOptions{})["delta_max"].is_null());
+  EXPECT_TRUE(write_fields(estimation::CampaignOptions{})["delta_max"].is_null());
 }
 
 TEST(Schema, IsDraft202012WithTheTopLevelKeys) {
