@@ -44,13 +44,13 @@ std::optional<double> reachable_geso_bandwidth(const LoopStructure& geso, double
   return std::nullopt;
 }
 
-Comparison describe(const std::string& name, const ClosedLoop& loop, double cf) {
+Comparison describe(const std::string& name, const ClosedLoop& loop, double compare_frequency) {
   Comparison c;
   c.observer = name;
   c.structure = loop.structure();
   c.design = loop.design();
   c.analysis = analyse(loop);
-  c.gdy_at_compare_db = db(loop.gdy(cf));
+  c.gdy_at_compare_db = db(loop.gdy(compare_frequency));
   const std::vector<double>& grid = c.analysis.grid;
   // G_r^y bandwidth: first crossing of |G_r^y(0)| - 3 dB on the grid, refined.
   const double g0 = db(loop.gry(std::max(1e-9, grid.front() * 1e-3)));

@@ -119,9 +119,9 @@ SampledProblem::SampledProblem(const tuning::Problem& problem, const implementat
   stability_target = -(problem.spec().stability_margin);
 }
 
-std::unique_ptr<SampledPoint> SampledProblem::at(const ObserverDesign& d, const std::vector<double>& k) const {
+std::unique_ptr<SampledPoint> SampledProblem::at(const ObserverDesign& d, const std::vector<double>& gains) const {
   LoopStructure st = problem_->structure();
-  if (!k.empty()) st.k = k;
+  if (!gains.empty()) st.k = gains;
   ClosedLoop loop(st, d);
   implementation::DiscreteController c = implementation::discretise(loop, sample_time_, options_);
   return std::make_unique<SampledPoint>(std::move(loop), std::move(c), plant_);

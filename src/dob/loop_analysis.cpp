@@ -23,44 +23,44 @@ void add_features(const std::vector<cplx>& roots, std::vector<FrequencyFeature>&
 
 }  // namespace
 
-ControlledLoop controlled_loop(const Plant& tp, const NominalGains& g, const ObserverController& o) {
-  const int np = tp.n(), no = o.order(), N = np + no + 1;
-  if (tp.m() != 1) throw InvalidArgument("dob.simulation.plant.B", "must have one input (one column)");
-  if (tp.l() != static_cast<int>(o.By.cols()))
+ControlledLoop controlled_loop(const Plant& true_plant, const NominalGains& g, const ObserverController& o) {
+  const int np = true_plant.n(), no = o.order(), N = np + no + 1;
+  if (true_plant.m() != 1) throw InvalidArgument("dob.simulation.plant.B", "must have one input (one column)");
+  if (true_plant.l() != static_cast<int>(o.By.cols()))
     throw InvalidArgument("dob.simulation.plant.C", "must have as many outputs as the nominal plant (" +
                                                         std::to_string(o.By.cols()) + ")");
   // u = Gx x_o + Gy y + k0 q.
   const RowVector Gx = -g.K * o.Cx - o.Cd;
   const RowVector Gy = -g.K * o.Dx - o.Dd;
-  const Vector b = tp.B.col(0);
+  const Vector b = true_plant.B.col(0);
   ControlledLoop c;
   c.plant_states = np;
   c.observer_states = no;
   c.A = Matrix::Zero(N, N);
-  c.A.block(0, 0, np, np) = tp.A + b * Gy * tp.C;
+  c.A.block(0, 0, np, np) = true_plant.A + b * Gy * true_plant.C;
   c.A.block(0, np, np, no) = b * Gx;
   c.A.block(0, np + no, np, 1) = b * g.k0;
-  c.A.block(np, 0, no, np) = o.By * tp.C + o.Bu.col(0) * Gy * tp.C;
+  c.A.block(np, 0, no, np) = o.By * true_plant.C + o.Bu.col(0) * Gy * true_plant.C;
   c.A.block(np, np, no, no) = o.A + o.Bu.col(0) * Gx;
   c.A.block(np, np + no, no, 1) = o.Bu.col(0) * g.k0;
-  c.A.block(np + no, 0, 1, np) = -tp.C.row(g.tracked_output);
+  c.A.block(np + no, 0, 1, np) = -true_plant.C.row(g.tracked_output);
   c.Br = Vector::Zero(N);
   c.Br(np + no) = 1.0;
   c.Bd = Vector::Zero(N);
-  c.Bd.head(np) = tp.F;
+  c.Bd.head(np) = true_plant.F;
   c.Cy = RowVector::Zero(N);
-  c.Cy.head(np) = tp.C.row(g.tracked_output);
+  c.Cy.head(np) = true_plant.C.row(g.tracked_output);
   // Open at the plant input v: x_p' = A_p x_p + b v, x_o' = A_o x_o + Bu v + By y, q' = -y_t.
   Matrix Ao = Matrix::Zero(N, N);
-  Ao.block(0, 0, np, np) = tp.A;
-  Ao.block(np, 0, no, np) = o.By * tp.C;
+  Ao.block(0, 0, np, np) = true_plant.A;
+  Ao.block(np, 0, no, np) = o.By * true_plant.C;
   Ao.block(np, np, no, no) = o.A;
-  Ao.block(np + no, 0, 1, np) = -tp.C.row(g.tracked_output);
+  Ao.block(np + no, 0, 1, np) = -true_plant.C.row(g.tracked_output);
   Matrix Bo = Matrix::Zero(N, 1);
   Bo.block(0, 0, np, 1) = b;
   Bo.block(np, 0, no, 1) = o.Bu.col(0);
   Matrix Co = Matrix::Zero(1, N);
-  Co.block(0, 0, 1, np) = Gy * tp.C;
+  Co.block(0, 0, 1, np) = Gy * true_plant.C;
   Co.block(0, np, 1, no) = Gx;
   Co(0, np + no) = g.k0;
   c.open_at_input = StateSpace{Ao, Bo, Co, Matrix::Zero(1, 1)};

@@ -140,11 +140,11 @@ double predicted_reduction(const Eigen::MatrixXd& p, const Eigen::VectorXd& psi,
   return xi.dot(p * xi);
 }
 
-double actual_reduction(const std::vector<double>& w) {
-  const std::size_t dm = w.size() / 2;
+double actual_reduction(const std::vector<double>& ebar_squared_oldest_first) {
+  const std::size_t dm = ebar_squared_oldest_first.size() / 2;
   double older = 0.0, newer = 0.0;
-  for (std::size_t k = 0; k < dm; ++k) older += w[k];
-  for (std::size_t k = dm; k < 2 * dm; ++k) newer += w[k];
+  for (std::size_t k = 0; k < dm; ++k) older += ebar_squared_oldest_first[k];
+  for (std::size_t k = dm; k < 2 * dm; ++k) newer += ebar_squared_oldest_first[k];
   return (older - newer) / (2.0 * static_cast<double>(dm));  // (43)
 }
 

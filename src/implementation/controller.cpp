@@ -100,15 +100,15 @@ ObserverRow output_on_states(const StateSpace& b, const std::vector<Polynomial>&
 }  // namespace
 
 
-ImplementationOptions::Delay ImplementationOptions::delay_at(double T) const {
+ImplementationOptions::Delay ImplementationOptions::delay_at(double sample_time) const {
   Delay d;
   if (!delay_s) {
     d.samples = delay_samples;
     return d;
   }
-  const double x = *delay_s / T;
+  const double x = *delay_s / sample_time;
   if (!(std::isfinite(x) && x <= 100.0 + 1e-9))
-    throw InvalidArgument("implementation.delay_s", "must be at most 100 samples (" + format_value(100 * T) +
+    throw InvalidArgument("implementation.delay_s", "must be at most 100 samples (" + format_value(100 * sample_time) +
                                                         " s at this sampling frequency), got " + format_value(*delay_s));
   // A delay within 1e-9 of a sample of a whole number of samples is that number.
   const double k = std::round(x);
@@ -121,23 +121,23 @@ ImplementationOptions::Delay ImplementationOptions::delay_at(double T) const {
   return d;
 }
 
-std::vector<double> predictor_taps(const std::vector<double>& omega, double T, int K, double f) {
+std::vector<double> predictor_taps(const std::vector<double>& omega, double sample_time, int delay_samples, double delay_fraction) {
   // Complex numbers as (re, im) pairs: the generated C runs the same operations.
   const std::size_t N = omega.size(), M = 2 * N;
   std::vector<double> xr(M), xi(M), ar(M), ai(M);
   for (std::size_t i = 0; i < N; ++i) {
-    const double th = omega[i] * T;
+    const double th = omega[i] * sample_time;
     if (!(th > 0 && th < kPi))
       throw InvalidArgument("implementation.sampling_frequency_hz",
-                            "the predictor needs every resonance below the Nyquist frequency " + format_value(kPi / T) +
+                            "the predictor needs every resonance below the Nyquist frequency " + format_value(kPi / sample_time) +
                                 " rad/s, got " + format_value(omega[i]));
     for (std::size_t j = 0; j < i; ++j)
       if (omega[j] == omega[i])
         throw InvalidArgument("design.omega", "the predictor needs distinct resonance frequencies, " +
                                                   format_value(omega[i]) + " rad/s is repeated");
     // 1 / D(e^{j th}) = e^{j K th} / (1 - f + f e^{-j th}).
-    const double dr = 1 - f + f * std::cos(th), di = -f * std::sin(th), dd = dr * dr + di * di;
-    const double er = std::cos(K * th), ei = std::sin(K * th);
+    const double dr = 1 - delay_fraction + delay_fraction * std::cos(th), di = -delay_fraction * std::sin(th), dd = dr * dr + di * di;
+    const double er = std::cos(delay_samples * th), ei = std::sin(delay_samples * th);
     const double cr = (er * dr + ei * di) / dd, ci = (ei * dr - er * di) / dd;
     xr[2 * i] = std::cos(th);
     xi[2 * i] = -std::sin(th);
@@ -176,20 +176,20 @@ std::vector<double> predictor_taps(const std::vector<double>& omega, double T, i
   return pr;  // the imaginary parts vanish up to rounding (conjugate nodes and values)
 }
 
-Section resonant_section(DiscretisationMethod method, double T, const Resonance& r) {
-  require_resonance(method, T, r);
+Section resonant_section(DiscretisationMethod method, double sample_time, const Resonance& r) {
+  require_resonance(method, sample_time, r);
   const double w = r.omega, zn = r.zeta_n, zd = r.zeta_d;
   Section s;
   if (method == DiscretisationMethod::tustin) {
-    const double c = w / std::tan(0.5 * w * T), c2 = c * c, w2 = w * w;
+    const double c = w / std::tan(0.5 * w * sample_time), c2 = c * c, w2 = w * w;
     const double den0 = c2 + zd * c + w2;
     s.b0 = (c2 + zn * c + w2) / den0;
     s.b1 = s.a1 = 2 * (w2 - c2) / den0;
     s.b2 = (c2 - zn * c + w2) / den0;
     s.a2 = (c2 - zd * c + w2) / den0;
   } else {
-    const double sigma = 0.5 * zd, e = std::exp(-sigma * T);
-    const Oscillation o = oscillation(w, sigma, T);
+    const double sigma = 0.5 * zd, e = std::exp(-sigma * sample_time);
+    const Oscillation o = oscillation(w, sigma, sample_time);
     const double g = e * o.sn;
     s.a1 = -2 * e * o.cs;
     s.a2 = e * e;
@@ -200,29 +200,29 @@ Section resonant_section(DiscretisationMethod method, double T, const Resonance&
   return s;
 }
 
-DeltaSection resonant_delta_section(DiscretisationMethod method, double T, const Resonance& r) {
-  require_resonance(method, T, r);
+DeltaSection resonant_delta_section(DiscretisationMethod method, double sample_time, const Resonance& r) {
+  require_resonance(method, sample_time, r);
   const double w = r.omega, zn = r.zeta_n, zd = r.zeta_d;
   DeltaSection d;
   if (method == DiscretisationMethod::tustin) {
-    const double c = w / std::tan(0.5 * w * T), w2 = w * w;
+    const double c = w / std::tan(0.5 * w * sample_time), w2 = w * w;
     const double den0 = c * c + zd * c + w2;
     d.g0 = (c * c + zn * c + w2) / den0;
-    d.d1 = (2 * zd * c + 4 * w2) / (den0 * T);
-    d.g1 = (2 * zn * c + 4 * w2) / (den0 * T);
-    d.d2 = d.g2 = 4 * w2 / (den0 * T * T);
+    d.d1 = (2 * zd * c + 4 * w2) / (den0 * sample_time);
+    d.g1 = (2 * zn * c + 4 * w2) / (den0 * sample_time);
+    d.d2 = d.g2 = 4 * w2 / (den0 * sample_time * sample_time);
     // g1 - g0 d1 = 2 (zn - zd) c (c^2 - w^2) / (den0^2 T), c^2 - w^2 = w^2 cos(w T) / sin^2(w T / 2);
     // g2 - g0 d2 = (1 - g0) d2 = -4 w^2 (zn - zd) c / (den0^2 T^2).
-    const double h = std::sin(0.5 * w * T), cmw = w2 * std::cos(w * T) / (h * h);
-    d.e1 = 2 * (zn - zd) * c * cmw / (den0 * den0 * T);
-    d.e2 = -4 * w2 * (zn - zd) * c / (den0 * den0 * T * T);
+    const double h = std::sin(0.5 * w * sample_time), cmw = w2 * std::cos(w * sample_time) / (h * h);
+    d.e1 = 2 * (zn - zd) * c * cmw / (den0 * den0 * sample_time);
+    d.e2 = -4 * w2 * (zn - zd) * c / (den0 * den0 * sample_time * sample_time);
   } else {
-    const double sigma = 0.5 * zd, e = std::exp(-sigma * T), em1 = -std::expm1(-sigma * T);  // 1 - e
-    const Oscillation o = oscillation(w, sigma, T);
+    const double sigma = 0.5 * zd, e = std::exp(-sigma * sample_time), em1 = -std::expm1(-sigma * sample_time);  // 1 - e
+    const Oscillation o = oscillation(w, sigma, sample_time);
     d.g0 = 1;
-    d.d1 = 2 * (em1 + e * o.one_minus_cs) / T;              // (2 + a1) / T, 1 - e cs = (1 - e) + e (1 - cs)
-    d.d2 = (em1 * em1 + 2 * e * o.one_minus_cs) / (T * T);  // (1 + a1 + a2) / T^2
-    d.e1 = (zn - zd) * e * o.sn / T;
+    d.d1 = 2 * (em1 + e * o.one_minus_cs) / sample_time;                        // (2 + a1) / T, 1 - e cs = (1 - e) + e (1 - cs)
+    d.d2 = (em1 * em1 + 2 * e * o.one_minus_cs) / (sample_time * sample_time);  // (1 + a1 + a2) / T^2
+    d.e1 = (zn - zd) * e * o.sn / sample_time;
     d.g1 = d.d1 + d.e1;
     d.g2 = d.d2;
     d.e2 = 0;
@@ -239,14 +239,14 @@ std::vector<double> predictor_of(const DiscreteController& c) {
 }
 }  // namespace
 
-DiscreteController discretise(const ClosedLoop& loop, double T, const ImplementationOptions& o) {
-  const ImplementationOptions::Delay d = o.delay_at(T);
-  return discretise(loop, T, o.method, d.samples, o.resolved_compensation(T), d.fraction);
+DiscreteController discretise(const ClosedLoop& loop, double sample_time, const ImplementationOptions& options) {
+  const ImplementationOptions::Delay d = options.delay_at(sample_time);
+  return discretise(loop, sample_time, options.method, d.samples, options.resolved_compensation(sample_time), d.fraction);
 }
 
-DiscreteController discretise(const ClosedLoop& loop, double T, DiscretisationMethod method, int delay_samples,
+DiscreteController discretise(const ClosedLoop& loop, double sample_time, DiscretisationMethod method, int delay_samples,
                               Compensation compensation, double delay_fraction) {
-  if (!(std::isfinite(T) && T > 0))
+  if (!(std::isfinite(sample_time) && sample_time > 0))
     throw InvalidArgument("implementation.sampling_frequency_hz", "must be finite and > 0");
   if (delay_samples < 0)
     throw InvalidArgument("implementation.delay_samples", "must be >= 0, got " + std::to_string(delay_samples));
@@ -256,7 +256,7 @@ DiscreteController discretise(const ClosedLoop& loop, double T, DiscretisationMe
   const LoopStructure& st = loop.structure();
   DiscreteController c;
   c.method = method;
-  c.sample_time = T;
+  c.sample_time = sample_time;
   c.delay_samples = delay_samples;
   c.delay_fraction = delay_fraction;
   c.ua_taps.assign(static_cast<std::size_t>(delay_samples) + (delay_fraction > 0 ? 2 : 1), 0.0);
@@ -283,7 +283,7 @@ DiscreteController discretise(const ClosedLoop& loop, double T, DiscretisationMe
   std::vector<Polynomial> e_num = split_channels(Polynomial::monomial(st.n, 1.0), st.q);
   e_num.push_back(Polynomial::constant(-st.b0));
   e_num.push_back(Polynomial::constant(-1.0));
-  const double tscale = 1.0 / T;  // p(s) = p(sigma / T)
+  const double tscale = 1.0 / sample_time;  // p(s) = p(sigma / T)
   const Polynomial DLt = DL.scaled(tscale);
   for (auto* nums : {&u_num, &e_num})
     for (std::size_t j = 0; j < nums->size(); ++j) {
@@ -324,7 +324,7 @@ DiscreteController discretise(const ClosedLoop& loop, double T, DiscretisationMe
   c.core = d3;
   c.core.C = d3.C.topRows(2);
   c.core.D = d3.D.topRows(2);
-  c.core.sample_time = T;
+  c.core.sample_time = sample_time;
   c.core_f_hat_C = d3.C.row(2);
   c.core_f_hat_D = d3.D.row(2);
   // The two rows' blocks stay apart (both discretisations map a block-diagonal system to a
@@ -341,7 +341,7 @@ DiscreteController discretise(const ClosedLoop& loop, double T, DiscretisationMe
     c.reference = {st.k[0] / st.b0};
   } else {
     Polynomial ref;
-    const Polynomial nabla({1.0 / T, -1.0 / T});
+    const Polynomial nabla({1.0 / sample_time, -1.0 / sample_time});
     Polynomial pw = Polynomial::constant(1.0);
     for (int i = 0; i < st.n; ++i, pw = pw * nabla) ref += pw * (st.k[static_cast<std::size_t>(i)] / st.b0);
     c.reference.assign(static_cast<std::size_t>(st.n), 0.0);
@@ -350,7 +350,7 @@ DiscreteController discretise(const ClosedLoop& loop, double T, DiscretisationMe
 
   if (loop.has_resonance()) {
     c.resonances = loop.design().resonances;
-    for (const Resonance& r : c.resonances) c.sections.push_back(resonant_section(method, T, r));
+    for (const Resonance& r : c.resonances) c.sections.push_back(resonant_section(method, sample_time, r));
   }
   // Without a resonance there is nothing to carry forward: the predictor is `none`.
   c.compensation = c.sections.empty() ? Compensation::none : compensation;

@@ -15,10 +15,10 @@ std::string name_of(const ConstraintValue& c) {
 }
 }  // namespace
 
-Degradation compare(const LoopAnalysis& cont, const std::vector<ConstraintValue>& cc, const SampledAnalysis& s) {
+Degradation compare(const LoopAnalysis& cont, const std::vector<ConstraintValue>& continuous_constraints, const SampledAnalysis& s) {
   Degradation d;
   if (cont.poles.stable && !s.stable) d.failed.push_back("stability");
-  for (const ConstraintValue& c : cc) {
+  for (const ConstraintValue& c : continuous_constraints) {
     if (!c.satisfied || c.kind == ConstraintKind::stability) continue;  // stability: from the poles above
     for (const ConstraintValue& x : s.constraints)
       if (x.kind == c.kind && x.index == c.index && !x.satisfied) d.failed.push_back(name_of(x));
@@ -27,27 +27,27 @@ Degradation compare(const LoopAnalysis& cont, const std::vector<ConstraintValue>
 }
 
 double highest_required_frequency(const ClosedLoop& loop, const std::vector<Disturbance>& dist,
-                                  const std::vector<ConstraintValue>& cs) {
+                                  const std::vector<ConstraintValue>& constraints) {
   double w = 0.0;
   for (const Disturbance& d : dist) w = std::max({w, d.frequency, d.max});
   for (const Resonance& r : loop.design().resonances) w = std::max(w, r.omega);
-  for (const ConstraintValue& c : cs)
+  for (const ConstraintValue& c : constraints)
     // A goal without a frequency (a gain margin with no phase crossing: infinite) bounds nothing.
     if (at_frequency(c.kind) && c.kind != ConstraintKind::hinf && std::isfinite(c.frequency)) w = std::max(w, c.frequency);
   return w;
 }
 
 SearchResult minimum_sampling_frequency(const ClosedLoop& loop, const LoopAnalysis& cont,
-                                        const std::vector<ConstraintValue>& cc, const std::vector<Disturbance>& dist,
+                                        const std::vector<ConstraintValue>& continuous_constraints, const std::vector<Disturbance>& dist,
                                         const ImplementationOptions& opt, const Requirements& req) {
   SearchResult r;
-  const double wmax = highest_required_frequency(loop, dist, cc);
+  const double wmax = highest_required_frequency(loop, dist, continuous_constraints);
   r.lower_bound_hz = wmax / kPi;
   auto passes = [&](double fs) {
     ++r.evaluations;
     const DiscreteController c = discretise(loop, 1.0 / fs, opt);
     const SampledAnalysis s = analyse_sampled(loop, cont, c, req.spec, req.design_frequencies);
-    return compare(cont, cc, s).ok();
+    return compare(cont, continuous_constraints, s).ok();
   };
   const double wc = cont.margins.crossover_frequency.value_or(wmax);
   double top = std::max(1000.0 * r.lower_bound_hz, 100.0 * wc / kPi);
@@ -76,21 +76,21 @@ SearchResult minimum_sampling_frequency(const ClosedLoop& loop, const LoopAnalys
   return r;
 }
 
-TestVectors test_vectors(const DiscreteController& c, int n) {
+TestVectors test_vectors(const DiscreteController& c, int samples) {
   const int q = c.q;
   const double T = c.sample_time;
   TestVectors v;
-  v.inputs = Eigen::MatrixXd::Zero(3 * n, 1 + q);
-  v.u.resize(3 * n);
-  v.f_hat.resize(3 * n);
+  v.inputs = Eigen::MatrixXd::Zero(3 * samples, 1 + q);
+  v.u.resize(3 * samples);
+  v.f_hat.resize(3 * samples);
   const DiscreteStateSpace fh = assemble_f_hat(c);
   std::vector<double> freqs;
   for (const Resonance& r : c.resonances) freqs.push_back(r.omega);
   for (double f : {0.05, 0.2, 0.6}) freqs.push_back(f * kPi / T);
-  const double w0 = 1.0, w1 = 0.8 * kPi / T, dur = n * T;
+  const double w0 = 1.0, w1 = 0.8 * kPi / T, dur = samples * T;
   for (int block = 0; block < 3; ++block) {
-    Eigen::MatrixXd in = Eigen::MatrixXd::Zero(n, 1 + q);
-    for (int k = 0; k < n; ++k) {
+    Eigen::MatrixXd in = Eigen::MatrixXd::Zero(samples, 1 + q);
+    for (int k = 0; k < samples; ++k) {
       const double t = k * T;
       if (block == 0) {
         in(k, 0) = 1.0;
@@ -108,13 +108,13 @@ TestVectors test_vectors(const DiscreteController& c, int n) {
       }
     }
     const Eigen::MatrixXd out = simulate(c.assembled, in), fout = simulate(fh, in);
-    for (int k = 0; k < n; ++k) {
+    for (int k = 0; k < samples; ++k) {
       v.signal.push_back(block == 0 ? "step" : block == 1 ? "chirp"
                                                           : "multisine");
       v.k.push_back(k);
-      v.inputs.row(block * n + k) = in.row(k);
-      v.u(block * n + k) = out(k, 0);
-      v.f_hat(block * n + k) = fout(k, 0);
+      v.inputs.row(block * samples + k) = in.row(k);
+      v.u(block * samples + k) = out(k, 0);
+      v.f_hat(block * samples + k) = fout(k, 0);
     }
   }
   return v;

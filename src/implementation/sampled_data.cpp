@@ -15,8 +15,8 @@ using Row = Eigen::RowVectorXd;
 
 }  // namespace
 
-StateSpace plant_continuous(const LoopStructure& st, double T) {
-  const double tscale = 1.0 / T;
+StateSpace plant_continuous(const LoopStructure& st, double sample_time) {
+  const double tscale = 1.0 / sample_time;
   const Polynomial den = st.plant_den.scaled(tscale);
   StateSpace p;
   for (int j = 0; j < st.q; ++j) {
@@ -37,13 +37,13 @@ StateSpace plant_continuous(const LoopStructure& st, double T) {
   return p;
 }
 
-DiscreteStateSpace plant_zoh(const LoopStructure& st, double T, double fraction) {
+DiscreteStateSpace plant_zoh(const LoopStructure& st, double sample_time, double fraction) {
   if (!(fraction >= 0 && fraction < 1))
     throw InvalidArgument("implementation.delay_s", "the fraction of a sample must lie in [0, 1), got " + format_value(fraction));
-  const StateSpace p = plant_continuous(st, T);
+  const StateSpace p = plant_continuous(st, sample_time);
   if (fraction == 0) {
     DiscreteStateSpace d = zoh(p, 1.0);
-    d.sample_time = T;
+    d.sample_time = sample_time;
     return d;
   }
   // The held input switches at k T + f T: over [k T, k T + f T) the previous sample's
@@ -54,7 +54,7 @@ DiscreteStateSpace plant_zoh(const LoopStructure& st, double T, double fraction)
   const DiscreteStateSpace a = zoh(p, fraction), b = zoh(p, 1.0 - fraction);
   const Eigen::Index n = p.A.rows();
   DiscreteStateSpace d;
-  d.sample_time = T;
+  d.sample_time = sample_time;
   d.A = Eigen::MatrixXd::Zero(n + 1, n + 1);
   d.A.topLeftCorner(n, n) = b.A * a.A;
   d.A.topRightCorner(n, 1) = b.A * a.B;
@@ -166,9 +166,9 @@ Eigen::MatrixXd SampledLoop::closed_loop_matrix() const {
   return M;
 }
 
-SampledPoles sampled_poles(const SampledLoop& sl) {
-  const double T = sl.controller->sample_time;
-  const Eigen::MatrixXd M = sl.closed_loop_matrix();
+SampledPoles sampled_poles(const SampledLoop& loop) {
+  const double T = loop.controller->sample_time;
+  const Eigen::MatrixXd M = loop.closed_loop_matrix();
   // Eigenvalues of the delta-operator matrix (M - I) / T, z = 1 + T lambda: the poles
   // crowd z = 1 when |p| T is small, and the observer's repeated pole (s + w_o)^(n_o+m)
   // is a Jordan block whose computed eigenvalues spread like eps^(1/k) of the matrix's
@@ -196,13 +196,13 @@ SampledPoles sampled_poles(const SampledLoop& sl) {
   return r;
 }
 
-SampledAnalysis analyse_sampled(const ClosedLoop& loop, const LoopAnalysis& cont, const DiscreteController& c,
-                                const Spec* spec, const std::vector<double>& freqs, const GridOptions& gopt) {
+SampledAnalysis analyse_sampled(const ClosedLoop& loop, const LoopAnalysis& continuous, const DiscreteController& c,
+                                const Spec* spec, const std::vector<double>& design_frequencies, const GridOptions& grid_options) {
   const double T = c.sample_time;
   const SampledLoop sl = sampled_loop(c, loop.structure());
   SampledAnalysis r;
   SampledPoles sp = sampled_poles(sl);
-  std::vector<FrequencyFeature> features = analysis_features(loop, cont.poles.poles);
+  std::vector<FrequencyFeature> features = analysis_features(loop, continuous.poles.poles);
   for (const cplx& s : sp.s.poles)
     if (std::abs(s) > 0) features.push_back({std::abs(s), std::abs(s.real())});
   r.poles = std::move(sp.z);
@@ -210,7 +210,7 @@ SampledAnalysis analyse_sampled(const ClosedLoop& loop, const LoopAnalysis& cont
   r.stable = sp.s.stable;
   r.analysis.poles = std::move(sp.s);
   LoopAnalysis& a = r.analysis;
-  a.grid = discrete_grid(features, T, gopt);
+  a.grid = discrete_grid(features, T, grid_options);
   const Response L = [&sl](double w) { return sl.loop(w); };
   const Response Gd = [&sl](double w) { return sl.gdy(w); };
   const Response S = [&sl](double w) { return sl.sensitivity(w); };
@@ -219,15 +219,15 @@ SampledAnalysis analyse_sampled(const ClosedLoop& loop, const LoopAnalysis& cont
   // grid starts where the continuous one does (its features two decades down), where
   // the sampled loop equals the continuous one to O(w T) and the continuous analysis
   // has already shown the loop in its low-frequency regime.
-  a.margins = compute_margins(L, sample_adaptive(L, a.grid, gopt));
-  a.gdy_peak = peak_gain(Gd, sample_adaptive(Gd, a.grid, gopt));
-  a.sensitivity_peak = peak_gain(S, sample_adaptive(S, a.grid, gopt));
+  a.margins = compute_margins(L, sample_adaptive(L, a.grid, grid_options));
+  a.gdy_peak = peak_gain(Gd, sample_adaptive(Gd, a.grid, grid_options));
+  a.sensitivity_peak = peak_gain(S, sample_adaptive(S, a.grid, grid_options));
   // The responses are periodic in w: past pi / T nothing new, so the "limit" is the
   // value at the Nyquist frequency; no margin for an unstable loop (as analyse does).
-  a.disk_margin = r.stable ? disk_margin(S, a.grid, std::abs(sl.sensitivity(M_PI / T) - 0.5), gopt)
+  a.disk_margin = r.stable ? disk_margin(S, a.grid, std::abs(sl.sensitivity(M_PI / T) - 0.5), grid_options)
                            : disk_margin_from_alpha(0.0, 0.0);
   if (spec) {
-    r.constraints = evaluate_constraints(loop, a, *spec, freqs);
+    r.constraints = evaluate_constraints(loop, a, *spec, design_frequencies);
     for (ConstraintValue& cv : r.constraints)
       if (cv.kind == ConstraintKind::attenuation || cv.kind == ConstraintKind::band_low ||
           cv.kind == ConstraintKind::band_high)

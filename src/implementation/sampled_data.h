@@ -69,6 +69,6 @@ struct SampledAnalysis {
 // with S_i and P_i re-evaluated on the discrete G_d^y at their frequencies.
 SampledAnalysis analyse_sampled(const ClosedLoop& loop, const LoopAnalysis& continuous, const DiscreteController& c,
                                 const Spec* spec = nullptr, const std::vector<double>& design_frequencies = {},
-                                const GridOptions& grid = {});
+                                const GridOptions& grid_options = {});
 
 }  // namespace rgeso::implementation

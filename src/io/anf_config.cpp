@@ -47,14 +47,14 @@ CampaignOptions parse_anf_options(const json& anf, const std::vector<Disturbance
   return resolve_anf_options(read_anf_section(anf, disturbances));
 }
 
-CampaignOptions resolve_anf_options(CampaignOptions o) {
-  default_prefilter_edges(o);
+CampaignOptions resolve_anf_options(CampaignOptions written) {
+  default_prefilter_edges(written);
   try {
-    o.validate();
+    written.validate();
   } catch (const InvalidArgument& e) {
     throw_config_error(e, kFromDisturbances);
   }
-  return o;
+  return written;
 }
 
 json anf_options_json(const CampaignOptions& o) { return write_fields(o); }

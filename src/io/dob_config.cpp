@@ -72,7 +72,7 @@ json dob_config_schema() {
 }
 
 CompareDobSetup compare_dob_setup(const json& section, const Polynomial& plant_num, const Polynomial& plant_den,
-                                  int q, const std::vector<Disturbance>& disturbances) {
+                                  int measured_derivatives, const std::vector<Disturbance>& disturbances) {
   CompareDobSetup s;
   if (section.is_object() && section.contains("simulation"))
     throw ConfigError("/dob/simulation",
@@ -85,11 +85,11 @@ CompareDobSetup compare_dob_setup(const json& section, const Polynomial& plant_n
                       "control (37) (docs/compare.md)");
   if (!section.contains("omega"))
     for (const Disturbance& d : disturbances) s.options.omega.push_back(d.frequency);
-  s.measured_derivatives = q;
+  s.measured_derivatives = measured_derivatives;
   s.written_R_rows = written_R_rows(section);
   try {
     s.options.validate();
-    s.plant = dob::controllable_form(plant_num, plant_den, q, "measured_derivatives");
+    s.plant = dob::controllable_form(plant_num, plant_den, measured_derivatives, "measured_derivatives");
   } catch (const InvalidArgument& e) {
     throw_config_error(e);
   }

@@ -7,10 +7,10 @@
 
 namespace rgeso::io {
 
-std::string format_number(double x, const char* f) {
+std::string format_number(double x, const char* printf_format) {
   if (!std::isfinite(x)) return x > 0 ? "inf" : (x < 0 ? "-inf" : "nan");
   char b[64];
-  std::snprintf(b, sizeof b, f, x);
+  std::snprintf(b, sizeof b, printf_format, x);
   return b;
 }
 

@@ -7,8 +7,8 @@
 
 namespace rgeso::io {
 
-implementation::ImplementationOptions parse_implementation_options(const json& j) {
-  return read_section<implementation::ImplementationOptions>(j, "/implementation");
+implementation::ImplementationOptions parse_implementation_options(const json& implementation) {
+  return read_section<implementation::ImplementationOptions>(implementation, "/implementation");
 }
 
 json implementation_options_json(const implementation::ImplementationOptions& o) { return write_fields(o); }

@@ -55,7 +55,7 @@ static std::string constraint_label(const ConstraintValue& c) {
 }
 
 std::string analysis_markdown(const std::string& title, const ClosedLoop& loop, const LoopAnalysis& a,
-                              const std::vector<ConstraintValue>& cs) {
+                              const std::vector<ConstraintValue>& constraints) {
   std::ostringstream o;
   const auto& d = loop.design();
   o << "# " << title << "\n\n## Design\n\n| quantity | value |\n|---|---|\n";
@@ -101,22 +101,22 @@ std::string analysis_markdown(const std::string& title, const ClosedLoop& loop, 
     for (const auto& x : warns) o << "- " << x << "\n";
     o << "\n";
   }
-  if (!cs.empty()) {
+  if (!constraints.empty()) {
     o << "## Constraints of (52)\n\n| constraint | frequency (rad/s) | value | limit | met | active |\n|---|---|---|---|---|---|\n";
-    for (const auto& c : cs) {
+    for (const auto& c : constraints) {
       const bool freq = at_frequency(c.kind);
       o << "| " << constraint_label(c) << " | " << (freq ? format_number(c.frequency, "%.2f") : "-") << " | "
         << format_number(c.value, c.in_db ? "%.2f dB" : "%.6g") << " | " << format_number(c.limit, c.in_db ? "%.2f dB" : "%.6g") << " | "
         << (c.satisfied ? "yes" : "**NO**") << " | " << (c.active ? "yes" : "") << " |\n";
     }
     int failed = 0;
-    for (const auto& c : cs) failed += !c.satisfied;
+    for (const auto& c : constraints) failed += !c.satisfied;
     o << "\n" << (failed ? "The design **misses " + std::to_string(failed) + " constraint(s)** of the spec." : "The design meets every constraint of the spec.") << "\n";
   }
   return o.str();
 }
 
-std::string analysis_summary(const ClosedLoop& loop, const LoopAnalysis& a, const std::vector<ConstraintValue>& cs) {
+std::string analysis_summary(const ClosedLoop& loop, const LoopAnalysis& a, const std::vector<ConstraintValue>& constraints) {
   std::ostringstream o;
   const Margins& m = a.margins;
   char b[256];
@@ -140,7 +140,7 @@ std::string analysis_summary(const ClosedLoop& loop, const LoopAnalysis& a, cons
   std::snprintf(b, sizeof b, "%-28s %s%s\n", "disk margin alpha", format_number(a.disk_margin.alpha, "%.4f").c_str(), disk_margin_text(a.disk_margin).c_str());
   o << b;
   for (const auto& x : robustness_warnings(a)) o << "warning: " << x << "\n";
-  for (const auto& c : cs) {
+  for (const auto& c : constraints) {
     std::snprintf(b, sizeof b, "  %-26s %12s  limit %-10s %s%s\n", constraint_label(c).c_str(), format_number(c.value, c.in_db ? "%.2f" : "%.5g").c_str(),
                   format_number(c.limit, c.in_db ? "%.2f" : "%.5g").c_str(), c.satisfied ? "met" : "MISSED", c.active ? " (active)" : "");
     o << b;
@@ -155,7 +155,7 @@ json method_rows_json(const std::vector<comparison::Row>& rows, const std::vecto
 }
 
 std::string method_rows_markdown(const std::vector<comparison::Row>& rows, const std::vector<Disturbance>& d,
-                                 const std::vector<double>& g) {
+                                 const std::vector<double>& band_fractions) {
   std::ostringstream o;
   auto num = [](double x) { return format_number(x, "%.4g"); };
   auto optn = [&](const std::optional<double>& x) { return x ? num(*x) : std::string("none"); };
@@ -170,7 +170,7 @@ std::string method_rows_markdown(const std::vector<comparison::Row>& rows, const
          std::string s;
          for (const auto& x : d) s += (s.empty() ? "" : ", ") + num(x.frequency);
          return s;
-       }() << " rad/s; bands w_i (1 -+ gamma_i), gamma = " << list(g) << "; worst amplification: max of the output "
+       }() << " rad/s; bands w_i (1 -+ gamma_i), gamma = " << list(band_fractions) << "; worst amplification: max of the output "
        "response outside the bands up to the top frequency.\n\n";
   o << "| method | domain | output at w_i (dB) | output band worst (dB) | input at w_i (dB) | input band worst (dB) | "
        "worst amplification (dB @ rad/s) | modulus margin | GM (dB) | PM (deg) | DM (s) | order | redesign | stable |\n";

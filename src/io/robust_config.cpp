@@ -24,9 +24,9 @@ std::vector<double> sweep_values(double from, double to, double step) {
 
 }  // namespace
 
-workflow::RobustRunOptions parse_robust_options(const json& j) {
+workflow::RobustRunOptions parse_robust_options(const json& robust) {
   workflow::RobustRunOptions s;
-  read_fields(j, "/robust", s);
+  read_fields(robust, "/robust", s);
   if (s.sweep_range) {
     const workflow::SweepRange& w = *s.sweep_range;
     if (w.to < w.from) throw ConfigError("/robust/sweep/to", "must be at least from");

@@ -4,8 +4,8 @@
 
 namespace rgeso::io {
 
-simulation::SimulationOptions parse_simulation_options(const json& j) {
-  return read_section<simulation::SimulationOptions>(j, "/simulation");
+simulation::SimulationOptions parse_simulation_options(const json& simulation) {
+  return read_section<simulation::SimulationOptions>(simulation, "/simulation");
 }
 
 json simulation_options_json(const simulation::SimulationOptions& o) { return write_fields(o); }

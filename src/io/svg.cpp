@@ -145,22 +145,22 @@ void Document::polyline(const Panel& p, const std::vector<double>& x, const std:
   o_ << "'/>\n";
 }
 
-std::vector<std::pair<double, double>> thin_polyline(const std::vector<std::pair<double, double>>& pts) {
-  if (pts.size() <= kMaxPolylinePoints) return pts;
+std::vector<std::pair<double, double>> thin_polyline(const std::vector<std::pair<double, double>>& pixels) {
+  if (pixels.size() <= kMaxPolylinePoints) return pixels;
   // Of each run of consecutive points in one pixel column: the first, the lowest, the
   // highest and the last, in their order (the drawn shape at pixel resolution).
   std::vector<std::pair<double, double>> out;
-  for (std::size_t i = 0; i < pts.size();) {
-    const double column = std::floor(pts[i].first);
+  for (std::size_t i = 0; i < pixels.size();) {
+    const double column = std::floor(pixels[i].first);
     std::size_t j = i, lo = i, hi = i;
-    while (j + 1 < pts.size() && std::floor(pts[j + 1].first) == column) {
+    while (j + 1 < pixels.size() && std::floor(pixels[j + 1].first) == column) {
       ++j;
-      if (pts[j].second < pts[lo].second) lo = j;
-      if (pts[j].second > pts[hi].second) hi = j;
+      if (pixels[j].second < pixels[lo].second) lo = j;
+      if (pixels[j].second > pixels[hi].second) hi = j;
     }
     std::size_t keep[4] = {i, std::min(lo, hi), std::max(lo, hi), j};
     for (std::size_t k = 0; k < 4; ++k)
-      if (k == 0 || keep[k] != keep[k - 1]) out.push_back(pts[keep[k]]);
+      if (k == 0 || keep[k] != keep[k - 1]) out.push_back(pixels[keep[k]]);
     i = j + 1;
   }
   if (out.size() <= kMaxPolylinePoints) return out;

@@ -25,16 +25,16 @@ std::string config_hash(const json& config) {
   return buf;
 }
 
-std::vector<double> axis_values(const table::Axis& axis, const std::string& ptr) {
+std::vector<double> axis_values(const table::Axis& axis, const std::string& pointer) {
   const int given = (axis.values ? 1 : 0) + (axis.linspace ? 1 : 0) + (axis.logspace ? 1 : 0);
-  if (given != 1) throw ConfigError(ptr, "needs exactly one of values, linspace, logspace");
+  if (given != 1) throw ConfigError(pointer, "needs exactly one of values, linspace, logspace");
   if (axis.values) {
-    if (axis.values->empty()) throw ConfigError(child_pointer(ptr, "values"), "has no values");
+    if (axis.values->empty()) throw ConfigError(child_pointer(pointer, "values"), "has no values");
     return *axis.values;
   }
   const bool lin = axis.linspace.has_value();
   const std::vector<double>& s = lin ? *axis.linspace : *axis.logspace;
-  const std::string p = child_pointer(ptr, lin ? "linspace" : "logspace");
+  const std::string p = child_pointer(pointer, lin ? "linspace" : "logspace");
   if (s.size() != 3) throw ConfigError(p, "must be [a, b, n], got " + std::to_string(s.size()) + " numbers");
   const double a = s[0], b = s[1], n_real = s[2];
   if (!(n_real >= 1) || n_real != std::floor(n_real) || n_real > 1e6)

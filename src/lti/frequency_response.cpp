@@ -110,14 +110,14 @@ std::vector<Sample> sample_adaptive(const Response& g, const std::vector<double>
   return out;
 }
 
-Peak peak_gain(const Response& g, const std::vector<Sample>& all, std::optional<double> at_infinity) {
+Peak peak_gain(const Response& g, const std::vector<Sample>& samples, std::optional<double> at_infinity) {
   Peak p;
-  if (all.empty()) return p;
+  if (samples.empty()) return p;
   // Samples closer than the merge tolerance are one sample (the first of them).
   std::vector<double> w, a;
-  w.reserve(all.size());
-  a.reserve(all.size());
-  for (const auto& x : all) {
+  w.reserve(samples.size());
+  a.reserve(samples.size());
+  for (const auto& x : samples) {
     if (!w.empty() && x.w <= w.back() * (1.0 + kGridMergeTolerance)) continue;
     w.push_back(x.w);
     a.push_back(std::abs(x.g));

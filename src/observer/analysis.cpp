@@ -215,36 +215,36 @@ LowFrequencyAsymptote low_frequency_asymptote(const ClosedLoop& loop) {
   return LowFrequencyAsymptote{(c + d) - (a + b), num / den};
 }
 
-LoopAnalysis analyse(const ClosedLoop& loop, const GridOptions& gopt, const PoleOptions& popt) {
+LoopAnalysis analyse(const ClosedLoop& loop, const GridOptions& grid_options, const PoleOptions& pole_options) {
   LoopAnalysis a;
-  a.poles = closed_loop_poles(loop, popt);
+  a.poles = closed_loop_poles(loop, pole_options);
   // The polished roots: a repeated pole is one real value there, not a scattered pair.
-  a.grid = make_grid(analysis_features(loop, a.poles.polynomial_roots), gopt);
+  a.grid = make_grid(analysis_features(loop, a.poles.polynomial_roots), grid_options);
   const Response L = [&loop](double w) { return loop.loop(w); };
   const LowFrequencyAsymptote low = low_frequency_asymptote(loop);
-  a.margins = compute_margins(L, sample_adaptive(L, a.grid, gopt), &low);
+  a.margins = compute_margins(L, sample_adaptive(L, a.grid, grid_options), &low);
   // The limits w -> inf from the leading coefficients: the supremum of |S| is the limit
   // 1 / |1 + L(j inf)| (= 1 for a strictly proper L) when |1 + L| > 1 at every w.
   const Response G = [&loop](double w) { return loop.gdy(w); };
   const Polynomial gdy_num = loop.structure().plant_num * loop.controller_denominator();
-  a.gdy_peak = peak_gain(G, sample_adaptive(G, a.grid, gopt), limit_at_infinity(gdy_num, loop.characteristic_polynomial()));
+  a.gdy_peak = peak_gain(G, sample_adaptive(G, a.grid, grid_options), limit_at_infinity(gdy_num, loop.characteristic_polynomial()));
   const Response S = [&loop](double w) { return loop.sensitivity(w); };
   const Polynomial l_num = loop.controller_numerator() * loop.structure().plant_num;
   const Polynomial l_den = loop.controller_denominator() * loop.structure().plant_den;
-  a.sensitivity_peak = peak_gain(S, sample_adaptive(S, a.grid, gopt), limit_at_infinity(l_den, l_den + l_num));
+  a.sensitivity_peak = peak_gain(S, sample_adaptive(S, a.grid, grid_options), limit_at_infinity(l_den, l_den + l_num));
   // S(j inf) = lim l_den / (l_den + l_num): real, 1 for a strictly proper L. An unstable
   // closed loop has no disk margin (alpha = 0: the nominal loop already fails).
   const Polynomial l_sum = l_den + l_num;
   const double s_inf = l_num.degree() < l_den.degree() ? 1.0 : l_den.leading() / l_sum.leading();
-  a.disk_margin = a.poles.stable ? disk_margin(S, a.grid, std::abs(s_inf - 0.5), gopt) : disk_margin_from_alpha(0.0, 0.0);
+  a.disk_margin = a.poles.stable ? disk_margin(S, a.grid, std::abs(s_inf - 0.5), grid_options) : disk_margin_from_alpha(0.0, 0.0);
   return a;
 }
 
-Margins loop_margins(const ClosedLoop& loop, const GridOptions& gopt) {
-  const std::vector<double> grid = make_grid(loop.features(), gopt);
+Margins loop_margins(const ClosedLoop& loop, const GridOptions& grid_options) {
+  const std::vector<double> grid = make_grid(loop.features(), grid_options);
   const Response L = [&loop](double w) { return loop.loop(w); };
   const LowFrequencyAsymptote low = low_frequency_asymptote(loop);
-  return compute_margins(L, sample_adaptive(L, grid, gopt), &low);
+  return compute_margins(L, sample_adaptive(L, grid, grid_options), &low);
 }
 
 }  // namespace rgeso

@@ -70,9 +70,9 @@ struct LoopAnalysis {
   std::vector<double> grid;  // base grid used (features included)
 };
 
-LoopAnalysis analyse(const ClosedLoop& loop, const GridOptions& grid = {}, const PoleOptions& poles = {});
+LoopAnalysis analyse(const ClosedLoop& loop, const GridOptions& grid_options = {}, const PoleOptions& pole_options = {});
 
 // Margins only (benchmark path): grid from the loop's features, no pole computation.
-Margins loop_margins(const ClosedLoop& loop, const GridOptions& grid = {});
+Margins loop_margins(const ClosedLoop& loop, const GridOptions& grid_options = {});
 
 }  // namespace rgeso

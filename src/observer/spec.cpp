@@ -72,13 +72,13 @@ ConstraintKind constraint_kind_from_string(const std::string& name) {
 }
 
 std::vector<ConstraintValue> evaluate_constraints(const ClosedLoop& loop, const LoopAnalysis& a, const Spec& spec,
-                                                  const std::vector<double>& w) {
+                                                  const std::vector<double>& design_freqs) {
   using K = ConstraintKind;
   std::vector<ConstraintValue> out;
   for (std::size_t i = 0; i < spec.attenuation_db.size(); ++i)
-    out.push_back(bound(K::attenuation, static_cast<int>(i), w[i], db(loop.gdy(w[i])), spec.attenuation_db[i], true));
+    out.push_back(bound(K::attenuation, static_cast<int>(i), design_freqs[i], db(loop.gdy(design_freqs[i])), spec.attenuation_db[i], true));
   for (std::size_t i = 0; i < spec.band_db.size(); ++i) {
-    const double lo = w[i] * (1.0 - spec.band_fraction[i]), hi = w[i] * (1.0 + spec.band_fraction[i]);
+    const double lo = design_freqs[i] * (1.0 - spec.band_fraction[i]), hi = design_freqs[i] * (1.0 + spec.band_fraction[i]);
     out.push_back(bound(K::band_low, static_cast<int>(i), lo, db(loop.gdy(lo)), spec.band_db[i], true));
     out.push_back(bound(K::band_high, static_cast<int>(i), hi, db(loop.gdy(hi)), spec.band_db[i], true));
   }

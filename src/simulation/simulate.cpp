@@ -184,8 +184,8 @@ void finish(Run& run, const std::vector<double>& y_r, const Result& frame, std::
 
 }  // namespace
 
-std::size_t anf_decimation(const estimation::AnfOptions& anf, double T) {
-  return static_cast<std::size_t>(std::max(1.0, std::round(anf.sample_time / T)));
+std::size_t anf_decimation(const estimation::AnfOptions& anf, double sample_time) {
+  return static_cast<std::size_t>(std::max(1.0, std::round(anf.sample_time / sample_time)));
 }
 
 void sample_disturbances(const std::vector<DisturbanceSignal>& signals, const std::vector<Disturbance>& ranges,
@@ -284,25 +284,25 @@ void check_schedules(const SimulationOptions& o, const std::vector<Disturbance>&
   }
 }
 
-void check(const SimulationOptions& o, const std::vector<Disturbance>& ranges, const ClosedLoop& loop, double T,
+void check(const SimulationOptions& o, const std::vector<Disturbance>& ranges, const ClosedLoop& loop, double sample_time,
            const estimation::AnfOptions& anf) {
   o.validate();
-  const double samples = o.duration_s / T;
+  const double samples = o.duration_s / sample_time;
   if (!(samples <= kMaxSamples))
     throw InvalidArgument("simulation.duration_s",
-                          "at most " + format_value(kMaxSamples) + " samples of T = " + format_value(T) + " s, i.e. " +
-                              format_value(kMaxSamples * T) + " s; got " + format_value(o.duration_s) + " s (" +
+                          "at most " + format_value(kMaxSamples) + " samples of T = " + format_value(sample_time) + " s, i.e. " +
+                              format_value(kMaxSamples * sample_time) + " s; got " + format_value(o.duration_s) + " s (" +
                               format_value(std::ceil(samples)) + " samples)");
   if (o.window_s > o.duration_s)
     throw InvalidArgument("simulation.window_s", "must not exceed duration_s = " + format_value(o.duration_s) + " s");
   check_schedules(o, ranges);
   for (const Disturbance& d : ranges)
-    if (!(kPi / T > d.max))
+    if (!(kPi / sample_time > d.max))
       throw InvalidArgument("implementation.sampling_frequency_hz",
-                            "the Nyquist frequency pi f_s = " + format_value(kPi / T) +
+                            "the Nyquist frequency pi f_s = " + format_value(kPi / sample_time) +
                                 " rad/s must lie above every disturbance's max (" + format_value(d.max) + " rad/s)");
   if (o.anf) {
-    const double Ta = static_cast<double>(anf_decimation(anf, T)) * T;
+    const double Ta = static_cast<double>(anf_decimation(anf, sample_time)) * sample_time;
     for (const Disturbance& d : ranges)
       if (!(kPi / Ta > d.max))
         throw InvalidArgument("anf.sample_time", "the ANF runs at " + format_value(Ta) +

@@ -149,9 +149,9 @@ void parse_shard(const std::string& text, int& k, int& n) {
   if (n < 1 || k < 1 || k > n) throw InvalidArgument("table.shard", rule);
 }
 
-bool basin_jump(const std::vector<double>& v, double ratio) {
-  if (v.empty()) return false;
-  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+bool basin_jump(const std::vector<double>& corner_values, double ratio) {
+  if (corner_values.empty()) return false;
+  const auto [lo, hi] = std::minmax_element(corner_values.begin(), corner_values.end());
   if (!(*lo > 0.0)) return true;
   return *hi / *lo > ratio;
 }

@@ -4,19 +4,19 @@
 
 namespace rgeso::workflow {
 
-CompareRun run_compare(const CompareRequest& q) {
-  const comparison::Context& c = q.context;
+CompareRun run_compare(const CompareRequest& request) {
+  const comparison::Context& c = request.context;
   const ClosedLoop rgeso(c.structure, c.rgeso);
   CompareRun run;
-  if (q.methods) {
-    run.rows = comparison::compare(c, *q.methods);
+  if (request.methods) {
+    run.rows = comparison::compare(c, *request.methods);
     run.band_fractions = comparison::band_fractions(c);
     run.analysis = analyse(rgeso);
   } else {
     run.observers = comparison::compare_observers(rgeso, c.disturbances, c.spec);
     run.analysis = run.observers->entries.back().analysis;
   }
-  run.constraints = evaluate_constraints(rgeso, run.analysis, c.spec, q.resonance_frequencies);
+  run.constraints = evaluate_constraints(rgeso, run.analysis, c.spec, request.resonance_frequencies);
   return run;
 }
 
@@ -28,12 +28,12 @@ bool CompareRun::ok() const {
   return ok;
 }
 
-std::vector<std::string> split_methods(const std::string& s) {
+std::vector<std::string> split_methods(const std::string& list) {
   std::vector<std::string> out;
   std::string cur;
-  for (char ch : s + ",") {
+  for (char ch : list + ",") {
     if (ch == ',') {
-      if (cur.empty()) throw InvalidArgument("methods", "a comma-separated list of method names, got \"" + s + "\"");
+      if (cur.empty()) throw InvalidArgument("methods", "a comma-separated list of method names, got \"" + list + "\"");
       out.push_back(cur);
       cur.clear();
     } else if (ch != ' ') {

@@ -7,10 +7,10 @@
 
 namespace rgeso::workflow {
 
-tuning::Result run_tuner(const TuneRequest& q) {
-  const tuning::Certifier certify = certifier_of(q.spec, q.disturbances, q.robust.options);
-  tuning::Result r = tuning::tune(q.loop, q.disturbances, q.spec, q.start, q.tuning, certify);
-  if (q.on_tuned) q.on_tuned(r);
+tuning::Result run_tuner(const TuneRequest& request) {
+  const tuning::Certifier certify = certifier_of(request.spec, request.disturbances, request.robust.options);
+  tuning::Result r = tuning::tune(request.loop, request.disturbances, request.spec, request.start, request.tuning, certify);
+  if (request.on_tuned) request.on_tuned(r);
   return r;
 }
 
@@ -36,22 +36,22 @@ TuneRun tune_on_sampled_loop(const TuneRequest& q) {
 
 }  // namespace
 
-TuneRun run_tune(TuneRequest q) {
+TuneRun run_tune(TuneRequest request) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (q.sampled) return tune_on_sampled_loop(q);
+  if (request.sampled) return tune_on_sampled_loop(request);
   TuneRun run;
-  TuneRequest tuner = q;
-  const double budget = q.tuning.max_seconds;
-  if (q.loop.observer == ObserverType::rgeso) tuner.tuning.max_seconds = kTunerShare * budget;
+  TuneRequest tuner = request;
+  const double budget = request.tuning.max_seconds;
+  if (request.loop.observer == ObserverType::rgeso) tuner.tuning.max_seconds = kTunerShare * budget;
   run.continuous = run_tuner(tuner);
   if (!run.continuous.has_design) return run;
-  robust::RobustOptions check = q.robust.options;
+  robust::RobustOptions check = request.robust.options;
   check.deadline =
       t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(budget));
-  const ClosedLoop loop(q.loop, run.continuous.design);
+  const ClosedLoop loop(request.loop, run.continuous.design);
   if (loop.has_resonance() && run.continuous.analysis->poles.stable)
     // With a robust goal the check is over the goal's box.
-    run.robust = check_tuned_design(loop, &q.spec, q.disturbances, q.robust.variation, check);
+    run.robust = check_tuned_design(loop, &request.spec, request.disturbances, request.robust.variation, check);
   return run;
 }
 
