@@ -20,6 +20,7 @@ double db(double g) { return 20.0 * std::log10(g); }
 // whose responses are set, on `grid` (which must resolve the responses) up to `top`.
 void fill_frequency_figures(Row& r, const Context& c, const std::vector<double>& grid) {
   const std::vector<double> g = band_fractions(c);
+  r.band_fraction = g;
   std::vector<std::pair<double, double>> bands;
   for (std::size_t i = 0; i < c.disturbances.size(); ++i) {
     const double w = c.disturbances[i].frequency;

@@ -41,6 +41,7 @@ struct Row {
   std::string output_response, input_response;        // what the two responses are, by name
   std::vector<double> output_db, input_db;            // at each w_i
   std::vector<double> output_band_db, input_band_db;  // worst (largest) over w_i (1 -+ gamma_i)
+  std::vector<double> band_fraction;                  // gamma_i of those bands (band_fractions())
   double worst_amplification_db = 0;                  // max |output response| outside the bands, (0, top]
   double worst_amplification_frequency = 0;
   double top_frequency = 0;   // top of the search: Nyquist (discrete) or 100 max w_i
@@ -51,6 +52,32 @@ struct Row {
   std::string redesign;          // what a redesign for a moved w_i costs
   bool stable = false;
   Response output, input;  // for the overlay plots (valid while the rows live)
+
+  // Its report keys, one row of `compare --methods`' `comparison` (docs/compare.md).
+  template <class A>
+  void visit(A& a) {
+    a("method", method, "RGESO, GESO_1..4, BSF or DOB");
+    a("family", family, "the methods() entry that made the row: rgeso, geso, bsf or dob");
+    a("time_domain", time_domain, "continuous or discrete");
+    a("output_response", output_response, "what the output-disturbance response is (S; S_yp of the RST loop)");
+    a("input_response", input_response, "what the input-disturbance response is (G_d^y; G S_yp of the RST loop)");
+    a("output_db", output_db, "the output response at each w_i", "dB");
+    a("input_db", input_db, "the input response at each w_i", "dB");
+    a("output_band_db", output_band_db, "its worst (largest) over each band w_i (1 -+ gamma_i)", "dB");
+    a("input_band_db", input_band_db, "the input response's worst over each band", "dB");
+    a("band_fraction", band_fraction, "gamma_i, the bands' half-widths relative to w_i");
+    a("worst_amplification_db", worst_amplification_db, "max of the output response outside the bands, up to top_frequency", "dB");
+    a("worst_amplification_frequency", worst_amplification_frequency, "where", "rad/s");
+    a("top_frequency", top_frequency, "top of that search: Nyquist (discrete) or 100 max w_i", "rad/s");
+    a("modulus_margin", modulus_margin, "1 / ||S||_inf");
+    a("gain_margin_db", gain_margin_db, "gain margin (null: none)", "dB");
+    a("phase_margin_deg", phase_margin_deg, "phase margin (null: none)", "deg");
+    a("delay_margin_s", delay_margin_s, "delay margin (null: none)", "s");
+    a("controller_order", controller_order, "the controller's order");
+    a("redesign_system_size", redesign_system_size, "unknowns of the linear system solved when one w_i moves (0: none)");
+    a("redesign", redesign, "what a redesign for a moved w_i costs");
+    a("stable", stable, "the closed loop is stable");
+  }
 };
 
 struct Method {

@@ -64,7 +64,7 @@ Comparison describe(const std::string& name, const ClosedLoop& loop, double cf) 
       break;
     }
   }
-  for (double w : {1e3, 1e4, 1e5}) c.noise_gain_db.push_back({w, db(loop.gnu(w))});
+  for (double w : {1e3, 1e4, 1e5}) c.noise.gain_db.push_back({w, db(loop.gnu(w))});
   // Noise peak over (0, 1e5]: adaptive samples of G_n^u there, local maxima refined.
   std::vector<double> band;
   for (double w : grid)
@@ -72,14 +72,14 @@ Comparison describe(const std::string& name, const ClosedLoop& loop, double cf) 
   band.push_back(kNoiseBandMax);
   const Response G = [&loop](double w) { return loop.gnu(w); };
   const Peak noise = peak_gain(G, sample_adaptive(G, band));
-  c.noise_peak_db = 20.0 * std::log10(noise.gain);
-  c.noise_peak_frequency = noise.frequency;
+  c.noise.peak_db = 20.0 * std::log10(noise.gain);
+  c.noise.peak_frequency = noise.frequency;
   // Asymptote G_n^u ~ K s: evaluate |G_n^u| / w far above every feature.
   double top = 1.0;
   for (const auto& f : loop.features()) top = std::max(top, f.omega);
   for (const cplx& p : c.analysis.poles.poles) top = std::max(top, std::abs(p));
   const double wh = 1e4 * top;
-  c.noise_derivative_gain_db = db(loop.gnu(wh)) - 20.0 * std::log10(wh);
+  c.noise.derivative_gain_db = db(loop.gnu(wh)) - 20.0 * std::log10(wh);
   return c;
 }
 

@@ -25,22 +25,25 @@
 namespace rgeso::digital {
 
 // One local solve (with its exchange rounds) on the sampled loop.
-struct SampledAttempt {
+struct SampledAttempt : tuning::LocalSolve {
   std::string origin;          // "continuous" (the continuous optimum), "attempt" (another continuous
                                // attempt's design), "scaled" (the optimum with w_o scaled), "previous"
                                // (a design passing at another rate)
-  double start_omega_o = 0.0;  // rad/s
-  std::string ipopt_status;
-  bool converged = false;
-  int iterations = 0;
-  int exchange_rounds = 0;
   int rows = 0;                // rows of the last finite problem
-  bool has_design = false;
-  ObserverDesign design;
   std::vector<double> controller_gains;  // k_1..k_n when the attempt tuned them (empty: the config's)
   bool verified = false;       // the sampled re-check holds every constraint and stability
   double violation = 0.0;      // sum of the re-check's relative violations (0 when verified)
-  std::string error;           // exception text when the attempt threw
+
+  // Its report keys beside LocalSolve's (the tuned gains, absent when empty, are io's).
+  template <class A>
+  void visit(A& a) {
+    a("origin", origin, "continuous, attempt, scaled or previous (docs/digital.md)");
+    a("ipopt_status", ipopt_status, "the solver's status");
+    LocalSolve::visit(a);
+    a("rows", rows, "rows of the last finite problem");
+    a("verified", verified, "the sampled re-check holds every constraint and stability");
+    a("violation", violation, "the re-check's sum of relative violations (0 when verified)");
+  }
 };
 
 struct SampledResult {
@@ -64,6 +67,19 @@ struct SampledResult {
   // Not met: the requirement the design misses most (largest violation relative to its limit).
   std::optional<ConstraintValue> binding;
   bool verified() const { return has_design && sampled.stable && all_satisfied(sampled.constraints); }
+
+  // Its report keys, `tuning.sampled` (the attempts, the gains, null without a design,
+  // and the binding requirement are io's).
+  template <class A>
+  void visit(A& a) {
+    a("status", status, "optimal, feasible, infeasible, budget_ended or failed");
+    a("message", message, "one line: what the sampled solve found");
+    a("sampling_frequency_hz", sampling_frequency_hz, "the rate tuned at", "Hz");
+    a("iterations", iterations, "row evaluations of the solves, all attempts");
+    a("seconds", seconds, "wall time of the sampled solve", "s");
+    a("best_attempt", best_attempt, "index of the reported attempt (-1: none)");
+    a("controller_gains_tuned", gains_tuned, "the gains were tuned with it (tuning.sampled_gains)");
+  }
 };
 
 // The one rule a spec must meet beyond its own to be tuned on the sampled loop: no robust
@@ -122,6 +138,15 @@ struct RateTrial {
   bool passed = false;          // a verified design exists at this rate
   double omega_o = 0.0;         // of its design (0 without one)
   std::string binding;          // not passed: the requirement missed most ("" when none)
+
+  // Its report keys, `tuning.sampling_frequency_search[]` (w_o and the binding, null
+  // without them, are io's).
+  template <class A>
+  void visit(A& a) {
+    a("sampling_frequency_hz", sampling_frequency_hz, "the rate tried", "Hz");
+    a("status", status, "the sampled solve's status there");
+    a("passed", passed, "a verified design exists at this rate");
+  }
 };
 
 struct RateSearch {

@@ -235,7 +235,7 @@ void add_compare_outputs(const Config& cfg, const ClosedLoop& rgeso, const workf
                          const std::optional<std::vector<std::string>>& names, CommandOutput& out) {
   if (names) {
     out.report.update(write_result(MethodNamesResult{*names}));
-    out.report["comparison"] = method_rows_json(run.rows, run.band_fractions);
+    out.report["comparison"] = method_rows_json(run.rows);
     out.markdown += "\n" + method_rows_markdown(run.rows, cfg.disturbances, run.band_fractions);
     out.files.merge(method_plots(run.rows, cfg.disturbances));
     out.summary = method_rows_summary(run.rows);
@@ -243,7 +243,7 @@ void add_compare_outputs(const Config& cfg, const ClosedLoop& rgeso, const workf
   }
   const comparison::CompareResult& c = *run.observers;
   out.report["comparison"] = comparison_json(c);
-  out.report.update(write_result(ComparisonPointResult{c.compare_frequency, c.compare_limit_db}));
+  out.report.update(write_result(c));
   out.report["realisation"] = realisation_json(rgeso_realisation(rgeso));
   out.markdown += "\n" + comparison_markdown(c);
   out.files.merge(comparison_plots(c, cfg));

@@ -11,23 +11,6 @@ namespace rgeso::io {
 
 namespace {
 
-SampledAttemptResult attempt_result(const digital::SampledAttempt& a) {
-  SampledAttemptResult t;
-  t.origin = a.origin;
-  t.start_omega_o = a.start_omega_o;
-  t.ipopt_status = a.ipopt_status;
-  t.converged = a.converged;
-  t.iterations = a.iterations;
-  t.exchange_rounds = a.exchange_rounds;
-  t.rows = a.rows;
-  t.verified = a.verified;
-  t.violation = a.violation;
-  if (a.has_design) t.omega_o = a.design.omega_o;
-  if (!a.controller_gains.empty()) t.controller_gains = a.controller_gains;
-  if (!a.error.empty()) t.error = a.error;
-  return t;
-}
-
 std::string binding_text(const ConstraintValue& c) {
   return to_string(c.kind) + (c.index >= 0 ? " " + std::to_string(c.index + 1) : "");
 }
@@ -40,30 +23,18 @@ json binding_json(const digital::SampledResult& r) {
 
 }  // namespace
 
-SampledTuningResult sampled_tuning_result(const digital::SampledResult& r) {
-  SampledTuningResult t;
-  SampledSolveResult& s = t.sampled;
-  s.status = r.status;
-  s.message = r.message;
-  s.sampling_frequency_hz = r.sampling_frequency_hz;
-  s.iterations = r.iterations;
-  s.seconds = r.seconds;
-  s.best_attempt = r.best_attempt;
-  for (const digital::SampledAttempt& a : r.attempts) s.attempts.push_back(attempt_result(a));
-  if (r.has_design) s.controller_gains = r.controller_gains;
-  s.controller_gains_tuned = r.gains_tuned;
-  return t;
+SampledAttemptResult::SampledAttemptResult(const digital::SampledAttempt& a) : attempt(a), solve(a) {
+  if (!a.controller_gains.empty()) controller_gains = a.controller_gains;
 }
 
-std::vector<RateTrialResult> rate_trial_results(const digital::RateSearch& s) {
-  std::vector<RateTrialResult> out;
-  for (const digital::RateTrial& t : s.trials) {
-    RateTrialResult x{t.sampling_frequency_hz, t.status, t.passed, std::nullopt, std::nullopt};
-    if (t.omega_o > 0.0) x.omega_o = t.omega_o;
-    if (!t.binding.empty()) x.binding = t.binding;
-    out.push_back(x);
-  }
-  return out;
+SampledSolveResult::SampledSolveResult(const digital::SampledResult& r) : result(r) {
+  for (const digital::SampledAttempt& a : r.attempts) attempts.emplace_back(a);
+  if (r.has_design) controller_gains = r.controller_gains;
+}
+
+RateTrialResult::RateTrialResult(const digital::RateTrial& t) : trial(t) {
+  if (t.omega_o > 0.0) omega_o = t.omega_o;
+  if (!t.binding.empty()) binding = t.binding;
 }
 
 RateSearchSummaryResult rate_search_summary_result(const digital::RateSearch& s) {
@@ -73,21 +44,21 @@ RateSearchSummaryResult rate_search_summary_result(const digital::RateSearch& s)
 }
 
 json sampled_tuning_json(const digital::SampledResult& r) {
-  json j = write_result(sampled_tuning_result(r).sampled);
+  json j = write_result(SampledSolveResult(r));
   j["binding"] = binding_json(r);
   return j;
 }
 
 json rate_search_json(const digital::RateSearch& s) {
   json a = json::array();
-  for (const RateTrialResult& t : rate_trial_results(s)) a.push_back(write_result(t));
+  for (const digital::RateTrial& t : s.trials) a.push_back(write_result(RateTrialResult(t)));
   return a;
 }
 
 json sampled_tuning_keys(const tuning::Result& c, const tuning::TuningOptions& opt, const digital::SampledResult& r,
                          const digital::RateSearch* search) {
   json t = tuning_json(c, opt);
-  t.update(write_result(sampled_tuning_result(r)));
+  t.update(write_result(SampledTuningResult{"sampled", SampledSolveResult(r)}));
   t["sampled"]["binding"] = binding_json(r);
   if (search) t["sampling_frequency_search"] = rate_search_json(*search);
   return t;

@@ -9,39 +9,27 @@
 
 #include "digital/sampled_tune.h"
 #include "io/json_reader.h"
+#include "io/tuning_report.h"
 
 namespace rgeso::io {
 
 // The keys below are declared once (io/result_fields.h); docs/digital.md's key tables
 // are generated from the same visit().
 
-// One attempt of `tuning.sampled.attempts`.
+// One attempt of `tuning.sampled.attempts`: digital::SampledAttempt's keys with the
+// local solve's computed ones (io/tuning_report.h) and the gains it tuned.
 struct SampledAttemptResult {
-  std::string origin;
-  double start_omega_o = 0.0;
-  std::string ipopt_status;
-  bool converged = false;
-  int iterations = 0, exchange_rounds = 0, rows = 0;
-  bool verified = false;
-  double violation = 0.0;
-  std::optional<double> omega_o;
+  digital::SampledAttempt attempt;
+  LocalSolveKeys solve;
   std::optional<std::vector<double>> controller_gains;
-  std::optional<std::string> error;
+  SampledAttemptResult() = default;
+  explicit SampledAttemptResult(const digital::SampledAttempt& a);
 
   template <class A>
   void visit(A& a) {
-    a("origin", origin, "continuous, attempt, scaled or previous (docs/digital.md)");
-    a("start_omega_o", start_omega_o, "w_o of the start", "rad/s");
-    a("ipopt_status", ipopt_status, "the solver's status");
-    a("converged", converged, "the solve converged");
-    a("iterations", iterations, "solver iterations");
-    a("exchange_rounds", exchange_rounds, "finite problems solved");
-    a("rows", rows, "rows of the last finite problem");
-    a("verified", verified, "the sampled re-check holds every constraint and stability");
-    a("violation", violation, "the re-check's sum of relative violations (0 when verified)");
-    a("omega_o", omega_o, "w_o of the attempt's design (null: no design)", "rad/s");
+    a.flatten(attempt);
+    a.flatten(solve);
     a.when("controller_gains", controller_gains, "k_1..k_n, when the attempt tuned them");
-    a.when("error", error, "the exception text when the attempt threw");
   }
 };
 
@@ -61,29 +49,20 @@ struct SampledBindingResult {
   }
 };
 
-// `tuning.sampled`: the solve on the sampled-data loop (binding written beside it).
+// `tuning.sampled`: digital::SampledResult's keys with the attempts and the design's
+// gains (the binding is written beside it).
 struct SampledSolveResult {
-  tuning::Status status = tuning::Status::failed;
-  std::string message;
-  double sampling_frequency_hz = 0.0;
-  int iterations = 0;
-  double seconds = 0.0;
-  int best_attempt = -1;
+  digital::SampledResult result;
   std::vector<SampledAttemptResult> attempts;
   std::optional<std::vector<double>> controller_gains;
-  bool controller_gains_tuned = false;
+  SampledSolveResult() = default;
+  explicit SampledSolveResult(const digital::SampledResult& r);
 
   template <class A>
   void visit(A& a) {
-    a("status", status, "optimal, feasible, infeasible, budget_ended or failed");
-    a("message", message, "one line: what the sampled solve found");
-    a("sampling_frequency_hz", sampling_frequency_hz, "the rate tuned at", "Hz");
-    a("iterations", iterations, "row evaluations of the solves, all attempts");
-    a("seconds", seconds, "wall time of the sampled solve", "s");
-    a("best_attempt", best_attempt, "index of the reported attempt (-1: none)");
+    a.flatten(result);
     a.list("attempts", attempts, "every attempt, in the order run");
     a("controller_gains", controller_gains, "k_1..k_n of the design (null: no design)");
-    a("controller_gains_tuned", controller_gains_tuned, "the gains were tuned with it (tuning.sampled_gains)");
   }
 };
 
@@ -98,26 +77,23 @@ struct SampledTuningResult {
     a.section("sampled", sampled, "the solve on the sampled-data loop (docs/digital.md)");
   }
 };
-SampledTuningResult sampled_tuning_result(const digital::SampledResult& r);
 
-// One rate of `tuning.sampling_frequency_search` (tune --fs auto).
+// One rate of `tuning.sampling_frequency_search` (tune --fs auto): digital::RateTrial's
+// keys with its w_o and binding requirement (null without them).
 struct RateTrialResult {
-  double sampling_frequency_hz = 0.0;
-  tuning::Status status = tuning::Status::failed;
-  bool passed = false;
+  digital::RateTrial trial;
   std::optional<double> omega_o;
   std::optional<std::string> binding;
+  RateTrialResult() = default;
+  explicit RateTrialResult(const digital::RateTrial& t);
 
   template <class A>
   void visit(A& a) {
-    a("sampling_frequency_hz", sampling_frequency_hz, "the rate tried", "Hz");
-    a("status", status, "the sampled solve's status there");
-    a("passed", passed, "a verified design exists at this rate");
+    a.flatten(trial);
     a("omega_o", omega_o, "w_o of its design (null: none)", "rad/s");
     a("binding", binding, "not passed: the requirement missed most (null: none)");
   }
 };
-std::vector<RateTrialResult> rate_trial_results(const digital::RateSearch& s);
 
 // What tune --fs auto adds to `implementation`.
 struct RateSearchSummaryResult {

@@ -148,9 +148,9 @@ std::string analysis_summary(const ClosedLoop& loop, const LoopAnalysis& a, cons
   return o.str();
 }
 
-json method_rows_json(const std::vector<comparison::Row>& rows, const std::vector<double>& band_fractions) {
+json method_rows_json(const std::vector<comparison::Row>& rows) {
   json a = json::array();
-  for (const auto& r : rows) a.push_back(write_result(method_row_result(r, band_fractions)));
+  for (const auto& r : rows) a.push_back(write_result(r));
   return a;
 }
 

@@ -57,7 +57,7 @@ std::string analysis_summary(const ClosedLoop& loop, const LoopAnalysis& a, cons
 
 // `compare --methods`: report key `comparison` (one object per row, each with `method`,
 // both responses named) and its Markdown table (docs/compare.md).
-json method_rows_json(const std::vector<comparison::Row>& rows, const std::vector<double>& band_fractions);
+json method_rows_json(const std::vector<comparison::Row>& rows);
 std::string method_rows_markdown(const std::vector<comparison::Row>& rows, const std::vector<Disturbance>& d,
                                  const std::vector<double>& band_fractions);
 // The stdout summary: per row both responses at each w_i, the output-disturbance response

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "io/format.h"
 #include "io/result_fields.h"
@@ -21,34 +22,24 @@ std::size_t resonances(const tuning::TradeoffResult& r) {
 
 }  // namespace
 
-TradeoffReportResult tradeoff_result(const tuning::TradeoffResult& r, const std::string& unit,
-                                     const std::string& domain) {
-  TradeoffReportResult t{r.goal, unit, domain, {}, r.consistency_solves, r.budget_ended, r.seconds};
-  for (const auto& p : r.points) {
-    TradeoffPointResult q;
-    q.limit = p.limit;
-    q.status = p.status;
-    if (p.has_design) {
-      q.omega_o = p.design.omega_o;
-      q.zeta_n.emplace();
-      q.zeta_d.emplace();
-      for (const auto& res : p.design.resonances) {
-        q.zeta_n->push_back(res.zeta_n);
-        q.zeta_d->push_back(res.zeta_d);
-      }
-    }
-    q.feasible = p.feasible;
-    q.origin = p.origin;
-    q.message = p.message;
-    q.iterations = p.iterations;
-    q.seconds = p.seconds;
-    t.points.push_back(q);
+TradeoffPointResult::TradeoffPointResult(const tuning::TradeoffPoint& p) : point(p) {
+  if (!p.has_design) return;
+  omega_o = p.design.omega_o;
+  zeta_n.emplace();
+  zeta_d.emplace();
+  for (const auto& res : p.design.resonances) {
+    zeta_n->push_back(res.zeta_n);
+    zeta_d->push_back(res.zeta_d);
   }
-  return t;
+}
+
+TradeoffReportResult::TradeoffReportResult(const tuning::TradeoffResult& r, std::string unit_, std::string domain_)
+    : result(r), unit(std::move(unit_)), domain(std::move(domain_)) {
+  for (const auto& p : r.points) points.emplace_back(p);
 }
 
 json tradeoff_json(const tuning::TradeoffResult& r, const std::string& unit, const std::string& domain) {
-  return write_result(tradeoff_result(r, unit, domain));
+  return write_result(TradeoffReportResult(r, unit, domain));
 }
 
 std::string tradeoff_markdown(const tuning::TradeoffResult& r, const std::string& unit) {

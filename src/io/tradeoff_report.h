@@ -13,55 +13,43 @@
 
 namespace rgeso::io {
 
-// One limit of the sweep, `tradeoff.points[]`.
+// One limit of the sweep, `tradeoff.points[]`: tuning::TradeoffPoint's keys with its
+// design's (null without one).
 struct TradeoffPointResult {
-  double limit = 0.0;
-  tuning::Status status = tuning::Status::failed;
+  tuning::TradeoffPoint point;
   std::optional<double> omega_o;
   std::optional<std::vector<double>> zeta_n, zeta_d;
-  bool feasible = false;
-  std::string origin, message;
-  int iterations = 0;
-  double seconds = 0.0;
+  TradeoffPointResult() = default;
+  explicit TradeoffPointResult(const tuning::TradeoffPoint& p);
 
   template <class A>
   void visit(A& a) {
-    a("limit", limit, "the goal's limit at this point (in the goal's unit)");
-    a("status", status, "the point's tune: optimal, feasible, infeasible, budget_ended or failed");
+    a.flatten(point);
     a("omega_o", omega_o, "w_o of the tuned (or least-violating) design (null: no design)", "rad/s");
     a("zeta_n", zeta_n, "its zeta_n of (7), one per resonance (null: no design)", "rad/s");
     a("zeta_d", zeta_d, "its zeta_d of (7) (null: no design)", "rad/s");
-    a("feasible", feasible, "a re-checked design meets every constraint at this limit");
-    a("origin", origin, "cold, continuation, consistency or neighbour (docs/tuning.md)");
-    a("message", message, "the tune's one-line outcome");
-    a("iterations", iterations, "Ipopt iterations of the solves of this point");
-    a("seconds", seconds, "wall time of this point", "s");
   }
 };
 
-// Report key `tradeoff`.
+// Report key `tradeoff`: tuning::TradeoffResult's keys with the goal's unit, the points
+// and the domain.
 struct TradeoffReportResult {
-  std::string goal, unit, domain = "continuous";
+  tuning::TradeoffResult result;
+  std::string unit, domain = "continuous";
   std::vector<TradeoffPointResult> points;
-  int consistency_solves = 0;
-  bool budget_ended = false;
-  double seconds = 0.0;
+  TradeoffReportResult() = default;
+  TradeoffReportResult(const tuning::TradeoffResult& r, std::string unit, std::string domain);
 
   template <class A>
   void visit(A& a) {
-    a("goal", goal, "the spec key whose limit sweeps");
+    a.flatten(result);
     a("unit", unit, "the goal's unit");
     a.list("points", points, "one per limit, in sweep order");
-    a("consistency_solves", consistency_solves, "re-solves from a neighbour's design in the consistency pass");
-    a("budget_ended", budget_ended, "tuning.max_seconds ended before the sweep did");
-    a("seconds", seconds, "wall time of the sweep", "s");
     a("domain", domain, "continuous, or sampled when the implementation section gives a rate (docs/digital.md)");
   }
 };
-TradeoffReportResult tradeoff_result(const tuning::TradeoffResult& r, const std::string& unit,
-                                     const std::string& domain = "continuous");
 
-// tradeoff_result through its declaration.
+// TradeoffReportResult through its declaration.
 json tradeoff_json(const tuning::TradeoffResult& r, const std::string& unit, const std::string& domain = "continuous");
 
 // "## Trade-off" with the table of the points (infeasible ones marked).

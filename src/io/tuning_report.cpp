@@ -18,103 +18,52 @@ std::vector<std::vector<double>> rows_of(const Eigen::MatrixXd& m) {
   return rows;
 }
 
-TuningAttemptResult attempt_result(const tuning::Attempt& a) {
-  TuningAttemptResult t;
-  t.origin = a.origin;
-  t.candidate = a.candidate;
-  t.start_omega_o = a.start_omega_o;
-  t.start_merit = a.start_merit;
-  if (!a.ipopt_status.empty()) {
-    t.ipopt_status = a.ipopt_status;
-    t.ipopt_code = a.ipopt_code;
-  }
-  t.converged = a.converged;
-  t.iterations = a.iterations;
-  t.evaluations = a.evaluations;
-  t.exchange_rounds = a.exchange_rounds;
-  t.hinf_points = a.hinf_points;
-  t.verified = a.verified;
-  t.violation = a.violation;
-  if (a.has_design) t.omega_o = a.design.omega_o;
-  if (!a.error.empty()) t.error = a.error;
-  return t;
-}
-
-ComparisonEntryResult entry_result(const comparison::Comparison& e) {
-  ComparisonEntryResult c;
-  c.observer = e.observer;
-  c.type = e.structure.observer;
-  c.plant_states = e.structure.n_o;
-  c.disturbance_states = e.structure.m;
-  c.omega_o = e.design.omega_o;
-  c.margins = {e.analysis.margins, e.analysis.disk_margin};
-  c.stable = e.analysis.poles.stable;
-  c.spectral_abscissa = e.analysis.poles.spectral_abscissa;
-  c.gdy_peak_db = 20.0 * std::log10(e.analysis.gdy_peak.gain);
-  c.gdy_at_compare_db = e.gdy_at_compare_db;
-  c.gry_bandwidth = e.gry_bandwidth;
-  for (const auto& [w, g] : e.noise_gain_db) c.noise.gain_db.push_back({w, g});
-  c.noise.peak_db = e.noise_peak_db;
-  c.noise.peak_frequency = e.noise_peak_frequency;
-  c.noise.band_max = comparison::kNoiseBandMax;
-  c.noise.derivative_gain_db = e.noise_derivative_gain_db;
-  return c;
-}
-
 }  // namespace
 
-TuningResult tuning_result(const tuning::Result& r, const tuning::TuningOptions& o) {
-  TuningResult t;
-  t.status = r.status;
-  t.message = r.message;
-  t.global_solver = "nlopt " + tuning::to_string(o.global_algorithm) + " + LD_SLSQP";
-  t.iterations = r.iterations;
-  t.evaluations = r.evaluations;
-  t.seconds = r.seconds;
-  t.starts_tried = r.starts_tried;
-  t.best_attempt = r.best_attempt;
-  t.seed = o.seed;
-  t.omega_o_max = r.omega_o_max;
-  t.global = {r.global_status, r.global_code, r.global_evaluations, r.global_seconds};
+LocalSolveKeys::LocalSolveKeys(const tuning::LocalSolve& s) {
+  if (s.has_design) omega_o = s.design.omega_o;
+  if (!s.error.empty()) error = s.error;
+}
+
+TuningAttemptResult::TuningAttemptResult(const tuning::Attempt& a) : attempt(a), solve(a) {
+  if (!a.ipopt_status.empty()) {
+    ipopt_status = a.ipopt_status;
+    ipopt_code = a.ipopt_code;
+  }
+}
+
+TuningResult::TuningResult(const tuning::Result& r, const tuning::TuningOptions& o)
+    : result(r),
+      global_solver("nlopt " + tuning::to_string(o.global_algorithm) + " + LD_SLSQP"),
+      seed(o.seed),
+      global{r.global_status, r.global_code, r.global_evaluations, r.global_seconds} {
   for (const tuning::Attempt& a : r.attempts) {
-    t.attempts.push_back(attempt_result(a));
-    t.solver_codes.push_back(t.attempts.back().ipopt_code);
+    attempts.emplace_back(a);
+    solver_codes.push_back(attempts.back().ipopt_code);
   }
   if (r.certificate) {
-    t.robust_rounds = r.robust_rounds;
-    t.robust_members = r.robust_members;
-    t.robust_verdict = r.certificate->verdict;
+    robust_rounds = r.robust_rounds;
+    robust_members = r.robust_members;
+    robust_verdict = r.certificate->verdict;
   }
-  return t;
 }
 
-RealisationResult realisation_result(const RgesoRealisation& r) {
-  RealisationResult j{r.n, r.n_o, r.m, r.N, r.input_derivative, r.alpha, r.beta, rows_of(r.A_z), rows_of(r.B_1z),
-                      rows_of(r.B_2z), rows_of(r.C_z), rows_of(r.D_1z), rows_of(r.A_M), rows_of(r.B_1M),
-                      rows_of(r.B_2M), rows_of(r.L_M)};
-  return j;
-}
+RealisationResult::RealisationResult(const RgesoRealisation& r)
+    : realisation(r), A_z(rows_of(r.A_z)), B_1z(rows_of(r.B_1z)), B_2z(rows_of(r.B_2z)), C_z(rows_of(r.C_z)),
+      D_1z(rows_of(r.D_1z)), A_M(rows_of(r.A_M)), B_1M(rows_of(r.B_1M)), B_2M(rows_of(r.B_2M)), L_M(rows_of(r.L_M)) {}
 
-std::vector<ComparisonEntryResult> comparison_results(const comparison::CompareResult& c) {
-  std::vector<ComparisonEntryResult> out;
-  for (const auto& e : c.entries) out.push_back(entry_result(e));
-  return out;
-}
+ComparisonEntryResult::ComparisonEntryResult(const comparison::Comparison& e)
+    : entry(e),
+      margins{e.analysis.margins, e.analysis.disk_margin},
+      gdy_peak_db(20.0 * std::log10(e.analysis.gdy_peak.gain)) {}
 
-MethodRowResult method_row_result(const comparison::Row& r, const std::vector<double>& band_fractions) {
-  return {r.method, r.family, r.time_domain, r.output_response, r.input_response, r.output_db, r.input_db,
-          r.output_band_db, r.input_band_db, band_fractions, r.worst_amplification_db,
-          r.worst_amplification_frequency, r.top_frequency, r.modulus_margin, r.gain_margin_db, r.phase_margin_deg,
-          r.delay_margin_s, r.controller_order, r.redesign_system_size, r.redesign, r.stable};
-}
+json tuning_json(const tuning::Result& r, const tuning::TuningOptions& o) { return write_result(TuningResult(r, o)); }
 
-json tuning_json(const tuning::Result& r, const tuning::TuningOptions& o) { return write_result(tuning_result(r, o)); }
-
-json realisation_json(const RgesoRealisation& r) { return write_result(realisation_result(r)); }
+json realisation_json(const RgesoRealisation& r) { return write_result(RealisationResult(r)); }
 
 json comparison_json(const comparison::CompareResult& c) {
   json list = json::array();
-  for (const ComparisonEntryResult& e : comparison_results(c)) list.push_back(write_result(e));
+  for (const comparison::Comparison& e : c.entries) list.push_back(write_result(ComparisonEntryResult(e)));
   return list;
 }
 
@@ -165,7 +114,7 @@ std::string comparison_markdown(const comparison::CompareResult& c) {
       << (m.delay_margin_s ? format_number(*m.delay_margin_s * 1e3, "%.4f") : "-") << " | "
       << (m.crossover_frequency ? format_number(*m.crossover_frequency, "%.4g") : "-") << " | "
       << (m.sampling_frequency_hz ? format_number(*m.sampling_frequency_hz, "%.4g") : "-") << " | "
-      << format_number(e.noise_gain_db.size() > 1 ? e.noise_gain_db[1].second : NAN, "%.1f") << " | " << format_number(e.noise_peak_db, "%.1f")
+      << format_number(e.noise.gain_db.size() > 1 ? e.noise.gain_db[1].gain_db : NAN, "%.1f") << " | " << format_number(e.noise.peak_db, "%.1f")
       << " | " << format_number(e.gry_bandwidth, "%.4g") << " |\n";
   }
   o << "\n";
@@ -181,7 +130,7 @@ std::string comparison_summary(const comparison::CompareResult& c) {
     std::snprintf(b, sizeof b, "%-10s %-11.4g %-8s %-8.2f %-9.4f %-11.4g %-10.4g %.1f\n", e.observer.c_str(), e.design.omega_o, gm,
                   m.phase_margin_deg.value_or(NAN), m.delay_margin_s.value_or(NAN) * 1e3,
                   m.crossover_frequency.value_or(NAN), m.sampling_frequency_hz.value_or(NAN),
-                  e.noise_gain_db.size() > 1 ? e.noise_gain_db[1].second : NAN);
+                  e.noise.gain_db.size() > 1 ? e.noise.gain_db[1].gain_db : NAN);
     summary += b;
   }
   return summary;

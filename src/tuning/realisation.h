@@ -39,6 +39,18 @@ struct RgesoRealisation {
   // The whole observer as one system: states [Z; xi] (xi = X_M when n_o = n), inputs
   // (v, u), outputs (f_hat, x_hat_{n-n_o+1}, ..., x_hat_n).
   StateSpace observer;
+
+  // Its report keys beside the matrices (io writes those as lists of rows).
+  template <class A>
+  void visit(A& a) {
+    a("n", n, "plant order n");
+    a("plant_states", n_o, "n_o, the plant states the observer estimates");
+    a("disturbance_states", m, "m");
+    a("resonances", N, "N");
+    a("input_derivative", input_derivative, "d: the observer reads v = y^(d)");
+    a("alpha", alpha, "alpha_0 .. alpha_{m+2N-1} of (16)");
+    a("beta", beta, "beta_1 .. beta_{nz} of (16)");
+  }
 };
 
 // Throws InvalidArgument when the loop is not a GESO/RGESO of a valid structure.

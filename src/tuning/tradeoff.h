@@ -53,6 +53,18 @@ struct TradeoffPoint {
   std::string origin;           // "cold" (first point), "continuation" (warm-started), "consistency" (re-solved from a neighbour), "neighbour" (a neighbour's design that meets this spec, when the re-solve from it ended higher)
   int iterations = 0;           // Ipopt iterations of the solves of this point
   double seconds = 0.0;
+
+  // Its report keys, `tradeoff.points[]` (the design's, null without one, are io's).
+  template <class A>
+  void visit(A& a) {
+    a("limit", limit, "the goal's limit at this point (in the goal's unit)");
+    a("status", status, "the point's tune: optimal, feasible, infeasible, budget_ended or failed");
+    a("feasible", feasible, "a re-checked design meets every constraint at this limit");
+    a("origin", origin, "cold, continuation, consistency or neighbour (docs/tuning.md)");
+    a("message", message, "the tune's one-line outcome");
+    a("iterations", iterations, "Ipopt iterations of the solves of this point");
+    a("seconds", seconds, "wall time of this point", "s");
+  }
 };
 
 struct TradeoffResult {
@@ -61,6 +73,15 @@ struct TradeoffResult {
   int consistency_solves = 0;         // re-solves of the consistency pass
   bool budget_ended = false;          // tuning.max_seconds ended before the sweep did (the rest: budget_ended, no design)
   double seconds = 0.0;
+
+  // Its report keys, `tradeoff` (the points, the unit and the domain are io's).
+  template <class A>
+  void visit(A& a) {
+    a("goal", goal, "the spec key whose limit sweeps");
+    a("consistency_solves", consistency_solves, "re-solves from a neighbour's design in the consistency pass");
+    a("budget_ended", budget_ended, "tuning.max_seconds ended before the sweep did");
+    a("seconds", seconds, "wall time of the sweep", "s");
+  }
 };
 
 // The values A, A + (B - A)/(steps - 1), ..., B (steps >= 2; steps = 1 gives A alone),

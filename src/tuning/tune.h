@@ -18,27 +18,55 @@
 
 namespace rgeso::tuning {
 
+// What every local solve reports, on the continuous loop (Attempt) and on the sampled
+// one (digital::SampledAttempt). visit() lists its report keys (io/result_fields.h);
+// the design's w_o and the error are written by io from has_design, design and error.
+struct LocalSolve {
+  double start_omega_o = 0.0;   // w_o of the starting point (rad/s)
+  std::string ipopt_status;     // Ipopt's status of the last round ("" when Ipopt did not run)
+  bool converged = false;       // Solve_Succeeded or Solved_To_Acceptable_Level
+  int iterations = 0;           // Ipopt iterations over all rounds
+  int exchange_rounds = 0;      // local solves made (1 = no point had to be added)
+  bool has_design = false;      // Ipopt returned an iterate
+  ObserverDesign design;        // that iterate
+  std::string error;            // exception text when the attempt threw
+
+  template <class A>
+  void visit(A& a) {
+    a("start_omega_o", start_omega_o, "w_o of the starting point", "rad/s");
+    a("converged", converged, "Solve_Succeeded or Solved_To_Acceptable_Level");
+    a("iterations", iterations, "Ipopt iterations over all rounds");
+    a("exchange_rounds", exchange_rounds, "local solves made (finite problems solved)");
+  }
+};
+
 // One Ipopt-started local solve (all its exchange rounds).
-struct Attempt {
+struct Attempt : LocalSolve {
   std::string origin;           // "global" (global-phase candidate k), "config" (the config's design)
                                 // "structured" (a role-family start, seed-independent),
                                 // "continuation" (the goal limits tightened in steps) or
                                 // "role" (a verified optimum with its resonances permuted)
   int candidate = -1;           // global: candidate index; role: index of the permuted attempt; config: -1
-  double start_omega_o = 0.0;   // w_o of the starting point (rad/s)
   double start_merit = 0.0;
   int ipopt_code = 0;           // Ipopt ApplicationReturnStatus of the last round
-  std::string ipopt_status;     // its name
-  bool converged = false;       // Solve_Succeeded or Solved_To_Acceptable_Level
-  int iterations = 0;           // Ipopt iterations over all rounds
   int evaluations = 0;          // closed-loop evaluations over all rounds (incl. peak searches)
-  int exchange_rounds = 0;      // local solves made (1 = no point had to be added)
   int hinf_points = 0;          // size of the final H-inf frequency set
-  bool has_design = false;      // Ipopt returned an iterate
-  ObserverDesign design;        // that iterate
   bool verified = false;        // re-check: every constraint of (52) holds (within 0.01 dB)
   double violation = 0.0;       // re-check: sum of violations (dB; rad/s for stability)
-  std::string error;            // exception text when the attempt threw
+
+  // Its report keys beside LocalSolve's (the Ipopt status and code, null when Ipopt did
+  // not run, are io's).
+  template <class A>
+  void visit(A& a) {
+    a("origin", origin, "where the start came from: config, structured, continuation, global, role, robust, ... (docs/tuning.md, \"Report keys\")");
+    a("candidate", candidate, "global: the candidate's index; role: the permuted attempt's; else -1");
+    a("start_merit", start_merit, "the global phase's merit of the start");
+    LocalSolve::visit(a);
+    a("evaluations", evaluations, "closed-loop evaluations over all rounds (peak searches included)");
+    a("hinf_points", hinf_points, "size of the final H-inf frequency set");
+    a("verified", verified, "the re-check on the real margins: every constraint of (52) holds");
+    a("violation", violation, "the re-check's sum of violations (dB; rad/s for stability)");
+  }
 };
 
 // The robust goal's certificate of one design (spec.robust_variation), computed by the
@@ -78,6 +106,20 @@ struct Result {
   int robust_members = 0;       // critical members added as constraints
   std::optional<Certificate> certificate;  // of `design`
   bool budget_ended = false;    // tuning.max_seconds ended before the search did (status budget_ended)
+
+  // Its report keys (io adds the solvers, the options', the global phase's, the
+  // attempts' and the robust goal's).
+  template <class A>
+  void visit(A& a) {
+    a("status", status, "optimal, feasible, infeasible, budget_ended or failed (docs/tuning.md, \"Statuses and exit codes\")");
+    a("message", message, "one line: what the tuner found");
+    a("iterations", iterations, "Ipopt iterations, all attempts");
+    a("evaluations", evaluations, "closed-loop evaluations, global and local");
+    a("seconds", seconds, "wall time of the tune", "s");
+    a("starts_tried", starts_tried, "Ipopt starts");
+    a("best_attempt", best_attempt, "index of the reported attempt in attempts (-1: none)");
+    a("omega_o_max", omega_o_max, "upper end of the w_o box searched", "rad/s");
+  }
 };
 
 // Solves (52) for `structure` (which must be an rgeso or geso loop; a geso loop has

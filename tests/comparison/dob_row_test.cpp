@@ -201,7 +201,10 @@ TEST(DobRow, ResponsesAndFiguresAgainstTheLoopBuiltHere) {
       EXPECT_LT(std::abs(l.at(k.omega[i], false)), 1e-9 * peak);
       EXPECT_LT(r.input_db[i], db(peak) - 180.0);
       EXPECT_TRUE(test::Close(r.output_db[i], db(std::abs(1.0 / (1.0 + l.at(k.omega[i], true)))), 1e-8, 1e-8));
-      // Band worst over w_i (1 -+ 2 %): a dense scan here, the row's refined maximum above it.
+      // Band worst over w_i (1 -+ 2 %): a dense scan here, the row's refined maximum above it;
+      // the row names that band.
+      ASSERT_EQ(r.band_fraction.size(), k.omega.size());
+      EXPECT_DOUBLE_EQ(r.band_fraction[i], 0.02);
       double band = 0.0;
       for (double w : log_grid(0.98 * k.omega[i], 1.02 * k.omega[i], 801)) band = std::max(band, std::abs(l.at(w, false)));
       EXPECT_GE(r.input_band_db[i], db(band) - 0.01);

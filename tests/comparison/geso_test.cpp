@@ -102,8 +102,8 @@ TEST(Compare, RgesoAmplifiesNoiseLeast) {
   const CompareResult r = compare_observers(rgeso, test::vcm_disturbances(), test::vcm_spec());
   const Comparison& rg = r.entries.back();
   for (std::size_t i = 0; i < 4; ++i) {
-    EXPECT_GT(r.entries[i].noise_peak_db, rg.noise_peak_db) << r.entries[i].observer;
-    EXPECT_GT(r.entries[i].noise_gain_db[1].second, rg.noise_gain_db[1].second) << r.entries[i].observer;
+    EXPECT_GT(r.entries[i].noise.peak_db, rg.noise.peak_db) << r.entries[i].observer;
+    EXPECT_GT(r.entries[i].noise.gain_db[1].gain_db, rg.noise.gain_db[1].gain_db) << r.entries[i].observer;
   }
   // Fig. 7: every G_r^y follows the same design dynamics closely (2-DOF decoupling).
   // The model's r-path is K(s) r = (k1 + k2 s) r of (19), so G_r^y ~ (k1 + k2 s) /

@@ -180,7 +180,8 @@ TEST(CompareResults, MethodRowsCarryTheBandsAndNullForAMissingMargin) {
   r.output_db = {-40.0, -38.0};
   r.phase_margin_deg = 45.0;
   r.controller_order = 9;
-  const json j = method_rows_json({r}, {0.02, 0.05});
+  r.band_fraction = {0.02, 0.05};
+  const json j = method_rows_json({r});
   ASSERT_EQ(j.size(), 1u);
   EXPECT_EQ(j[0]["method"], "BSF");
   EXPECT_EQ(j[0]["output_db"], (json{-40.0, -38.0}));
@@ -199,7 +200,7 @@ TEST(CompareResults, ObserverEntriesHaveTheMarginsWithTheDiskMarginAndTheNoiseGa
   e.analysis.margins.phase_margin_deg = 60.0;
   e.analysis.disk_margin.alpha = 0.8;
   e.analysis.gdy_peak.gain = 0.01;
-  e.noise_gain_db = {{1e3, 80.0}, {1e4, 100.0}};
+  e.noise.gain_db = {{1e3, 80.0}, {1e4, 100.0}};
   c.entries = {e};
   const json j = comparison_json(c);
   EXPECT_EQ(j[0]["type"], "geso");
