@@ -19,7 +19,7 @@ std::vector<ResultTable> result_tables() {
   return {
       {"docs/report.md", "header", result_keys<ReportHeaderResult>("")},
       {"docs/report.md", "analysis", result_keys<AnalysisResult>("")},
-      {"docs/report.md", "robust", result_keys<RobustSummaryResult>("robust")},
+      {"docs/report.md", "robust", result_keys<robust::RobustResult>("robust")},
       {"docs/implementation.md", "implementation", result_keys<ImplementationResult>("implementation")},
       {"docs/implementation.md", "simulation", result_keys<SimulationResult>("simulation")},
       {"docs/implementation.md", "bsf_simulation", result_keys<BsfSimulationResult>("simulation")},

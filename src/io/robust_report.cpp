@@ -9,76 +9,24 @@ namespace rgeso::io {
 
 using robust::RobustResult;
 
-RobustSummaryResult robust_summary_result(const RobustResult& r) {
-  RobustSummaryResult s;
-  s.verdict = r.verdict;
-  s.reason = r.reason;
-  s.variation = r.variation;
-  s.certified_variation = r.certified_variation;
-  s.certified_variation_probes = r.certified_variation_probes;
-  s.min_margin = r.min_margin;
-  s.critical_frequency = r.critical_frequency;
-  s.tolerance = r.tolerance;
-  s.min_angular_gap_rad = r.min_angular_gap;
-  s.angular_gap_frequency = r.angular_gap_frequency;
-  s.plain_hull_sufficient = r.plain_hull_sufficient;
-  s.invariant_degree = r.invariant_degree;
-  s.nominal_stable = r.nominal_stable;
-  s.nominal_spectral_abscissa = r.nominal_spectral_abscissa;
-  s.members_checked = r.members_checked;
-  s.budget_ended = r.budget_ended;
-  s.seconds = r.seconds;
-  return s;
-}
-
-RobustDetailsResult robust_details_result(const RobustResult& r) {
-  RobustDetailsResult d;
-  for (const auto& x : r.ranges) d.ranges.push_back({x.frequency, x.min, x.max});
+RobustReportResult robust_report_result(const RobustResult& r) {
+  RobustReportResult rep{r, {}};
+  RobustDetailsResult& d = rep.details;
+  for (const Disturbance& x : r.ranges) d.ranges.push_back({x});
   const robust::Coverage& c = r.coverage;
-  d.coverage = {c.certified, c.low_end, c.high_start, c.intervals, c.tests, c.box_splits, c.max_depth, c.gaps.size(),
-                {}, c.factor_intervals, c.joint_intervals};
+  d.coverage = {c, c.gaps.size(), {}};
   for (std::size_t i = 0; i < c.gaps.size() && i < 20; ++i) d.coverage.gaps.push_back({c.gaps[i].first, c.gaps[i].second});
-  for (const auto& b : c.uncovered) d.uncovered.push_back({b.from, b.to, b.causes});
-  if (r.worst_case) d.worst_case = WorstCaseResult{r.worst_case->omega, r.worst_case->frequency, r.worst_case->spectral_abscissa, r.worst_case->source};
-  if (r.counter_example) {
-    const auto& x = *r.counter_example;
-    d.counter_example = CounterExampleResult{x.omega, x.source, x.spectral_abscissa, x.poles};
-  }
-  return d;
+  d.uncovered = c.uncovered;
+  d.worst_case = r.worst_case;
+  d.counter_example = r.counter_example;
+  return rep;
 }
-
-RobustReportResult robust_report_result(const RobustResult& r) { return {robust_summary_result(r), robust_details_result(r)}; }
 
 json robust_json(const RobustResult& r) { return write_result(robust_report_result(r)); }
 
-PlantPerturbationReport plant_perturbation_report(const robust::PlantPerturbationResult& r) {
-  PlantPerturbationReport p;
-  p.fraction = r.fraction;
-  p.samples = r.samples;
-  p.corners = r.corners;
-  p.seed = r.seed;
-  p.stable = r.stable;
-  p.unstable = r.unstable;
-  p.all_stable = r.all_stable();
-  p.worst_spectral_abscissa = r.worst_spectral_abscissa;
-  if (r.first_unstable) p.first_unstable = PerturbedPlantResult{r.first_unstable->num, r.first_unstable->den, r.first_unstable->spectral_abscissa};
-  return p;
-}
+json plant_perturbation_json(const robust::PlantPerturbationResult& r) { return write_result(r); }
 
-json plant_perturbation_json(const robust::PlantPerturbationResult& r) { return write_result(plant_perturbation_report(r)); }
-
-DelayReport delay_report(const robust::DelayResult& r) {
-  DelayReport d;
-  d.delay_margin_s = r.delay_margin_s;
-  d.delay_tolerance_s = r.delay_tolerance_s;
-  if (r.delay_margin_s && r.delay_tolerance_s && *r.delay_margin_s > 0) d.ratio = *r.delay_tolerance_s / *r.delay_margin_s;
-  d.stable_below_margin = r.stable_below;
-  d.unstable_above_margin = r.unstable_above;
-  d.pade_order = r.pade_order;
-  return d;
-}
-
-json delay_json(const robust::DelayResult& r) { return write_result(delay_report(r)); }
+json delay_json(const robust::DelayResult& r) { return write_result(r); }
 
 std::string value_set_csv(const std::vector<robust::ValueSetSample>& samples) {
   std::ostringstream o;
@@ -171,8 +119,8 @@ RobustRunResult robust_run_result(const workflow::RobustRun& run) {
     r.extras.sweep.emplace();
     for (const auto& e : run.sweep) r.extras.sweep->push_back(robust_report_result(e));
   }
-  if (run.monte_carlo) r.extras.plant_monte_carlo = plant_perturbation_report(*run.monte_carlo);
-  if (run.delay) r.extras.delay = delay_report(*run.delay);
+  r.extras.plant_monte_carlo = run.monte_carlo;
+  r.extras.delay = run.delay;
   return r;
 }
 

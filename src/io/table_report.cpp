@@ -46,11 +46,11 @@ struct Row {
 };
 
 // The point report's keys the table lists, read through their declarations
-// (io/analysis_result.h, io/robust_report.h).
+// (io/analysis_result.h, robust/robust_check.h).
 struct PointResult {
   PointKeyResult point;
   std::optional<AnalysisResult> analysis;  // with a design
-  std::optional<RobustSummaryResult> robust;
+  std::optional<robust::RobustResult> robust;
 };
 
 PointResult point_result(const json& r) {
@@ -65,7 +65,7 @@ PointResult point_result(const json& r) {
     p.analysis = a;
   }
   if (r.contains("robust")) {
-    RobustSummaryResult v;
+    robust::RobustResult v;
     read_result(r.at("robust"), "/robust", v);
     p.robust = v;
   }

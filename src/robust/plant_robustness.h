@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "algebra/fields.h"
@@ -36,9 +37,21 @@ struct PlantPerturbationOptions {
   void validate() const;
 };
 
+// The result structs below declare their report keys in visit() (io/result_fields.h;
+// the keys "plant_monte_carlo" and "delay" of "robust", docs/robust.md). A key computed
+// from the members (all_stable, order, ratio) is written and documented; a reader of a
+// report ignores it.
 struct PerturbedPlant {
   std::vector<double> num, den;  // ascending coefficients of the perturbed plant
   double spectral_abscissa = 0.0;
+  template <class A>
+  void visit(A& a) {
+    std::string order = "ascending";
+    a("num", num, "the perturbed plant's numerator coefficients");
+    a("den", den, "its denominator coefficients");
+    a("spectral_abscissa", spectral_abscissa, "max Re of the closed loop's poles", "rad/s");
+    a("order", order, "the coefficients' order: ascending powers of s");
+  }
 };
 
 struct PlantPerturbationResult {
@@ -51,6 +64,19 @@ struct PlantPerturbationResult {
   std::optional<PerturbedPlant> first_unstable;
   std::uint64_t seed = 0;
   bool all_stable() const { return unstable == 0; }
+  template <class A>
+  void visit(A& a) {
+    bool all = all_stable();
+    a("fraction", fraction, "each coefficient perturbed within +-fraction of its value");
+    a("samples", samples, "random plants evaluated");
+    a("corners", corners, "extreme coefficient combinations evaluated");
+    a("seed", seed, "seed of the random plants");
+    a("stable", stable, "stable closed loops among samples + corners");
+    a("unstable", unstable, "unstable ones");
+    a("all_stable", all, "no unstable closed loop");
+    a("worst_spectral_abscissa", worst_spectral_abscissa, "largest max Re p over every evaluated plant", "rad/s");
+    a("first_unstable", first_unstable, "the first unstable plant met (null: none)");
+  }
 };
 
 // Throws InvalidArgument for bad options, NumericalError when a pole computation
@@ -77,6 +103,21 @@ struct DelayResult {
   bool stable_below = false;     // delayed loop stable at tau = t_m (1 - check_fraction)
   bool unstable_above = false;   // delayed loop unstable at tau = t_m (1 + check_fraction)
   int pade_order = 0;
+  // t_tol / t_m: empty unless both and t_m > 0.
+  std::optional<double> ratio() const {
+    if (!delay_margin_s || !delay_tolerance_s || !(*delay_margin_s > 0)) return std::nullopt;
+    return *delay_tolerance_s / *delay_margin_s;
+  }
+  template <class A>
+  void visit(A& a) {
+    std::optional<double> r = ratio();
+    a("delay_margin_s", delay_margin_s, "t_m = min_k PM_k / W_k of L (null: none)", "s");
+    a("delay_tolerance_s", delay_tolerance_s, "largest tau with a stable delayed loop (Pade + bisection)", "s");
+    a("ratio", r, "delay_tolerance_s / delay_margin_s (null unless both and t_m > 0)");
+    a("stable_below_margin", stable_below, "the delayed loop is stable at tau = 0.98 t_m");
+    a("unstable_above_margin", unstable_above, "the delayed loop is unstable at tau = 1.02 t_m");
+    a("pade_order", pade_order, "order of the Pade approximation of e^{-s tau}");
+  }
 };
 
 // Is the loop with L(s) e^{-s tau} stable? Characteristic polynomial

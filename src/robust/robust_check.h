@@ -79,12 +79,22 @@ struct RobustOptions {
   void validate() const;
 };
 
+// The result structs below declare their report keys in visit() (io/result_fields.h;
+// the report key "robust", docs/robust.md).
+
 // A member of the family with a pole in the closed right half-plane.
 struct CounterExample {
   std::vector<double> omega;   // its resonance frequencies, rad/s
   std::vector<cplx> poles;     // closed_loop_poles of that member
   double spectral_abscissa = 0.0;
   std::string source;          // nominal | vertex | random | search
+  template <class A>
+  void visit(A& a) {
+    a("omega", omega, "the unstable member's resonance frequencies", "rad/s");
+    a("source", source, "where it was found: nominal, vertex, random or search");
+    a("spectral_abscissa", spectral_abscissa, "max Re of its closed-loop poles (>= 0)", "rad/s");
+    a("poles", poles, "its closed-loop poles", "rad/s");
+  }
 };
 
 // Why a frequency band stayed uncovered (docs/robust.md, "Budget rule").
@@ -104,6 +114,13 @@ std::string to_string(GapCause c);
 struct UncoveredBand {
   double from = 0.0, to = 0.0;      // rad/s
   std::vector<GapCause> causes;     // distinct, in the order met
+  template <class A>
+  void visit(A& a) {
+    a("from", from, "adjacent uncovered gaps merged into one band: its lower end", "rad/s");
+    a("to", to, "its upper end", "rad/s");
+    a("causes", causes, "every cause met in it: constant_term, leading_terms, test_budget, split_budget, box_depth, "
+                        "resolution, unstable_member, time_budget (docs/robust.md, \"Budget rule\")");
+  }
 };
 
 struct Coverage {
@@ -119,6 +136,19 @@ struct Coverage {
   std::vector<std::pair<double, double>> gaps;  // frequency intervals that could not be certified
   std::vector<GapCause> gap_causes;  // why, one per gap
   std::vector<UncoveredBand> uncovered;  // the gaps merged into bands
+  // The scalar keys; io adds the gaps (their count and the first of them).
+  template <class A>
+  void visit(A& a) {
+    a("certified", certified, "the whole of [0, inf) is covered: zero exclusion holds at every frequency");
+    a("low_end", low_end, "[0, low_end] certified by the constant terms", "rad/s");
+    a("high_start", high_start, "[high_start, inf) certified by the leading terms (null: not reached)", "rad/s");
+    a("intervals", intervals, "certified (frequency interval, box) pieces in between");
+    a("tests", tests, "(frequency interval, box) tests performed");
+    a("box_splits", box_splits, "box bisections used");
+    a("max_depth", max_depth, "deepest bisection of one box");
+    a("factor_intervals", factor_intervals, "of intervals: certified by the factor bound");
+    a("joint_intervals", joint_intervals, "of intervals: certified by the joint bound (the rest by the vertex hull)");
+  }
 };
 
 // The member of the family closest to instability that the check met, as MATLAB's
@@ -130,6 +160,13 @@ struct WorstCaseMember {
   double frequency = 0.0;           // rad/s: |Im| of its rightmost pole (counter-example) or the critical frequency
   double spectral_abscissa = 0.0;   // max Re of its closed-loop poles
   std::string source;               // counter_example | critical_vertex
+  template <class A>
+  void visit(A& a) {
+    a("omega", omega, "the member's resonance frequencies", "rad/s");
+    a("frequency", frequency, "|Im| of its rightmost pole (counter-example) or the critical frequency", "rad/s");
+    a("spectral_abscissa", spectral_abscissa, "max Re of its closed-loop poles", "rad/s");
+    a("source", source, "counter_example or critical_vertex");
+  }
 };
 
 struct RobustResult {
@@ -156,6 +193,29 @@ struct RobustResult {
   int certified_variation_probes = 0;
   bool budget_ended = false;          // the wall-time budget ended before the check (or the variation) was complete
   double seconds = 0.0;
+
+  // The scalar keys (the ones the table reads back from a point report); io adds the
+  // box, the cover, its bands and the two members (io/robust_report.h).
+  template <class A>
+  void visit(A& a) {
+    a("verdict", verdict, "robustly_stable, inconclusive or not_robust");
+    a("reason", reason, "one sentence: why this verdict");
+    a("variation", variation, "the F of the box (53), or the largest relative half-width of its ranges");
+    a("certified_variation", certified_variation, "the largest certified F (null unless requested or none)");
+    a("certified_variation_probes", certified_variation_probes, "checks the search for it ran");
+    a("min_margin", min_margin, "the plain hull test (57) on the whole box: smallest signed margin of the origin");
+    a("critical_frequency", critical_frequency, "where", "rad/s");
+    a("tolerance", tolerance, "the hull tolerance there");
+    a("min_angular_gap_rad", min_angular_gap, "smallest largest angular gap of the vertex values (> pi: excluded)", "rad");
+    a("angular_gap_frequency", angular_gap_frequency, "where", "rad/s");
+    a("plain_hull_sufficient", plain_hull_sufficient, "every sampled full-box hull excludes the origin");
+    a("invariant_degree", invariant_degree, "(56): every member has the nominal degree and leading coefficient");
+    a("nominal_stable", nominal_stable, "the nominal member is stable");
+    a("nominal_spectral_abscissa", nominal_spectral_abscissa, "its max Re p", "rad/s");
+    a("members_checked", members_checked, "pole computations of members");
+    a("budget_ended", budget_ended, "the time budget ended before the check was complete");
+    a("seconds", seconds, "wall time", "s");
+  }
 };
 
 // The wall-clock end of a check started at t0: the earlier of opt.deadline and

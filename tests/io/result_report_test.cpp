@@ -143,6 +143,40 @@ TEST(ResultNesting, DerivedRobustKeys) {
   EXPECT_TRUE(j["first_unstable"].is_null());
 }
 
+// The library's robust results read back from their report keys (the table reads a point
+// report's "robust" so): a key named apart from its member (min_angular_gap_rad,
+// stable_below_margin) lands in the member, a computed key (ratio) is ignored.
+TEST(ResultNesting, RobustResultsReadBack) {
+  robust::RobustResult r;
+  r.verdict = robust::Verdict::not_robust;
+  r.min_angular_gap = 2.5;
+  r.certified_variation = 0.125;
+  r.members_checked = 42;
+  r.coverage.gaps = {{1.0, 2.0}};
+  const json j = robust_json(r);
+  robust::RobustResult back;
+  read_result(j, "/robust", back);
+  EXPECT_EQ(back.verdict, robust::Verdict::not_robust);
+  EXPECT_EQ(back.min_angular_gap, 2.5);
+  EXPECT_EQ(back.certified_variation, 0.125);
+  EXPECT_EQ(back.members_checked, 42u);
+  EXPECT_TRUE(back.coverage.gaps.empty());  // the details are io's keys, not read back
+  EXPECT_EQ(j["min_angular_gap_rad"], 2.5);
+  EXPECT_FALSE(j.contains("min_angular_gap"));
+
+  robust::DelayResult d;
+  d.delay_margin_s = 2e-4;
+  d.delay_tolerance_s = 3e-4;
+  d.stable_below = true;
+  json dj = delay_json(d);
+  dj["ratio"] = 99.0;
+  robust::DelayResult dback;
+  read_result(dj, "/robust/delay", dback);
+  EXPECT_TRUE(dback.stable_below);
+  EXPECT_FALSE(dback.unstable_above);
+  EXPECT_DOUBLE_EQ(*dback.ratio(), 1.5);  // from the two times, not the report's key
+}
+
 // A point whose evaluation threw: `point` with status error and the message, which
 // --resume and merge still recognise as that point's report.
 TEST(ResultNesting, PointErrorReport) {
