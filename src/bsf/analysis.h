@@ -34,6 +34,14 @@ struct AttenuationPoint {
   double target_db = 0;   // -M_i
   double filter_db = 0;   // 20 log10 |S_BSF_i / P_BSF_i| at w_i (= -M_i by the prewarping)
   double central_db = 0;  // 20 log10 |S_yp| of the central controller at w_i
+  template <class A>
+  void visit(A& a) {  // report keys (io/result_fields.h)
+    a("frequency", frequency, "w_i", "rad/s");
+    a("value_db", value_db, "20 log10 |S_yp| at w_i", "dB");
+    a("target_db", target_db, "-M_i", "dB");
+    a("filter_db", filter_db, "the BSF alone, 20 log10 |S_BSF_i / P_BSF_i| at w_i", "dB");
+    a("central_db", central_db, "20 log10 |S_yp| of the central controller at w_i", "dB");
+  }
 };
 
 // An attenuation band [lo, hi] (rad/s): where the i-th BSF gives at least half its
@@ -42,6 +50,11 @@ struct AttenuationPoint {
 // Tustin map w_d = (2/T) atan(w tan(w_i T/2) / w_i).
 struct Band {
   double lo = 0, hi = 0;
+  template <class A>
+  void visit(A& a) {  // report keys (io/result_fields.h)
+    a("lo", lo, "lower end of the attenuation band around w_i", "rad/s");
+    a("hi", hi, "upper end", "rad/s");
+  }
 };
 std::vector<Band> attenuation_bands(const Design& d);
 
@@ -61,6 +74,14 @@ struct ClosedLoopPoles {
                                   // matched eigenvalues - root| / max(1, |root|)
   double spectral_radius = 0;     // max |expected root|
   bool stable = false;            // spectral radius < 1
+  template <class A>
+  void visit(A& a) {  // report keys (io/result_fields.h)
+    a("stable", stable, "spectral radius < 1");
+    a("spectral_radius", spectral_radius, "max |expected root|");
+    a("poles", eigenvalues, "eigenvalues of the balanced state-space closed loop, in z");
+    a("expected_poles", expected, "roots in z of P_0 P_BSF");
+    a("pole_cross_check", discrepancy, "max relative distance of the eigenvalues from the expected roots");
+  }
 };
 
 struct Analysis {

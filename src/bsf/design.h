@@ -89,6 +89,15 @@ struct BandStopFilter {
   double omega = 0.0, attenuation_db = 0.0, zeta_n = 0.0, zeta_d = 0.0;
   double sample_time = 0.0;
   Polynomial num, den;  // S_BSF_i, P_BSF_i: degree 2 in z^-1
+  // Its report keys (io/result_fields.h) but num and den, which the report writes as
+  // coefficient lists beside them.
+  template <class A>
+  void visit(A& a) {
+    a("frequency", omega, "w_i, the filter's centre", "rad/s");
+    a("attenuation_db", attenuation_db, "M_i, the attenuation asked for", "dB");
+    a("zeta_n", zeta_n, "zeta_n of (11), numerator damping");
+    a("zeta_d", zeta_d, "zeta_d of (11), denominator damping");
+  }
   // S_BSF_i and P_BSF_i at z = e^{j w T} from the factors of (11), not the expanded
   // quadratics (whose value cancels to ~eps / zeta_n relative at the notch): with
   // h = w T / 2, h_i = w_i T / 2 and c = w_i / tan h_i, (1 + x)^2 (s^2 + 2 zeta w_i s + w_i^2)
@@ -108,6 +117,12 @@ struct BezoutSolution {
   int dimension = 0;                // deg X + deg Y unknowns and equations
   double relative_residual = 0;     // ||X U + Y V - P||_inf / (||X|| ||U|| + ||Y|| ||V|| + ||P||)_inf, coefficients
   double reciprocal_condition = 0;  // |r_min| / |r_max| of the pivoted R (an estimate of 1 / cond)
+  template <class A>
+  void visit(A& a) {  // report keys (io/result_fields.h); not u and v
+    a("dimension", dimension, "unknowns and equations, deg X + deg Y");
+    a("relative_residual", relative_residual, "||X U + Y V - P||_inf / (||X|| ||U|| + ||Y|| ||V|| + ||P||)_inf");
+    a("reciprocal_condition", reciprocal_condition, "reciprocal condition estimate of the scaled Sylvester matrix");
+  }
 };
 // The Sylvester system is singular to working precision (X and Y have a nearly common
 // root); design() turns it into InvalidArgument naming the closest pair of roots.

@@ -38,6 +38,11 @@ struct NominalGains {
   double k0 = 0.0;
   int tracked_output = 0;
   Polynomial gamma;  // the placed characteristic polynomial, ascending
+  template <class A>
+  void visit(A& a) {  // report keys (io/result_fields.h); K is written beside them as rows
+    a("k0", k0, "the integrator gain");
+    a("tracked_output", tracked_output, "the output that tracks the reference, 0-based");
+  }
 };
 
 // The gains placing the roots of gamma (the product of o.characteristic, degree n + 1,

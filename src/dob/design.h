@@ -39,6 +39,15 @@ struct HarmonicModel {
   Matrix A_delta;             // (7a), p x p
   Vector B_delta;             // (7a), p
   RowVector C_delta;          // (7b), e_1^T
+  // Its report keys (io/result_fields.h) but the polynomials and the matrices, which the
+  // report writes as rows beside them.
+  template <class A>
+  void visit(A& a) {
+    a("omega", omega, "the harmonics of the disturbance model", "rad/s");
+    a("tau", tau, "tau of the generator's denominator Delta(tau s)", "s");
+    a("alpha", alpha, "alpha_0 .. alpha_{p-1}");
+    a("order", order, "p = 2 N + 1");
+  }
 
   // (5): d -> d_hat and (6): d -> d - d_hat, at a point s.
   cplx estimate_transfer(cplx s) const;
@@ -82,6 +91,23 @@ struct DobDesign {
   // x_hat = state_estimate [y; eta_hat] when [C; V^T] has full column rank n (every state
   // from the measurements and eta); empty otherwise.
   std::optional<Matrix> state_estimate;
+  // The report keys of its numbers and flags (io/result_fields.h); the matrices, the
+  // model and the observer are written beside them as rows.
+  template <class A>
+  void visit(A& a) {
+    a("rank", w, "w, the rank of (13)");
+    a("order", order, "the observer's order p + w");
+    a("full_order", full_order, "n + p, the full-order extended observer's (Remark 3)");
+    a("reduced_order", reduced_order, "n - l + p, the reduced-order one's");
+    a("lower_than_reduced", lower_than_reduced, "w < n - l (Proposition 1)");
+    a("condition_19", condition_19, "Remark 2 / (19): (17a) is solvable");
+    a("condition_17", condition_17, "(17a) and (17b) solvable together");
+    a("residual_17a", residual_17a, "residual of (17a), relative to the data's size");
+    a("residual_17b", residual_17b, "residual of (17b), relative");
+    a("R_target", R_target, "the requested R = R_target I_w");
+    a("R_target_reached", R_target_reached, "R reached the target");
+    a("R_eigenvalues", R_eigenvalues, "eigenvalues of R");
+  }
 };
 
 // The design of (5)-(17) for `plant`. Q, R, S: among the solutions of (17), the one whose

@@ -42,6 +42,14 @@ struct DobLoopAnalysis {
   int observer_order = 0;
   int controller_order = 0;  // observer + the integrator of (37)
   NominalGains gains;
+  // The report keys of its closed loop (io/result_fields.h); the rest is written beside
+  // them by the report.
+  template <class A>
+  void visit(A& a) {
+    a("stable", stable, "every pole with Re p < -1e-9 max(1, |p|)");
+    a("spectral_abscissa", spectral_abscissa, "max Re p", "rad/s");
+    a("poles", poles, "the closed-loop poles", "rad/s");
+  }
 };
 
 // The loop of an observer-based controller designed on `nominal` and closed around

@@ -24,6 +24,17 @@ struct TimeResponseRun {
   // |e| at each omega_k: the amplitude of e's Fourier component over the whole periods of
   // omega_k in the second half of [start, duration] (NaN when no whole period fits).
   std::vector<double> harmonic_residual;
+  template <class A>
+  void visit(A& a) {  // report keys (io/result_fields.h); not the traces
+    a("method", method, "the controller simulated (prop, pio, fm_obs)");
+    a("observer_order", observer_order, "its observer's order");
+    a("stable", stable, "the closed loop with the true plant is stable");
+    a("peak_error", peak_error, "max |y_t - reference| after the disturbance starts");
+    a("rms_error", rms_error, "its RMS");
+    a("peak_velocity_error", peak_velocity_error, "max velocity-estimate error (null without velocity rows)");
+    a("rms_velocity_error", rms_velocity_error, "its RMS");
+    a("harmonic_residual", harmonic_residual, "|e| at each omega_k (null when no whole period fits)");
+  }
 };
 
 struct TimeResponse {
@@ -32,6 +43,12 @@ struct TimeResponse {
   // b / b_hat of the true plant against the nominal one: the ratio of the first non-zero
   // Markov parameters C_t A^k B of the tracked output (NaN when they differ in k).
   double true_b_ratio = 0.0;
+  template <class A>
+  void visit(A& a) {  // report keys (io/result_fields.h)
+    a("step", step, "the integration step", "s");
+    a("true_b_ratio", true_b_ratio, "b / b_hat of the true plant (null when the Markov parameters differ in k)");
+    a.list("runs", runs, "one per controller");
+  }
 };
 
 // InvalidArgument at dob.simulation.* for a true plant of other sizes, rows of the wrong

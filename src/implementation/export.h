@@ -41,6 +41,14 @@ struct SearchResult {
   double highest_failing_hz = 0.0;     // the failing end of the final bracket (0: the first f_s passed)
   double lower_bound_hz = 0.0;         // the Nyquist bound highest_required_frequency / pi
   int evaluations = 0;
+  template <class A>
+  void visit(A& a) {  // report keys (io/result_fields.h)
+    a("found", found, "a rate up to the top of the scan meets the requirements");
+    a("lower_bound_hz", lower_bound_hz, "the Nyquist bound: the highest required frequency / pi", "Hz");
+    a("highest_tried_hz", sampling_frequency_hz, "the lowest passing f_s found (the top of the scan when none)", "Hz");
+    a("highest_failing_hz", highest_failing_hz, "the failing end of the final bracket (0: the first f_s passed)", "Hz");
+    a("evaluations", evaluations, "sampled-data analyses the search ran");
+  }
 };
 
 // The lowest f_s (Hz) at which the sampled loop passes (compare().ok()): a geometric scan
@@ -71,6 +79,13 @@ TestVectors test_vectors(const DiscreteController& c, int samples = 1000);
 struct SectionShift {
   int index = 0;
   double omega = 0.0, centre_double = 0.0, centre_float = 0.0;
+  template <class A>
+  void visit(A& a) {  // report keys (io/result_fields.h)
+    a("index", index, "the resonance, 0-based");
+    a("omega", omega, "its w_i", "rad/s");
+    a("centre_double", centre_double, "the section's centre frequency with double coefficients", "rad/s");
+    a("centre_float", centre_float, "with the coefficients rounded to float", "rad/s");
+  }
 };
 std::vector<SectionShift> float_section_shifts(const DiscreteController& c);
 

@@ -62,6 +62,16 @@ struct SampledAnalysis {
   // ||G_d^y||, ||S|| and the disk margin (from |S - 1/2|) over [0, pi / T].
   LoopAnalysis analysis;
   std::vector<ConstraintValue> constraints;  // empty without a spec
+  // The report keys of its closed loop (io/result_fields.h); the margins, peaks and
+  // constraints are written beside it by the report.
+  template <class A>
+  void visit(A& a) {
+    a("stable", stable, "every pole z has Re ln(z) / T < 0 (to the tolerance of docs/implementation.md)");
+    a("spectral_radius", spectral_radius, "max |z| over the closed-loop poles (stable: < 1)");
+    a("spectral_abscissa_equivalent", analysis.poles.spectral_abscissa, "ln(spectral radius) / T, as a continuous max Re p",
+      "rad/s");
+    a("poles", poles, "the closed-loop poles z, from the delta form of the closed-loop matrix");
+  }
 };
 
 // `continuous` is the analysis of `loop` (its features seed the grid). The constraints of

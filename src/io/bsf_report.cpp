@@ -17,18 +17,17 @@ double db(double g) { return 20.0 * std::log10(g); }
 
 BezoutResult bezout_result(const bsf::BezoutSolution& b, int paper_size) {
   return {"Sylvester matrix, columns scaled to unit 2-norm, column-pivoted Householder QR, one step of iterative refinement",
-          paper_size, b.dimension, b.relative_residual, b.reciprocal_condition};
+          paper_size, b};
 }
 
 json bezout_json(const bsf::BezoutSolution& b, int paper_size) { return write_result(bezout_result(b, paper_size)); }
 
 namespace {
 
-void design_into(BsfResult& j, const bsf::Design& d) {
-  j.sampling_frequency_hz = 1.0 / d.plant.sample_time;
+// The polynomials as coefficient lists.
+void coefficients_into(BsfResult& j, const bsf::Design& d) {
   j.a = d.plant.a.coefficients();
   j.b = d.plant.b.coefficients();
-  j.d = d.plant.d;
   j.r = d.direct.r.coefficients();
   j.s = d.direct.s.coefficients();
   j.q = d.yk.q.coefficients();
@@ -38,31 +37,21 @@ void design_into(BsfResult& j, const bsf::Design& d) {
   j.s0 = d.central.s0.coefficients();
   j.s_bsf = d.s_bsf.coefficients();
   j.p_bsf = d.p_bsf.coefficients();
-  for (const auto& f : d.filters)
-    j.filters.push_back({f.omega, f.attenuation_db, f.zeta_n, f.zeta_d, f.num.coefficients(), f.den.coefficients()});
-  j.bezout_size_direct = d.direct.paper_size;
-  j.bezout_size_yk = d.yk.paper_size;
-  j.bezout = {bezout_result(d.central.bezout, d.direct.paper_size - 2 * static_cast<int>(d.filters.size())),
-              bezout_result(d.direct.bezout, d.direct.paper_size), bezout_result(d.yk.bezout, d.yk.paper_size)};
-  j.yk_direct_difference = d.yk_direct_difference;
-}
-
-void analysis_into(BsfResult& j, const bsf::Analysis& a) {
-  j.nyquist_frequency = a.nyquist;
-  for (const auto& p : a.attenuation) j.attenuation.push_back({p.frequency, p.value_db, p.target_db, p.filter_db, p.central_db});
-  for (const auto& b : a.bands) j.bands.push_back({b.lo, b.hi});
-  j.max_amplification_db = db(a.max_amplification.gain);
-  j.max_amplification_frequency = a.max_amplification.frequency;
-  j.margins = {a.margins, a.modulus_margin, db(a.syp_peak.gain), a.syp_peak.frequency, db(a.sup_peak.gain), a.sup_peak.frequency};
-  j.closed_loop = {a.poles.stable, a.poles.spectral_radius, a.poles.eigenvalues, a.poles.expected, a.poles.discrepancy};
+  for (const auto& f : d.filters) j.filters.push_back({f, f.num.coefficients(), f.den.coefficients()});
 }
 
 }  // namespace
 
 BsfResult bsf_result(const bsf::Design& d, const bsf::Analysis& a) {
   BsfResult j;
-  design_into(j, d);
-  analysis_into(j, a);
+  j.design = d;
+  j.analysis = a;
+  j.sampling_frequency_hz = 1.0 / d.plant.sample_time;
+  coefficients_into(j, d);
+  j.bezout = {bezout_result(d.central.bezout, d.direct.paper_size - 2 * static_cast<int>(d.filters.size())),
+              bezout_result(d.direct.bezout, d.direct.paper_size), bezout_result(d.yk.bezout, d.yk.paper_size)};
+  j.max_amplification_db = db(a.max_amplification.gain);
+  j.margins = {a.margins, a.modulus_margin, db(a.syp_peak.gain), a.syp_peak.frequency, db(a.sup_peak.gain), a.sup_peak.frequency};
   return j;
 }
 

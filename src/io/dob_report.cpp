@@ -21,23 +21,8 @@ MatrixRows rows_of(const Eigen::MatrixXd& M) {
 double db(double ratio) { return 20.0 * std::log10(ratio); }
 
 DobLoopResult loop_result(const dob::DobLoopAnalysis& a, const std::vector<double>& omega) {
-  DobLoopResult j;
-  j.method = a.method;
-  j.controller_gains = {rows_of(a.gains.K), a.gains.k0, a.gains.tracked_output};
-  j.observer_order = a.observer_order;
-  j.controller_order = a.controller_order;
-  j.closed_loop = {a.stable, a.spectral_abscissa, a.poles};
-  j.margins = a.margins;
-  j.gdy = {db(a.gdy_peak.gain), a.gdy_peak.frequency, db(a.gdy_dc), {}};
+  DobLoopResult j{a, {a.gains, rows_of(a.gains.K)}, {db(a.gdy_peak.gain), a.gdy_peak.frequency, db(a.gdy_dc), {}}};
   for (std::size_t k = 0; k < omega.size(); ++k) j.gdy.at_harmonics.push_back({omega[k], db(a.gdy_at_harmonics[k])});
-  return j;
-}
-
-DobSimulationResult simulation_result(const dob::TimeResponse& s) {
-  DobSimulationResult j{s.step, s.true_b_ratio, {}};
-  for (const auto& r : s.runs)
-    j.runs.push_back({r.method, r.observer_order, r.stable, r.peak_error, r.rms_error, r.peak_velocity_error,
-                      r.rms_velocity_error, r.harmonic_residual});
   return j;
 }
 
@@ -47,19 +32,8 @@ void design_into(DobResult& j, const dob::DobDesign& d) {
   j.Q = rows_of(d.Q);
   j.R = rows_of(d.R);
   j.S = rows_of(d.S);
-  j.rank = d.w;
-  j.order = d.order;
-  j.full_order = d.full_order;
-  j.reduced_order = d.reduced_order;
-  j.lower_than_reduced = d.lower_than_reduced;
-  j.condition_19 = d.condition_19;
-  j.condition_17 = d.condition_17;
-  j.residual_17a = d.residual_17a;
-  j.residual_17b = d.residual_17b;
-  j.R_target = d.R_target;
-  j.R_target_reached = d.R_target_reached;
-  j.R_eigenvalues = d.R_eigenvalues;
-  j.model = {d.model.omega, d.model.tau, d.model.alpha, d.model.order, rows_of(d.model.A_delta), rows_of(d.model.B_delta)};
+  j.design = d;
+  j.model = {d.model, rows_of(d.model.A_delta), rows_of(d.model.B_delta)};
   j.F_pinv = rows_of(d.F_pinv);
   j.N_c = rows_of(d.N_c);
   j.observer = {rows_of(d.observer.A), rows_of(d.observer.B), rows_of(d.observer.C), rows_of(d.observer.D)};
@@ -77,7 +51,7 @@ DobResult dob_result(const DobOutcome& o) {
   if (o.b_ratio) j.b_ratio_range = std::vector<double>{o.b_ratio->lo, o.b_ratio->hi};
   else j.b_ratio_not_applicable = o.b_ratio_reason;
   if (o.loop) j.loop = loop_result(*o.loop, o.design.model.omega);
-  if (o.simulation) j.simulation = simulation_result(*o.simulation);
+  j.simulation = o.simulation;
   return j;
 }
 

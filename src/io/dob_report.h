@@ -31,18 +31,13 @@ struct DobOutcome {
 // The report key "dob", declared once (io/result_fields.h). Matrices are lists of rows.
 using MatrixRows = std::vector<std::vector<double>>;
 
+// The harmonic model with its matrices as rows.
 struct DobModelResult {
-  std::vector<double> omega;
-  double tau = 0.0;
-  std::vector<double> alpha;
-  int order = 0;
+  dob::HarmonicModel model;
   MatrixRows A_delta, B_delta;
   template <class A>
   void visit(A& a) {
-    a("omega", omega, "the harmonics of the disturbance model", "rad/s");
-    a("tau", tau, "tau of the generator's denominator Delta(tau s)", "s");
-    a("alpha", alpha, "alpha_0 .. alpha_{p-1}");
-    a("order", order, "p = 2 N + 1");
+    a.flatten(model);
     a("A_delta", A_delta, "A_delta of (7a), p x p");
     a("B_delta", B_delta, "B_delta of (7a), p x 1");
   }
@@ -59,27 +54,14 @@ struct DobObserverResult {
   }
 };
 
+// The nominal gains with K as rows.
 struct DobControllerGainsResult {
+  dob::NominalGains gains;
   MatrixRows K;
-  double k0 = 0.0;
-  int tracked_output = 0;
   template <class A>
   void visit(A& a) {
     a("K", K, "the state-feedback gain of the nominal control (37)");
-    a("k0", k0, "the integrator gain");
-    a("tracked_output", tracked_output, "the output that tracks the reference, 0-based");
-  }
-};
-
-struct DobClosedLoopResult {
-  bool stable = false;
-  double spectral_abscissa = 0.0;
-  std::vector<cplx> poles;
-  template <class A>
-  void visit(A& a) {
-    a("stable", stable, "every pole with Re p < -1e-9 max(1, |p|)");
-    a("spectral_abscissa", spectral_abscissa, "max Re p", "rad/s");
-    a("poles", poles, "the closed-loop poles", "rad/s");
+    a.flatten(gains);
   }
 };
 
@@ -104,69 +86,35 @@ struct DobGdyResult {
   }
 };
 
+// The loop analysis with the keys io computes: K as rows, G_d^y in dB.
 struct DobLoopResult {
-  dob::Method method = dob::Method::prop;
+  dob::DobLoopAnalysis analysis;
   DobControllerGainsResult controller_gains;
-  int observer_order = 0, controller_order = 0;
-  DobClosedLoopResult closed_loop;
-  Margins margins;
   DobGdyResult gdy;
   template <class A>
   void visit(A& a) {
-    a("method", method, "the observer-based controller analysed (prop, pio, fm_obs)");
+    a("method", analysis.method, "the observer-based controller analysed (prop, pio, fm_obs)");
     a.section("controller_gains", controller_gains, "the nominal control (37)");
-    a("observer_order", observer_order, "the observer's order");
-    a("controller_order", controller_order, "observer + the integrator of (37)");
-    a.section("closed_loop", closed_loop, "the compensated loop's poles");
-    a.section("margins", margins, "margins of L at the plant input (docs/margins.md)");
+    a("observer_order", analysis.observer_order, "the observer's order");
+    a("controller_order", analysis.controller_order, "observer + the integrator of (37)");
+    a.section("closed_loop", analysis, "the compensated loop's poles");
+    a.section("margins", analysis.margins, "margins of L at the plant input (docs/margins.md)");
     a.section("gdy", gdy, "the input-disturbance response G_d^y: d -> y_t");
   }
 };
 
-struct DobRunResult {
-  dob::Method method = dob::Method::prop;
-  int observer_order = 0;
-  bool stable = false;
-  double peak_error = 0.0, rms_error = 0.0, peak_velocity_error = 0.0, rms_velocity_error = 0.0;
-  std::vector<double> harmonic_residual;
-  template <class A>
-  void visit(A& a) {
-    a("method", method, "the controller simulated (prop, pio, fm_obs)");
-    a("observer_order", observer_order, "its observer's order");
-    a("stable", stable, "the closed loop with the true plant is stable");
-    a("peak_error", peak_error, "max |y_t - reference| after the disturbance starts");
-    a("rms_error", rms_error, "its RMS");
-    a("peak_velocity_error", peak_velocity_error, "max velocity-estimate error (null without velocity rows)");
-    a("rms_velocity_error", rms_velocity_error, "its RMS");
-    a("harmonic_residual", harmonic_residual, "|e| at each omega_k (null when no whole period fits)");
-  }
-};
-
-struct DobSimulationResult {
-  double step = 0.0, true_b_ratio = 0.0;
-  std::vector<DobRunResult> runs;
-  template <class A>
-  void visit(A& a) {
-    a("step", step, "the integration step", "s");
-    a("true_b_ratio", true_b_ratio, "b / b_hat of the true plant (null when the Markov parameters differ in k)");
-    a.list("runs", runs, "one per controller");
-  }
-};
-
+// The design with its matrices as rows, the b / b_hat interval, the loop and the
+// simulation.
 struct DobResult {
   MatrixRows U, V, Q, R, S;
-  int rank = 0, order = 0, full_order = 0, reduced_order = 0;
-  bool lower_than_reduced = false, condition_19 = false, condition_17 = false;
-  double residual_17a = 0.0, residual_17b = 0.0, R_target = 0.0;
-  bool R_target_reached = false;
-  std::vector<cplx> R_eigenvalues;
+  dob::DobDesign design;
   std::optional<std::vector<double>> b_ratio_range;
   std::optional<std::string> b_ratio_not_applicable;
   DobModelResult model;
   MatrixRows F_pinv, N_c;
   DobObserverResult observer;
   std::optional<DobLoopResult> loop;
-  std::optional<DobSimulationResult> simulation;
+  std::optional<dob::TimeResponse> simulation;
   template <class A>
   void visit(A& a) {
     a("U", U, "2 x w, rows U_1, U_2 of (13)");
@@ -174,18 +122,7 @@ struct DobResult {
     a("Q", Q, "Q of (15), w x l");
     a("R", R, "R of (15), w x w");
     a("S", S, "S of (15), w x l");
-    a("rank", rank, "w, the rank of (13)");
-    a("order", order, "the observer's order p + w");
-    a("full_order", full_order, "n + p, the full-order extended observer's (Remark 3)");
-    a("reduced_order", reduced_order, "n - l + p, the reduced-order one's");
-    a("lower_than_reduced", lower_than_reduced, "w < n - l (Proposition 1)");
-    a("condition_19", condition_19, "Remark 2 / (19): (17a) is solvable");
-    a("condition_17", condition_17, "(17a) and (17b) solvable together");
-    a("residual_17a", residual_17a, "residual of (17a), relative to the data's size");
-    a("residual_17b", residual_17b, "residual of (17b), relative");
-    a("R_target", R_target, "the requested R = R_target I_w");
-    a("R_target_reached", R_target_reached, "R reached the target");
-    a("R_eigenvalues", R_eigenvalues, "eigenvalues of R");
+    a.flatten(design);
     a("b_ratio_range", b_ratio_range, "the admissible b / b_hat interval (28) as [lo, hi] (hi null: unbounded; null: "
                                       "Section 3.2 does not apply)");
     a.when("b_ratio_not_applicable", b_ratio_not_applicable, "why (28) does not apply (when b_ratio_range is null)");

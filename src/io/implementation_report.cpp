@@ -41,19 +41,8 @@ std::vector<std::vector<double>> delta_sections_of(const DiscreteController& c) 
   return a;
 }
 
-SampledClosedLoopResult sampled_closed_loop_result(const implementation::SampledAnalysis& s) {
-  return {s.stable, s.spectral_radius, s.analysis.poles.spectral_abscissa, s.poles};
-}
-
 ContinuousLoopResult continuous_result(const LoopAnalysis& a, const std::vector<ConstraintValue>& cs) {
-  return {a.margins, 20.0 * std::log10(a.gdy_peak.gain), 1.0 / a.sensitivity_peak.gain, a.poles, constraint_results(cs)};
-}
-
-RoundedResult rounded_result(const workflow::ExportRun& f) {
-  RoundedResult r{f.rounded->analysis.margins, sampled_closed_loop_result(*f.rounded),
-                  constraint_results(f.rounded->constraints), f.rounded_degradation.failed, {}};
-  for (const auto& s : f.shifts) r.section_centres.push_back({s.index, s.omega, s.centre_double, s.centre_float});
-  return r;
+  return {a, 20.0 * std::log10(a.gdy_peak.gain), 1.0 / a.sensitivity_peak.gain, constraint_results(cs)};
 }
 
 std::string fmt(const std::optional<double>& v, const char* f = "%.4g") { return v ? format_number(*v, f) : "-"; }
@@ -99,37 +88,22 @@ ImplementationResult implementation_result(const workflow::ExportRun& f) {
   const DiscreteController& c = f.controller;
   const implementation::SampledAnalysis& d = f.sampled;
   ImplementationResult r;
+  r.run = f;
   r.sampling_frequency_hz = *f.options.sampling_frequency_hz;
-  r.method = f.options.method;
-  r.delay_samples = c.delay_samples;
   r.delay_s = (c.delay_samples + c.delay_fraction) * c.sample_time;
-  r.compensation = c.compensation;
-  r.predictor = c.predictor;
-  r.precision = f.options.precision;
-  r.section_form = f.section_form;
-  r.sample_time = c.sample_time;
   r.sections = sections_of(c);
   r.delta_sections = delta_sections_of(c);
   r.state_space = state_space_result(c.assembled);
-  r.margins = d.analysis.margins;
   r.gdy_peak_db = 20.0 * std::log10(d.analysis.gdy_peak.gain);
-  r.gdy_peak_frequency = d.analysis.gdy_peak.frequency;
   r.modulus_margin = 1.0 / d.analysis.sensitivity_peak.gain;
-  r.closed_loop = sampled_closed_loop_result(d);
   r.constraints = constraint_results(d.constraints);
   r.continuous = continuous_result(f.continuous, f.continuous_constraints);
-  r.requirements_failed = f.degradation.failed;
-  r.warnings = f.warnings;
-  r.continuous_rule_sampling_frequency_hz = f.continuous.margins.sampling_frequency_hz;
-  if (f.search) {
-    const implementation::SearchResult& s = *f.search;
-    r.minimum_sampling_frequency_hz = s.found ? std::optional<double>(s.sampling_frequency_hz) : std::nullopt;
-    r.search = FsSearchResult{s.found, s.lower_bound_hz, s.sampling_frequency_hz, s.highest_failing_hz, s.evaluations};
-  }
-  if (f.rounded) r.rounded = rounded_result(f);
-  if (f.anf)
-    r.anf = AnfFilesResult{f.anf->method, f.anf->options.supervision, f.anf->omega_initial.size(),
-                           f.anf->options.sample_time, {"anf.h", "anf.c", "anf.json", "anf_vectors.csv"}};
+  if (f.search)
+    r.minimum_sampling_frequency_hz =
+        f.search->found ? std::optional<double>(f.search->sampling_frequency_hz) : std::nullopt;
+  if (f.rounded)
+    r.rounded = RoundedResult{*f.rounded, constraint_results(f.rounded->constraints), f.rounded_degradation.failed, f.shifts};
+  if (f.anf) r.anf = AnfFilesResult{*f.anf, f.anf->omega_initial.size(), {"anf.h", "anf.c", "anf.json", "anf_vectors.csv"}};
   return r;
 }
 

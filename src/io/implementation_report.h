@@ -33,155 +33,100 @@ struct StateSpaceResult {
   }
 };
 
-// The sampled-data loop's closed loop (z-plane).
-struct SampledClosedLoopResult {
-  bool stable = false;
-  double spectral_radius = 0.0, spectral_abscissa_equivalent = 0.0;
-  std::vector<cplx> poles;
-
-  template <class A>
-  void visit(A& a) {
-    a("stable", stable, "every pole z has Re ln(z) / T < 0 (to the tolerance of docs/implementation.md)");
-    a("spectral_radius", spectral_radius, "max |z| over the closed-loop poles (stable: < 1)");
-    a("spectral_abscissa_equivalent", spectral_abscissa_equivalent, "ln(spectral radius) / T, as a continuous max Re p",
-      "rad/s");
-    a("poles", poles, "the closed-loop poles z, from the delta form of the closed-loop matrix");
-  }
-};
-
-struct FsSearchResult {
-  bool found = false;
-  double lower_bound_hz = 0.0, highest_tried_hz = 0.0, highest_failing_hz = 0.0;
-  int evaluations = 0;
-
-  template <class A>
-  void visit(A& a) {
-    a("found", found, "a rate up to the top of the scan meets the requirements");
-    a("lower_bound_hz", lower_bound_hz, "the Nyquist bound: the highest required frequency / pi", "Hz");
-    a("highest_tried_hz", highest_tried_hz, "the lowest passing f_s found (the top of the scan when none)", "Hz");
-    a("highest_failing_hz", highest_failing_hz, "the failing end of the final bracket (0: the first f_s passed)", "Hz");
-    a("evaluations", evaluations, "sampled-data analyses the search ran");
-  }
-};
-
-// The continuous loop beside the sampled one.
+// The continuous loop beside the sampled one: its analysis with the computed keys
+// (the dB of ||G_d^y||, 1/||S||, the constraints as constraints).
 struct ContinuousLoopResult {
-  Margins margins;
+  LoopAnalysis analysis;
   double gdy_peak_db = 0.0, modulus_margin = 0.0;
-  ClosedLoopPoles closed_loop;
   std::vector<ConstraintResult> constraints;
 
   template <class A>
   void visit(A& a) {
-    a.section("margins", margins, "margins of the continuous L = C_F G_p (the keys of margins)");
+    a.section("margins", analysis.margins, "margins of the continuous L = C_F G_p (the keys of margins)");
     a("gdy_peak_db", gdy_peak_db, "||G_d^y||_inf of the continuous loop", "dB");
     a("modulus_margin", modulus_margin, "1/||S||_inf of the continuous loop");
-    a.section("closed_loop", closed_loop, "the continuous closed loop's poles");
+    a.section("closed_loop", analysis.poles, "the continuous closed loop's poles");
     a.list("constraints", constraints, "the constraints of (52) on the continuous loop (as constraints)");
-  }
-};
-
-struct SectionCentreResult {
-  int index = 0;
-  double omega = 0.0, centre_double = 0.0, centre_float = 0.0;
-
-  template <class A>
-  void visit(A& a) {
-    a("index", index, "the resonance, 0-based");
-    a("omega", omega, "its w_i", "rad/s");
-    a("centre_double", centre_double, "the section's centre frequency with double coefficients", "rad/s");
-    a("centre_float", centre_float, "with the coefficients rounded to float", "rad/s");
   }
 };
 
 // precision float: the sampled-data loop with the coefficients rounded to float.
 struct RoundedResult {
-  Margins margins;
-  SampledClosedLoopResult closed_loop;
+  implementation::SampledAnalysis loop;
   std::vector<ConstraintResult> constraints;
   std::vector<std::string> requirements_failed;
-  std::vector<SectionCentreResult> section_centres;
+  std::vector<implementation::SectionShift> section_centres;
 
   template <class A>
   void visit(A& a) {
-    a.section("margins", margins, "margins of the rounded loop (the keys of margins)");
-    a.section("closed_loop", closed_loop, "its closed loop");
+    a.section("margins", loop.analysis.margins, "margins of the rounded loop (the keys of margins)");
+    a.section("closed_loop", loop, "its closed loop");
     a.list("constraints", constraints, "its constraints (as constraints)");
     a("requirements_failed", requirements_failed, "what the rounded loop fails and the continuous meets");
     a.list("section_centres", section_centres, "per resonance, where its section's centre sits");
   }
 };
 
-// The ANF exported beside the controller (an anf section in the config).
+// The ANF exported beside the controller (an anf section in the config): the export
+// with its count of notches and the files written for it.
 struct AnfFilesResult {
-  estimation::Method method = estimation::Method::rlm;
-  bool supervision = false;
+  implementation::AnfExport anf;
   std::size_t notches = 0;
-  double sample_time = 0.0;
   std::vector<std::string> files;
 
   template <class A>
   void visit(A& a) {
-    a("method", method, "the estimator: rlm, sgn or cascaded_rpe (docs/anf.md)");
-    a("supervision", supervision, "the estimates are clamped into the disturbances' [min, max] (46)");
+    a("method", anf.method, "the estimator: rlm, sgn or cascaded_rpe (docs/anf.md)");
+    a("supervision", anf.options.supervision, "the estimates are clamped into the disturbances' [min, max] (46)");
     a("notches", notches, "frequencies it estimates");
-    a("sample_time", sample_time, "its sample time, the controller's T", "s");
+    a("sample_time", anf.options.sample_time, "its sample time, the controller's T", "s");
     a("files", files, "the files written for it");
   }
 };
 
+// The export (workflow::ExportRun) with the keys io computes: f_s as a number, the whole
+// delay, the sections' coefficients, the state space as rows, the dB of the peaks, 1/||S||,
+// the constraints as constraints, the continuous, rounded and ANF parts above.
 struct ImplementationResult {
-  double sampling_frequency_hz = 0.0;
-  implementation::DiscretisationMethod method = implementation::DiscretisationMethod::tustin;
-  int delay_samples = 0;
-  double delay_s = 0.0;
-  implementation::Compensation compensation = implementation::Compensation::none;
-  std::vector<double> predictor;
-  implementation::Precision precision = implementation::Precision::double_precision;
-  implementation::SectionForm section_form = implementation::SectionForm::direct;
-  double sample_time = 0.0;
+  workflow::ExportRun run;
+  double sampling_frequency_hz = 0.0, delay_s = 0.0;
   std::vector<std::vector<double>> sections, delta_sections;
   StateSpaceResult state_space;
-  Margins margins;
-  double gdy_peak_db = 0.0, gdy_peak_frequency = 0.0, modulus_margin = 0.0;
-  SampledClosedLoopResult closed_loop;
+  double gdy_peak_db = 0.0, modulus_margin = 0.0;
   std::vector<ConstraintResult> constraints;
   ContinuousLoopResult continuous;
-  std::vector<std::string> requirements_failed, warnings;
-  std::optional<double> continuous_rule_sampling_frequency_hz;
   std::optional<std::optional<double>> minimum_sampling_frequency_hz;
-  std::optional<FsSearchResult> search;
   std::optional<RoundedResult> rounded;
   std::optional<AnfFilesResult> anf;
 
   template <class A>
   void visit(A& a) {
     a("sampling_frequency_hz", sampling_frequency_hz, "f_s = 1/T", "Hz");
-    a("method", method, "the discretisation: tustin or zoh");
-    a("delay_samples", delay_samples, "K, the computation delay's whole samples");
+    a("method", run.options.method, "the discretisation: tustin or zoh");
+    a("delay_samples", run.controller.delay_samples, "K, the computation delay's whole samples");
     a("delay_s", delay_s, "the whole delay (K + f) T", "s");
-    a("compensation", compensation, "none or predictor (docs/implementation.md)");
-    a("predictor", predictor, "the predictor's taps p_0..p_{2N-1} (empty without)");
-    a("precision", precision, "the generated code's arithmetic: double or float");
-    a("section_form", section_form, "the generated sections: direct or delta (auto decided)");
-    a("sample_time", sample_time, "T", "s");
+    a("compensation", run.controller.compensation, "none or predictor (docs/implementation.md)");
+    a("predictor", run.controller.predictor, "the predictor's taps p_0..p_{2N-1} (empty without)");
+    a("precision", run.options.precision, "the generated code's arithmetic: double or float");
+    a("section_form", run.section_form, "the generated sections: direct or delta (auto decided)");
+    a("sample_time", run.controller.sample_time, "T", "s");
     a("sections", sections, "[b0, b1, b2, a1, a2] per resonance: y = b0 x + b1 x1 + b2 x2 - a1 y1 - a2 y2");
     a("delta_sections", delta_sections, "[g0, g1, g2, d1, d2] per resonance, the delta form of the same section");
     a.section("state_space", state_space, "the assembled controller (inputs r, y, ..., y^(q-1); output u)");
-    a.section("margins", margins, "margins of the sampled-data loop L(z) (the keys of margins)");
+    a.section("margins", run.sampled.analysis.margins, "margins of the sampled-data loop L(z) (the keys of margins)");
     a("gdy_peak_db", gdy_peak_db, "||G_d^y||_inf of the sampled-data loop over [0, pi/T]", "dB");
-    a("gdy_peak_frequency", gdy_peak_frequency, "where it peaks", "rad/s");
+    a("gdy_peak_frequency", run.sampled.analysis.gdy_peak.frequency, "where it peaks", "rad/s");
     a("modulus_margin", modulus_margin, "1/||S||_inf of the sampled-data loop");
-    a.section("closed_loop", closed_loop, "the sampled-data closed loop");
+    a.section("closed_loop", run.sampled, "the sampled-data closed loop");
     a.list("constraints", constraints, "the constraints of (52) on the sampled-data loop (discrete G_d^y)");
     a.section("continuous", continuous, "the continuous loop, side by side");
-    a("requirements_failed", requirements_failed, "what the sampled loop fails and the continuous meets");
-    a("warnings", warnings, "what float coefficients move, and the float ANF");
-    a("continuous_rule_sampling_frequency_hz", continuous_rule_sampling_frequency_hz,
+    a("requirements_failed", run.degradation.failed, "what the sampled loop fails and the continuous meets");
+    a("warnings", run.warnings, "what float coefficients move, and the float ANF");
+    a("continuous_rule_sampling_frequency_hz", run.continuous.margins.sampling_frequency_hz,
       "W_c / pi of the continuous loop (null without a gain crossing)", "Hz");
     a.when("minimum_sampling_frequency_hz", minimum_sampling_frequency_hz,
            "the lowest f_s meeting the requirements (--fs auto; null when none up to the top of the scan)", "Hz");
-    a.when("search", search, "the --fs auto search (absent without it)");
+    a.when("search", run.search, "the --fs auto search (absent without it)");
     a.when("rounded", rounded, "precision float: the loop with rounded coefficients (absent with double)");
     a.when("anf", anf, "the ANF of estimation in C (absent without an anf section)");
   }

@@ -96,8 +96,8 @@ TEST(ImplementationResult, ReadsBackWhatItWrote) {
   const json j = implementation_json(f);
   ImplementationResult back;
   read_result(j, "/implementation", back);
-  ASSERT_TRUE(back.search.has_value());
-  EXPECT_EQ(back.search->evaluations, 39);
+  ASSERT_TRUE(back.run.search.has_value());
+  EXPECT_EQ(back.run.search->evaluations, 39);
   EXPECT_FALSE(back.rounded.has_value());  // absent key: left empty
   EXPECT_EQ(write_result(back), j);
 }
