@@ -117,6 +117,17 @@ struct RunOutcome {
   bool converged = false;                 // final_relative_error < tolerance
 };
 
+// The report keys that name a Monte Carlo case and count its runs (Table 2 rows, Table 3
+// cells; io/result_fields.h), of any struct with these members.
+template <class A, class Case>
+void visit_case(A& a, Case& c) {
+  a("method", c.method, "rlm, sgn or cascaded_rpe");
+  a("supervision", c.supervision, "theta clamped into the bounds (46)");
+  a("snr_db", c.snr_db, "signal-to-noise ratio", "dB");
+  a("runs", c.runs, "runs of the case");
+  a("converged", c.converged, "runs with every final relative error below the tolerance");
+}
+
 struct ConvergenceResult {  // one row of Table 2
   Method method;
   bool supervision;
@@ -126,6 +137,15 @@ struct ConvergenceResult {  // one row of Table 2
   double final_relative_error_median;       // 1; median over runs of max_i relative error
   double final_relative_error_max;          // 1; the worst run (+inf when one diverged)
   std::vector<double> final_frequency_mean; // rad/s; per sorted frequency, over finite runs
+
+  // Its report keys (the report's anf.results[i]).
+  template <class A>
+  void visit(A& a) {
+    visit_case(a, *this);
+    a("final_relative_error_median", final_relative_error_median, "median over runs of max_i |omega_hat - omega| / omega");
+    a("final_relative_error_max", final_relative_error_max, "the worst run (null when one diverged)");
+    a("final_frequency_mean", final_frequency_mean, "per sorted frequency, the mean final estimate over finite runs", "rad/s");
+  }
 };
 
 struct TrackingResult {  // one cell group of Table 3
@@ -138,6 +158,16 @@ struct TrackingResult {  // one cell group of Table 3
   std::size_t converged;        // runs with every final relative error < tolerance
   std::vector<double> bias_sd;  // rad/s; per frequency, standard deviation of the final bias
   std::vector<double> bias_mean;  // rad/s; per frequency, mean final bias
+
+  // Its report keys (the report's anf.tracking[i]).
+  template <class A>
+  void visit(A& a) {
+    visit_case(a, *this);
+    a("rate", rate, "frequency ramp rate", "rad/s^2");
+    a("finite_runs", finite_runs, "runs whose estimates stayed finite (the statistics use these)");
+    a("bias_sd", bias_sd, "per frequency, standard deviation of the final bias", "rad/s");
+    a("bias_mean", bias_mean, "per frequency, mean final bias", "rad/s");
+  }
 };
 
 struct Trace {  // estimates over time of one run (Fig. 11-like)

@@ -15,12 +15,6 @@ using estimation::CampaignOptions;
 using estimation::CampaignResult;
 using estimation::Method;
 
-// The keys that name a Monte Carlo case (Table 2 rows, Table 3 cells).
-template <class Case>
-AnfCaseResult case_result(const Case& c) {
-  return {c.method, c.supervision, c.snr_db, c.runs, c.converged};
-}
-
 AnfParametersResult anf_parameters_result(const estimation::AnfOptions& o) {
   AnfParametersResult p{o.lambda_0, o.lambda_r, o.lambda_inf, o.gamma_0, o.gamma_r, o.gamma_inf,  o.p_0,
                         o.delta_0,  o.epsilon,  o.kappa,      o.delta_max, o.cascaded_gradient, {}};
@@ -47,11 +41,11 @@ AnfResult anf_result(const CampaignOptions& o, const CampaignResult& result) {
   a.initial_fraction = o.initial_fraction;
   a.tolerance = o.tolerance;
   a.parameters = anf_parameters_result(o.anf);
-  for (const auto& c : result.results)
-    a.results.push_back({case_result(c), c.final_relative_error_median, c.final_relative_error_max, c.final_frequency_mean});
-  for (const auto& t : result.tracking) a.tracking.push_back({case_result(t), t.rate, t.finite_runs, t.bias_sd, t.bias_mean});
+  a.results = result.results;
+  a.tracking = result.tracking;
   a.requirement.satisfied = estimation::anf_requirement_met(result);
-  for (const auto* c : estimation::unconverged_supervised_cases(result)) a.requirement.failed_cases.push_back(case_result(*c));
+  for (const auto* c : estimation::unconverged_supervised_cases(result))
+    a.requirement.failed_cases.push_back({c->method, c->supervision, c->snr_db, c->runs, c->converged});
   return a;
 }
 

@@ -49,7 +49,8 @@ struct AnfParametersResult {
   }
 };
 
-// The keys that name a Monte Carlo case and count its runs (Table 2 rows, Table 3 cells).
+// A supervised case with a run that did not converge: the keys that name it and count its
+// runs (estimation::visit_case).
 struct AnfCaseResult {
   estimation::Method method = estimation::Method::rlm;
   bool supervision = false;
@@ -57,41 +58,7 @@ struct AnfCaseResult {
   std::size_t runs = 0, converged = 0;
   template <class A>
   void visit(A& a) {
-    a("method", method, "rlm, sgn or cascaded_rpe");
-    a("supervision", supervision, "theta clamped into the bounds (46)");
-    a("snr_db", snr_db, "signal-to-noise ratio", "dB");
-    a("runs", runs, "runs of the case");
-    a("converged", converged, "runs with every final relative error below the tolerance");
-  }
-};
-
-// One row of Table 2.
-struct AnfConvergenceResult {
-  AnfCaseResult id;
-  double final_relative_error_median = 0.0, final_relative_error_max = 0.0;
-  std::vector<double> final_frequency_mean;
-  template <class A>
-  void visit(A& a) {
-    a.flatten(id);
-    a("final_relative_error_median", final_relative_error_median, "median over runs of max_i |omega_hat - omega| / omega");
-    a("final_relative_error_max", final_relative_error_max, "the worst run (null when one diverged)");
-    a("final_frequency_mean", final_frequency_mean, "per sorted frequency, the mean final estimate over finite runs", "rad/s");
-  }
-};
-
-// One cell group of Table 3.
-struct AnfTrackingResult {
-  AnfCaseResult id;
-  double rate = 0.0;
-  std::size_t finite_runs = 0;
-  std::vector<double> bias_sd, bias_mean;
-  template <class A>
-  void visit(A& a) {
-    a.flatten(id);
-    a("rate", rate, "frequency ramp rate", "rad/s^2");
-    a("finite_runs", finite_runs, "runs whose estimates stayed finite (the statistics use these)");
-    a("bias_sd", bias_sd, "per frequency, standard deviation of the final bias", "rad/s");
-    a("bias_mean", bias_mean, "per frequency, mean final bias", "rad/s");
+    estimation::visit_case(a, *this);
   }
 };
 
@@ -115,8 +82,8 @@ struct AnfResult {
   std::vector<double> frequencies, omega_min, omega_max;
   double initial_fraction = 0.0, tolerance = 0.0;
   AnfParametersResult parameters;
-  std::vector<AnfConvergenceResult> results;
-  std::vector<AnfTrackingResult> tracking;
+  std::vector<estimation::ConvergenceResult> results;
+  std::vector<estimation::TrackingResult> tracking;
   AnfRequirementResult requirement;
   template <class A>
   void visit(A& a) {

@@ -33,7 +33,7 @@ SimulationDisturbanceResult disturbance_result(const Result& r, std::size_t i) {
   if (r.adaptive) {
     d.settling_time_s = r.adaptive->settling_time[i];
     d.final_estimate = r.adaptive->final_frequency[i];
-    d.changes = change_results(r.changes[i]);
+    d.changes = r.changes[i];
   }
   return d;
 }
@@ -74,15 +74,6 @@ std::string lines(const std::string& title, const std::string& ylabel, const std
 }  // namespace
 
 std::size_t csv_stride(const Result& r) { return std::max<std::size_t>(1, (r.samples - 1 + kCsvRows - 2) / (kCsvRows - 1)); }
-
-std::vector<ChangeResult> change_results(const std::vector<simulation::ChangeFigures>& cs) {
-  std::vector<ChangeResult> out;
-  out.reserve(cs.size());
-  for (const simulation::ChangeFigures& c : cs)
-    out.push_back({c.change.time_s, c.change.end_s, c.change.from, c.change.to, c.change.kind, c.settling_time_s,
-                   c.settled, c.max_lag, c.attenuation_db});
-  return out;
-}
 
 SimulationResult simulation_result(const SimulationSetup& s, const Result& r) {
   const simulation::SimulationOptions& o = s.options;
@@ -177,11 +168,6 @@ std::string simulation_summary(const Result& r) {
 
 namespace {
 
-DistributionResult distribution_result(const simulation::Distribution& d) {
-  if (d.count == 0) return {0, NAN, NAN, NAN, NAN};
-  return {d.count, d.min, d.median, d.p90, d.max};
-}
-
 std::string distribution_cell(const simulation::Distribution& d, double scale, const char* f) {
   if (d.count == 0) return "-";
   return fmt(scale * d.min, f) + " / " + fmt(scale * d.median, f) + " / " + fmt(scale * d.p90, f) + " / " +
@@ -191,11 +177,7 @@ std::string distribution_cell(const simulation::Distribution& d, double scale, c
 }  // namespace
 
 CampaignSummaryResult campaign_result(const simulation::CampaignOptions& o, const simulation::CampaignResult& r) {
-  CampaignSummaryResult c{o.runs, o.seed, o.step_fraction, o.ramp_rate, o.hold_s, {}};
-  for (const simulation::CampaignLevel& l : r.levels)
-    c.levels.push_back({l.noise_std, l.runs, l.settled, distribution_result(l.step_settling_s),
-                        distribution_result(l.ramp_max_lag), distribution_result(l.lost_db)});
-  return c;
+  return {o, r.levels};
 }
 
 std::string campaign_markdown(const simulation::CampaignResult& r) {
@@ -240,7 +222,7 @@ BsfSimulationResult bsf_simulation_result(const BsfSimulationSetup& s, const sim
   j.attenuation_definition = "10 log10(sum |y at w_i|^2 / sum |d at w_i|^2) over the window";
   j.settled_before_window = true;
   for (std::size_t i = 0; i < r.true_frequency.size(); ++i) {
-    j.disturbances.push_back({r.true_frequency[i].back(), r.adaptive.final_frequency[i], change_results(r.changes[i])});
+    j.disturbances.push_back({r.true_frequency[i].back(), r.adaptive.final_frequency[i], r.changes[i]});
     for (const auto& c : r.changes[i])
       if (!c.settled || c.change.time_s + c.settling_time_s.value_or(0.0) > r.window_start)
         j.settled_before_window = false;

@@ -20,34 +20,6 @@ namespace rgeso::io {
 // (SimulationResult, with the campaign) and Landau's BSF loop's (BsfSimulationResult);
 // their key tables are generated into docs/implementation.md.
 
-// One change of a disturbance's frequency and how the adaptive run followed it
-// (simulation/changes.h).
-struct ChangeResult {
-  double time_s = 0.0, end_s = 0.0, from = 0.0, to = 0.0;
-  simulation::ChangeKind kind = simulation::ChangeKind::step;
-  std::optional<double> settling_time_s;
-  bool settled = false;
-  std::optional<double> max_lag, attenuation_db;
-
-  template <class A>
-  void visit(A& a) {
-    a("time_s", time_s, "when the true frequency starts to move", "s");
-    a("end_s", end_s, "when it stops (time_s for a step)", "s");
-    a("from", from, "the true frequency before", "rad/s");
-    a("to", to, "after", "rad/s");
-    a("kind", kind, "step or ramp");
-    a("settling_time_s", settling_time_s,
-      "from time_s until the frequency in use stays within the settling band (null when not settled before the next "
-      "change)",
-      "s");
-    a("settled", settled, "in the band at the end of the change's interval");
-    a("max_lag", max_lag, "ramps: the worst |w_use - w_true| / w_true over the ramp (null for steps)");
-    a("attenuation_db", attenuation_db,
-      "20 log10(RMS residual / RMS d) from settling to the next change (null when not settled)", "dB");
-  }
-};
-std::vector<ChangeResult> change_results(const std::vector<simulation::ChangeFigures>& cs);
-
 struct WindowResult {
   double start_s = 0.0, end_s = 0.0;
 
@@ -77,7 +49,7 @@ struct SimulationDisturbanceResult {
   double final_true_frequency = 0.0, change_time_s = 0.0;
   std::optional<std::optional<double>> settling_time_s;
   std::optional<double> final_estimate;
-  std::optional<std::vector<ChangeResult>> changes;
+  std::optional<std::vector<simulation::ChangeFigures>> changes;
 
   template <class A>
   void visit(A& a) {
@@ -111,52 +83,19 @@ struct SimulationRunResult {
   }
 };
 
-// {count, min, median, p90, max} of a campaign figure (null without a value).
-struct DistributionResult {
-  std::size_t count = 0;
-  double min = 0.0, median = 0.0, p90 = 0.0, max = 0.0;
-
-  template <class A>
-  void visit(A& a) {
-    a("count", count, "values");
-    a("min", min, "smallest (null when count is 0)");
-    a("median", median, "median");
-    a("p90", p90, "90th percentile");
-    a("max", max, "largest");
-  }
-};
-
-struct CampaignLevelResult {
-  double noise_std = 0.0;
-  std::size_t runs = 0, settled = 0;
-  DistributionResult step_settling_s, ramp_max_lag, attenuation_lost_db;
-
-  template <class A>
-  void visit(A& a) {
-    a("noise_std", noise_std, "the noise level: standard deviation of the noise on y", "y");
-    a("runs", runs, "runs at this level");
-    a("settled", settled, "runs whose change settled");
-    a.section("step_settling_s", step_settling_s, "steps: settling time (s)");
-    a.section("ramp_max_lag", ramp_max_lag, "ramps: max lag (a fraction of w_true)");
-    a.section("attenuation_lost_db", attenuation_lost_db,
-              "settled runs: attenuation after settling minus the fixed design's at the final true frequencies (dB)");
-  }
-};
-
-// simulate --campaign: seeded random steps and ramps per noise level.
+// simulate --campaign: seeded random steps and ramps per noise level (the campaign's
+// options, then its levels: simulation::CampaignLevel).
 struct CampaignSummaryResult {
-  std::size_t runs_per_level = 0;
-  std::uint64_t seed = 0;
-  double step_fraction = 0.0, ramp_rate = 0.0, hold_s = 0.0;
-  std::vector<CampaignLevelResult> levels;
+  simulation::CampaignOptions options;
+  std::vector<simulation::CampaignLevel> levels;
 
   template <class A>
   void visit(A& a) {
-    a("runs_per_level", runs_per_level, "random patterns per noise level");
-    a("seed", seed, "the pattern generator's seed");
-    a("step_fraction", step_fraction, "|to - from| at most this fraction of the nominal frequency");
-    a("ramp_rate", ramp_rate, "the ramps' slope", "rad/s per s");
-    a("hold_s", hold_s, "time before the change and after it ends", "s");
+    a("runs_per_level", options.runs, "random patterns per noise level");
+    a("seed", options.seed, "the pattern generator's seed");
+    a("step_fraction", options.step_fraction, "|to - from| at most this fraction of the nominal frequency");
+    a("ramp_rate", options.ramp_rate, "the ramps' slope", "rad/s per s");
+    a("hold_s", options.hold_s, "time before the change and after it ends", "s");
     a.list("levels", levels, "one per noise level");
   }
 };
@@ -242,7 +181,7 @@ struct BsfAnfResult {
 
 struct BsfDisturbanceResult {
   double final_true_frequency = 0.0, final_estimate = 0.0;
-  std::vector<ChangeResult> changes;
+  std::vector<simulation::ChangeFigures> changes;
 
   template <class A>
   void visit(A& a) {

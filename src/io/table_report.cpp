@@ -182,10 +182,7 @@ std::string gain_table_h(const TablePlan& plan, const std::string& config_path, 
 // One cell's validation at its midpoint.
 // A cell's check (table::check_cell) and its entry of table.json's cells[].
 struct CellCheck {
-  std::size_t id = 0;              // lower-corner point index
-  std::vector<double> midpoint;    // axis values
-  std::string status;              // ok, unstable, spec_violated, corner_failed, not_checked, ...
-  std::vector<std::string> basin;  // quantities whose corner values jump basins
+  table::CellCheck check;
   CellReportResult report;
 };
 
@@ -199,18 +196,14 @@ CellCheck check_cell(const TablePlan& plan, const std::vector<std::size_t>& cell
   };
   const table::CellCheck t = table::check_cell(plan.grid, cell, designs, plan.settings.basin_ratio,
                                                plan.settings.validate_between, midpoint_problem);
-  CellCheck c;
-  c.id = t.id;
-  c.midpoint = t.midpoint;
-  c.status = t.status_name();
-  c.basin = t.basin;
-  c.report.cell = c.id;
+  CellCheck c{t, {}};
+  c.report.cell = t.id;
   c.report.corners = t.corners;
   c.report.midpoint = axis_points(plan, t.midpoint);
-  c.report.status = c.status;
+  c.report.status = t.status_name();
   if (t.status == table::CellStatus::corner_failed) return c;
-  c.report.basin_jump = !c.basin.empty();
-  c.report.basin_quantities = c.basin;
+  c.report.basin_jump = !t.basin.empty();
+  c.report.basin_quantities = t.basin;
   if (t.status != table::CellStatus::checked) return c;
   const table::PointResult& r = *t.result;
   c.report.design = design_result(*r.loop);
@@ -244,7 +237,7 @@ std::optional<WorstValueResult> worst_over(const std::vector<CellCheck>& cells, 
     const double x = abs ? std::fabs(*v) : *v;
     if (x < bv) {
       bv = x;
-      best = WorstValueResult{*v, c.id};
+      best = WorstValueResult{*v, c.check.id};
     }
   }
   return best;
@@ -258,7 +251,7 @@ std::optional<WorstConstraintResult> worst_constraint(const std::vector<CellChec
     for (const ConstraintResult& k : *c.report.constraints)
       if (k.violation > bv) {
         bv = k.violation;
-        best = WorstConstraintResult{k, c.id};
+        best = WorstConstraintResult{k, c.check.id};
       }
   }
   return best;
@@ -422,8 +415,8 @@ TableOutputs table_outputs(const TablePlan& plan, const std::string& config_path
   for (const auto& cell : plan.grid.cells()) {
     cells.push_back(check_cell(plan, cell, rows));
     const CellCheck& c = cells.back();
-    if (c.status != "ok" && c.status != "not_checked") t.cell_violations.push_back(c.id);
-    if (!c.basin.empty()) t.basin_jumps.push_back(c.id);
+    if (c.report.status != "ok" && c.report.status != "not_checked") t.cell_violations.push_back(c.check.id);
+    if (!c.check.basin.empty()) t.basin_jumps.push_back(c.check.id);
   }
 
   // table.json and the report key `table`.
@@ -464,14 +457,14 @@ TableOutputs table_outputs(const TablePlan& plan, const std::string& config_path
        << "| cell | midpoint | status | GM (dB) | PM (deg) | modulus margin | basin jump |\n|---|---|---|---|---|---|---|\n";
     for (const auto& c : cells) {
       std::string mid;
-      for (std::size_t k = 0; k < d; ++k) mid += (k ? ", " : "") + format_number(c.midpoint[k]);
+      for (std::size_t k = 0; k < d; ++k) mid += (k ? ", " : "") + format_number(c.check.midpoint[k]);
       auto mg = [&](const char* key, const char* fmt) {
         const std::optional<double> v = cell_margin(c.report, key);
         return v ? format_number(*v, fmt) : std::string("-");
       };
       std::string basin;
-      for (const auto& b : c.basin) basin += (basin.empty() ? "" : ", ") + b;
-      md << "| " << c.id << " | " << mid << " | " << (c.status == "ok" ? "ok" : "**" + c.status + "**") << " | " << mg("gain_margin_db", "%.2f")
+      for (const auto& b : c.check.basin) basin += (basin.empty() ? "" : ", ") + b;
+      md << "| " << c.check.id << " | " << mid << " | " << (c.report.status == "ok" ? "ok" : "**" + c.report.status + "**") << " | " << mg("gain_margin_db", "%.2f")
          << " | " << mg("phase_margin_deg", "%.2f") << " | " << mg("modulus_margin", "%.3f") << " | " << (basin.empty() ? "" : "**" + basin + "**") << " |\n";
     }
     md << "\nCells are named by their lower corner's point index. A basin jump: some zeta over the cell's corners spans more than a factor "

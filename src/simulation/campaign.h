@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -31,10 +32,22 @@ struct CampaignRun {
   std::optional<double> lost_db;         // attenuation_db - fixed_true_db (when settled)
 };
 
-// min, median, 90th percentile (nearest rank), max of the values present.
+// min, median, 90th percentile (nearest rank), max of the values present (NaN without a
+// value).
 struct Distribution {
   std::size_t count = 0;
-  double min = 0.0, median = 0.0, p90 = 0.0, max = 0.0;
+  double min = std::numeric_limits<double>::quiet_NaN(), median = std::numeric_limits<double>::quiet_NaN(),
+         p90 = std::numeric_limits<double>::quiet_NaN(), max = std::numeric_limits<double>::quiet_NaN();
+
+  // Its report keys (io/result_fields.h; NaN is written as null).
+  template <class A>
+  void visit(A& a) {
+    a("count", count, "values");
+    a("min", min, "smallest (null when count is 0)");
+    a("median", median, "median");
+    a("p90", p90, "90th percentile");
+    a("max", max, "largest");
+  }
 };
 Distribution distribution(std::vector<double> values);
 
@@ -44,6 +57,18 @@ struct CampaignLevel {
   Distribution step_settling_s;   // steps: settling time
   Distribution ramp_max_lag;      // ramps: max lag (fraction)
   Distribution lost_db;           // every settled run: attenuation lost against the fixed design at the truth
+
+  // Its report keys (the report's simulation.campaign.levels[i]).
+  template <class A>
+  void visit(A& a) {
+    a("noise_std", noise_std, "the noise level: standard deviation of the noise on y", "y");
+    a("runs", runs, "runs at this level");
+    a("settled", settled, "runs whose change settled");
+    a.section("step_settling_s", step_settling_s, "steps: settling time (s)");
+    a.section("ramp_max_lag", ramp_max_lag, "ramps: max lag (a fraction of w_true)");
+    a.section("attenuation_lost_db", lost_db,
+              "settled runs: attenuation after settling minus the fixed design's at the final true frequencies (dB)");
+  }
 };
 
 struct CampaignResult {

@@ -38,6 +38,16 @@ struct Change {
   double from = 0.0;    // rad/s
   double to = 0.0;      // rad/s
   ChangeKind kind = ChangeKind::step;
+
+  // Its report keys (io/result_fields.h).
+  template <class A>
+  void visit(A& a) {
+    a("time_s", time_s, "when the true frequency starts to move", "s");
+    a("end_s", end_s, "when it stops (time_s for a step)", "s");
+    a("from", from, "the true frequency before", "rad/s");
+    a("to", to, "after", "rad/s");
+    a("kind", kind, "step or ramp");
+  }
 };
 
 // The changes of a schedule, in time order; `start_frequency` is the frequency the
@@ -50,6 +60,21 @@ struct ChangeFigures {
   std::optional<double> settling_time_s;  // s, from change.time_s
   std::optional<double> max_lag;          // 1; ramps only
   std::optional<double> attenuation_db;   // dB; when settled
+
+  // Its report keys (the report's simulation.disturbances[i].changes[i]): the change's, then
+  // the figures.
+  template <class A>
+  void visit(A& a) {
+    a.flatten(change);
+    a("settling_time_s", settling_time_s,
+      "from time_s until the frequency in use stays within the settling band (null when not settled before the next "
+      "change)",
+      "s");
+    a("settled", settled, "in the band at the end of the change's interval");
+    a("max_lag", max_lag, "ramps: the worst |w_use - w_true| / w_true over the ramp (null for steps)");
+    a("attenuation_db", attenuation_db,
+      "20 log10(RMS residual / RMS d) from settling to the next change (null when not settled)", "dB");
+  }
 };
 
 // The figures of each change (see the definitions above) from traces of equal length:

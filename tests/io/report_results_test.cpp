@@ -109,7 +109,7 @@ SimulationResult hand_simulation(bool adaptive) {
   if (adaptive) {
     d.settling_time_s = std::optional<double>();  // adaptive but not settled: null
     d.final_estimate = 201.0;
-    d.changes = std::vector<ChangeResult>{{1.0, 1.0, 180.0, 200.0, simulation::ChangeKind::step, {}, false, {}, {}}};
+    d.changes = std::vector<simulation::ChangeFigures>{{{1.0, 1.0, 180.0, 200.0, simulation::ChangeKind::step}, false, {}, {}, {}}};
     s.adaptive = SimulationRunResult{1e-3, -60.0, 0.5, 7, {201.0}, std::vector<std::optional<double>>{std::nullopt}};
     s.settled_before_window = false;
   }
@@ -144,7 +144,7 @@ TEST(SimulationResult, AdaptiveRunKeysAndReadBack) {
   read_result(j, "/simulation", back);
   ASSERT_TRUE(back.adaptive.has_value());
   ASSERT_TRUE(back.disturbances[0].changes.has_value());
-  EXPECT_EQ(back.disturbances[0].changes->front().kind, simulation::ChangeKind::step);
+  EXPECT_EQ(back.disturbances[0].changes->front().change.kind, simulation::ChangeKind::step);
   // The reader takes null as an empty optional, so a key that is null when present
   // ("number or null (or absent)") reads back as absent; everything else is the same.
   json expected = j;

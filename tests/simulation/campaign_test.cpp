@@ -22,7 +22,10 @@ TEST(CampaignDistribution, OrderStatisticsOfAKnownList) {
   EXPECT_EQ(d.max, 10);
   EXPECT_EQ(d.median, 5.5);
   EXPECT_EQ(d.p90, 9);  // nearest rank: ceil(0.9 * 10) = 9th
-  EXPECT_EQ(simulation::distribution({}).count, 0u);
+  // No value (none finite): no order statistics (NaN, null in the report).
+  const simulation::Distribution e = simulation::distribution({NAN});
+  EXPECT_EQ(e.count, 0u);
+  EXPECT_TRUE(std::isnan(e.min) && std::isnan(e.median) && std::isnan(e.p90) && std::isnan(e.max));
 }
 
 TEST(Campaign, RunsFollowTheirDefinitionAndTheSeed) {
