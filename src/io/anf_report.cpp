@@ -44,8 +44,7 @@ AnfResult anf_result(const CampaignOptions& o, const CampaignResult& result) {
   a.results = result.results;
   a.tracking = result.tracking;
   a.requirement.satisfied = estimation::anf_requirement_met(result);
-  for (const auto* c : estimation::unconverged_supervised_cases(result))
-    a.requirement.failed_cases.push_back({c->method, c->supervision, c->snr_db, c->runs, c->converged});
+  for (const auto* c : estimation::unconverged_supervised_cases(result)) a.requirement.failed_cases.push_back({*c});
   return a;
 }
 

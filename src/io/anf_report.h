@@ -49,16 +49,13 @@ struct AnfParametersResult {
   }
 };
 
-// A supervised case with a run that did not converge: the keys that name it and count its
-// runs (estimation::visit_case).
+// A supervised case with a run that did not converge: only the keys that name it and count
+// its runs (estimation::visit_case).
 struct AnfCaseResult {
-  estimation::Method method = estimation::Method::rlm;
-  bool supervision = false;
-  double snr_db = 0.0;
-  std::size_t runs = 0, converged = 0;
+  estimation::ConvergenceResult c{};
   template <class A>
   void visit(A& a) {
-    estimation::visit_case(a, *this);
+    estimation::visit_case(a, c);
   }
 };
 
