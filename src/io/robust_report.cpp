@@ -112,18 +112,18 @@ std::string robust_markdown(const RobustResult& r, const std::vector<RobustResul
   return o.str();
 }
 
-RobustRunResult robust_run_result(const workflow::RobustRun& run) {
-  RobustRunResult r;
-  r.check = robust_report_result(run.result);
+json robust_run_json(const workflow::RobustRun& run) {
+  RobustRunExtras e;
   if (!run.sweep.empty()) {
-    r.extras.sweep.emplace();
-    for (const auto& e : run.sweep) r.extras.sweep->push_back(robust_report_result(e));
+    e.sweep.emplace();
+    for (const auto& s : run.sweep) e.sweep->push_back(robust_report_result(s));
   }
-  r.extras.plant_monte_carlo = run.monte_carlo;
-  r.extras.delay = run.delay;
-  return r;
+  e.plant_monte_carlo = run.monte_carlo;
+  e.delay = run.delay;
+  json j = robust_json(run.result);
+  ResultWriter w(j);
+  e.visit(w);
+  return j;
 }
-
-json robust_run_json(const workflow::RobustRun& run) { return write_result(robust_run_result(run)); }
 
 }  // namespace rgeso::io
