@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <utility>
 
 #include "algebra/errors.h"
 #include "bsf/analysis.h"
@@ -48,15 +49,30 @@ void fill_frequency_figures(Row& r, const Context& c, const std::vector<double>&
   r.worst_amplification_frequency = worst.frequency;
 }
 
+// A row as its method names it: the method, the methods() entry that made it, its time
+// domain and what its output and input responses are.
+Row named_row(std::string method, std::string family, std::string time_domain, std::string output_response,
+              std::string input_response) {
+  Row r;
+  r.method = std::move(method);
+  r.family = std::move(family);
+  r.time_domain = std::move(time_domain);
+  r.output_response = std::move(output_response);
+  r.input_response = std::move(input_response);
+  return r;
+}
+
+// The margins of L every row reports beside its modulus margin.
+void set_margins(Row& r, const Margins& m) {
+  r.gain_margin_db = m.gain_margin_db;
+  r.phase_margin_deg = m.phase_margin_deg;
+  r.delay_margin_s = m.delay_margin_s;
+}
+
 Row observer_row(const std::string& name, const std::string& family, const ClosedLoop& l, const Context& c) {
   auto loop = std::make_shared<ClosedLoop>(l);
   const LoopAnalysis a = analyse(*loop);
-  Row r;
-  r.method = name;
-  r.family = family;
-  r.time_domain = "continuous";
-  r.output_response = "S = 1 / (1 + L), L = C_F G_p";
-  r.input_response = "G_d^y";
+  Row r = named_row(name, family, "continuous", "S = 1 / (1 + L), L = C_F G_p", "G_d^y");
   r.output = [loop](double w) { return loop->sensitivity(w); };
   r.input = [loop](double w) { return loop->gdy(w); };
   double wmax = 0.0;
@@ -64,9 +80,7 @@ Row observer_row(const std::string& name, const std::string& family, const Close
   r.top_frequency = 100.0 * wmax;
   fill_frequency_figures(r, c, a.grid);
   r.modulus_margin = 1.0 / a.sensitivity_peak.gain;
-  r.gain_margin_db = a.margins.gain_margin_db;
-  r.phase_margin_deg = a.margins.phase_margin_deg;
-  r.delay_margin_s = a.margins.delay_margin_s;
+  set_margins(r, a.margins);
   r.controller_order = closed_loop_state_space(*loop).ss.states() - loop->structure().plant_den.degree();
   r.stable = a.poles.stable;
   return r;
@@ -99,20 +113,13 @@ std::vector<Row> bsf_rows(const Context& c) {
   auto d = std::make_shared<bsf::Design>(bsf::design(*c.bsf_plant, *c.bsf_options));
   const bsf::Analysis a = bsf::analyse(*d, d->direct);
   const bsf::Responses rsp = bsf::responses(*d, d->direct);
-  Row r;
-  r.method = "BSF";
-  r.family = "bsf";
-  r.time_domain = "discrete";
-  r.output_response = "S_yp = A S / P";
-  r.input_response = "G S_yp = z^-d B S / P";
+  Row r = named_row("BSF", "bsf", "discrete", "S_yp = A S / P", "G S_yp = z^-d B S / P");
   r.output = [d, rsp](double w) { return rsp.syp(w); };
   r.input = [d, rsp](double w) { return rsp.input_to_output(w); };
   r.top_frequency = a.nyquist * (1 - 1e-7);
   fill_frequency_figures(r, c, a.grid);
   r.modulus_margin = a.modulus_margin;
-  r.gain_margin_db = a.margins.gain_margin_db;
-  r.phase_margin_deg = a.margins.phase_margin_deg;
-  r.delay_margin_s = a.margins.delay_margin_s;
+  set_margins(r, a.margins);
   r.controller_order = std::max(d->direct.r.degree(), d->direct.s.degree());
   r.redesign_system_size = d->yk.bezout.dimension;
   r.redesign = "Youla-Kucera (27): a " + std::to_string(d->yk.bezout.dimension) + " x " +
@@ -129,12 +136,8 @@ std::vector<Row> dob_rows(const Context& c) {
     throw InvalidArgument("dob.controller", "required by the dob method (the nominal control (37) closes the loop)");
   const dob::DobDesign d = dob::design_dob(*c.dob_plant, o);
   const auto a = std::make_shared<dob::DobLoopAnalysis>(dob::analyse_dob_loop(d, *o.controller));
-  Row r;
-  r.method = "DOB";
-  r.family = "dob";
-  r.time_domain = "continuous";
-  r.output_response = "S = 1 / (1 + L), L at the plant input (u = u_r - d_hat)";
-  r.input_response = "G_d^y (d at the plant input through F)";
+  Row r = named_row("DOB", "dob", "continuous", "S = 1 / (1 + L), L at the plant input (u = u_r - d_hat)",
+                    "G_d^y (d at the plant input through F)");
   r.output = [a](double w) { return 1.0 / (1.0 + a->loop(w)); };
   r.input = [a](double w) { return a->gdy(w); };
   double wmax = 0.0;
@@ -146,9 +149,7 @@ std::vector<Row> dob_rows(const Context& c) {
   fill_frequency_figures(r, c, grid);
   // S -> 1 at infinity: L is strictly proper (the plant is).
   r.modulus_margin = 1.0 / peak_gain(r.output, sample_adaptive(r.output, grid), 1.0).gain;
-  r.gain_margin_db = a->margins.gain_margin_db;
-  r.phase_margin_deg = a->margins.phase_margin_deg;
-  r.delay_margin_s = a->margins.delay_margin_s;
+  set_margins(r, a->margins);
   r.controller_order = a->controller_order;
   r.redesign =
       "the model (5)-(7) recomputed for the new w_i (closed form, p x p); (13)-(17) and the gains of (37) do not "

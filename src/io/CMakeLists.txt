@@ -18,6 +18,7 @@ rgeso_add_area(io
     implementation_config.cpp
     implementation_report.cpp
     json_reader.cpp
+    matrix_rows.cpp
     plots.cpp
     report.cpp
     result_tables.cpp
@@ -48,6 +49,7 @@ rgeso_add_area(io
     implementation_config.h
     implementation_report.h
     json_reader.h
+    matrix_rows.h
     plots.h
     report.h
     result_fields.h

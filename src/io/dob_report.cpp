@@ -11,13 +11,6 @@
 namespace rgeso::io {
 namespace {
 
-MatrixRows rows_of(const Eigen::MatrixXd& M) {
-  MatrixRows rows(static_cast<std::size_t>(M.rows()));
-  for (Eigen::Index i = 0; i < M.rows(); ++i)
-    for (Eigen::Index j = 0; j < M.cols(); ++j) rows[static_cast<std::size_t>(i)].push_back(M(i, j));
-  return rows;
-}
-
 double db(double ratio) { return 20.0 * std::log10(ratio); }
 
 DobLoopResult loop_result(const dob::DobLoopAnalysis& a, const std::vector<double>& omega) {
@@ -36,7 +29,7 @@ void design_into(DobResult& j, const dob::DobDesign& d) {
   j.model = {d.model, rows_of(d.model.A_delta), rows_of(d.model.B_delta)};
   j.F_pinv = rows_of(d.F_pinv);
   j.N_c = rows_of(d.N_c);
-  j.observer = {rows_of(d.observer.A), rows_of(d.observer.B), rows_of(d.observer.C), rows_of(d.observer.D)};
+  j.observer = state_space_rows(d.observer);
 }
 
 std::string range_text(const dob::BRatioRange& r) {

@@ -14,6 +14,7 @@
 #include "dob/robustness.h"
 #include "dob/time_response.h"
 #include "io/json_reader.h"
+#include "io/matrix_rows.h"
 #include "lti/frequency_response.h"
 
 namespace rgeso::io {
@@ -28,8 +29,8 @@ struct DobOutcome {
   double reference = 0.0;
 };
 
-// The report key "dob", declared once (io/result_fields.h). Matrices are lists of rows.
-using MatrixRows = std::vector<std::vector<double>>;
+// The report key "dob", declared once (io/result_fields.h). Matrices are lists of rows
+// (io/matrix_rows.h).
 
 // The harmonic model with its matrices as rows.
 struct DobModelResult {
@@ -40,17 +41,6 @@ struct DobModelResult {
     a.flatten(model);
     a("A_delta", A_delta, "A_delta of (7a), p x p");
     a("B_delta", B_delta, "B_delta of (7a), p x 1");
-  }
-};
-
-struct DobObserverResult {
-  MatrixRows A, B, C, D;
-  template <class A_>
-  void visit(A_& a) {
-    a("A", A, "(15): x_o' = A x_o + B [u; y]");
-    a("B", B, "B of (15)");
-    a("C", C, "[d_hat; eta_hat; delta] = C x_o + D [u; y]");
-    a("D", D, "D of (15)");
   }
 };
 
@@ -112,7 +102,7 @@ struct DobResult {
   std::optional<std::string> b_ratio_not_applicable;
   DobModelResult model;
   MatrixRows F_pinv, N_c;
-  DobObserverResult observer;
+  StateSpaceRows observer;
   std::optional<DobLoopResult> loop;
   std::optional<dob::TimeResponse> simulation;
   template <class A>
@@ -129,7 +119,8 @@ struct DobResult {
     a.section("model", model, "the harmonic disturbance model (7)");
     a("F_pinv", F_pinv, "F^+ of (8), a row");
     a("N_c", N_c, "N_c of (11)");
-    a.section("observer", observer, "the observer (15) as a state space, x_o = [xi; z] (p + w states)");
+    a.section("observer", observer, "the observer (15) as a state space, x_o' = A x_o + B [u; y], [d_hat; eta_hat; "
+                                    "delta] = C x_o + D [u; y], x_o = [xi; z] (p + w states)");
     a.when("loop", loop, "the compensated loop's analysis (when the config asks for it)");
     a.when("simulation", simulation, "the simulated time responses (when the config asks for them)");
   }

@@ -1,7 +1,6 @@
 #include "io/implementation_report.h"
 
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 #include "estimation/prefilter.h"
@@ -13,18 +12,10 @@ namespace {
 
 using implementation::DiscreteController;
 
-std::vector<std::vector<double>> rows_of(const Eigen::MatrixXd& M) {
-  std::vector<std::vector<double>> a(static_cast<std::size_t>(M.rows()));
-  for (Eigen::Index i = 0; i < M.rows(); ++i)
-    for (Eigen::Index j = 0; j < M.cols(); ++j) a[static_cast<std::size_t>(i)].push_back(M(i, j));
-  return a;
-}
+// ",x" at 17 significant digits (test vectors that a double reads back exactly).
+void put_exact(std::ostream& o, double x) { o << ',' << format_number(x, "%.17g"); }
 
 json matrix_json(const Eigen::MatrixXd& M) { return ResultWriter::value(rows_of(M)); }
-
-StateSpaceResult state_space_result(const DiscreteStateSpace& s) {
-  return {rows_of(s.A), rows_of(s.B), rows_of(s.C), rows_of(s.D)};
-}
 
 std::vector<std::vector<double>> sections_of(const DiscreteController& c) {
   std::vector<std::vector<double>> a;
@@ -93,7 +84,7 @@ ImplementationResult implementation_result(const workflow::ExportRun& f) {
   r.delay_s = (c.delay_samples + c.delay_fraction) * c.sample_time;
   r.sections = sections_of(c);
   r.delta_sections = delta_sections_of(c);
-  r.state_space = state_space_result(c.assembled);
+  r.state_space = state_space_rows(c.assembled);
   r.gdy_peak_db = 20.0 * std::log10(d.analysis.gdy_peak.gain);
   r.modulus_margin = 1.0 / d.analysis.sensitivity_peak.gain;
   r.constraints = constraint_results(d.constraints);
@@ -215,18 +206,14 @@ json controller_json(const DiscreteController& c, implementation::Precision prec
               {"measured_inputs", c.q},
               {"b0", c.b0},
               {"reference", c.reference},
-              {"core", {{"A", matrix_json(c.core.A)}, {"B", matrix_json(c.core.B)}, {"C", matrix_json(c.core.C)}, {"D", matrix_json(c.core.D)}}},
+              {"core", write_result(state_space_rows(c.core))},
               {"sections", res},
               {"f_hat",
                {{"core_C", matrix_json(Eigen::MatrixXd(c.core_f_hat_C))},
                 {"core_D", matrix_json(Eigen::MatrixXd(c.core_f_hat_D))},
                 {"C", matrix_json(f_hat.C)},
                 {"D", matrix_json(f_hat.D)}}},
-              {"state_space",
-               {{"A", matrix_json(c.assembled.A)},
-                {"B", matrix_json(c.assembled.B)},
-                {"C", matrix_json(c.assembled.C)},
-                {"D", matrix_json(c.assembled.D)}}}};
+              {"state_space", write_result(state_space_rows(c.assembled))}};
 }
 
 std::string test_vectors_csv(const implementation::TestVectors& v, int q) {
@@ -234,16 +221,11 @@ std::string test_vectors_csv(const implementation::TestVectors& v, int q) {
   o << "signal,k,r";
   for (int j = 0; j < q; ++j) o << ",y" << j;
   o << ",f_hat,u\n";
-  char buf[64];
-  auto put = [&](double x) {
-    std::snprintf(buf, sizeof buf, ",%.17g", x);
-    o << buf;
-  };
   for (std::size_t i = 0; i < v.signal.size(); ++i) {
     o << v.signal[i] << "," << v.k[i];
-    for (Eigen::Index j = 0; j < v.inputs.cols(); ++j) put(v.inputs(static_cast<Eigen::Index>(i), j));
-    put(v.f_hat(static_cast<Eigen::Index>(i)));
-    put(v.u(static_cast<Eigen::Index>(i)));
+    for (Eigen::Index j = 0; j < v.inputs.cols(); ++j) put_exact(o, v.inputs(static_cast<Eigen::Index>(i), j));
+    put_exact(o, v.f_hat(static_cast<Eigen::Index>(i)));
+    put_exact(o, v.u(static_cast<Eigen::Index>(i)));
     o << "\n";
   }
   return o.str();
@@ -300,16 +282,11 @@ std::string anf_vectors_csv(const implementation::AnfVectors& v) {
   for (std::size_t i = 0; i < n; ++i) o << ",omega" << i;
   for (std::size_t i = 0; i < n; ++i) o << ",true" << i;
   o << "\n";
-  char buf[64];
-  auto put = [&](double x) {
-    std::snprintf(buf, sizeof buf, ",%.17g", x);
-    o << buf;
-  };
   for (std::size_t k = 0; k < v.v.size(); ++k) {
     o << k;
-    put(v.v[k]);
-    for (double w : v.estimates[k]) put(w);
-    for (double w : v.truth[k]) put(w);
+    put_exact(o, v.v[k]);
+    for (double w : v.estimates[k]) put_exact(o, w);
+    for (double w : v.truth[k]) put_exact(o, w);
     o << "\n";
   }
   return o.str();

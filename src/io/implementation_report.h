@@ -13,6 +13,7 @@
 #include "implementation/options.h"
 #include "io/analysis_result.h"
 #include "io/json_reader.h"
+#include "io/matrix_rows.h"
 #include "io/result_fields.h"
 #include "workflow/export_run.h"
 
@@ -20,18 +21,6 @@ namespace rgeso::io {
 
 // The report key "implementation", declared once (io/result_fields.h): written by
 // implementation_json, its key table generated into docs/implementation.md.
-
-struct StateSpaceResult {
-  std::vector<std::vector<double>> A, B, C, D;
-
-  template <class A_>
-  void visit(A_& a) {
-    a("A", A, "x[k+1] = A x[k] + B v[k], row by row");
-    a("B", B, "inputs v = (r, y, ..., y^(q-1))");
-    a("C", C, "u[k] = C x[k] + D v[k]");
-    a("D", D, "direct feedthrough");
-  }
-};
 
 // The continuous loop beside the sampled one: its analysis with the computed keys
 // (the dB of ||G_d^y||, 1/||S||, the constraints as constraints).
@@ -91,7 +80,7 @@ struct ImplementationResult {
   workflow::ExportRun run;
   double sampling_frequency_hz = 0.0, delay_s = 0.0;
   std::vector<std::vector<double>> sections, delta_sections;
-  StateSpaceResult state_space;
+  StateSpaceRows state_space;
   double gdy_peak_db = 0.0, modulus_margin = 0.0;
   std::vector<ConstraintResult> constraints;
   ContinuousLoopResult continuous;
@@ -112,7 +101,8 @@ struct ImplementationResult {
     a("sample_time", run.controller.sample_time, "T", "s");
     a("sections", sections, "[b0, b1, b2, a1, a2] per resonance: y = b0 x + b1 x1 + b2 x2 - a1 y1 - a2 y2");
     a("delta_sections", delta_sections, "[g0, g1, g2, d1, d2] per resonance, the delta form of the same section");
-    a.section("state_space", state_space, "the assembled controller (inputs r, y, ..., y^(q-1); output u)");
+    a.section("state_space", state_space, "the assembled controller, x[k+1] = A x[k] + B v[k], u[k] = C x[k] + D v[k] "
+                                          "(inputs v = (r, y, ..., y^(q-1)); output u)");
     a.section("margins", run.sampled.analysis.margins, "margins of the sampled-data loop L(z) (the keys of margins)");
     a("gdy_peak_db", gdy_peak_db, "||G_d^y||_inf of the sampled-data loop over [0, pi/T]", "dB");
     a("gdy_peak_frequency", run.sampled.analysis.gdy_peak.frequency, "where it peaks", "rad/s");

@@ -112,18 +112,16 @@ std::string robust_markdown(const RobustResult& r, const std::vector<RobustResul
   return o.str();
 }
 
-RobustRunResult robust_run_result(const workflow::RobustRun& run) {
-  RobustRunResult r;
-  r.check = robust_report_result(run.result);
+json robust_run_json(const workflow::RobustRun& run) {
+  RobustRunExtras extras{std::nullopt, run.monte_carlo, run.delay};
   if (!run.sweep.empty()) {
-    r.extras.sweep.emplace();
-    for (const auto& e : run.sweep) r.extras.sweep->push_back(robust_report_result(e));
+    extras.sweep.emplace();
+    for (const auto& e : run.sweep) extras.sweep->push_back(robust_report_result(e));
   }
-  r.extras.plant_monte_carlo = run.monte_carlo;
-  r.extras.delay = run.delay;
-  return r;
+  json j = robust_json(run.result);
+  ResultWriter w(j);
+  extras.visit(w);
+  return j;
 }
-
-json robust_run_json(const workflow::RobustRun& run) { return write_result(robust_run_result(run)); }
 
 }  // namespace rgeso::io

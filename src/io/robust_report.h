@@ -90,16 +90,7 @@ struct RobustRunExtras {
     a.when("delay", delay, "the input-delay tolerance (robust.delay)");
   }
 };
-struct RobustRunResult {
-  RobustReportResult check;
-  RobustRunExtras extras;
-  template <class A>
-  void visit(A& a) {
-    a.flatten(check);
-    a.flatten(extras);
-  }
-};
-RobustRunResult robust_run_result(const workflow::RobustRun& run);
+// robust_json(run.result) with the run's extras written onto it.
 json robust_run_json(const workflow::RobustRun& run);
 
 // CSV: frequency,kind,index,re,im,margin,tolerance with kind = hull (hull vertices in

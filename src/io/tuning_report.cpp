@@ -4,21 +4,11 @@
 #include <cstdio>
 #include <sstream>
 
+#include "io/matrix_rows.h"
 #include "io/report.h"
 #include "io/result_fields.h"
 
 namespace rgeso::io {
-
-namespace {
-
-std::vector<std::vector<double>> rows_of(const Eigen::MatrixXd& m) {
-  std::vector<std::vector<double>> rows(static_cast<std::size_t>(m.rows()));
-  for (Eigen::Index i = 0; i < m.rows(); ++i)
-    for (Eigen::Index j = 0; j < m.cols(); ++j) rows[static_cast<std::size_t>(i)].push_back(m(i, j));
-  return rows;
-}
-
-}  // namespace
 
 LocalSolveKeys::LocalSolveKeys(const tuning::LocalSolve& s) {
   if (s.has_design) omega_o = s.design.omega_o;
