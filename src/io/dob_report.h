@@ -119,8 +119,9 @@ struct DobResult {
     a.section("model", model, "the harmonic disturbance model (7)");
     a("F_pinv", F_pinv, "F^+ of (8), a row");
     a("N_c", N_c, "N_c of (11)");
-    a.section("observer", observer, "the observer (15) as a state space, x_o' = A x_o + B [u; y], [d_hat; eta_hat; "
-                                    "delta] = C x_o + D [u; y], x_o = [xi; z] (p + w states)");
+    a.section("observer", observer,
+              "the observer (15) as a state space, x_o' = A x_o + B [u; y], [d_hat; eta_hat; delta] = C x_o + D "
+              "[u; y], x_o = [xi; z] (p + w states)");
     a.when("loop", loop, "the compensated loop's analysis (when the config asks for it)");
     a.when("simulation", simulation, "the simulated time responses (when the config asks for them)");
   }

@@ -101,8 +101,9 @@ struct ImplementationResult {
     a("sample_time", run.controller.sample_time, "T", "s");
     a("sections", sections, "[b0, b1, b2, a1, a2] per resonance: y = b0 x + b1 x1 + b2 x2 - a1 y1 - a2 y2");
     a("delta_sections", delta_sections, "[g0, g1, g2, d1, d2] per resonance, the delta form of the same section");
-    a.section("state_space", state_space, "the assembled controller, x[k+1] = A x[k] + B v[k], u[k] = C x[k] + D v[k] "
-                                          "(inputs v = (r, y, ..., y^(q-1)); output u)");
+    a.section("state_space", state_space,
+              "the assembled controller, x[k+1] = A x[k] + B v[k], u[k] = C x[k] + D v[k] "
+              "(inputs v = (r, y, ..., y^(q-1)); output u)");
     a.section("margins", run.sampled.analysis.margins, "margins of the sampled-data loop L(z) (the keys of margins)");
     a("gdy_peak_db", gdy_peak_db, "||G_d^y||_inf of the sampled-data loop over [0, pi/T]", "dB");
     a("gdy_peak_frequency", run.sampled.analysis.gdy_peak.frequency, "where it peaks", "rad/s");
